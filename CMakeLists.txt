@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.22)
+project(tabula VERSION 0.1.0 DESCRIPTION "Planning pushes and grasps to clear a cluttered table"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TABULA_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TABULA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TABULA_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(TABULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TABULA_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Warnings for our own targets only (not for imported headers).
+add_library(tabula_warnings INTERFACE)
+target_compile_options(tabula_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+if(TABULA_WERROR)
+  target_compile_options(tabula_warnings INTERFACE -Werror)
+endif()
+if(TABULA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/TabulaLibrary.cmake)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(src/tabula/pddl)
+add_subdirectory(src/tabula/planner)
+add_subdirectory(src/tabula/cli)
+
+if(TABULA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TABULA_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(TABULA_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+# ---- install: find_package(tabula) gives tabula::pddl, tabula::planner -------------------------
+install(DIRECTORY src/tabula DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "internal" EXCLUDE)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tabula)
+install(TARGETS tabula_warnings EXPORT tabulaTargets)
+install(EXPORT tabulaTargets NAMESPACE tabula:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tabula)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/tabulaConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/tabulaConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tabula)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/tabulaConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/tabulaConfig.cmake ${PROJECT_BINARY_DIR}/tabulaConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tabula)

@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(tabula_bench_planner planner_bench.cpp)
+target_link_libraries(tabula_bench_planner PRIVATE tabula::planner benchmark::benchmark tabula_warnings)
+target_compile_definitions(tabula_bench_planner PRIVATE
+  TABULA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

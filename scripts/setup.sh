@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# tabula setup: installs every Debian package the project needs, then configures and builds.
+#
+#   scripts/setup.sh            install packages (if root and missing) and build into build/
+#   scripts/setup.sh --no-build install packages only
+#
+# Environment: BUILD_DIR (default build), BUILD_TYPE (default Release), TABULA_SANITIZE=ON for an
+# AddressSanitizer + UBSan build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# One list, grouped by what needs it. Later stages (FCL, PCL, KDL, MuJoCo) add their packages here.
+PACKAGES=(
+  # toolchain
+  g++ cmake ninja-build make pkg-config
+  # tests, benchmarks, fuzzing (libFuzzer comes with clang's runtime)
+  libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  # file formats and command line
+  nlohmann-json3-dev libcli11-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "setup.sh: missing packages (run as root to install): ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "setup.sh: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+[ "${1:-}" = "--no-build" ] && exit 0
+
+BUILD_DIR=${BUILD_DIR:-build}
+BUILD_TYPE=${BUILD_TYPE:-Release}
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" \
+  -DTABULA_SANITIZE="${TABULA_SANITIZE:-OFF}" >/dev/null
+cmake --build "$BUILD_DIR" -j "$(nproc)"

@@ -1,0 +1,130 @@
+// tabula::pddl — the abstract syntax of the PDDL subset tabula reads and writes.
+//
+// The AST is what the parser produces, what the writer prints, and what the plan validator and
+// the grounder read. It is plain data: no behaviour beyond small helpers.
+//
+// Conventions
+// - Every identifier is stored lower-case (PDDL is case-insensitive); variables keep their '?'.
+// - Equality is an Atom whose predicate is "=".
+// - Types: every declared type has a parent; roots have parent "object". "object" itself is
+//   implicit and never listed. Untyped names have type "object".
+// - Costs are integers (as in the IPC and Fast Downward): `(increase (total-cost) N)` or
+//   `(increase (total-cost) (f args...))` with f a static function given in the problem's :init.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tabula::pddl {
+
+/// Where a construct starts in its file (1-based line and column).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+/// A name with its type: a variable ("?x") or an object/constant ("o1").
+struct TypedName {
+  std::string name;
+  std::string type = "object";
+  SourceLocation loc;
+};
+
+struct TypeDecl {
+  std::string name;
+  std::string parent = "object";
+  SourceLocation loc;
+};
+
+struct PredicateDecl {
+  std::string name;
+  std::vector<TypedName> parameters;
+  SourceLocation loc;
+};
+
+struct FunctionDecl {
+  std::string name;
+  std::vector<TypedName> parameters;
+  SourceLocation loc;
+};
+
+/// A predicate (or function, or "=") applied to terms; a term is a variable ("?x") or a name.
+struct Atom {
+  std::string predicate;
+  std::vector<std::string> args;
+  SourceLocation loc;
+};
+
+inline bool is_variable(const std::string& term) { return !term.empty() && term[0] == '?'; }
+
+/// A goal description (precondition, effect condition, goal).
+struct Condition {
+  enum class Kind { True, Atom, Not, And, Or, Imply, Exists, Forall };
+  Kind kind = Kind::True;
+  Atom atom;                         ///< Kind::Atom
+  std::vector<Condition> children;   ///< Not: 1; And, Or: any; Imply: 2 (if, then); Exists, Forall: 1 (body)
+  std::vector<TypedName> variables;  ///< Exists, Forall
+  SourceLocation loc;
+};
+
+/// The amount of an `increase (total-cost)` effect: a constant or a static function term.
+struct CostExpression {
+  enum class Kind { Constant, Function };
+  Kind kind = Kind::Constant;
+  std::int64_t value = 0;  ///< Kind::Constant
+  Atom function;           ///< Kind::Function: predicate = function name, args = terms
+  SourceLocation loc;
+};
+
+struct Effect {
+  enum class Kind { And, Add, Delete, Forall, When, IncreaseCost };
+  Kind kind = Kind::And;
+  Atom atom;                         ///< Add, Delete
+  std::vector<Effect> children;      ///< And: any; Forall, When: 1 (body)
+  std::vector<TypedName> variables;  ///< Forall
+  Condition condition;               ///< When
+  CostExpression cost;               ///< IncreaseCost
+  SourceLocation loc;
+};
+
+struct Action {
+  std::string name;
+  std::vector<TypedName> parameters;
+  Condition precondition;  ///< Kind::True when absent
+  Effect effect;           ///< Kind::And with no children when absent
+  SourceLocation loc;
+};
+
+struct Domain {
+  std::string name;
+  std::vector<std::string> requirements;  ///< as written, e.g. ":typing"
+  std::vector<TypeDecl> types;
+  std::vector<TypedName> constants;
+  std::vector<PredicateDecl> predicates;
+  std::vector<FunctionDecl> functions;  ///< includes total-cost when declared
+  std::vector<Action> actions;
+  std::string file;  ///< the file it was read from ("" for text)
+};
+
+/// `(= (f args...) value)` in a problem's :init.
+struct FunctionValue {
+  Atom term;  ///< predicate = function name, args = object names
+  std::int64_t value = 0;
+  SourceLocation loc;
+};
+
+struct Problem {
+  std::string name;
+  std::string domain_name;
+  std::vector<std::string> requirements;
+  std::vector<TypedName> objects;
+  std::vector<Atom> init;                    ///< ground atoms (no "=" atoms)
+  std::vector<FunctionValue> function_values;
+  Condition goal;
+  bool metric_minimize_total_cost = false;   ///< `(:metric minimize (total-cost))` present
+  std::string file;
+};
+
+}  // namespace tabula::pddl

@@ -1,0 +1,8 @@
+tabula_add_library(planner
+  SOURCES
+    task.cpp state.cpp grounding.cpp
+    search.cpp state_registry.cpp
+    heuristic.cpp heuristics/relaxed_task.cpp heuristics/blind.cpp heuristics/hmax.cpp
+    heuristics/lmcut.cpp heuristics/ff.cpp
+    pruning.cpp plan.cpp validator.cpp planner.cpp
+  DEPS tabula::pddl)

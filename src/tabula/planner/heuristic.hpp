@@ -1,0 +1,43 @@
+// tabula::planner — the heuristic interface and the factory that names them.
+//
+// Heuristics estimate the cost from a state to the goal. blind, hmax and lmcut are admissible
+// (A* with them is optimal); ff is not (for greedy and weighted search). All handle the task's
+// complement facts as ordinary facts; hmax and ff handle conditional effects (an effect's
+// condition joins the operator's precondition in the relaxation); lmcut refuses tasks with
+// conditional effects (UnsupportedTask) rather than compute an unsound value.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "tabula/planner/state.hpp"
+#include "tabula/planner/task.hpp"
+
+namespace tabula::planner {
+
+/// The estimate for a state from which the relaxation proves the goal unreachable.
+inline constexpr Cost kDeadEnd = std::numeric_limits<Cost>::max();
+
+/// A heuristic cannot handle a construct of the task (e.g. lmcut with conditional effects).
+class UnsupportedTask : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Heuristic {
+ public:
+  virtual ~Heuristic() = default;
+  /// Estimated cost to the goal from s, or kDeadEnd.
+  virtual Cost evaluate(StateView s) = 0;
+  virtual bool is_admissible() const = 0;
+  virtual std::string_view name() const = 0;
+};
+
+/// "blind", "hmax", "lmcut" or "ff". Throws std::invalid_argument for another name and
+/// UnsupportedTask when the heuristic cannot handle the task. The task must outlive the heuristic.
+std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const Task& task);
+
+}  // namespace tabula::planner

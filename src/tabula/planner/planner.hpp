@@ -1,0 +1,51 @@
+// tabula::planner — the one-call planner: PDDL text or AST in, plan and statistics out.
+//
+// This is what `tabula solve` and the clearing loop call. Expected outcomes (no plan, out of time
+// or memory) are values in PlannerResult::status; malformed input throws pddl::ParseError or
+// GroundingError, a heuristic that refuses the task throws UnsupportedTask.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tabula/pddl/ast.hpp"
+#include "tabula/planner/plan.hpp"
+#include "tabula/planner/search.hpp"
+#include "tabula/planner/task.hpp"
+
+namespace tabula::planner {
+
+struct PlannerOptions {
+  SearchOptions search;
+  std::string heuristic = "lmcut";  ///< blind | hmax | lmcut | ff
+  /// Safe pruning (see pruning.hpp): commit to required actions that cannot hurt, skip actions
+  /// that make nothing new true. Off only to measure what it saves.
+  bool safe_pruning = true;
+};
+
+struct PlannerTimings {
+  double parse_ms = 0;
+  double ground_ms = 0;
+  double search_ms = 0;
+};
+
+struct PlannerResult {
+  SearchStatus status = SearchStatus::Unsolvable;
+  std::vector<PlanStep> plan;  ///< user-visible steps (artificial operators removed)
+  Cost cost = 0;
+  SearchStatistics statistics;
+  PlannerTimings timings;
+  bool optimal = false;       ///< solved by A* with an admissible heuristic
+  bool uses_action_costs = false;
+  std::size_t num_facts = 0;
+  std::size_t num_operators = 0;
+};
+
+/// Grounds and searches. timings.parse_ms is left 0 (the caller parsed).
+PlannerResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                   const PlannerOptions& options = {});
+
+/// Searches an already grounded task.
+PlannerResult plan(const Task& task, const PlannerOptions& options = {});
+
+}  // namespace tabula::planner

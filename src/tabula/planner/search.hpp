@@ -1,0 +1,65 @@
+// tabula::planner — best-first search over the grounded task.
+//
+// One engine, three orderings of the open list by (key, h, generation order):
+//   A*                key = g + h      (optimal with an admissible heuristic; reopens closed nodes
+//                                      reached again more cheaply, so inconsistent h is fine)
+//   weighted A*       key = g + W·h    (W an integer ≥ 1, as in Fast Downward)
+//   greedy best-first key = h
+// Ties: lower key first, then lower h, then the node generated first (FIFO). Successors are
+// generated in operator-id order, so the same task and options give the same plan.
+// Duplicate detection on the full bit-packed state. Dead ends (h = kDeadEnd) are dropped.
+//
+// Limits: the wall-clock limit is checked at every expansion (and so held to well within 100 ms
+// of the limit unless one heuristic evaluation takes longer); the memory limit counts the bytes
+// the search itself allocates (states, node records, open list, hash table), since the kernel
+// would kill rather than report.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "tabula/planner/heuristic.hpp"
+#include "tabula/planner/task.hpp"
+
+namespace tabula::planner {
+
+class PruningMethod;
+
+enum class SearchAlgorithm { AStar, WeightedAStar, GreedyBestFirst };
+
+struct SearchOptions {
+  SearchAlgorithm algorithm = SearchAlgorithm::AStar;
+  int weight = 1;  ///< W for weighted A* (ignored otherwise)
+  double time_limit_s = std::numeric_limits<double>::infinity();
+  std::uint64_t memory_limit_mb = 4096;
+};
+
+enum class SearchStatus { Solved, Unsolvable, OutOfTime, OutOfMemory };
+
+const char* to_string(SearchStatus status);
+
+struct SearchStatistics {
+  std::uint64_t expanded = 0;
+  std::uint64_t generated = 0;
+  std::uint64_t evaluated = 0;   ///< heuristic evaluations
+  std::uint64_t reopened = 0;
+  std::uint64_t dead_ends = 0;
+  std::uint64_t pruned = 0;      ///< applicable operators removed by the pruning method
+  std::uint64_t peak_memory_bytes = 0;
+  Cost initial_h = 0;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::Unsolvable;
+  std::vector<OperatorId> plan;  ///< includes artificial operators; the caller filters them
+  Cost cost = 0;
+  SearchStatistics statistics;
+};
+
+/// Runs the search. `pruning` may be null. Unsolvable means the (pruned) state space was exhausted;
+/// the pruning methods shipped here are safe, so it is then proven unsolvable.
+SearchResult search(const Task& task, Heuristic& heuristic, const SearchOptions& options,
+                    PruningMethod* pruning = nullptr);
+
+}  // namespace tabula::planner

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# Test data: the bundled copies of the planning benchmarks, and the CLI binary for system tests.
+set(TABULA_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Every tests/<stage>/<name>_test.cpp is one executable, labelled "unit" (or "system" for
+# tests/cli, "slow" when the name ends in _slow_test).
+function(tabula_add_tests stage)
+  cmake_parse_arguments(ARG "" "LABEL" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*_test.cpp)
+  foreach(source ${sources})
+    get_filename_component(name ${source} NAME_WE)
+    set(label ${ARG_LABEL})
+    if(name MATCHES "_slow_test$")
+      set(label slow)
+    endif()
+    add_executable(${stage}_${name} ${source})
+    target_link_libraries(${stage}_${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main tabula_warnings)
+    target_compile_definitions(${stage}_${name} PRIVATE
+      TABULA_TEST_DATA_DIR="${TABULA_TEST_DATA_DIR}"
+      TABULA_BIN="$<TARGET_FILE:tabula>")
+    set_target_properties(${stage}_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+    gtest_discover_tests(${stage}_${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+tabula_add_tests(pddl LABEL unit DEPS tabula::pddl)
+tabula_add_tests(planner LABEL unit DEPS tabula::planner)
+tabula_add_tests(cli LABEL system DEPS tabula::planner nlohmann_json::nlohmann_json)
