@@ -1,0 +1,211 @@
+// `tabula solve`: the built-in planner on PDDL files, with Fast Downward's conventions
+// (IPC plan file `sas_plan`, exit codes by range).
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "output.hpp"
+#include "tabula/pddl/parser.hpp"
+#include "tabula/planner/grounding.hpp"
+#include "tabula/planner/heuristic.hpp"
+#include "tabula/planner/plan.hpp"
+#include "tabula/planner/planner.hpp"
+#include "tabula/planner/validator.hpp"
+
+namespace tabula::cli {
+namespace {
+
+using planner::SearchAlgorithm;
+using planner::SearchStatus;
+
+struct SolveArguments {
+  std::string domain_file;
+  std::string problem_file;
+  std::string search = "astar";
+  std::string heuristic = "lmcut";
+  int weight = 2;
+  double time_limit_s = std::numeric_limits<double>::infinity();
+  std::uint64_t memory_limit_mb = 4096;
+  std::string plan_file = "sas_plan";
+  bool validate = false;
+  bool json = false;
+  bool no_pruning = false;
+};
+
+double elapsed_ms(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+int exit_code_for(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::Solved:
+      return kSolved;
+    case SearchStatus::Unsolvable:
+      return kUnsolvable;
+    case SearchStatus::OutOfTime:
+      return kOutOfTime;
+    case SearchStatus::OutOfMemory:
+      return kOutOfMemory;
+  }
+  return kUnsolvable;
+}
+
+SearchAlgorithm algorithm_named(const std::string& name) {
+  if (name == "gbfs") return SearchAlgorithm::GreedyBestFirst;
+  if (name == "wastar") return SearchAlgorithm::WeightedAStar;
+  return SearchAlgorithm::AStar;
+}
+
+/// One line for people, on stderr (stdout carries the plan).
+void print_summary(const planner::PlannerResult& r, double parse_ms, const SolveArguments& args) {
+  std::cerr << "tabula solve: " << planner::to_string(r.status);
+  if (r.status == SearchStatus::Solved) {
+    std::cerr << ", cost " << r.cost << (r.optimal ? " (optimal)" : " (not proven optimal)")
+              << ", " << r.plan.size() << " steps";
+  }
+  std::cerr << "; " << r.statistics.expanded << " expanded, " << r.statistics.generated
+            << " generated; " << r.num_facts << " facts, " << r.num_operators << " operators; "
+            << "parse " << parse_ms << " ms, ground " << r.timings.ground_ms << " ms, search "
+            << r.timings.search_ms << " ms [" << args.search << ", " << args.heuristic << "]\n";
+}
+
+int run_solve(const SolveArguments& args) {
+  const auto start = std::chrono::steady_clock::now();
+  pddl::Domain domain;
+  pddl::Problem problem;
+  try {
+    domain = pddl::read_domain_file(args.domain_file);
+    problem = pddl::read_problem_file(args.problem_file, domain);
+  } catch (const pddl::ParseError& e) {
+    std::cerr << "tabula solve: " << e.what() << "\n";
+    return e.message().find("not supported") != std::string::npos ? kUnsupported : kInputError;
+  }
+  const double parse_ms = elapsed_ms(start);
+
+  planner::PlannerOptions options;
+  options.heuristic = args.heuristic;
+  options.safe_pruning = !args.no_pruning;
+  options.search.algorithm = algorithm_named(args.search);
+  options.search.weight = args.weight;
+  options.search.time_limit_s = args.time_limit_s;
+  options.search.memory_limit_mb = args.memory_limit_mb;
+
+  planner::PlannerResult result;
+  try {
+    result = planner::plan(domain, problem, options);
+  } catch (const planner::GroundingError& e) {
+    std::cerr << "tabula solve: " << e.what() << "\n";
+    return std::string(e.what()).find("not supported") != std::string::npos ? kUnsupported
+                                                                             : kInputError;
+  } catch (const planner::UnsupportedTask& e) {
+    std::cerr << "tabula solve: " << args.problem_file << ": " << e.what() << "\n";
+    return kUnsupported;
+  }
+
+  std::optional<planner::ValidationResult> validation;
+  if (args.validate && result.status == SearchStatus::Solved) {
+    validation = planner::validate_plan(domain, problem, result.plan, result.cost);
+  }
+
+  const std::string plan_text =
+      result.status == SearchStatus::Solved
+          ? planner::format_ipc_plan(result.plan, result.cost, result.uses_action_costs)
+          : std::string();
+  if (result.status == SearchStatus::Solved && !args.plan_file.empty() &&
+      (!validation || validation->valid)) {
+    try {
+      write_file_atomically(args.plan_file, plan_text);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "tabula solve: " << e.what() << "\n";
+      return kOutputError;
+    }
+  }
+
+  if (args.json) {
+    nlohmann::json j;
+    j["status"] = planner::to_string(result.status);
+    j["cost"] = result.status == SearchStatus::Solved ? nlohmann::json(result.cost) : nlohmann::json();
+    j["optimal"] = result.optimal;
+    nlohmann::json steps = nlohmann::json::array();
+    for (const planner::PlanStep& step : result.plan) steps.push_back(planner::format_step(step));
+    j["plan"] = steps;
+    j["expanded"] = result.statistics.expanded;
+    j["generated"] = result.statistics.generated;
+    j["evaluated"] = result.statistics.evaluated;
+    j["pruned"] = result.statistics.pruned;
+    j["initial_h"] = result.statistics.initial_h;
+    j["facts"] = result.num_facts;
+    j["operators"] = result.num_operators;
+    j["search"] = args.search;
+    j["heuristic"] = args.heuristic;
+    j["time_ms"] = {{"parse", parse_ms},
+                    {"ground", result.timings.ground_ms},
+                    {"search", result.timings.search_ms}};
+    if (validation) {
+      j["validated"] = validation->valid;
+      if (!validation->valid) j["validation_error"] = validation->error;
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << plan_text;
+    print_summary(result, parse_ms, args);
+  }
+  if (validation && !validation->valid) {
+    std::cerr << "tabula solve: the plan failed validation: " << validation->error << "\n";
+    return kValidationFailed;
+  }
+  if (validation) std::cerr << "tabula solve: plan valid\n";
+  return exit_code_for(result.status);
+}
+
+}  // namespace
+
+void register_solve_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<SolveArguments>();
+  CLI::App* sub = app.add_subcommand(
+      "solve",
+      "Solve a PDDL planning problem with the built-in planner (cost-optimal by default: A* with\n"
+      "LM-cut). Prints the plan in IPC form on stdout and writes it to the plan file; a summary\n"
+      "goes to stderr. Exit codes: 0 solved, 11 unsolvable, 22 out of memory, 23 out of time,\n"
+      "30 bad command line, 31 bad input, 32 unsupported construct, 33 cannot write, 34 invalid plan.");
+  sub->add_option("domain", args->domain_file, "PDDL domain file")->required();
+  sub->add_option("problem", args->problem_file, "PDDL problem file")->required();
+  sub->add_option("--search", args->search,
+                  "astar (optimal with an admissible heuristic), wastar (weighted A*), gbfs (greedy)")
+      ->check(CLI::IsMember({"astar", "gbfs", "wastar"}))
+      ->capture_default_str();
+  sub->add_option("--heuristic", args->heuristic,
+                  "lmcut (admissible; refuses conditional effects), hmax (admissible), "
+                  "ff (inadmissible, for gbfs/wastar), blind")
+      ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}))
+      ->capture_default_str();
+  sub->add_option("--weight", args->weight, "weight W of wastar (f = g + W*h), an integer >= 1")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--time-limit", args->time_limit_s, "search time limit in seconds (default: none)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--memory-limit", args->memory_limit_mb,
+                  "search memory limit in MB, counted by the planner itself")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--plan-file", args->plan_file,
+                  "where to write the plan (IPC form); empty string: do not write")
+      ->capture_default_str();
+  sub->add_flag("--validate", args->validate,
+                "check the plan with the independent lifted validator before writing it");
+  sub->add_flag("--json", args->json,
+                "print {status, cost, plan, expanded, generated, time_ms{parse, ground, search}} "
+                "as JSON on stdout instead of the plan");
+  sub->add_flag("--no-pruning", args->no_pruning,
+                "disable the safe pruning (commitment, useless operators); for measurements");
+  sub->callback([args, &exit_code] { exit_code = run_solve(*args); });
+}
+
+}  // namespace tabula::cli

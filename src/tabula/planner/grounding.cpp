@@ -1,0 +1,974 @@
+// Grounding: PDDL AST → Task. See grounding.hpp for the steps; the comments here explain how.
+//
+// Conditions are first compiled per schema into a small tree with predicate and variable indices
+// (CompiledCondition), so that grounding a binding does no string work. Grounding a condition
+// under a binding yields a DNF over fluent literals: static atoms and equality are decided on the
+// spot (constant folding), quantifiers expand over the objects of their type.
+#include "tabula/planner/grounding.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace tabula::planner {
+namespace {
+
+using pddl::Condition;
+using pddl::Effect;
+
+/// The name of the predicate PDDL uses for equality.
+constexpr const char* kEqualityPredicate = "=";
+constexpr const char* kTotalCost = "total-cost";
+/// The fact that replaces a goal with several DNF disjuncts.
+constexpr const char* kGoalReachedFact = "(goal-reached)";
+/// The fact of a goal that relaxed reachability already proves impossible: never true.
+constexpr const char* kUnreachableGoalFact = "(unreachable-goal)";
+
+std::string where(const pddl::SourceLocation& loc) {
+  return loc.file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": ";
+}
+
+// ---- literals and DNF ---------------------------------------------------------------------------
+
+/// A ground literal: atom id times two, plus one when negated.
+using Lit = std::int32_t;
+inline Lit make_lit(std::int32_t atom, bool negated) { return atom * 2 + (negated ? 1 : 0); }
+inline std::int32_t lit_atom(Lit l) { return l >> 1; }
+inline bool lit_negated(Lit l) { return (l & 1) != 0; }
+
+/// A conjunction of literals, sorted and unique.
+using Conjunction = std::vector<Lit>;
+
+/// Disjunctive normal form: no disjuncts = false; one empty disjunct = true.
+struct Dnf {
+  std::vector<Conjunction> disjuncts;
+  static Dnf truth() { return Dnf{{Conjunction{}}}; }
+  static Dnf falsity() { return Dnf{}; }
+  static Dnf literal(Lit l) { return Dnf{{Conjunction{l}}}; }
+  bool is_false() const { return disjuncts.empty(); }
+};
+
+/// Merges two sorted conjunctions; nullopt when they contain a literal and its negation.
+std::optional<Conjunction> conjoin(const Conjunction& a, const Conjunction& b) {
+  Conjunction out;
+  out.reserve(a.size() + b.size());
+  std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    if (lit_atom(out[i]) == lit_atom(out[i - 1])) return std::nullopt;  // p and (not p)
+  }
+  return out;
+}
+
+// ---- compiled conditions and effects ------------------------------------------------------------
+
+/// A term: an object index (≥ 0) or a variable slot (−1 − slot).
+using Term = std::int32_t;
+inline bool is_slot(Term t) { return t < 0; }
+inline int slot_of(Term t) { return -1 - t; }
+
+struct CompiledAtom {
+  int predicate = -1;  ///< index into predicates; -1 for equality
+  std::vector<Term> args;
+};
+
+struct CompiledCondition {
+  Condition::Kind kind = Condition::Kind::True;
+  CompiledAtom atom;
+  std::vector<CompiledCondition> children;
+  std::vector<int> slots;       ///< quantified variables' slots
+  std::vector<int> slot_types;  ///< their types (index into type_objects)
+};
+
+struct CompiledEffect {
+  Effect::Kind kind = Effect::Kind::And;
+  CompiledAtom atom;
+  std::vector<CompiledEffect> children;
+  std::vector<int> slots;
+  std::vector<int> slot_types;
+  CompiledCondition condition;
+  // IncreaseCost
+  bool cost_is_function = false;
+  std::int64_t cost_constant = 0;
+  int cost_function = -1;
+  std::vector<Term> cost_args;
+  pddl::SourceLocation loc;
+};
+
+struct CompiledSchema {
+  std::string name;
+  int num_parameters = 0;
+  int num_slots = 0;                ///< parameters first, then quantified variables
+  std::vector<int> parameter_types;
+  CompiledCondition precondition;
+  CompiledEffect effect;
+  /// Top-level literals of the precondition, for pruning bindings: (literal, depth at which all
+  /// its parameters are bound).
+  std::vector<std::pair<const CompiledCondition*, int>> filters;
+  pddl::SourceLocation loc;
+};
+
+/// A ground effect: under `condition` (a conjunction of fluent literals), add or delete `atom`.
+struct GroundEffect {
+  Conjunction condition;
+  std::int32_t atom = 0;
+  bool add = true;
+  bool never_fires = false;  ///< its condition can never hold (found when building the task)
+};
+
+struct GroundOperator {
+  int schema = 0;
+  std::vector<std::int32_t> binding;  ///< object per parameter
+  Conjunction pre;
+  std::vector<GroundEffect> effects;
+  Cost cost = 0;
+};
+
+// ---- the grounder -------------------------------------------------------------------------------
+
+class Grounder {
+ public:
+  Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options)
+      : domain_(domain), problem_(problem), options_(options) {}
+
+  Task run() {
+    index_objects_and_types();
+    index_predicates();
+    index_functions();
+    for (const pddl::Action& action : domain_.actions) schemas_.push_back(compile_schema(action));
+    for (const pddl::Atom& atom : problem_.init) {
+      const std::int32_t id = intern(predicate_index_.at(atom.predicate), object_ids(atom.args));
+      mark_initial(id);
+    }
+    explore();
+    return build_task();
+  }
+
+ private:
+  // -- indexing --
+  void index_objects_and_types() {
+    // Type parents (roots under "object").
+    std::map<std::string, std::string> parent;
+    for (const pddl::TypeDecl& t : domain_.types) parent[t.name] = t.parent;
+    auto add_object = [&](const pddl::TypedName& o) {
+      if (object_index_.count(o.name) != 0) return;
+      object_index_[o.name] = static_cast<std::int32_t>(objects_.size());
+      objects_.push_back(o.name);
+      object_types_.push_back(o.type);
+    };
+    for (const pddl::TypedName& c : domain_.constants) add_object(c);
+    for (const pddl::TypedName& o : problem_.objects) add_object(o);
+    type_index_["object"] = 0;
+    type_objects_.emplace_back();
+    for (const pddl::TypeDecl& t : domain_.types) {
+      if (type_index_.count(t.name) == 0) {
+        type_index_[t.name] = static_cast<int>(type_objects_.size());
+        type_objects_.emplace_back();
+      }
+    }
+    for (std::size_t o = 0; o < objects_.size(); ++o) {
+      // An object belongs to its type and every ancestor; guard against cyclic declarations.
+      std::set<std::string> seen;
+      std::string t = object_types_[o];
+      while (seen.insert(t).second) {
+        auto it = type_index_.find(t);
+        if (it == type_index_.end()) {
+          type_index_[t] = static_cast<int>(type_objects_.size());
+          type_objects_.emplace_back();
+          it = type_index_.find(t);
+        }
+        if (t != "object") type_objects_[it->second].push_back(static_cast<std::int32_t>(o));
+        if (t == "object") break;
+        auto p = parent.find(t);
+        t = p == parent.end() ? "object" : p->second;
+      }
+      type_objects_[0].push_back(static_cast<std::int32_t>(o));
+    }
+  }
+
+  int type_id(const std::string& name) {
+    auto it = type_index_.find(name);
+    if (it != type_index_.end()) return it->second;
+    type_index_[name] = static_cast<int>(type_objects_.size());
+    type_objects_.emplace_back();
+    return type_index_[name];
+  }
+
+  void index_predicates() {
+    for (const pddl::PredicateDecl& p : domain_.predicates) {
+      predicate_index_[p.name] = static_cast<int>(predicates_.size());
+      predicates_.push_back(p.name);
+    }
+    fluent_.assign(predicates_.size(), false);
+    for (const pddl::Action& a : domain_.actions) mark_fluents(a.effect);
+  }
+
+  void mark_fluents(const Effect& e) {
+    if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete) {
+      fluent_[predicate_index_.at(e.atom.predicate)] = true;
+    }
+    for (const Effect& c : e.children) mark_fluents(c);
+  }
+
+  void index_functions() {
+    for (const pddl::FunctionValue& v : problem_.function_values) {
+      std::vector<std::int32_t> key = object_ids(v.term.args);
+      function_values_[v.term.predicate][key] = v.value;
+    }
+  }
+
+  std::vector<std::int32_t> object_ids(const std::vector<std::string>& names) const {
+    std::vector<std::int32_t> ids;
+    ids.reserve(names.size());
+    for (const std::string& n : names) ids.push_back(object_index_.at(n));
+    return ids;
+  }
+
+  // -- compiling the AST of a schema --
+  struct Scope {
+    std::vector<std::pair<std::string, int>> variables;  // name → slot
+    int lookup(const std::string& name) const {
+      for (auto it = variables.rbegin(); it != variables.rend(); ++it) {
+        if (it->first == name) return it->second;
+      }
+      return -1;
+    }
+  };
+
+  Term compile_term(const std::string& term, const Scope& scope, const pddl::SourceLocation& loc) {
+    if (pddl::is_variable(term)) {
+      const int slot = scope.lookup(term);
+      if (slot < 0) throw GroundingError(where(loc) + "unbound variable " + term);
+      return -1 - slot;
+    }
+    auto it = object_index_.find(term);
+    if (it == object_index_.end()) throw GroundingError(where(loc) + "unknown object " + term);
+    return it->second;
+  }
+
+  CompiledAtom compile_atom(const pddl::Atom& atom, const Scope& scope) {
+    CompiledAtom c;
+    if (atom.predicate == kEqualityPredicate) {
+      c.predicate = -1;
+    } else {
+      auto it = predicate_index_.find(atom.predicate);
+      if (it == predicate_index_.end()) {
+        throw GroundingError(where(atom.loc) + "unknown predicate " + atom.predicate);
+      }
+      c.predicate = it->second;
+    }
+    for (const std::string& t : atom.args) c.args.push_back(compile_term(t, scope, atom.loc));
+    return c;
+  }
+
+  CompiledCondition compile_condition(const Condition& cond, Scope& scope, int& num_slots) {
+    CompiledCondition c;
+    c.kind = cond.kind;
+    switch (cond.kind) {
+      case Condition::Kind::True:
+        break;
+      case Condition::Kind::Atom:
+        c.atom = compile_atom(cond.atom, scope);
+        break;
+      case Condition::Kind::Exists:
+      case Condition::Kind::Forall: {
+        const std::size_t mark = scope.variables.size();
+        for (const pddl::TypedName& v : cond.variables) {
+          c.slots.push_back(num_slots);
+          c.slot_types.push_back(type_id(v.type));
+          scope.variables.emplace_back(v.name, num_slots++);
+        }
+        for (const Condition& child : cond.children) {
+          c.children.push_back(compile_condition(child, scope, num_slots));
+        }
+        scope.variables.resize(mark);
+        break;
+      }
+      default:
+        for (const Condition& child : cond.children) {
+          c.children.push_back(compile_condition(child, scope, num_slots));
+        }
+    }
+    return c;
+  }
+
+  CompiledEffect compile_effect(const Effect& eff, Scope& scope, int& num_slots, bool conditional) {
+    CompiledEffect c;
+    c.kind = eff.kind;
+    c.loc = eff.loc;
+    switch (eff.kind) {
+      case Effect::Kind::Add:
+      case Effect::Kind::Delete:
+        c.atom = compile_atom(eff.atom, scope);
+        break;
+      case Effect::Kind::IncreaseCost:
+        if (conditional) {
+          throw GroundingError(where(eff.loc) + "costs inside conditional effects are not supported");
+        }
+        if (eff.cost.kind == pddl::CostExpression::Kind::Constant) {
+          c.cost_constant = eff.cost.value;
+        } else {
+          c.cost_is_function = true;
+          c.cost_function = function_id(eff.cost.function.predicate);
+          for (const std::string& t : eff.cost.function.args) {
+            c.cost_args.push_back(compile_term(t, scope, eff.cost.loc));
+          }
+        }
+        break;
+      case Effect::Kind::Forall: {
+        const std::size_t mark = scope.variables.size();
+        for (const pddl::TypedName& v : eff.variables) {
+          c.slots.push_back(num_slots);
+          c.slot_types.push_back(type_id(v.type));
+          scope.variables.emplace_back(v.name, num_slots++);
+        }
+        for (const Effect& child : eff.children) {
+          c.children.push_back(compile_effect(child, scope, num_slots, conditional));
+        }
+        scope.variables.resize(mark);
+        break;
+      }
+      case Effect::Kind::When:
+        c.condition = compile_condition(eff.condition, scope, num_slots);
+        for (const Effect& child : eff.children) {
+          c.children.push_back(compile_effect(child, scope, num_slots, true));
+        }
+        break;
+      case Effect::Kind::And:
+        for (const Effect& child : eff.children) {
+          c.children.push_back(compile_effect(child, scope, num_slots, conditional));
+        }
+        break;
+    }
+    return c;
+  }
+
+  int function_id(const std::string& name) {
+    auto it = function_names_.find(name);
+    if (it != function_names_.end()) return it->second;
+    const int id = static_cast<int>(function_list_.size());
+    function_names_[name] = id;
+    function_list_.push_back(name);
+    return id;
+  }
+
+  /// Collects the literals that every satisfying assignment must make true (the top-level
+  /// conjunction), to filter bindings before grounding the whole precondition.
+  static void collect_filters(const CompiledCondition& c, bool negated,
+                              std::vector<const CompiledCondition*>& out) {
+    if (!negated && c.kind == Condition::Kind::And) {
+      for (const CompiledCondition& child : c.children) collect_filters(child, false, out);
+    } else if (c.kind == Condition::Kind::Atom) {
+      out.push_back(&c);
+    } else if (!negated && c.kind == Condition::Kind::Not && c.children.size() == 1 &&
+               c.children[0].kind == Condition::Kind::Atom) {
+      out.push_back(&c);
+    }
+  }
+
+  CompiledSchema compile_schema(const pddl::Action& action) {
+    CompiledSchema s;
+    s.name = action.name;
+    s.loc = action.loc;
+    Scope scope;
+    int num_slots = 0;
+    for (const pddl::TypedName& p : action.parameters) {
+      s.parameter_types.push_back(type_id(p.type));
+      scope.variables.emplace_back(p.name, num_slots++);
+    }
+    s.num_parameters = num_slots;
+    s.precondition = compile_condition(action.precondition, scope, num_slots);
+    s.effect = compile_effect(action.effect, scope, num_slots, false);
+    s.num_slots = num_slots;
+    return s;
+  }
+
+  void prepare_filters(CompiledSchema& s) {
+    std::vector<const CompiledCondition*> literals;
+    collect_filters(s.precondition, false, literals);
+    for (const CompiledCondition* lit : literals) {
+      const CompiledAtom& atom =
+          lit->kind == Condition::Kind::Atom ? lit->atom : lit->children[0].atom;
+      int depth = 0;
+      for (Term t : atom.args) {
+        if (is_slot(t)) depth = std::max(depth, slot_of(t) + 1);
+      }
+      s.filters.emplace_back(lit, depth);
+    }
+  }
+
+  // -- atoms --
+  struct KeyHash {
+    std::size_t operator()(const std::vector<std::int32_t>& v) const {
+      std::uint64_t h = 1469598103934665603ULL;  // FNV-1a over the words
+      for (std::int32_t x : v) {
+        h ^= static_cast<std::uint32_t>(x);
+        h *= 1099511628211ULL;
+      }
+      return static_cast<std::size_t>(h);
+    }
+  };
+
+  std::int32_t intern(int predicate, const std::vector<std::int32_t>& args) {
+    key_.assign(1, predicate);
+    key_.insert(key_.end(), args.begin(), args.end());
+    return intern_key();
+  }
+
+  std::int32_t intern_key() {
+    auto [it, inserted] = atom_index_.try_emplace(key_, static_cast<std::int32_t>(atoms_.size()));
+    if (inserted) {
+      atoms_.push_back(key_);
+      in_init_.push_back(false);
+      reached_.push_back(false);
+    }
+    return it->second;
+  }
+
+  /// The atom id of a key if it exists, else -1 (no insertion).
+  std::int32_t find_key() const {
+    auto it = atom_index_.find(key_);
+    return it == atom_index_.end() ? -1 : it->second;
+  }
+
+  void mark_initial(std::int32_t id) {
+    in_init_[id] = true;
+    reached_[id] = true;
+  }
+
+  std::string atom_name(std::int32_t id) const {
+    const std::vector<std::int32_t>& key = atoms_[id];
+    std::string s = "(" + predicates_[key[0]];
+    for (std::size_t i = 1; i < key.size(); ++i) s += " " + objects_[key[i]];
+    return s + ")";
+  }
+
+  /// Builds the key of a compiled atom under the binding into key_.
+  void bind_key(const CompiledAtom& atom, const std::vector<std::int32_t>& slots) {
+    key_.assign(1, atom.predicate);
+    for (Term t : atom.args) key_.push_back(is_slot(t) ? slots[slot_of(t)] : t);
+  }
+
+  std::int32_t resolve(Term t, const std::vector<std::int32_t>& slots) const {
+    return is_slot(t) ? slots[slot_of(t)] : t;
+  }
+
+  /// Evaluates a literal whose value is known now: equality, static atoms. nullopt for fluents.
+  std::optional<bool> decided_value(const CompiledAtom& atom, const std::vector<std::int32_t>& slots) {
+    if (atom.predicate < 0) return resolve(atom.args[0], slots) == resolve(atom.args[1], slots);
+    if (fluent_[atom.predicate]) return std::nullopt;
+    bind_key(atom, slots);
+    const std::int32_t id = find_key();
+    return id >= 0 && in_init_[id];
+  }
+
+  // -- grounding conditions into DNF --
+  void conjoin_into(Dnf& acc, const Dnf& other) {
+    Dnf result;
+    for (const Conjunction& a : acc.disjuncts) {
+      for (const Conjunction& b : other.disjuncts) {
+        if (auto c = conjoin(a, b)) result.disjuncts.push_back(std::move(*c));
+      }
+    }
+    check_size(result);
+    acc = std::move(result);
+  }
+
+  void check_size(const Dnf& d) const {
+    if (d.disjuncts.size() > options_.max_dnf_disjuncts) {
+      throw GroundingError(problem_.file + ": a condition has more than " +
+                           std::to_string(options_.max_dnf_disjuncts) +
+                           " disjuncts in disjunctive normal form");
+    }
+  }
+
+  static void disjoin_into(Dnf& acc, Dnf&& other) {
+    for (Conjunction& c : other.disjuncts) acc.disjuncts.push_back(std::move(c));
+  }
+
+  Dnf ground_condition(const CompiledCondition& c, bool negated, std::vector<std::int32_t>& slots) {
+    using K = Condition::Kind;
+    switch (c.kind) {
+      case K::True:
+        return negated ? Dnf::falsity() : Dnf::truth();
+      case K::Atom: {
+        if (auto v = decided_value(c.atom, slots)) {
+          return (*v != negated) ? Dnf::truth() : Dnf::falsity();
+        }
+        bind_key(c.atom, slots);
+        return Dnf::literal(make_lit(intern_key(), negated));
+      }
+      case K::Not:
+        return ground_condition(c.children[0], !negated, slots);
+      case K::And:
+      case K::Or: {
+        const bool conjunctive = (c.kind == K::And) != negated;
+        return combine(c.children, negated, conjunctive, slots);
+      }
+      case K::Imply: {
+        // (imply a b) = (or (not a) b); negated: (and a (not b)).
+        Dnf a = ground_condition(c.children[0], !negated, slots);
+        Dnf b = ground_condition(c.children[1], negated, slots);
+        if (negated) {
+          conjoin_into(a, b);
+        } else {
+          disjoin_into(a, std::move(b));
+          check_size(a);
+        }
+        return a;
+      }
+      case K::Exists:
+      case K::Forall: {
+        const bool conjunctive = (c.kind == K::Forall) != negated;
+        Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
+        expand_quantifier(c, 0, negated, conjunctive, slots, acc);
+        return acc;
+      }
+    }
+    return Dnf::falsity();
+  }
+
+  Dnf combine(const std::vector<CompiledCondition>& children, bool negated, bool conjunctive,
+              std::vector<std::int32_t>& slots) {
+    Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
+    for (const CompiledCondition& child : children) {
+      Dnf d = ground_condition(child, negated, slots);
+      if (conjunctive) {
+        conjoin_into(acc, d);
+        if (acc.is_false()) break;
+      } else {
+        disjoin_into(acc, std::move(d));
+        check_size(acc);
+      }
+    }
+    return acc;
+  }
+
+  void expand_quantifier(const CompiledCondition& c, std::size_t i, bool negated, bool conjunctive,
+                         std::vector<std::int32_t>& slots, Dnf& acc) {
+    if (conjunctive && acc.is_false()) return;
+    if (i == c.slots.size()) {
+      Dnf body = ground_condition(c.children[0], negated, slots);
+      if (conjunctive) {
+        conjoin_into(acc, body);
+      } else {
+        disjoin_into(acc, std::move(body));
+        check_size(acc);
+      }
+      return;
+    }
+    for (std::int32_t o : type_objects_[c.slot_types[i]]) {
+      slots[c.slots[i]] = o;
+      expand_quantifier(c, i + 1, negated, conjunctive, slots, acc);
+    }
+  }
+
+  // -- grounding effects --
+  void ground_effect(const CompiledEffect& e, const Conjunction& condition,
+                     std::vector<std::int32_t>& slots, GroundOperator& op) {
+    using K = Effect::Kind;
+    switch (e.kind) {
+      case K::And:
+        for (const CompiledEffect& child : e.children) ground_effect(child, condition, slots, op);
+        break;
+      case K::Add:
+      case K::Delete:
+        bind_key(e.atom, slots);
+        op.effects.push_back(GroundEffect{condition, intern_key(), e.kind == K::Add});
+        break;
+      case K::Forall:
+        expand_effect(e, 0, condition, slots, op);
+        break;
+      case K::When: {
+        Dnf cond = ground_condition(e.condition, false, slots);
+        for (const Conjunction& disjunct : cond.disjuncts) {
+          auto merged = conjoin(condition, disjunct);
+          if (!merged) continue;
+          for (const CompiledEffect& child : e.children) ground_effect(child, *merged, slots, op);
+        }
+        break;
+      }
+      case K::IncreaseCost:
+        // Without (:metric minimize (total-cost)) every action costs 1 and costs are not read.
+        if (problem_.metric_minimize_total_cost) op.cost += cost_value(e, slots, op);
+        break;
+    }
+  }
+
+  void expand_effect(const CompiledEffect& e, std::size_t i, const Conjunction& condition,
+                     std::vector<std::int32_t>& slots, GroundOperator& op) {
+    if (i == e.slots.size()) {
+      for (const CompiledEffect& child : e.children) ground_effect(child, condition, slots, op);
+      return;
+    }
+    for (std::int32_t o : type_objects_[e.slot_types[i]]) {
+      slots[e.slots[i]] = o;
+      expand_effect(e, i + 1, condition, slots, op);
+    }
+  }
+
+  Cost cost_value(const CompiledEffect& e, const std::vector<std::int32_t>& slots,
+                  const GroundOperator& op) const {
+    if (!e.cost_is_function) return e.cost_constant;
+    std::vector<std::int32_t> args;
+    for (Term t : e.cost_args) args.push_back(resolve(t, slots));
+    const std::string& name = function_list_[e.cost_function];
+    auto f = function_values_.find(name);
+    if (f != function_values_.end()) {
+      auto v = f->second.find(args);
+      if (v != f->second.end()) return v->second;
+    }
+    std::string term = "(" + name;
+    for (std::int32_t a : args) term += " " + objects_[a];
+    throw GroundingError(problem_.file + ": no value for " + term + ") in :init, needed by (" +
+                         operator_name(op) + ")");
+  }
+
+  std::string operator_name(const GroundOperator& op) const {
+    std::string s = schemas_[op.schema].name;
+    for (std::int32_t o : op.binding) s += " " + objects_[o];
+    return s;
+  }
+
+  // -- relaxed reachability --
+  bool relaxed_true(const Conjunction& c) const {
+    return std::all_of(c.begin(), c.end(),
+                       [this](Lit l) { return lit_negated(l) || reached_[lit_atom(l)]; });
+  }
+
+  /// Checks the filters whose parameters are all bound at `depth`.
+  bool filters_pass(const CompiledSchema& s, int depth, const std::vector<std::int32_t>& slots) {
+    for (const auto& [lit, d] : s.filters) {
+      if (d != depth) continue;
+      const bool negated = lit->kind == Condition::Kind::Not;
+      const CompiledAtom& atom = negated ? lit->children[0].atom : lit->atom;
+      if (auto v = decided_value(atom, slots)) {
+        if (*v == negated) return false;
+        continue;
+      }
+      if (negated) continue;  // negative fluent literals always hold in the relaxation
+      bind_key(atom, slots);
+      const std::int32_t id = find_key();
+      if (id < 0 || !reached_[id]) return false;
+    }
+    return true;
+  }
+
+  void enumerate(int schema, int depth, std::vector<std::int32_t>& slots, bool& changed) {
+    const CompiledSchema& s = schemas_[schema];
+    if (!filters_pass(s, depth, slots)) return;
+    if (depth == s.num_parameters) {
+      instantiate(schema, slots, changed);
+      return;
+    }
+    for (std::int32_t o : type_objects_[s.parameter_types[depth]]) {
+      slots[depth] = o;
+      enumerate(schema, depth + 1, slots, changed);
+    }
+  }
+
+  void instantiate(int schema, std::vector<std::int32_t>& slots, bool& changed) {
+    const CompiledSchema& s = schemas_[schema];
+    std::vector<std::int32_t> binding(slots.begin(), slots.begin() + s.num_parameters);
+    std::vector<std::int32_t> done_key = binding;
+    done_key.push_back(schema);
+    if (completed_bindings_.count(done_key) != 0) return;
+    Dnf pre = ground_condition(s.precondition, false, slots);
+    bool all_done = true;
+    for (std::size_t d = 0; d < pre.disjuncts.size(); ++d) {
+      std::vector<std::int32_t> op_key = done_key;
+      op_key.push_back(static_cast<std::int32_t>(d));
+      if (instantiated_.count(op_key) != 0) continue;
+      if (!relaxed_true(pre.disjuncts[d])) {
+        all_done = false;
+        continue;
+      }
+      instantiated_.insert(op_key);
+      GroundOperator op;
+      op.schema = schema;
+      op.binding = binding;
+      op.pre = pre.disjuncts[d];
+      ground_effect(s.effect, Conjunction{}, slots, op);
+      if (!problem_.metric_minimize_total_cost) op.cost = 1;
+      operators_.push_back(std::move(op));
+      changed = true;
+    }
+    if (all_done) completed_bindings_.insert(done_key);
+  }
+
+  void explore() {
+    for (CompiledSchema& s : schemas_) prepare_filters(s);
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      for (int i = 0; i < static_cast<int>(schemas_.size()); ++i) {
+        std::vector<std::int32_t> slots(schemas_[i].num_slots, 0);
+        enumerate(i, 0, slots, changed);
+      }
+      for (const GroundOperator& op : operators_) {
+        for (const GroundEffect& e : op.effects) {
+          if (e.add && !reached_[e.atom] && relaxed_true(e.condition)) {
+            reached_[e.atom] = true;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+
+  // -- building the task --
+  enum class Value { Fluent, AlwaysTrue, AlwaysFalse };
+
+  /// Simplifies a conjunction with the atoms' constant values; false when it can never hold.
+  bool simplify(Conjunction& c, const std::vector<Value>& value) const {
+    Conjunction out;
+    for (Lit l : c) {
+      const Value v = value[lit_atom(l)];
+      if (v == Value::Fluent) {
+        out.push_back(l);
+      } else if ((v == Value::AlwaysTrue) == lit_negated(l)) {
+        return false;
+      }
+    }
+    c = std::move(out);
+    return true;
+  }
+
+  Task build_task() {
+    Scope goal_scope;
+    int goal_slots = 0;
+    const CompiledCondition goal_condition = compile_condition(problem_.goal, goal_scope, goal_slots);
+    std::vector<std::int32_t> slots(static_cast<std::size_t>(goal_slots), 0);
+    Dnf goal = ground_condition(goal_condition, false, slots);
+    const std::size_t num_atoms = atoms_.size();
+    // Constant atoms: never added and false initially, or never deleted and true initially.
+    // Dropping operators can make more atoms constant, so iterate to a fixpoint.
+    std::vector<Value> value(num_atoms, Value::Fluent);
+    std::vector<bool> alive(operators_.size(), true);
+    for (bool changed = true; changed;) {
+      changed = false;
+      std::vector<bool> added(num_atoms, false), deleted(num_atoms, false);
+      for (std::size_t i = 0; i < operators_.size(); ++i) {
+        if (!alive[i]) continue;
+        for (const GroundEffect& e : operators_[i].effects) (e.add ? added : deleted)[e.atom] = true;
+      }
+      for (std::size_t a = 0; a < num_atoms; ++a) {
+        Value v = Value::Fluent;
+        if (!in_init_[a] && !added[a]) v = Value::AlwaysFalse;
+        if (in_init_[a] && !deleted[a]) v = Value::AlwaysTrue;
+        if (v != value[a]) {
+          value[a] = v;
+          changed = true;
+        }
+      }
+      for (std::size_t i = 0; i < operators_.size(); ++i) {
+        if (alive[i] && !simplify(operators_[i].pre, value)) {
+          alive[i] = false;
+          changed = true;
+        }
+      }
+    }
+    std::erase_if(goal.disjuncts, [&](Conjunction& d) { return !simplify(d, value); });
+
+    // Relevance: which literals are used by preconditions, effect conditions and the goal.
+    std::vector<bool> used_positive(num_atoms, false), used_negative(num_atoms, false);
+    auto mark = [&](const Conjunction& c) {
+      for (Lit l : c) (lit_negated(l) ? used_negative : used_positive)[lit_atom(l)] = true;
+    };
+    for (std::size_t i = 0; i < operators_.size(); ++i) {
+      if (!alive[i]) continue;
+      mark(operators_[i].pre);
+      for (GroundEffect& e : operators_[i].effects) {
+        e.never_fires = !simplify(e.condition, value);
+        if (!e.never_fires) mark(e.condition);
+      }
+    }
+    for (const Conjunction& d : goal.disjuncts) mark(d);
+
+    Task task;
+    task.uses_action_costs = problem_.metric_minimize_total_cost;
+    std::vector<FactId> positive_fact(num_atoms, -1), negative_fact(num_atoms, -1);
+    for (std::size_t a = 0; a < num_atoms; ++a) {
+      if (value[a] != Value::Fluent) continue;
+      const std::string name = atom_name(static_cast<std::int32_t>(a));
+      if (used_positive[a]) {
+        positive_fact[a] = static_cast<FactId>(task.facts.size());
+        task.facts.push_back(Fact{name, false});
+        if (in_init_[a]) task.initial.push_back(positive_fact[a]);
+      }
+      if (used_negative[a]) {
+        negative_fact[a] = static_cast<FactId>(task.facts.size());
+        task.facts.push_back(Fact{"(not " + name + ")", true});
+        if (!in_init_[a]) task.initial.push_back(negative_fact[a]);
+      }
+    }
+    auto to_facts = [&](const Conjunction& c) {
+      std::vector<FactId> facts;
+      for (Lit l : c) {
+        const FactId f = (lit_negated(l) ? negative_fact : positive_fact)[lit_atom(l)];
+        facts.push_back(f);
+      }
+      std::sort(facts.begin(), facts.end());
+      facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+      return facts;
+    };
+
+    for (std::size_t i = 0; i < operators_.size(); ++i) {
+      if (!alive[i]) continue;
+      if (auto op = make_operator(operators_[i], value, positive_fact, negative_fact, to_facts)) {
+        task.has_conditional_effects = task.has_conditional_effects || !op->conditional.empty();
+        task.operators.push_back(std::move(*op));
+      }
+    }
+
+    if (goal.disjuncts.empty()) {
+      const auto f = static_cast<FactId>(task.facts.size());
+      task.facts.push_back(Fact{kUnreachableGoalFact, false});
+      task.goal = {f};
+    } else if (goal.disjuncts.size() == 1) {
+      task.goal = to_facts(goal.disjuncts[0]);
+    } else {
+      const auto f = static_cast<FactId>(task.facts.size());
+      task.facts.push_back(Fact{kGoalReachedFact, false});
+      for (std::size_t d = 0; d < goal.disjuncts.size(); ++d) {
+        Operator op;
+        op.name = "reach-goal-" + std::to_string(d);
+        op.pre = to_facts(goal.disjuncts[d]);
+        op.add = {f};
+        op.cost = 0;
+        op.artificial = true;
+        task.operators.push_back(std::move(op));
+      }
+      task.goal = {f};
+    }
+    std::sort(task.initial.begin(), task.initial.end());
+    check_task(task);
+    return task;
+  }
+
+  template <typename ToFacts>
+  std::optional<Operator> make_operator(const GroundOperator& g, const std::vector<Value>& value,
+                                        const std::vector<FactId>& positive_fact,
+                                        const std::vector<FactId>& negative_fact,
+                                        const ToFacts& to_facts) const {
+    Operator op;
+    op.name = operator_name(g);
+    op.pre = to_facts(g.pre);
+    op.cost = g.cost;
+    if (op.cost < 0) {
+      throw GroundingError(problem_.file + ": action (" + op.name + ") has a negative cost");
+    }
+    // Group effects by condition; an unconditional add of p beats any delete of p (add wins).
+    std::set<std::int32_t> unconditional_add;
+    for (const GroundEffect& e : g.effects) {
+      if (e.add && e.condition.empty()) unconditional_add.insert(e.atom);
+    }
+    std::map<std::vector<FactId>, ConditionalEffect> by_condition;
+    // For complement facts: an atom added under one condition and deleted under another, both of
+    // which may hold at once, has no conjunctive complement compilation. Refuse it.
+    std::map<std::int32_t, std::vector<const Conjunction*>> cond_adds, cond_dels;
+    for (const GroundEffect& e : g.effects) {
+      if (e.never_fires) continue;
+      if (value[e.atom] != Value::Fluent) continue;
+      if (!e.add && unconditional_add.count(e.atom) != 0) continue;
+      const std::vector<FactId> cond = to_facts(e.condition);
+      ConditionalEffect& target = by_condition[cond];
+      target.condition = cond;
+      const FactId pos = positive_fact[e.atom];
+      const FactId neg = negative_fact[e.atom];
+      if (e.add) {
+        if (pos >= 0) target.add.push_back(pos);
+        if (neg >= 0) target.del.push_back(neg);
+        if (neg >= 0 && !e.condition.empty()) cond_adds[e.atom].push_back(&e.condition);
+      } else {
+        if (pos >= 0) target.del.push_back(pos);
+        if (neg >= 0) target.add.push_back(neg);
+        if (neg >= 0) cond_dels[e.atom].push_back(&e.condition);
+      }
+    }
+    for (const auto& [atom, adds] : cond_adds) {
+      auto dels = cond_dels.find(atom);
+      if (dels == cond_dels.end()) continue;
+      for (const Conjunction* a : adds) {
+        for (const Conjunction* d : dels->second) {
+          if (*a != *d && conjoin(*a, *d)) {
+            throw GroundingError(where(schemas_[g.schema].loc) + "action (" + op.name +
+                                 ") may both add and delete " + atom_name(atom) +
+                                 " under different conditions; tabula cannot compile its "
+                                 "negation (not supported)");
+          }
+        }
+      }
+    }
+    bool has_effect = false;
+    for (auto& [cond, e] : by_condition) {
+      auto normalize = [](std::vector<FactId>& v) {
+        std::sort(v.begin(), v.end());
+        v.erase(std::unique(v.begin(), v.end()), v.end());
+      };
+      normalize(e.add);
+      normalize(e.del);
+      // Within one condition, add wins over delete.
+      std::erase_if(e.del, [&](FactId f) { return std::binary_search(e.add.begin(), e.add.end(), f); });
+      if (e.add.empty() && e.del.empty()) continue;
+      has_effect = true;
+      if (cond.empty()) {
+        op.add = e.add;
+        op.del = e.del;
+      } else {
+        op.conditional.push_back(std::move(e));
+      }
+    }
+    // A conditional delete of a fact the operator adds unconditionally is void (add wins).
+    for (ConditionalEffect& e : op.conditional) {
+      std::erase_if(e.del, [&](FactId f) { return std::binary_search(op.add.begin(), op.add.end(), f); });
+    }
+    if (!has_effect) return std::nullopt;  // changes nothing the task cares about
+    return op;
+  }
+
+  const pddl::Domain& domain_;
+  const pddl::Problem& problem_;
+  GroundingOptions options_;
+
+  std::vector<std::string> objects_;
+  std::vector<std::string> object_types_;
+  std::unordered_map<std::string, std::int32_t> object_index_;
+  std::map<std::string, int> type_index_;
+  std::vector<std::vector<std::int32_t>> type_objects_;  ///< type → objects (with subtypes)
+
+  std::vector<std::string> predicates_;
+  std::unordered_map<std::string, int> predicate_index_;
+  std::vector<bool> fluent_;
+
+  std::map<std::string, int> function_names_;
+  std::vector<std::string> function_list_;
+  std::map<std::string, std::map<std::vector<std::int32_t>, std::int64_t>> function_values_;
+
+  std::vector<CompiledSchema> schemas_;
+
+  std::vector<std::int32_t> key_;  ///< scratch key for atom look-ups
+  std::unordered_map<std::vector<std::int32_t>, std::int32_t, KeyHash> atom_index_;
+  std::vector<std::vector<std::int32_t>> atoms_;
+  std::vector<bool> in_init_;
+  std::vector<bool> reached_;
+
+  std::vector<GroundOperator> operators_;
+  std::unordered_set<std::vector<std::int32_t>, KeyHash> instantiated_;
+  std::unordered_set<std::vector<std::int32_t>, KeyHash> completed_bindings_;
+};
+
+}  // namespace
+
+Task ground(const pddl::Domain& domain, const pddl::Problem& problem,
+            const GroundingOptions& options) {
+  return Grounder(domain, problem, options).run();
+}
+
+}  // namespace tabula::planner

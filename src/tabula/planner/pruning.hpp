@@ -20,4 +20,34 @@ class PruningMethod {
   virtual void prune(StateView s, std::vector<OperatorId>& applicable) = 0;
 };
 
+/// Safe pruning for tasks without conditional effects (on other tasks it keeps everything).
+///
+/// Commitment. An operator a is *commit-safe* when (1) no operator deletes a fact a adds, (2) no
+/// operator adds a fact a deletes, and (3) every fact that an operator b needing a deleted fact
+/// adds beyond a's own adds is no goal and is needed only by such operators b or by a. If such an
+/// a is applicable in s and is the only achiever of a goal fact false in s, it occurs in every
+/// plan from s, and moving it to the front (dropping the b, which can no longer matter) gives a
+/// plan that is no more expensive: a is the only successor kept. In table clearing this is "grasp
+/// what can be grasped now" — it removes the factorial number of grasp orders.
+///
+/// Useless operators. An operator that makes no fact true that is not already true leads to a
+/// subset of s; with positive preconditions and goals (which the grounder guarantees) the
+/// subset reaches nothing s does not, so the operator is dropped. In table clearing this is "never
+/// push an object twice".
+class SafePruning final : public PruningMethod {
+ public:
+  explicit SafePruning(const Task& task);
+  void prune(StateView s, std::vector<OperatorId>& applicable) override;
+
+  /// Operators that may be committed to (for tests and statistics).
+  const std::vector<bool>& commit_safe() const { return commit_safe_; }
+
+ private:
+  const Task& task_;
+  bool enabled_ = false;
+  std::vector<bool> commit_safe_;
+  /// For each operator: the goal facts only it achieves.
+  std::vector<std::vector<FactId>> sole_goal_achiever_of_;
+};
+
 }  // namespace tabula::planner

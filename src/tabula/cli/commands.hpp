@@ -1,0 +1,12 @@
+// tabula CLI: each subcommand registers itself on the application and returns its exit code
+// through the shared `exit_code`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace tabula::cli {
+
+/// `tabula solve DOMAIN PROBLEM ...`: the built-in PDDL planner.
+void register_solve_command(CLI::App& app, int& exit_code);
+
+}  // namespace tabula::cli

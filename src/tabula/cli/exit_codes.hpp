@@ -1,0 +1,19 @@
+// tabula CLI exit codes, by range as in Fast Downward: 0 success, 1x no plan exists,
+// 2x out of resources, 3x bad input or internal error. The README lists them.
+#pragma once
+
+namespace tabula::cli {
+
+enum ExitCode : int {
+  kSolved = 0,             ///< a plan was found (and, with --validate, validated)
+  kUnsolvable = 11,        ///< the search space was exhausted: no plan exists
+  kOutOfMemory = 22,       ///< the memory limit was reached before a plan was found
+  kOutOfTime = 23,         ///< the time limit was reached before a plan was found
+  kUsageError = 30,        ///< bad command line
+  kInputError = 31,        ///< a file cannot be read or is malformed (the message names it)
+  kUnsupported = 32,       ///< the input uses something tabula does not support
+  kOutputError = 33,       ///< an output file cannot be written
+  kValidationFailed = 34,  ///< the plan failed validation (a planner bug: please report it)
+};
+
+}  // namespace tabula::cli
