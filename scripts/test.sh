@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# tabula test suite: installs what is missing, builds with warnings as errors, runs every test,
+# then builds the unit tests with AddressSanitizer + UBSan and runs them again.
+#
+#   scripts/test.sh              everything (what CI runs)
+#   scripts/test.sh --quick      the release build's tests only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+JOBS=$(nproc)
+
+scripts/setup.sh --no-build
+
+echo "== release build"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTABULA_WERROR=ON >/dev/null
+cmake --build build -j "$JOBS"
+echo "== tests (release)"
+ctest --test-dir build --output-on-failure -j "$JOBS"
+
+[ "${1:-}" = "--quick" ] && exit 0
+
+echo "== sanitizer build (ASan + UBSan)"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTABULA_SANITIZE=ON -DTABULA_WERROR=ON \
+  -DTABULA_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan -j "$JOBS"
+echo "== tests (sanitizers; label unit)"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit
