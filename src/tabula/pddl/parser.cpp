@@ -1,0 +1,842 @@
+#include "tabula/pddl/parser.hpp"
+
+#include <array>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include "tabula/pddl/lexer.hpp"
+
+namespace tabula::pddl {
+
+namespace {
+std::string format_error(const SourceLocation& loc, const std::string& message) {
+  return loc.file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": " +
+         message;
+}
+}  // namespace
+
+ParseError::ParseError(SourceLocation loc, const std::string& message)
+    : std::runtime_error(format_error(loc, message)), loc_(std::move(loc)), message_(message) {}
+
+namespace {
+
+using detail::AtomKind;
+using detail::Node;
+
+const std::string kObjectType = "object";
+const std::string kNumberType = "number";
+const std::string kTotalCost = "total-cost";
+
+const std::string kNumericError = "numeric fluents are not supported (only (increase (total-cost) ...))";
+const std::string kCostValueError = "action costs must be non-negative integers";
+const std::string kMetricError = "only the metric (minimize (total-cost)) is supported";
+
+/// Requirement flags tabula plans with.
+constexpr std::array<std::string_view, 11> kSupportedRequirements = {
+    ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
+    ":conditional-effects", ":adl", ":action-costs"};
+/// Other PDDL flags: accepted as declarations; the constructs they enable are rejected where used.
+constexpr std::array<std::string_view, 10> kDeclaredOnlyRequirements = {
+    ":fluents", ":numeric-fluents", ":durative-actions", ":derived-predicates",
+    ":timed-initial-literals", ":preferences", ":constraints", ":object-fluents",
+    ":duration-inequalities", ":continuous-effects"};
+
+bool is_known_requirement(const std::string& flag) {
+  for (std::string_view f : kSupportedRequirements) {
+    if (flag == f) return true;
+  }
+  for (std::string_view f : kDeclaredOnlyRequirements) {
+    if (flag == f) return true;
+  }
+  return false;
+}
+
+/// A short description of a node for "expected X, got Y" messages.
+std::string describe(const Node& node) {
+  if (node.is_list) return node.items.empty() ? "()" : "a list";
+  return "'" + detail::abbreviate(node.text) + "'";
+}
+
+std::string plural(std::size_t count, const std::string& word) {
+  return std::to_string(count) + " " + word + (count == 1 ? "" : "s");
+}
+
+/// What a name in an argument position may refer to.
+enum class NameKind { Variable, Object, Type };
+
+/// The names a condition or effect may use: declared in the domain (and, for a problem, its
+/// objects), plus the variables bound by the enclosing action and quantifiers.
+struct Symbols {
+  std::unordered_set<std::string> types;  ///< declared types plus "object"
+  std::unordered_map<std::string, std::size_t> predicate_arity;
+  std::unordered_map<std::string, std::size_t> function_arity;
+  std::unordered_set<std::string> objects;  ///< constants (domain) or constants + objects (problem)
+  const char* object_word = "constant";     ///< "constant" in a domain, "object" in a problem
+};
+
+class Parser {
+ public:
+  explicit Parser(const std::string& file) : file_(file) {}
+
+ protected:
+  SourceLocation loc(const Node& node) const { return SourceLocation{file_, node.line, node.column}; }
+
+  [[noreturn]] void fail(const Node& node, const std::string& message) const {
+    throw ParseError(loc(node), message);
+  }
+
+  const Node& expect_list(const Node& node, const std::string& what) const {
+    if (!node.is_list) fail(node, "expected " + what + ", got " + describe(node));
+    return node;
+  }
+
+  const std::string& expect_name(const Node& node, const std::string& what) const {
+    if (!node.is_atom(AtomKind::Name)) fail(node, "expected " + what + ", got " + describe(node));
+    return node.text;
+  }
+
+  /// `(define (KIND NAME) ...)`: returns NAME and checks the header.
+  std::string parse_define_header(const Node& root, const std::string& kind) const {
+    const std::string shape = "(define (" + kind + " NAME) ...)";
+    if (root.items.empty() || !root.items[0].is_name("define")) fail(root, "expected " + shape);
+    if (root.items.size() < 2 || !root.items[1].is_list) fail(root, "expected " + shape);
+    const Node& header = root.items[1];
+    if (header.items.size() != 2 || !header.items[0].is_name(kind)) {
+      fail(header, "expected (" + kind + " NAME)");
+    }
+    return expect_name(header.items[1], kind + " name");
+  }
+
+  /// A section `(:keyword ...)` of a define; returns the keyword.
+  const std::string& section_keyword(const Node& section) const {
+    if (!section.is_list || section.items.empty() || !section.items[0].is_atom(AtomKind::Keyword)) {
+      fail(section, "expected a section (:keyword ...), got " + describe(section));
+    }
+    return section.items[0].text;
+  }
+
+  std::vector<std::string> parse_requirements(const Node& section) const {
+    std::vector<std::string> flags;
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const Node& item = section.items[i];
+      if (!item.is_atom(AtomKind::Keyword)) fail(item, "expected a requirement flag, got " + describe(item));
+      if (!is_known_requirement(item.text)) fail(item, "unknown requirement " + item.text);
+      flags.push_back(item.text);
+    }
+    return flags;
+  }
+
+  /// One entry of a typed list, with where its type was written (for "undeclared type").
+  struct TypedEntry {
+    TypedName name;
+    SourceLocation type_loc;
+  };
+
+  /// `a b - t c - u d`: names of `kind`, each with its type ("object" when untyped). Types are
+  /// checked against `symbols` unless it is null (the :types section checks its own).
+  std::vector<TypedEntry> parse_typed_list(const std::vector<Node>& items, std::size_t begin,
+                                           NameKind kind, const Symbols* symbols) const {
+    std::vector<TypedEntry> entries;
+    std::size_t untyped_begin = 0;  // first entry still waiting for its type
+    for (std::size_t i = begin; i < items.size(); ++i) {
+      const Node& item = items[i];
+      if (item.is_symbol("-")) {
+        if (entries.size() == untyped_begin) fail(item, "expected a name before '-'");
+        if (i + 1 >= items.size()) fail(item, "expected a type after '-'");
+        const Node& type_node = items[++i];
+        if (type_node.is_list && !type_node.items.empty() && type_node.items[0].is_name("either")) {
+          fail(type_node, "either types are not supported");
+        }
+        const std::string& type = expect_name(type_node, "a type");
+        if (symbols != nullptr && symbols->types.count(type) == 0) {
+          fail(type_node, "undeclared type " + type);
+        }
+        for (std::size_t k = untyped_begin; k < entries.size(); ++k) {
+          entries[k].name.type = type;
+          entries[k].type_loc = loc(type_node);
+        }
+        untyped_begin = entries.size();
+        continue;
+      }
+      if (kind == NameKind::Variable) {
+        if (!item.is_atom(AtomKind::Variable)) fail(item, "expected a variable, got " + describe(item));
+      } else {
+        expect_name(item, kind == NameKind::Type ? "a type name" : "an object name");
+      }
+      TypedEntry entry;
+      entry.name.name = item.text;
+      entry.name.type = kObjectType;
+      entry.name.loc = loc(item);
+      entry.type_loc = loc(item);
+      entries.push_back(std::move(entry));
+    }
+    return entries;
+  }
+
+  std::vector<TypedName> parse_variables(const std::vector<Node>& items, std::size_t begin,
+                                         const Symbols& symbols) const {
+    std::vector<TypedName> variables;
+    std::unordered_set<std::string> seen;
+    for (TypedEntry& entry : parse_typed_list(items, begin, NameKind::Variable, &symbols)) {
+      if (!seen.insert(entry.name.name).second) {
+        throw ParseError(entry.name.loc, "duplicate variable " + entry.name.name);
+      }
+      variables.push_back(std::move(entry.name));
+    }
+    return variables;
+  }
+
+  /// Parses a non-negative integer written as a number token ("5", "5.0").
+  std::int64_t parse_cost_value(const Node& node) const {
+    if (!node.is_atom(AtomKind::Number)) fail(node, kCostValueError);
+    const std::string& text = node.text;
+    if (text[0] == '-') fail(node, kCostValueError);
+    const std::size_t dot = text.find('.');
+    if (dot != std::string::npos && text.find_first_not_of('0', dot + 1) != std::string::npos) {
+      fail(node, kCostValueError);
+    }
+    const std::size_t digits = dot == std::string::npos ? text.size() : dot;
+    std::int64_t value = 0;
+    constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+    constexpr int kBase = 10;
+    for (std::size_t i = 0; i < digits; ++i) {
+      const int digit = text[i] - '0';
+      if (value > (kMax - digit) / kBase) fail(node, "number too large");
+      value = value * kBase + digit;
+    }
+    return value;
+  }
+
+  // ---- conditions and effects --------------------------------------------------------------
+
+  void bind(const std::vector<TypedName>& variables) {
+    for (const TypedName& v : variables) ++bound_[v.name];
+  }
+  void unbind(const std::vector<TypedName>& variables) {
+    for (const TypedName& v : variables) {
+      auto it = bound_.find(v.name);
+      if (--it->second == 0) bound_.erase(it);
+    }
+  }
+
+  /// A term of an atom: a bound variable or a declared constant/object.
+  std::string parse_term(const Node& node) const {
+    if (node.is_atom(AtomKind::Variable)) {
+      if (bound_.count(node.text) == 0) fail(node, "unbound variable " + node.text);
+      return node.text;
+    }
+    if (node.is_atom(AtomKind::Name)) {
+      if (symbols_->objects.count(node.text) == 0) {
+        fail(node, std::string("undeclared ") + symbols_->object_word + " " + node.text);
+      }
+      return node.text;
+    }
+    fail(node, "expected a variable or an object name, got " + describe(node));
+  }
+
+  std::vector<std::string> parse_terms(const Node& list, std::size_t begin) const {
+    std::vector<std::string> args;
+    for (std::size_t i = begin; i < list.items.size(); ++i) args.push_back(parse_term(list.items[i]));
+    return args;
+  }
+
+  /// `(p t1 ... tn)` with p a declared predicate of arity n.
+  Atom parse_predicate_atom(const Node& list) const {
+    const Node& head = list.items[0];
+    const std::string& name = expect_name(head, "a predicate");
+    auto it = symbols_->predicate_arity.find(name);
+    if (it == symbols_->predicate_arity.end()) fail(head, "undeclared predicate " + name);
+    const std::size_t got = list.items.size() - 1;
+    if (got != it->second) {
+      fail(list, "predicate " + name + " expects " + plural(it->second, "argument") + ", got " +
+                     std::to_string(got));
+    }
+    Atom atom;
+    atom.predicate = name;
+    atom.args = parse_terms(list, 1);
+    atom.loc = loc(list);
+    return atom;
+  }
+
+  /// `(f t1 ... tn)` with f a declared function of arity n (a cost function).
+  Atom parse_function_term(const Node& list) const {
+    const Node& head = list.items[0];
+    const std::string& name = expect_name(head, "a function");
+    auto it = symbols_->function_arity.find(name);
+    if (it == symbols_->function_arity.end()) fail(head, "undeclared function " + name);
+    const std::size_t got = list.items.size() - 1;
+    if (got != it->second) {
+      fail(list, "function " + name + " expects " + plural(it->second, "argument") + ", got " +
+                     std::to_string(got));
+    }
+    Atom term;
+    term.predicate = name;
+    term.args = parse_terms(list, 1);
+    term.loc = loc(list);
+    return term;
+  }
+
+  void expect_arguments(const Node& list, std::size_t count) const {
+    const std::size_t got = list.items.size() - 1;
+    if (got != count) {
+      fail(list, list.items[0].text + " expects " + plural(count, "argument") + ", got " +
+                     std::to_string(got));
+    }
+  }
+
+  Condition parse_condition(const Node& node) {
+    if (!node.is_list) fail(node, "expected a condition, got " + describe(node));
+    Condition condition;
+    condition.loc = loc(node);
+    if (node.items.empty()) return condition;  // () is the empty conjunction: true
+    const Node& head = node.items[0];
+    if (head.is_atom(AtomKind::Name)) {
+      const std::string& word = head.text;
+      if (word == "and" || word == "or") {
+        if (word == "and" && node.items.size() == 1) return condition;  // (and) is true
+        condition.kind = word == "and" ? Condition::Kind::And : Condition::Kind::Or;
+        for (std::size_t i = 1; i < node.items.size(); ++i) {
+          condition.children.push_back(parse_condition(node.items[i]));
+        }
+        return condition;
+      }
+      if (word == "not") {
+        expect_arguments(node, 1);
+        condition.kind = Condition::Kind::Not;
+        condition.children.push_back(parse_condition(node.items[1]));
+        return condition;
+      }
+      if (word == "imply") {
+        expect_arguments(node, 2);
+        condition.kind = Condition::Kind::Imply;
+        condition.children.push_back(parse_condition(node.items[1]));
+        condition.children.push_back(parse_condition(node.items[2]));
+        return condition;
+      }
+      if (word == "exists" || word == "forall") {
+        expect_arguments(node, 2);
+        condition.kind = word == "exists" ? Condition::Kind::Exists : Condition::Kind::Forall;
+        const Node& list = expect_list(node.items[1], "a variable list");
+        condition.variables = parse_variables(list.items, 0, *symbols_);
+        bind(condition.variables);
+        condition.children.push_back(parse_condition(node.items[2]));
+        unbind(condition.variables);
+        return condition;
+      }
+      if (word == "preference") fail(node, "preferences are not supported");
+      condition.kind = Condition::Kind::Atom;
+      condition.atom = parse_predicate_atom(node);
+      return condition;
+    }
+    if (head.is_symbol("=")) {
+      for (std::size_t i = 1; i < node.items.size(); ++i) {
+        const Node& arg = node.items[i];
+        if (arg.is_list || arg.is_atom(AtomKind::Number)) fail(node, kNumericError);
+      }
+      expect_arguments(node, 2);
+      condition.kind = Condition::Kind::Atom;
+      condition.atom.predicate = "=";
+      condition.atom.args = parse_terms(node, 1);
+      condition.atom.loc = loc(node);
+      return condition;
+    }
+    if (head.is_symbol("<") || head.is_symbol(">") || head.is_symbol("<=") || head.is_symbol(">=")) {
+      fail(node, kNumericError);
+    }
+    fail(head, "expected a condition, got " + describe(head));
+  }
+
+  /// State of the effect being parsed: whether a cost effect was seen already.
+  struct EffectContext {
+    bool has_cost = false;
+  };
+
+  Effect parse_effect(const Node& node, EffectContext& context, bool conditional) {
+    if (!node.is_list) fail(node, "expected an effect, got " + describe(node));
+    Effect effect;
+    effect.loc = loc(node);
+    if (node.items.empty()) return effect;  // () is the empty conjunction
+    const Node& head = node.items[0];
+    if (head.is_atom(AtomKind::Name)) {
+      const std::string& word = head.text;
+      if (word == "and") {
+        for (std::size_t i = 1; i < node.items.size(); ++i) {
+          effect.children.push_back(parse_effect(node.items[i], context, conditional));
+        }
+        return effect;
+      }
+      if (word == "not") {
+        expect_arguments(node, 1);
+        const Node& inner = node.items[1];
+        if (!inner.is_list || inner.items.empty()) fail(inner, "expected an atom, got " + describe(inner));
+        if (inner.items[0].is_symbol("=")) fail(inner, "equality cannot be an effect");
+        if (!inner.items[0].is_atom(AtomKind::Name) || is_effect_keyword(inner.items[0].text)) {
+          fail(inner, "expected an atom after not");
+        }
+        effect.kind = Effect::Kind::Delete;
+        effect.atom = parse_predicate_atom(inner);
+        return effect;
+      }
+      if (word == "forall") {
+        expect_arguments(node, 2);
+        effect.kind = Effect::Kind::Forall;
+        const Node& list = expect_list(node.items[1], "a variable list");
+        effect.variables = parse_variables(list.items, 0, *symbols_);
+        bind(effect.variables);
+        effect.children.push_back(parse_effect(node.items[2], context, true));
+        unbind(effect.variables);
+        return effect;
+      }
+      if (word == "when") {
+        expect_arguments(node, 2);
+        effect.kind = Effect::Kind::When;
+        effect.condition = parse_condition(node.items[1]);
+        effect.children.push_back(parse_effect(node.items[2], context, true));
+        return effect;
+      }
+      if (word == "increase") {
+        effect.kind = Effect::Kind::IncreaseCost;
+        effect.cost = parse_cost_effect(node, context, conditional);
+        return effect;
+      }
+      if (word == "assign" || word == "decrease" || word == "scale-up" || word == "scale-down") {
+        fail(node, kNumericError);
+      }
+      effect.kind = Effect::Kind::Add;
+      effect.atom = parse_predicate_atom(node);
+      return effect;
+    }
+    if (head.is_symbol("=")) fail(node, "equality cannot be an effect");
+    fail(head, "expected an effect, got " + describe(head));
+  }
+
+  static bool is_effect_keyword(const std::string& word) {
+    return word == "and" || word == "not" || word == "forall" || word == "when" ||
+           word == "increase" || word == "assign" || word == "decrease" || word == "scale-up" ||
+           word == "scale-down";
+  }
+
+  /// `(increase (total-cost) N)` or `(increase (total-cost) (f args...))`.
+  CostExpression parse_cost_effect(const Node& node, EffectContext& context, bool conditional) {
+    if (node.items.size() != 3) fail(node, kNumericError);
+    const Node& target = node.items[1];
+    if (!target.is_list || target.items.size() != 1 || !target.items[0].is_name(kTotalCost)) {
+      fail(node, kNumericError);
+    }
+    if (symbols_->function_arity.count(kTotalCost) == 0) fail(target, "undeclared function total-cost");
+    if (conditional) fail(node, "cost effects inside forall or when are not supported");
+    if (context.has_cost) fail(node, "an action can increase total-cost only once");
+    context.has_cost = true;
+    const Node& amount = node.items[2];
+    CostExpression cost;
+    cost.loc = loc(amount);
+    if (amount.is_atom(AtomKind::Number)) {
+      cost.kind = CostExpression::Kind::Constant;
+      cost.value = parse_cost_value(amount);
+      return cost;
+    }
+    if (amount.is_list && !amount.items.empty() && amount.items[0].is_atom(AtomKind::Name) &&
+        !amount.items[0].is_name(kTotalCost)) {
+      cost.kind = CostExpression::Kind::Function;
+      cost.function = parse_function_term(amount);
+      return cost;
+    }
+    fail(amount, kNumericError);
+  }
+
+  void reject_unsupported_section(const Node& section, const std::string& keyword) const {
+    if (keyword == ":constraints") fail(section, "constraints are not supported");
+    if (keyword == ":derived") fail(section, "derived predicates are not supported");
+    if (keyword == ":durative-action") fail(section, "durative actions are not supported");
+  }
+
+  const std::string& file_;
+  const Symbols* symbols_ = nullptr;
+  std::unordered_map<std::string, int> bound_;  ///< variable -> how many enclosing scopes bind it
+};
+
+// ---- domains --------------------------------------------------------------------------------
+
+class DomainParser : public Parser {
+ public:
+  explicit DomainParser(const std::string& file) : Parser(file) { symbols_ = &symbols_storage_; }
+
+  Domain parse(std::string_view text) {
+    const Node root = detail::read_document(text, file_);
+    domain_.file = file_;
+    domain_.name = parse_define_header(root, "domain");
+    symbols_storage_.types.insert(kObjectType);
+
+    // Header sections may come in any order (as Fast Downward allows); they are processed in the
+    // order of the PDDL grammar so that every name is declared before it is used.
+    std::map<int, const Node*> headers;
+    std::vector<const Node*> actions;
+    for (std::size_t i = 2; i < root.items.size(); ++i) {
+      const Node& section = root.items[i];
+      const std::string& keyword = section_keyword(section);
+      reject_unsupported_section(section, keyword);
+      const int rank = header_rank(keyword);
+      if (keyword == ":action") {
+        actions.push_back(&section);
+      } else if (rank < 0) {
+        fail(section, "unknown domain section " + keyword);
+      } else if (!headers.emplace(rank, &section).second) {
+        fail(section, "duplicate " + keyword + " section");
+      }
+    }
+    for (const auto& [rank, section] : headers) {
+      switch (rank) {
+        case kRequirements: domain_.requirements = parse_requirements(*section); break;
+        case kTypes: parse_types(*section); break;
+        case kConstants: parse_constants(*section); break;
+        case kPredicates: parse_predicates(*section); break;
+        case kFunctions: parse_functions(*section); break;
+        default: break;
+      }
+    }
+    std::unordered_set<std::string> action_names;
+    for (const Node* section : actions) {
+      domain_.actions.push_back(parse_action(*section));
+      if (!action_names.insert(domain_.actions.back().name).second) {
+        fail(section->items[1], "duplicate action " + domain_.actions.back().name);
+      }
+    }
+    return std::move(domain_);
+  }
+
+ private:
+  enum HeaderRank { kRequirements, kTypes, kConstants, kPredicates, kFunctions };
+
+  static int header_rank(const std::string& keyword) {
+    if (keyword == ":requirements") return kRequirements;
+    if (keyword == ":types") return kTypes;
+    if (keyword == ":constants") return kConstants;
+    if (keyword == ":predicates") return kPredicates;
+    if (keyword == ":functions") return kFunctions;
+    return -1;
+  }
+
+  void parse_types(const Node& section) {
+    std::vector<TypedEntry> entries = parse_typed_list(section.items, 1, NameKind::Type, nullptr);
+    std::vector<SourceLocation> parent_locs;
+    for (TypedEntry& entry : entries) {
+      if (entry.name.name == kObjectType) {
+        // "object" is implicit; listing it (as a root) is harmless.
+        if (entry.name.type != kObjectType) {
+          throw ParseError(entry.name.loc, "type object cannot have a parent");
+        }
+        continue;
+      }
+      if (!symbols_storage_.types.insert(entry.name.name).second) {
+        throw ParseError(entry.name.loc, "duplicate type " + entry.name.name);
+      }
+      domain_.types.push_back(TypeDecl{entry.name.name, entry.name.type, entry.name.loc});
+      parent_locs.push_back(entry.type_loc);
+    }
+    std::unordered_map<std::string, std::size_t> index;
+    for (std::size_t i = 0; i < domain_.types.size(); ++i) index[domain_.types[i].name] = i;
+    for (std::size_t i = 0; i < domain_.types.size(); ++i) {
+      const std::string& parent = domain_.types[i].parent;
+      if (symbols_storage_.types.count(parent) == 0) {
+        throw ParseError(parent_locs[i], "undeclared type " + parent);
+      }
+    }
+    // Cycle check: walk up from each type, marking the chain; meeting the current chain again is
+    // a cycle, meeting a finished type or "object" ends the walk. Linear overall.
+    enum class Mark { None, OnChain, Done };
+    std::vector<Mark> marks(domain_.types.size(), Mark::None);
+    std::vector<std::size_t> chain;
+    for (std::size_t start = 0; start < domain_.types.size(); ++start) {
+      chain.clear();
+      std::size_t current = start;
+      for (;;) {
+        if (marks[current] == Mark::Done) break;
+        if (marks[current] == Mark::OnChain) {
+          throw ParseError(domain_.types[current].loc,
+                           "cyclic type hierarchy at " + domain_.types[current].name);
+        }
+        marks[current] = Mark::OnChain;
+        chain.push_back(current);
+        const std::string& parent = domain_.types[current].parent;
+        if (parent == kObjectType) break;
+        current = index.at(parent);
+      }
+      for (std::size_t t : chain) marks[t] = Mark::Done;
+    }
+  }
+
+  void parse_constants(const Node& section) {
+    for (TypedEntry& entry : parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
+      if (!symbols_storage_.objects.insert(entry.name.name).second) {
+        throw ParseError(entry.name.loc, "duplicate constant " + entry.name.name);
+      }
+      domain_.constants.push_back(std::move(entry.name));
+    }
+  }
+
+  void parse_predicates(const Node& section) {
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const Node& item = section.items[i];
+      if (!item.is_list || item.items.empty()) fail(item, "expected a predicate (name ?x ...)");
+      PredicateDecl predicate;
+      predicate.name = expect_name(item.items[0], "a predicate name");
+      predicate.parameters = parse_variables(item.items, 1, symbols_storage_);
+      predicate.loc = loc(item);
+      if (!symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size()).second) {
+        fail(item.items[0], "duplicate predicate " + predicate.name);
+      }
+      domain_.predicates.push_back(std::move(predicate));
+    }
+  }
+
+  /// `(f ?x - t) (g) - number (h)`: function declarations, optionally typed "number".
+  void parse_functions(const Node& section) {
+    const std::vector<Node>& items = section.items;
+    for (std::size_t i = 1; i < items.size(); ++i) {
+      const Node& item = items[i];
+      if (item.is_symbol("-")) {
+        if (i == 1 || items[i - 1].is_symbol("-")) fail(item, "expected a function before '-'");
+        if (i + 1 >= items.size()) fail(item, "expected a type after '-'");
+        const Node& type = items[++i];
+        if (!type.is_name(kNumberType)) {
+          fail(type, type.is_atom(AtomKind::Name) || type.is_list ? "object fluents are not supported"
+                                                                  : "expected a type after '-'");
+        }
+        continue;
+      }
+      if (!item.is_list || item.items.empty()) fail(item, "expected a function (name ?x ...)");
+      FunctionDecl function;
+      function.name = expect_name(item.items[0], "a function name");
+      function.parameters = parse_variables(item.items, 1, symbols_storage_);
+      function.loc = loc(item);
+      if (function.name == kTotalCost && !function.parameters.empty()) {
+        fail(item, "total-cost takes no arguments");
+      }
+      if (!symbols_storage_.function_arity.emplace(function.name, function.parameters.size()).second) {
+        fail(item.items[0], "duplicate function " + function.name);
+      }
+      domain_.functions.push_back(std::move(function));
+    }
+  }
+
+  Action parse_action(const Node& section) {
+    if (section.items.size() < 2) fail(section, "expected (:action NAME ...)");
+    Action action;
+    action.name = expect_name(section.items[1], "an action name");
+    action.loc = loc(section);
+    action.effect.loc = loc(section);
+    action.precondition.loc = loc(section);
+    const Node* parameters = nullptr;
+    const Node* precondition = nullptr;
+    const Node* effect = nullptr;
+    for (std::size_t i = 2; i < section.items.size(); i += 2) {
+      const Node& key = section.items[i];
+      if (!key.is_atom(AtomKind::Keyword)) fail(key, "expected an action field (:parameters, :precondition, :effect), got " + describe(key));
+      const Node** slot = nullptr;
+      if (key.text == ":parameters") {
+        slot = &parameters;
+      } else if (key.text == ":precondition") {
+        slot = &precondition;
+      } else if (key.text == ":effect") {
+        slot = &effect;
+      } else {
+        fail(key, "unknown action field " + key.text);
+      }
+      if (*slot != nullptr) fail(key, "duplicate " + key.text);
+      if (i + 1 >= section.items.size()) fail(key, "missing value for " + key.text);
+      *slot = &section.items[i + 1];
+    }
+    if (parameters != nullptr) {
+      const Node& list = expect_list(*parameters, "a parameter list");
+      action.parameters = parse_variables(list.items, 0, symbols_storage_);
+    }
+    bind(action.parameters);
+    if (precondition != nullptr) action.precondition = parse_condition(*precondition);
+    if (effect != nullptr) {
+      EffectContext context;
+      action.effect = parse_effect(*effect, context, false);
+    }
+    unbind(action.parameters);
+    return action;
+  }
+
+  Symbols symbols_storage_;
+  Domain domain_;
+};
+
+// ---- problems -------------------------------------------------------------------------------
+
+class ProblemParser : public Parser {
+ public:
+  ProblemParser(const std::string& file, const Domain& domain) : Parser(file), domain_(domain) {
+    symbols_ = &symbols_storage_;
+    symbols_storage_.object_word = "object";
+    symbols_storage_.types.insert(kObjectType);
+    for (const TypeDecl& t : domain.types) symbols_storage_.types.insert(t.name);
+    for (const PredicateDecl& p : domain.predicates) {
+      symbols_storage_.predicate_arity.emplace(p.name, p.parameters.size());
+    }
+    for (const FunctionDecl& f : domain.functions) {
+      symbols_storage_.function_arity.emplace(f.name, f.parameters.size());
+    }
+    for (const TypedName& c : domain.constants) symbols_storage_.objects.insert(c.name);
+  }
+
+  Problem parse(std::string_view text) {
+    const Node root = detail::read_document(text, file_);
+    problem_.file = file_;
+    problem_.name = parse_define_header(root, "problem");
+
+    std::map<int, const Node*> sections;
+    for (std::size_t i = 2; i < root.items.size(); ++i) {
+      const Node& section = root.items[i];
+      const std::string& keyword = section_keyword(section);
+      reject_unsupported_section(section, keyword);
+      const int rank = section_rank(keyword);
+      if (rank < 0) fail(section, "unknown problem section " + keyword);
+      if (!sections.emplace(rank, &section).second) fail(section, "duplicate " + keyword + " section");
+    }
+    if (sections.count(kDomain) == 0) fail(root, "missing (:domain NAME)");
+    if (sections.count(kGoal) == 0) fail(root, "missing (:goal ...)");
+    for (const auto& [rank, section] : sections) {
+      switch (rank) {
+        case kDomain: parse_domain_name(*section); break;
+        case kRequirements: problem_.requirements = parse_requirements(*section); break;
+        case kObjects: parse_objects(*section); break;
+        case kInit: parse_init(*section); break;
+        case kGoal: parse_goal(*section); break;
+        case kMetric: parse_metric(*section); break;
+        default: break;
+      }
+    }
+    return std::move(problem_);
+  }
+
+ private:
+  enum SectionRank { kDomain, kRequirements, kObjects, kInit, kGoal, kMetric };
+
+  static int section_rank(const std::string& keyword) {
+    if (keyword == ":domain") return kDomain;
+    if (keyword == ":requirements") return kRequirements;
+    if (keyword == ":objects") return kObjects;
+    if (keyword == ":init") return kInit;
+    if (keyword == ":goal") return kGoal;
+    if (keyword == ":metric") return kMetric;
+    return -1;
+  }
+
+  void parse_domain_name(const Node& section) {
+    if (section.items.size() != 2) fail(section, "expected (:domain NAME)");
+    problem_.domain_name = expect_name(section.items[1], "a domain name");
+    if (problem_.domain_name != domain_.name) {
+      fail(section.items[1], "problem is for domain " + problem_.domain_name + ", not " + domain_.name);
+    }
+  }
+
+  void parse_objects(const Node& section) {
+    for (TypedEntry& entry : parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
+      if (!symbols_storage_.objects.insert(entry.name.name).second) {
+        throw ParseError(entry.name.loc, "duplicate object " + entry.name.name);
+      }
+      problem_.objects.push_back(std::move(entry.name));
+    }
+  }
+
+  void parse_init(const Node& section) {
+    std::set<std::pair<std::string, std::vector<std::string>>> valued;
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const Node& item = section.items[i];
+      if (!item.is_list || item.items.empty()) fail(item, "expected a ground atom, got " + describe(item));
+      const Node& head = item.items[0];
+      if (head.is_symbol("=")) {
+        FunctionValue value = parse_function_value(item);
+        if (!valued.emplace(value.term.predicate, value.term.args).second) {
+          fail(item, "duplicate value for " + describe_term(value.term));
+        }
+        problem_.function_values.push_back(std::move(value));
+        continue;
+      }
+      if (head.is_name("not")) fail(item, "negative literals are not allowed in :init");
+      if (!head.is_atom(AtomKind::Name)) fail(head, "expected a predicate, got " + describe(head));
+      problem_.init.push_back(parse_predicate_atom(item));
+    }
+  }
+
+  static std::string describe_term(const Atom& term) {
+    std::string text = "(" + term.predicate;
+    for (const std::string& arg : term.args) text += " " + arg;
+    return text + ")";
+  }
+
+  /// `(= (f o1 ... on) N)`.
+  FunctionValue parse_function_value(const Node& item) {
+    if (item.items.size() != 3 || !item.items[1].is_list || item.items[1].items.empty()) {
+      fail(item, "expected (= (FUNCTION OBJECTS...) VALUE)");
+    }
+    FunctionValue value;
+    value.term = parse_function_term(item.items[1]);
+    value.value = parse_cost_value(item.items[2]);
+    value.loc = loc(item);
+    return value;
+  }
+
+  void parse_goal(const Node& section) {
+    if (section.items.size() != 2) fail(section, "expected (:goal CONDITION)");
+    problem_.goal = parse_condition(section.items[1]);
+  }
+
+  void parse_metric(const Node& section) {
+    const std::vector<Node>& items = section.items;
+    if (items.size() != 3 || !items[1].is_name("minimize") || !items[2].is_list ||
+        items[2].items.size() != 1 || !items[2].items[0].is_name(kTotalCost)) {
+      fail(section, kMetricError);
+    }
+    if (symbols_storage_.function_arity.count(kTotalCost) == 0) {
+      fail(items[2], "undeclared function total-cost");
+    }
+    problem_.metric_minimize_total_cost = true;
+  }
+
+  const Domain& domain_;
+  Symbols symbols_storage_;
+  Problem problem_;
+};
+
+std::string read_file(const std::filesystem::path& path) {
+  std::error_code error;
+  const bool is_directory = std::filesystem::is_directory(path, error);
+  std::ifstream in(path, std::ios::binary);
+  if (is_directory || !in) throw ParseError(SourceLocation{path.string(), 0, 0}, "cannot read file");
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) throw ParseError(SourceLocation{path.string(), 0, 0}, "cannot read file");
+  return std::move(contents).str();
+}
+
+}  // namespace
+
+Domain parse_domain(std::string_view text, const std::string& file) {
+  return DomainParser(file).parse(text);
+}
+
+Problem parse_problem(std::string_view text, const Domain& domain, const std::string& file) {
+  return ProblemParser(file, domain).parse(text);
+}
+
+Domain read_domain_file(const std::filesystem::path& path) {
+  return parse_domain(read_file(path), path.string());
+}
+
+Problem read_problem_file(const std::filesystem::path& path, const Domain& domain) {
+  return parse_problem(read_file(path), domain, path.string());
+}
+
+}  // namespace tabula::pddl
