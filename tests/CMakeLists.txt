@@ -15,6 +15,7 @@ function(tabula_add_tests stage)
       set(label slow)
     endif()
     add_executable(${stage}_${name} ${source})
+    target_include_directories(${stage}_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${stage}_${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main tabula_warnings)
     target_compile_definitions(${stage}_${name} PRIVATE
       TABULA_TEST_DATA_DIR="${TABULA_TEST_DATA_DIR}"
