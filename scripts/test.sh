@@ -18,6 +18,15 @@ ctest --test-dir build --output-on-failure -j "$JOBS"
 
 [ "${1:-}" = "--quick" ] && exit 0
 
+echo "== install, then build examples/ against the installed package (find_package(tabula))"
+prefix=$(mktemp -d)
+cmake --install build --prefix "$prefix" >/dev/null
+cmake -S examples -B build-examples -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build build-examples -j "$JOBS"
+build-examples/solve_pddl tests/data/pddl/gripper/domain.pddl tests/data/pddl/gripper/prob01.pddl \
+  | grep -qx '; cost = 11'
+rm -rf "$prefix"
+
 echo "== sanitizer build (ASan + UBSan)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTABULA_SANITIZE=ON -DTABULA_WERROR=ON \
   -DTABULA_BUILD_BENCHMARKS=OFF >/dev/null
