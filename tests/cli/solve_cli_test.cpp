@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CommandRun {
   int exit_code = -1;
   std::string out;
   std::string err;
@@ -39,11 +39,11 @@ class SolveCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Run run(const std::string& args) {
+  CommandRun run(const std::string& args) {
     const fs::path err_file = dir_ / "stderr.txt";
     const std::string cmd =
         "cd '" + dir_.string() + "' && '" TABULA_BIN "' " + args + " 2>'" + err_file.string() + "'";
-    Run r;
+    CommandRun r;
     FILE* pipe = popen(cmd.c_str(), "r");
     char buffer[4096];
     std::size_t n;
@@ -65,7 +65,7 @@ class SolveCli : public ::testing::Test {
 std::string tc(const std::string& rel) { return tabula::test::data_path("pddl/table-clearing/" + rel); }
 
 TEST_F(SolveCli, SolvesWritesThePlanFileAndPrintsTheSamePlan) {
-  const Run r = run("solve '" + tc("lifted/domain.pddl") + "' '" + tc("lifted/n7-s1.pddl") + "'");
+  const CommandRun r = run("solve '" + tc("lifted/domain.pddl") + "' '" + tc("lifted/n7-s1.pddl") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string plan = slurp(dir_ / "sas_plan");
   EXPECT_EQ(r.out, plan);
@@ -81,7 +81,7 @@ TEST_F(SolveCli, SolvesWritesThePlanFileAndPrintsTheSamePlan) {
 }
 
 TEST_F(SolveCli, JsonOutputHasTheDocumentedFields) {
-  const Run r = run("solve --json --validate --plan-file my.plan '" + tc("lifted/domain.pddl") +
+  const CommandRun r = run("solve --json --validate --plan-file my.plan '" + tc("lifted/domain.pddl") +
                     "' '" + tc("lifted/n10-s1.pddl") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -104,7 +104,7 @@ TEST_F(SolveCli, UnsolvableProblemExitsWithEleven) {
       (:action make-a :parameters () :precondition (b) :effect (a))))");
   const std::string problem =
       write("p.pddl", "(define (problem p) (:domain u) (:init) (:goal (a)))");
-  const Run r = run("solve " + domain + " " + problem);
+  const CommandRun r = run("solve " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 11);
   EXPECT_NE(r.err.find("unsolvable"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "sas_plan"));
@@ -114,14 +114,14 @@ TEST_F(SolveCli, UnsolvableProblemExitsWithEleven) {
 TEST_F(SolveCli, SyntaxErrorNamesFileLineAndColumnAndExitsWithThirtyOne) {
   const std::string domain = write("broken.pddl", "(define (domain b)\n  (:predicates (a))\n  #)");
   const std::string problem = write("p.pddl", "(define (problem p) (:domain b) (:init) (:goal (a)))");
-  const Run r = run("solve " + domain + " " + problem);
+  const CommandRun r = run("solve " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 31);
   EXPECT_NE(r.err.find("broken.pddl:3:3: "), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "sas_plan"));
 }
 
 TEST_F(SolveCli, MissingFileIsAnInputError) {
-  const Run r = run("solve nowhere.pddl nothing.pddl");
+  const CommandRun r = run("solve nowhere.pddl nothing.pddl");
   EXPECT_EQ(r.exit_code, 31);
   EXPECT_NE(r.err.find("nowhere.pddl"), std::string::npos) << r.err;
 }
@@ -131,7 +131,7 @@ TEST_F(SolveCli, UnsupportedConstructExitsWithThirtyTwo) {
   (:predicates (a) (b))
   (:derived (a) (b))))");
   const std::string problem = write("p.pddl", "(define (problem p) (:domain d) (:init) (:goal (a)))");
-  const Run r = run("solve " + domain + " " + problem);
+  const CommandRun r = run("solve " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 32);
   EXPECT_NE(r.err.find("derived.pddl:3:3: derived predicates are not supported"), std::string::npos)
       << r.err;
@@ -139,19 +139,19 @@ TEST_F(SolveCli, UnsupportedConstructExitsWithThirtyTwo) {
 
 TEST_F(SolveCli, LmcutRefusesConditionalEffectsClearly) {
   const std::string dir = tabula::test::data_path("pddl/miconic-simpleadl/");
-  const Run r = run("solve " + dir + "domain.pddl " + dir + "s1-0.pddl");
+  const CommandRun r = run("solve " + dir + "domain.pddl " + dir + "s1-0.pddl");
   EXPECT_EQ(r.exit_code, 32);
   EXPECT_NE(r.err.find("lmcut heuristic does not support conditional effects; use hmax"),
             std::string::npos)
       << r.err;
-  const Run ok = run("solve --heuristic hmax --validate " + dir + "domain.pddl " + dir + "s1-0.pddl");
+  const CommandRun ok = run("solve --heuristic hmax --validate " + dir + "domain.pddl " + dir + "s1-0.pddl");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_NE(ok.out.find("; cost = 4 (unit cost)"), std::string::npos) << ok.out;
 }
 
 TEST_F(SolveCli, TimeLimitGivesTwentyThree) {
   // Blind search without pruning cannot clear 30 objects in 0.2 s.
-  const Run r = run("solve --heuristic blind --no-pruning --time-limit 0.2 '" +
+  const CommandRun r = run("solve --heuristic blind --no-pruning --time-limit 0.2 '" +
                     tc("lifted/domain.pddl") + "' '" + tc("lifted/n30-s1.pddl") + "'");
   EXPECT_EQ(r.exit_code, 23) << r.err;
   EXPECT_NE(r.err.find("out of time"), std::string::npos) << r.err;
@@ -159,28 +159,28 @@ TEST_F(SolveCli, TimeLimitGivesTwentyThree) {
 }
 
 TEST_F(SolveCli, MemoryLimitGivesTwentyTwo) {
-  const Run r = run("solve --heuristic blind --no-pruning --memory-limit 2 '" +
+  const CommandRun r = run("solve --heuristic blind --no-pruning --memory-limit 2 '" +
                     tc("lifted/domain.pddl") + "' '" + tc("lifted/n30-s1.pddl") + "'");
   EXPECT_EQ(r.exit_code, 22) << r.err;
   EXPECT_NE(r.err.find("out of memory"), std::string::npos) << r.err;
 }
 
 TEST_F(SolveCli, BadOptionIsAUsageError) {
-  const Run r = run("solve --heuristic magic a.pddl b.pddl");
+  const CommandRun r = run("solve --heuristic magic a.pddl b.pddl");
   EXPECT_EQ(r.exit_code, 30);
-  const Run none = run("");
+  const CommandRun none = run("");
   EXPECT_EQ(none.exit_code, 30);
 }
 
 TEST_F(SolveCli, SatisficingSearchSaysItIsNotProvenOptimal) {
-  const Run r = run("solve --search gbfs --heuristic ff '" + tc("lifted/domain.pddl") + "' '" +
+  const CommandRun r = run("solve --search gbfs --heuristic ff '" + tc("lifted/domain.pddl") + "' '" +
                     tc("lifted/n15-s1.pddl") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("(not proven optimal)"), std::string::npos) << r.err;
 }
 
 TEST_F(SolveCli, UnwritablePlanFileExitsWithThirtyThreeAndLeavesNothing) {
-  const Run r = run("solve --plan-file no/such/dir/plan '" + tc("lifted/domain.pddl") + "' '" +
+  const CommandRun r = run("solve --plan-file no/such/dir/plan '" + tc("lifted/domain.pddl") + "' '" +
                     tc("lifted/n5-s1.pddl") + "'");
   EXPECT_EQ(r.exit_code, 33);
   EXPECT_NE(r.err.find("no/such/dir/plan: cannot write"), std::string::npos) << r.err;
