@@ -51,8 +51,8 @@ TEST_P(IpcBenchmark, AStarFindsTheKnownOptimalCostAndThePlanValidates) {
 TEST_P(IpcBenchmark, SameCostWithoutPruning) { expect_optimal(GetParam(), /*pruning=*/false); }
 
 INSTANTIATE_TEST_SUITE_P(Ipc, IpcBenchmark, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           std::string name = info.param.domain + "_" + info.param.problem;
+                         [](const ::testing::TestParamInfo<Case>& test_info) {
+                           std::string name = test_info.param.domain + "_" + test_info.param.problem;
                            for (char& ch : name) {
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            }

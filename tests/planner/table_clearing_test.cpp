@@ -98,8 +98,8 @@ TEST_P(TableClearing, SatisficingSearchesGiveValidPlansNoCheaperThanOptimal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FastDownwardCosts, TableClearing, ::testing::ValuesIn(cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           std::string name = info.param.problem;
+                         [](const ::testing::TestParamInfo<Case>& test_info) {
+                           std::string name = test_info.param.problem;
                            for (char& ch : name) {
                              if (ch == '-') ch = '_';
                            }

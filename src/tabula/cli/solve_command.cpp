@@ -22,6 +22,9 @@
 namespace tabula::cli {
 namespace {
 
+/// Long searches report their progress at most this often (seconds).
+constexpr double kProgressInterval_s = 1.0;
+
 using planner::SearchAlgorithm;
 using planner::SearchStatus;
 
@@ -96,6 +99,14 @@ int run_solve(const SolveArguments& args) {
   options.search.weight = args.weight;
   options.search.time_limit_s = args.time_limit_s;
   options.search.memory_limit_mb = args.memory_limit_mb;
+  // Progress on stderr for long searches only: at most one line per interval.
+  auto last_report = std::make_shared<double>(0.0);
+  options.search.progress = [last_report](const planner::SearchProgress& p) {
+    if (p.elapsed_s - *last_report < kProgressInterval_s) return;
+    *last_report = p.elapsed_s;
+    std::cerr << "tabula solve: key " << p.key << ", h " << p.h << ", " << p.expanded
+              << " expanded, " << p.generated << " generated, " << p.elapsed_s << " s\n";
+  };
 
   planner::PlannerResult result;
   try {

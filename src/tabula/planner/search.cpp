@@ -67,6 +67,7 @@ class BestFirstSearch {
         heuristic_(heuristic),
         pruning_(pruning),
         time_limit_s_(options.time_limit_s),
+        progress_(options.progress),
         start_(std::chrono::steady_clock::now()),
         budget_(limit_in_bytes(options.memory_limit_mb)),
         words_(words_for(static_cast<int>(task.facts.size()))),
@@ -106,6 +107,19 @@ class BestFirstSearch {
     return saturating_add(g_weight_ * g, saturating_multiply(h_weight_, h));
   }
 
+  // A new f-layer (A*, weighted A*) or a new best h (greedy search) is reported.
+  void report_progress(Cost entry_key, Cost h) {
+    if (!progress_) return;
+    const bool greedy = g_weight_ == 0;
+    const bool news = !reported_any_ || (greedy ? h < best_reported_ : entry_key > best_reported_);
+    if (!news) return;
+    reported_any_ = true;
+    best_reported_ = greedy ? h : entry_key;
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    progress_(SearchProgress{entry_key, h, result_.statistics.expanded,
+                             result_.statistics.generated, elapsed.count()});
+  }
+
   bool out_of_time() const {
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
     return elapsed.count() >= time_limit_s_;
@@ -129,6 +143,7 @@ class BestFirstSearch {
       // key; in greedy search g is not part of the key and an entry never goes stale this way).
       if (node.status != NodeStatus::Open || key(node.g, node.h) != entry.key) continue;
       if (out_of_time()) return SearchStatus::OutOfTime;
+      report_progress(entry.key, node.h);
       const StateView stored = registry_.state(entry.id);
       // A copy: registering successors may move the arena.
       std::copy(stored.begin(), stored.end(), current_.begin());
@@ -235,6 +250,9 @@ class BestFirstSearch {
   Heuristic& heuristic_;
   PruningMethod* pruning_;
   double time_limit_s_;
+  std::function<void(const SearchProgress&)> progress_;
+  bool reported_any_ = false;
+  Cost best_reported_ = 0;
   std::chrono::steady_clock::time_point start_;
   Cost g_weight_ = 1;  ///< key = g_weight_ · g + h_weight_ · h
   Cost h_weight_ = 1;

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -28,11 +29,23 @@ class PruningMethod;
 
 enum class SearchAlgorithm { AStar, WeightedAStar, GreedyBestFirst };
 
+/// What the search reports as it goes: each time the key of the expanded nodes rises (a new
+/// f-layer in A*) or, in greedy search, a lower h than ever is reached.
+struct SearchProgress {
+  Cost key = 0;
+  Cost h = 0;
+  std::uint64_t expanded = 0;
+  std::uint64_t generated = 0;
+  double elapsed_s = 0;
+};
+
 struct SearchOptions {
   SearchAlgorithm algorithm = SearchAlgorithm::AStar;
   int weight = 1;  ///< W for weighted A* (ignored otherwise)
   double time_limit_s = std::numeric_limits<double>::infinity();
   std::uint64_t memory_limit_mb = 4096;
+  /// Called on progress (see SearchProgress); may be empty. Keep it cheap.
+  std::function<void(const SearchProgress&)> progress;
 };
 
 enum class SearchStatus { Solved, Unsolvable, OutOfTime, OutOfMemory };
