@@ -35,9 +35,16 @@ include(GNUInstallDirs)
 include(cmake/TabulaLibrary.cmake)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.6 REQUIRED)
 
+# Two strands (see the README): symbolic (pddl → planner) and geometric (geometry → scene →
+# predicates); the cli joins them.
 add_subdirectory(src/tabula/pddl)
 add_subdirectory(src/tabula/planner)
+add_subdirectory(src/tabula/geometry)
+add_subdirectory(src/tabula/scene)
+add_subdirectory(src/tabula/predicates)
 add_subdirectory(src/tabula/cli)
 
 if(TABULA_BUILD_TESTS)

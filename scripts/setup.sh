@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# One list, grouped by what needs it. Later stages (FCL, PCL, KDL, MuJoCo) add their packages here.
+# One list, grouped by what needs it. Later stages (PCL, KDL, MuJoCo) add their packages here.
 PACKAGES=(
   # toolchain
   g++ cmake ninja-build make pkg-config
@@ -17,6 +17,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # file formats and command line
   nlohmann-json3-dev libcli11-dev
+  # geometry: linear algebra, collision and distance queries
+  libeigen3-dev libfcl-dev
 )
 
 missing=()

@@ -27,4 +27,7 @@ endfunction()
 
 tabula_add_tests(pddl LABEL unit DEPS tabula::pddl)
 tabula_add_tests(planner LABEL unit DEPS tabula::planner)
+tabula_add_tests(geometry LABEL unit DEPS tabula::geometry)
+tabula_add_tests(scene LABEL unit DEPS tabula::scene nlohmann_json::nlohmann_json)
+tabula_add_tests(predicates LABEL unit DEPS tabula::predicates)
 tabula_add_tests(cli LABEL system DEPS tabula::planner nlohmann_json::nlohmann_json)

@@ -1,0 +1,2 @@
+tabula_add_library(predicates SOURCES predicates.cpp object_model.cpp gripper.cpp grasp.cpp push.cpp
+  DEPS tabula::scene)

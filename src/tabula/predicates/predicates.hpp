@@ -1,0 +1,81 @@
+// tabula::predicates — the paper's relational facts computed from a scene's geometry.
+//
+// For every object o (index i = PDDL name "o<i>"):
+// - its model: convex solid, footprint, top, and 4 horizontal push directions d1..d4 (the
+//   footprint's principal axis a, −a, z × a, −(z × a); where the principal axis is ill-defined —
+//   squares, circles, regular polygons: eigenvalues within 1% — the footprint edge closest to the
+//   world x axis is used, so the choice is stable);
+// - its grasp: from above, fingers across its narrower horizontal side, fingertips
+//   min(grasp_depth, height/2) below the top; ungraspable when wider than
+//   opening − 2·width_margin across the fingers in every grasp orientation; the grasp's blockers
+//   are the objects b the open gripper at the grasp pose meets or comes closer to than
+//   grasp_clearance (the object o rests on is no blocker while the fingers stay above it);
+// - on(a, b): a rests on b (a's bottom within contact tolerance of b's top, footprints overlap);
+// - for each direction d, the push: closed gripper pointing down behind o (push_backoff +
+//   push_gap behind the face), closing axis along d, fingertips push_tip_clearance above the
+//   table or push_below_top below o's top if higher. One scan along the push distance s:
+//   blockers(s) = objects met by o's swept solid or the gripper's swept solid over [0, s]; the
+//   length L is the least s ≥ min_push at which o is graspable at its new place and clear of
+//   every other object's grasp, ignoring blockers(s); block_push(b, o, d) for b in blockers(L).
+//   L ≤ max_push and o stays on the table; otherwise the push is not offered and `reason` says
+//   why. d_min = least clearance between the moving gripper and the non-blocking objects over
+//   [0, L] (table excluded, ≥ 0); cost = ⌈e^(k(n − d_min))⌉, or 1 when d_min ≥ n.
+// "Meets" is penetration deeper than planning.contact_tolerance (so sliding contact is free).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tabula/geometry/convex_solid.hpp"
+#include "tabula/geometry/pose.hpp"
+#include "tabula/scene/scene.hpp"
+
+namespace tabula::predicates {
+
+inline constexpr int kPushDirections = 4;
+using Cost = std::int64_t;
+
+struct ObjectModel {
+  std::string id;
+  geometry::ConvexSolid solid;                 ///< world frame
+  std::vector<geometry::Vec2> footprint;       ///< CCW, world xy
+  double top_z = 0;
+  double bottom_z = 0;
+  std::array<geometry::Vec3, kPushDirections> push_directions_W;  ///< unit, horizontal
+};
+
+struct GraspOption {
+  bool graspable = false;         ///< fits between the fingers
+  std::string reason;             ///< why not, when not graspable
+  geometry::Pose X_WG = geometry::Pose::Identity();  ///< grasp pose (gripper frame G in W)
+  double width = 0;               ///< object width across the fingers, metres
+  std::vector<int> blockers;      ///< block_grasp(b, o), ascending
+};
+
+struct PushOption {
+  bool offered = false;
+  std::string reason;             ///< why not offered ("would leave the table", ...)
+  geometry::Vec3 direction_W = geometry::Vec3::Zero();
+  double length = 0;              ///< L, metres
+  double d_min = 0;               ///< metres
+  Cost cost = 1;
+  geometry::Pose X_WG_start = geometry::Pose::Identity();  ///< gripper at the push start
+  std::vector<int> blockers;      ///< block_push(b, o, d), ascending
+};
+
+struct SymbolicState {
+  std::vector<ObjectModel> objects;                         ///< index i is PDDL object o<i>
+  std::vector<GraspOption> grasps;                          ///< per object
+  std::vector<std::array<PushOption, kPushDirections>> pushes;  ///< per object and direction
+  std::vector<std::pair<int, int>> on;                      ///< (a, b): a rests on b, sorted
+};
+
+/// ⌈e^(k(n − d_min))⌉, or 1 when d_min ≥ n (the paper's push cost).
+Cost push_cost(double d_min, const scene::PlanningParameters& parameters);
+
+/// All facts of a scene. Deterministic.
+SymbolicState compute_predicates(const scene::Scene& scene);
+
+}  // namespace tabula::predicates

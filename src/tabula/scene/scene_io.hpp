@@ -1,0 +1,40 @@
+// tabula::scene — reading, validating and writing scene files (format "tabula-scene/1").
+//
+//   { "format": "tabula-scene/1",
+//     "table":  {"pose": {"xyz": [0.8, 0.0, 0.74], "rpy": [0, 0, 0]}, "size": [0.9, 1.0]},
+//     "objects": [ {"id": "box1", "shape": "box", "size": [0.06, 0.15, 0.06], "pose": {...}},
+//                  {"id": "can", "shape": "cylinder", "radius": 0.03, "height": 0.05, "pose": {...}},
+//                  {"id": "part", "shape": "convex", "vertices": [[x, y, z], ...], "pose": {...}} ],
+//     "robot": {"model": "wam", "base": {"xyz": [...], "rpy": [...]}},
+//     "gripper": {"preset": "default", ...overrides}, "planning": {...overrides} }
+//
+// Validation errors are one line naming the file and the field:
+//   scene.json: objects[2].size: expected 3 positive numbers
+// Loading snaps resting objects onto their support (table or object below) when they float or
+// sink by up to planning.contact_tolerance, and records a note; deeper interpenetration between
+// objects or with the table, and objects whose footprint centre is off the table, are errors.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "tabula/scene/scene.hpp"
+
+namespace tabula::scene {
+
+inline constexpr const char* kSceneFormat = "tabula-scene/1";
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Scene parse_scene(std::string_view json_text, const std::string& file = "scene.json");
+Scene read_scene_file(const std::filesystem::path& path);
+
+/// The scene as JSON text in the same format (parse_scene(write_scene(s)) == s up to notes).
+std::string write_scene(const Scene& scene);
+
+}  // namespace tabula::scene
