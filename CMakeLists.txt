@@ -23,6 +23,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_library(tabula_warnings INTERFACE)
 target_compile_options(tabula_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
+# GCC 12 at -O2/-O3 reports false -Wrestrict errors inside libstdc++ for `"literal" + std::string`
+# (GCC bug 105329); it is not about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(tabula_warnings INTERFACE -Wno-restrict)
+endif()
 if(TABULA_WERROR)
   target_compile_options(tabula_warnings INTERFACE -Werror)
 endif()
@@ -40,6 +45,7 @@ find_package(fcl 0.6 REQUIRED)
 
 # Two strands (see the README): symbolic (pddl → planner) and geometric (geometry → scene →
 # predicates); the cli joins them.
+add_subdirectory(src/tabula/common)
 add_subdirectory(src/tabula/pddl)
 add_subdirectory(src/tabula/planner)
 add_subdirectory(src/tabula/geometry)
