@@ -51,6 +51,8 @@ add_subdirectory(src/tabula/planner)
 add_subdirectory(src/tabula/geometry)
 add_subdirectory(src/tabula/scene)
 add_subdirectory(src/tabula/predicates)
+add_subdirectory(src/tabula/clearing)
+add_subdirectory(src/tabula/viz)
 add_subdirectory(src/tabula/cli)
 
 if(TABULA_BUILD_TESTS)

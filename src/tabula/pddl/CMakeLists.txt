@@ -1,1 +1,1 @@
-tabula_add_library(pddl SOURCES lexer.cpp parser.cpp writer.cpp)
+tabula_add_library(pddl SOURCES lexer.cpp parser.cpp writer.cpp instantiate.cpp)

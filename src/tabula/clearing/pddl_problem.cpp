@@ -1,0 +1,136 @@
+#include "tabula/clearing/pddl_problem.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include "tabula/common/data_path.hpp"
+#include "tabula/pddl/parser.hpp"
+
+namespace tabula::clearing {
+namespace {
+
+constexpr const char* kObjectType = "obj";
+constexpr const char* kDirectionType = "dir";
+constexpr const char* kDomainFile = "pddl/table-clearing.pddl";
+/// push-cost of a push that is not offered (any value: push_unavailable forbids it).
+constexpr predicates::Cost kUnavailablePushCost = 1;
+
+pddl::Atom atom(const std::string& predicate, std::vector<std::string> args) {
+  pddl::Atom a;
+  a.predicate = predicate;
+  a.args = std::move(args);
+  return a;
+}
+
+}  // namespace
+
+std::string object_name(int object) { return "o" + std::to_string(object); }
+std::string direction_name(int direction) { return "dir" + std::to_string(direction + 1); }
+
+pddl::Domain load_domain() { return pddl::read_domain_file(common::data_file(kDomainFile)); }
+
+pddl::Problem make_problem(const predicates::SymbolicState& state, const std::vector<int>& objects,
+                           const std::vector<int>& goal, const ReachabilityFacts& reachability) {
+  pddl::Problem p;
+  p.name = "clear";
+  p.domain_name = "table-clearing";
+  p.file = "problem.pddl";
+  p.metric_minimize_total_cost = true;
+  std::vector<bool> in(state.objects.size(), false);
+  for (int o : objects) {
+    in[static_cast<std::size_t>(o)] = true;
+    p.objects.push_back({object_name(o), kObjectType, {}});
+  }
+  for (int d = 0; d < predicates::kPushDirections; ++d) {
+    p.objects.push_back({direction_name(d), kDirectionType, {}});
+  }
+  auto inside = [&](int o) { return in[static_cast<std::size_t>(o)]; };
+  for (const auto& [a, b] : state.on) {
+    if (inside(a) && inside(b)) p.init.push_back(atom("on", {object_name(a), object_name(b)}));
+  }
+  for (int o : objects) {
+    for (int b : state.grasps[static_cast<std::size_t>(o)].blockers) {
+      if (inside(b)) p.init.push_back(atom("block_grasp", {object_name(b), object_name(o)}));
+    }
+  }
+  for (int o : objects) {
+    for (int d = 0; d < predicates::kPushDirections; ++d) {
+      for (int b : state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)].blockers) {
+        if (inside(b)) {
+          p.init.push_back(atom("block_push", {object_name(b), object_name(o), direction_name(d)}));
+        }
+      }
+    }
+  }
+  for (int o : objects) {
+    if (!state.grasps[static_cast<std::size_t>(o)].graspable) {
+      p.init.push_back(atom("ungraspable", {object_name(o)}));
+    }
+    if (reachability.grasp_unfeasible.count(o) != 0) {
+      p.init.push_back(atom("ik_unfeasible_grasp", {object_name(o)}));
+    }
+    for (int d = 0; d < predicates::kPushDirections; ++d) {
+      if (!state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)].offered) {
+        p.init.push_back(atom("push_unavailable", {object_name(o), direction_name(d)}));
+      }
+      if (reachability.push_unfeasible.count({o, d}) != 0) {
+        p.init.push_back(atom("ik_unfeasible_push", {object_name(o), direction_name(d)}));
+      }
+    }
+  }
+  for (int o : objects) {
+    for (int d = 0; d < predicates::kPushDirections; ++d) {
+      const predicates::PushOption& push =
+          state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)];
+      pddl::FunctionValue v;
+      v.term = atom("push-cost", {object_name(o), direction_name(d)});
+      v.value = push.offered ? push.cost : kUnavailablePushCost;
+      p.function_values.push_back(v);
+    }
+  }
+  pddl::FunctionValue total;
+  total.term = atom("total-cost", {});
+  total.value = 0;
+  p.function_values.push_back(total);
+  p.goal.kind = pddl::Condition::Kind::And;
+  for (int o : goal) {
+    pddl::Condition c;
+    c.kind = pddl::Condition::Kind::Atom;
+    c.atom = atom("removed", {object_name(o)});
+    p.goal.children.push_back(c);
+  }
+  return p;
+}
+
+std::vector<std::vector<int>> independent_groups(const predicates::SymbolicState& state) {
+  const int n = static_cast<int>(state.objects.size());
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x) {
+      parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      x = parent[static_cast<std::size_t>(x)];
+    }
+    return x;
+  };
+  auto unite = [&](int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  };
+  for (const auto& [a, b] : state.on) unite(a, b);
+  for (int o = 0; o < n; ++o) {
+    for (int b : state.grasps[static_cast<std::size_t>(o)].blockers) unite(o, b);
+    for (const predicates::PushOption& push : state.pushes[static_cast<std::size_t>(o)]) {
+      for (int b : push.blockers) unite(o, b);
+    }
+  }
+  std::map<int, std::vector<int>> groups;
+  for (int o = 0; o < n; ++o) groups[find(o)].push_back(o);
+  std::vector<std::vector<int>> out;
+  for (auto& [root, members] : groups) out.push_back(std::move(members));
+  return out;
+}
+
+}  // namespace tabula::clearing

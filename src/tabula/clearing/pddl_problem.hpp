@@ -1,0 +1,42 @@
+// tabula::clearing — the symbolic state of a scene as a PDDL problem of the table-clearing
+// domain (data/pddl/table-clearing.pddl).
+//
+// Names: object i of the scene is "o<i>", push direction k (0-based) is "dir<k+1>"; every output
+// that shows PDDL names also shows the mapping to scene ids.
+#pragma once
+
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tabula/pddl/ast.hpp"
+#include "tabula/predicates/predicates.hpp"
+
+namespace tabula::clearing {
+
+/// Reachability facts found by IK checks (Algorithm 1): ik_unfeasible_grasp / _push.
+struct ReachabilityFacts {
+  std::set<int> grasp_unfeasible;                 ///< objects
+  std::set<std::pair<int, int>> push_unfeasible;  ///< (object, direction)
+};
+
+std::string object_name(int object);      ///< "o3"
+std::string direction_name(int direction);  ///< "dir1" for 0
+
+/// The domain file, parsed (found through common::data_file).
+pddl::Domain load_domain();
+
+/// The problem over `objects` (scene indices, ascending) with goal "removed" for each of `goal`:
+/// on, block_grasp, block_push among those objects; ungraspable and push_unavailable from the
+/// geometry; the reachability facts; a push-cost for every object and direction (1 where the
+/// push is unavailable); (= (total-cost) 0).
+pddl::Problem make_problem(const predicates::SymbolicState& state, const std::vector<int>& objects,
+                           const std::vector<int>& goal, const ReachabilityFacts& reachability);
+
+/// Groups of objects that share no fact (connected components of on, block_grasp and
+/// block_push), each ascending, ordered by their smallest object. Planning them separately is
+/// optimal: their costs add up.
+std::vector<std::vector<int>> independent_groups(const predicates::SymbolicState& state);
+
+}  // namespace tabula::clearing

@@ -1,0 +1,144 @@
+#include "tabula/clearing/scene_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <sys/wait.h>
+
+#include "tabula/pddl/writer.hpp"
+#include "tabula/planner/plan.hpp"
+#include "tabula/planner/validator.hpp"
+
+namespace tabula::clearing {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The number in a PDDL name: 3 for "o3", 2 for "dir2".
+int parse_index(const std::string& name) {
+  const std::size_t at = name.find_first_of("0123456789");
+  return at == std::string::npos ? -1 : std::stoi(name.substr(at));
+}
+
+PlannedStep to_planned_step(const planner::PlanStep& step, const predicates::SymbolicState& state) {
+  PlannedStep out;
+  out.action = step.action;
+  if (!step.args.empty()) out.object = parse_index(step.args[0]);
+  if (step.action == "push" && step.args.size() == 2) {
+    out.direction = parse_index(step.args[1]) - 1;
+    out.cost = state.pushes[static_cast<std::size_t>(out.object)]
+                           [static_cast<std::size_t>(out.direction)].cost;
+  } else {
+    out.cost = 1;
+  }
+  return out;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+}  // namespace
+
+planner::PlannerResult run_external_planner(const std::string& command, const pddl::Domain& domain,
+                                            const pddl::Problem& problem) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path dir = fs::temp_directory_path() /
+                       ("tabula-planner-" + std::to_string(static_cast<long long>(
+                                                start.time_since_epoch().count())));
+  fs::create_directories(dir);
+  const fs::path domain_file = dir / "domain.pddl";
+  const fs::path problem_file = dir / "problem.pddl";
+  const fs::path plan_file = dir / "plan";
+  std::ofstream(domain_file) << pddl::write_domain(domain);
+  std::ofstream(problem_file) << pddl::write_problem(problem);
+  const std::string cmd = command + " " + shell_quote(domain_file.string()) + " " +
+                          shell_quote(problem_file.string()) + " " +
+                          shell_quote(plan_file.string()) + " >" +
+                          shell_quote((dir / "output.txt").string()) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  planner::PlannerResult result;
+  if (!fs::exists(plan_file)) {
+    fs::remove_all(dir);
+    // The convention gives no plan file when no plan exists; a failing command is reported.
+    if (status != 0 && WEXITSTATUS(status) != 11) {
+      throw std::runtime_error("external planner '" + command + "' failed (exit " +
+                               std::to_string(WEXITSTATUS(status)) + ")");
+    }
+    result.status = planner::SearchStatus::Unsolvable;
+    return result;
+  }
+  std::stringstream text;
+  text << std::ifstream(plan_file).rdbuf();
+  fs::remove_all(dir);
+  std::optional<planner::Cost> stated;
+  result.plan = planner::parse_ipc_plan(text.str(), plan_file.string(), &stated);
+  const planner::ValidationResult v = planner::validate_plan(domain, problem, result.plan, stated);
+  if (!v.valid) {
+    throw std::runtime_error("external planner '" + command + "' returned an invalid plan: " +
+                             v.error);
+  }
+  result.status = planner::SearchStatus::Solved;
+  result.cost = v.cost;
+  result.optimal = false;  // unknown: the external planner does not tell
+  result.timings.search_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ScenePlan out;
+  const int n = static_cast<int>(state.objects.size());
+  std::vector<bool> wanted(static_cast<std::size_t>(n), options.goal.empty());
+  for (int o : options.goal) wanted[static_cast<std::size_t>(o)] = true;
+  for (int o = 0; o < n; ++o) {
+    if (!wanted[static_cast<std::size_t>(o)]) continue;
+    const predicates::GraspOption& grasp = state.grasps[static_cast<std::size_t>(o)];
+    if (!grasp.graspable) {
+      out.dropped.emplace_back(o, "ungraspable: " + grasp.reason);
+    } else {
+      out.goal.push_back(o);
+    }
+  }
+  const pddl::Domain domain = load_domain();
+  for (const std::vector<int>& group : independent_groups(state)) {
+    std::vector<int> goal;
+    for (int o : group) {
+      if (std::binary_search(out.goal.begin(), out.goal.end(), o)) goal.push_back(o);
+    }
+    if (goal.empty()) continue;
+    const pddl::Problem problem = make_problem(state, group, goal, options.reachability);
+    const planner::PlannerResult r = options.planner_command.empty()
+                                         ? planner::plan(domain, problem, options.planner)
+                                         : run_external_planner(options.planner_command, domain, problem);
+    ++out.groups_planned;
+    out.expanded += r.statistics.expanded;
+    if (r.status != planner::SearchStatus::Solved) {
+      out.status = r.status;
+      out.steps.clear();
+      out.cost = 0;
+      break;
+    }
+    out.optimal = out.optimal && r.optimal;
+    for (const planner::PlanStep& step : r.plan) out.steps.push_back(to_planned_step(step, state));
+    out.cost += r.cost;
+  }
+  out.planning_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace tabula::clearing

@@ -1,0 +1,55 @@
+// tabula::clearing — the cheapest push/grasp plan for a scene's symbolic state.
+//
+// Objects that cannot be grasped (too wide) are dropped from the goal and reported; they stay
+// obstacles and can be pushed. Independent groups of objects (sharing no fact) are planned as
+// separate problems and their plans concatenated (costs add, so the total stays optimal).
+// Planning is in-process (tabula's planner) or, with `planner_command`, an external planner
+// called with the IPC convention `COMMAND domain.pddl problem.pddl plan-file`; its plan is
+// checked with tabula's validator.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tabula/clearing/pddl_problem.hpp"
+#include "tabula/planner/planner.hpp"
+#include "tabula/predicates/predicates.hpp"
+
+namespace tabula::clearing {
+
+struct ScenePlanOptions {
+  /// Objects to remove (scene indices); empty: every graspable object.
+  std::vector<int> goal;
+  planner::PlannerOptions planner;
+  std::string planner_command;  ///< empty: the built-in planner
+  ReachabilityFacts reachability;
+};
+
+struct PlannedStep {
+  std::string action;  ///< "grasp" or "push"
+  int object = -1;
+  int direction = -1;  ///< push direction 0..3; -1 for a grasp
+  planner::Cost cost = 0;
+};
+
+struct ScenePlan {
+  planner::SearchStatus status = planner::SearchStatus::Solved;
+  std::vector<PlannedStep> steps;
+  planner::Cost cost = 0;
+  bool optimal = true;
+  std::vector<int> goal;                              ///< objects to remove, ascending
+  std::vector<std::pair<int, std::string>> dropped;   ///< (object, why) left out of the goal
+  int groups_planned = 0;
+  std::uint64_t expanded = 0;
+  double planning_ms = 0;
+};
+
+/// Throws std::runtime_error when the external planner fails or returns an invalid plan.
+ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options);
+
+/// The plan of one problem through an external IPC planner (for plan_scene and tests).
+planner::PlannerResult run_external_planner(const std::string& command, const pddl::Domain& domain,
+                                            const pddl::Problem& problem);
+
+}  // namespace tabula::clearing
