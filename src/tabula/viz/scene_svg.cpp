@@ -1,5 +1,6 @@
 #include "tabula/viz/scene_svg.hpp"
 
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -27,9 +28,9 @@ class Canvas {
     const Vec3 c = table.X_WT.translation();
     const Vec3 ax = table.X_WT.linear().col(0) * table.size.x() / 2;
     const Vec3 ay = table.X_WT.linear().col(1) * table.size.y() / 2;
-    for (const Vec3& corner : {c + ax + ay, c + ax - ay, c - ax - ay, c - ax + ay}) {
-      table_corners_.push_back(corner.head<2>());
-    }
+    const std::array<Vec3, 4> corners = {Vec3(c + ax + ay), Vec3(c + ax - ay), Vec3(c - ax - ay),
+                                         Vec3(c - ax + ay)};
+    for (const Vec3& corner : corners) table_corners_.push_back(corner.head<2>());
     min_ = max_ = table_corners_[0];
     for (const Vec2& p : table_corners_) {
       min_ = min_.cwiseMin(p);
