@@ -9,4 +9,10 @@ namespace tabula::cli {
 /// `tabula solve DOMAIN PROBLEM ...`: the built-in PDDL planner.
 void register_solve_command(CLI::App& app, int& exit_code);
 
+/// `tabula plan SCENE ...`: facts and the cheapest push/grasp plan of a scene.
+void register_plan_command(CLI::App& app, int& exit_code);
+
+/// `tabula generate ...`: random cluttered scenes.
+void register_generate_command(CLI::App& app, int& exit_code);
+
 }  // namespace tabula::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "tabula 0.1.0");
   int exit_code = tabula::cli::kSolved;
+  tabula::cli::register_plan_command(app, exit_code);
+  tabula::cli::register_generate_command(app, exit_code);
   tabula::cli::register_solve_command(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -188,6 +188,8 @@ void register_solve_command(CLI::App& app, int& exit_code) {
       "30 bad command line, 31 bad input, 32 unsupported construct, 33 cannot write, 34 invalid plan.");
   sub->add_option("domain", args->domain_file, "PDDL domain file")->required();
   sub->add_option("problem", args->problem_file, "PDDL problem file")->required();
+  sub->add_option("plan", args->plan_file,
+                  "plan file, as the third argument of the IPC convention (same as --plan-file)");
   sub->add_option("--search", args->search,
                   "astar (optimal with an admissible heuristic), wastar (weighted A*), gbfs (greedy)")
       ->check(CLI::IsMember({"astar", "gbfs", "wastar"}))

@@ -1,0 +1,306 @@
+// `tabula plan SCENE`: facts and the cheapest push/grasp plan of a known scene.
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "output.hpp"
+#include "tabula/clearing/pddl_problem.hpp"
+#include "tabula/clearing/scene_planner.hpp"
+#include "tabula/pddl/instantiate.hpp"
+#include "tabula/pddl/parser.hpp"
+#include "tabula/pddl/writer.hpp"
+#include "tabula/planner/heuristic.hpp"
+#include "tabula/planner/plan.hpp"
+#include "tabula/predicates/predicates.hpp"
+#include "tabula/scene/scene_io.hpp"
+#include "tabula/viz/scene_svg.hpp"
+
+namespace tabula::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using clearing::direction_name;
+using clearing::object_name;
+
+struct PlanArguments {
+  std::string scene_file;
+  bool json = false;
+  std::string pddl_out;
+  bool grounded = false;
+  std::string svg_file;
+  std::vector<std::string> goal_ids;
+  std::string planner_command;
+};
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+nlohmann::json vec(const geometry::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json names(const std::vector<int>& objects) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int o : objects) out.push_back(object_name(o));
+  return out;
+}
+
+/// Every fact of the full problem, in PDDL syntax.
+std::vector<std::string> fact_lines(const pddl::Problem& problem) {
+  std::vector<std::string> lines;
+  for (const pddl::Atom& a : problem.init) lines.push_back(pddl::write_atom(a));
+  return lines;
+}
+
+std::string step_text(const clearing::PlannedStep& s) {
+  return s.action == "grasp" ? "(grasp " + object_name(s.object) + ")"
+                             : "(push " + object_name(s.object) + " " + direction_name(s.direction) + ")";
+}
+
+std::string grounded_step_text(const clearing::PlannedStep& s) {
+  return s.action == "grasp" ? "(grasp-" + object_name(s.object) + ")"
+                             : "(push-" + object_name(s.object) + "-" + direction_name(s.direction) + ")";
+}
+
+void print_text(const scene::Scene& scene, const predicates::SymbolicState& state,
+                const clearing::ScenePlan& plan, const std::vector<std::string>& facts,
+                double load_ms, double predicates_ms, const std::string& file) {
+  std::ostream& out = std::cout;
+  out << std::fixed << std::setprecision(3);
+  out << "scene " << file << ": " << scene.objects.size() << " objects\n";
+  for (const std::string& note : scene.notes) out << "  note: " << note << "\n";
+  for (std::size_t o = 0; o < state.objects.size(); ++o) {
+    const int i = static_cast<int>(o);
+    const predicates::GraspOption& g = state.grasps[o];
+    out << "  " << object_name(i) << " = " << state.objects[o].id;
+    if (!g.graspable) out << "  (ungraspable: " << g.reason << ")";
+    out << "\n";
+    for (int d = 0; d < predicates::kPushDirections; ++d) {
+      const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
+      out << "      push " << direction_name(d) << ": ";
+      if (!p.offered) {
+        out << "not offered (" << p.reason << ")\n";
+        continue;
+      }
+      out << "length " << p.length << " m, d_min " << p.d_min << " m, cost " << p.cost;
+      if (!p.blockers.empty()) {
+        out << ", blocked by";
+        for (int b : p.blockers) out << " " << object_name(b);
+      }
+      out << "\n";
+    }
+  }
+  out << "facts (" << facts.size() << "):\n";
+  for (const std::string& f : facts) out << "  " << f << "\n";
+  for (const auto& [o, why] : plan.dropped) {
+    out << "dropped from the goal: " << object_name(o) << " (" << state.objects[static_cast<std::size_t>(o)].id
+        << "): " << why << "\n";
+  }
+  if (plan.status != planner::SearchStatus::Solved) {
+    out << "no plan: " << planner::to_string(plan.status) << "\n";
+  } else {
+    out << "plan: " << plan.steps.size() << " steps, cost " << plan.cost
+        << (plan.optimal ? " (optimal)" : " (not proven optimal)") << "\n";
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+      const clearing::PlannedStep& s = plan.steps[i];
+      out << "  " << std::setw(2) << i + 1 << ". " << std::left << std::setw(18) << step_text(s)
+          << std::right << " cost " << s.cost << "   " << state.objects[static_cast<std::size_t>(s.object)].id
+          << "\n";
+    }
+  }
+  out << std::setprecision(2) << "time: load " << load_ms << " ms, predicates " << predicates_ms
+      << " ms, planning " << plan.planning_ms << " ms (" << plan.groups_planned << " groups, "
+      << plan.expanded << " expanded)\n";
+}
+
+nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicState& state,
+                       const clearing::ScenePlan& plan, const std::vector<std::string>& facts,
+                       double load_ms, double predicates_ms, const std::string& file) {
+  nlohmann::json j;
+  j["format"] = "tabula-plan/1";
+  j["scene"] = file;
+  j["notes"] = scene.notes;
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t o = 0; o < state.objects.size(); ++o) {
+    const predicates::GraspOption& g = state.grasps[o];
+    nlohmann::json obj;
+    obj["name"] = object_name(static_cast<int>(o));
+    obj["id"] = state.objects[o].id;
+    obj["graspable"] = g.graspable;
+    if (!g.graspable) obj["ungraspable_reason"] = g.reason;
+    obj["grasp_width"] = g.width;
+    obj["grasp_blockers"] = names(g.blockers);
+    nlohmann::json pushes = nlohmann::json::array();
+    for (int d = 0; d < predicates::kPushDirections; ++d) {
+      const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
+      nlohmann::json push;
+      push["direction"] = direction_name(d);
+      push["vector"] = vec(p.direction_W);
+      push["offered"] = p.offered;
+      if (p.offered) {
+        push["length"] = p.length;
+        push["d_min"] = p.d_min;
+        push["cost"] = p.cost;
+        push["blockers"] = names(p.blockers);
+      } else {
+        push["reason"] = p.reason;
+      }
+      pushes.push_back(push);
+    }
+    obj["pushes"] = pushes;
+    objects.push_back(obj);
+  }
+  j["objects"] = objects;
+  j["facts"] = facts;
+  j["goal"] = names(plan.goal);
+  nlohmann::json dropped = nlohmann::json::array();
+  for (const auto& [o, why] : plan.dropped) {
+    dropped.push_back({{"name", object_name(o)}, {"id", state.objects[static_cast<std::size_t>(o)].id},
+                       {"reason", why}});
+  }
+  j["dropped"] = dropped;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const clearing::PlannedStep& s : plan.steps) {
+    nlohmann::json step = {{"action", s.action},
+                           {"object", object_name(s.object)},
+                           {"id", state.objects[static_cast<std::size_t>(s.object)].id},
+                           {"cost", s.cost},
+                           {"pddl", step_text(s)}};
+    if (s.direction >= 0) step["direction"] = direction_name(s.direction);
+    steps.push_back(step);
+  }
+  j["plan"] = {{"status", planner::to_string(plan.status)},
+               {"optimal", plan.optimal},
+               {"cost", plan.cost},
+               {"steps", steps}};
+  j["timings_ms"] = {{"load", load_ms}, {"predicates", predicates_ms}, {"planning", plan.planning_ms}};
+  return j;
+}
+
+int run_plan(const PlanArguments& args) {
+  auto t = std::chrono::steady_clock::now();
+  scene::Scene scene;
+  try {
+    scene = scene::read_scene_file(args.scene_file);
+  } catch (const scene::SceneError& e) {
+    std::cerr << "tabula plan: " << e.what() << "\n";
+    return kInputError;
+  }
+  const double load_ms = ms_since(t);
+
+  clearing::ScenePlanOptions options;
+  for (const std::string& id : args.goal_ids) {
+    const int o = scene::find_object(scene, id);
+    if (o < 0) {
+      std::cerr << "tabula plan: --goal: no object \"" << id << "\" in " << args.scene_file << "\n";
+      return kUsageError;
+    }
+    options.goal.push_back(o);
+  }
+  std::sort(options.goal.begin(), options.goal.end());
+  options.planner_command = args.planner_command;
+
+  t = std::chrono::steady_clock::now();
+  const predicates::SymbolicState state = predicates::compute_predicates(scene);
+  const double predicates_ms = ms_since(t);
+
+  clearing::ScenePlan plan;
+  pddl::Domain domain;
+  pddl::Problem full_problem;
+  try {
+    plan = clearing::plan_scene(state, options);
+    domain = clearing::load_domain();
+    std::vector<int> all(state.objects.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    full_problem = clearing::make_problem(state, all, plan.goal, options.reachability);
+  } catch (const std::exception& e) {
+    std::cerr << "tabula plan: " << e.what() << "\n";
+    return kInputError;
+  }
+  const std::vector<std::string> facts = fact_lines(full_problem);
+
+  try {
+    if (!args.pddl_out.empty()) {
+      fs::create_directories(args.pddl_out);
+      std::string domain_text, problem_text;
+      std::string plan_text;
+      if (args.grounded) {
+        const pddl::GroundedPddl g = pddl::ground_to_parameterless(domain, full_problem);
+        domain_text = pddl::write_domain(g.domain);
+        problem_text = pddl::write_problem(g.problem);
+        for (const clearing::PlannedStep& s : plan.steps) plan_text += grounded_step_text(s) + "\n";
+      } else {
+        domain_text = pddl::write_domain(domain);
+        problem_text = pddl::write_problem(full_problem);
+        for (const clearing::PlannedStep& s : plan.steps) plan_text += step_text(s) + "\n";
+      }
+      plan_text += "; cost = " + std::to_string(plan.cost) + " (general cost)\n";
+      write_file_atomically(fs::path(args.pddl_out) / "domain.pddl", domain_text);
+      write_file_atomically(fs::path(args.pddl_out) / "problem.pddl", problem_text);
+      if (plan.status == planner::SearchStatus::Solved) {
+        write_file_atomically(fs::path(args.pddl_out) / "sas_plan", plan_text);
+      }
+    }
+    if (!args.svg_file.empty()) {
+      write_file_atomically(args.svg_file, viz::scene_svg(scene, state, &plan));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "tabula plan: " << e.what() << "\n";
+    return kOutputError;
+  }
+
+  if (args.json) {
+    std::cout << to_json(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file).dump(2) << "\n";
+  } else {
+    print_text(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file);
+  }
+  switch (plan.status) {
+    case planner::SearchStatus::Solved:
+      return kSolved;
+    case planner::SearchStatus::Unsolvable:
+      return kUnsolvable;
+    case planner::SearchStatus::OutOfTime:
+      return kOutOfTime;
+    case planner::SearchStatus::OutOfMemory:
+      return kOutOfMemory;
+  }
+  return kSolved;
+}
+
+}  // namespace
+
+void register_plan_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PlanArguments>();
+  CLI::App* sub = app.add_subcommand(
+      "plan",
+      "Compute the facts of a scene (on, block_grasp, block_push, push lengths and costs) and\n"
+      "the cheapest plan of pushes and grasps that removes the objects. Text for people by\n"
+      "default, --json for machines. Exit codes: 0 plan found, 11 no plan, 30 bad command line,\n"
+      "31 bad scene file (the message names the field), 33 cannot write an output file.");
+  sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")->required();
+  sub->add_flag("--json", args->json,
+                "print objects (push directions, lengths, d_min, costs, blockers), facts, the plan "
+                "and timings as JSON (format tabula-plan/1)");
+  sub->add_option("--pddl-out", args->pddl_out,
+                  "write domain.pddl, problem.pddl and the plan (sas_plan) into this directory");
+  sub->add_flag("--grounded", args->grounded,
+                "with --pddl-out: write the parameter-less per-object form (grasp-o1, push-o1-dir2) "
+                "that Fast Downward's LM-cut accepts");
+  sub->add_option("--svg", args->svg_file,
+                  "draw the top view: footprints, pushes, block relations, the planned order");
+  sub->add_option("--goal", args->goal_ids,
+                  "remove only these objects (scene ids, comma-separated); the others may stay")
+      ->delimiter(',');
+  sub->add_option("--planner-cmd", args->planner_command,
+                  "plan with an external planner: CMD DOMAIN PROBLEM PLANFILE (IPC convention), "
+                  "e.g. \"tabula solve\"; its plan is validated");
+  sub->callback([args, &exit_code] { exit_code = run_plan(*args); });
+}
+
+}  // namespace tabula::cli
