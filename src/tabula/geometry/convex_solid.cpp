@@ -1,1 +1,752 @@
-// implemented by the geometry stage
+// Convex solids: a quickhull for their construction, FCL (GJK) for distances and an exact
+// separating-axis test for penetration depths. See convex_solid.hpp for the contract.
+//
+// Why the penetration depth is not FCL's: fcl::collide with the libccd solver computes contact
+// depths with MPR, which measures the overlap along the ray between the shapes' interior points,
+// not the least separating translation (a small box off-centre inside a big one gets the depth
+// towards the far side). For two convex polytopes the separating-axis theorem gives the exact
+// minimum: the least translation separating A and B is a facet normal of the Minkowski difference
+// A − B, and every facet normal of A − B is a face normal of A, of B, or the cross product of an
+// edge of A with an edge of B. Overlap along any other axis only overestimates, so the minimum
+// over these candidate axes is exact (tests/geometry/convex_solid_test.cpp checks it).
+#include "tabula/geometry/convex_solid.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/narrowphase/distance.h>
+
+#include "tabula/geometry/convex_solid_impl.hpp"
+#include "tabula/geometry/polygon_internal.hpp"
+
+namespace tabula::geometry {
+
+namespace {
+
+constexpr const char* kDegenerateHullMessage = "convex hull: points are coplanar or too few";
+
+/// Hull tolerance relative to the points' extent (bounding-box diagonal): points closer than
+/// this are merged, points this close to a face's plane are on it, faces whose vertices are this
+/// close to one plane are one polygon. 1 nm for a 1 m solid: far above rounding, far below
+/// anything physical.
+constexpr double kHullRelativeTolerance = 1e-9;
+/// Two unit directions are parallel (one separating axis) when the sine between them is below this.
+constexpr double kParallelSine = 1e-9;
+/// GJK stops when an iteration improves the distance by less than this (metres); libccd only
+/// (FCL's own GJK uses its default, about 2e-14).
+constexpr double kGjkDistanceTolerance = 1e-9;
+/// A GJK distance is accepted when its closest points lie on the solids and the gap between the
+/// solids' projections onto the line through them matches their distance, both to this (metres):
+/// then the true distance is known to this accuracy. Far below anything the predicates resolve
+/// (their contact tolerance is 2 mm), far above rounding on table-sized coordinates.
+constexpr double kDistanceCertificate = 1e-9;
+
+// ---- quickhull --------------------------------------------------------------------------------
+
+struct HullFace {
+  std::array<int, 3> v{};
+  Vec3 normal = Vec3::Zero();  ///< unit, outward
+  double offset = 0.0;         ///< normal · x for x on the plane
+  std::vector<int> outside;    ///< points above this face, not yet in the hull
+  int mark = 0;                ///< visibility mark of the current iteration
+  bool alive = true;
+
+  double height(const Vec3& p) const { return normal.dot(p) - offset; }
+};
+
+/// The result before it becomes a ConvexSolid: vertices (extreme points only, in input order),
+/// faces as convex polygons counter-clockwise seen from outside, and their unit normals.
+struct Polytope {
+  std::vector<Vec3> vertices;
+  std::vector<std::vector<int>> faces;
+  std::vector<Vec3> face_normals;
+};
+
+std::uint64_t edge_key(int from, int to) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
+         static_cast<std::uint32_t>(to);
+}
+
+class Quickhull {
+ public:
+  Quickhull(std::vector<Vec3> points, double tolerance)
+      : points_(std::move(points)), tolerance_(tolerance) {}
+
+  Polytope run() {
+    build_initial_simplex();
+    // Faces are appended as the hull grows and never revived, so one forward scan visits every
+    // face that ever gets outside points (new faces come after the face being processed).
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+      if (faces_[f].alive && !faces_[f].outside.empty()) add_farthest_point_of(static_cast<int>(f));
+    }
+    return merge_coplanar_faces();
+  }
+
+ private:
+  HullFace make_face(int a, int b, int c) const {
+    HullFace face;
+    face.v = {a, b, c};
+    const Vec3& pa = points_[static_cast<std::size_t>(a)];
+    face.normal = (points_[static_cast<std::size_t>(b)] - pa)
+                      .cross(points_[static_cast<std::size_t>(c)] - pa)
+                      .normalized();
+    face.offset = face.normal.dot(pa);
+    return face;
+  }
+
+  void add_face(HullFace face) {
+    const int id = static_cast<int>(faces_.size());
+    for (int e = 0; e < 3; ++e) {
+      const auto inserted = edge_face_.emplace(edge_key(face.v[e], face.v[(e + 1) % 3]), id);
+      if (!inserted.second) throw std::runtime_error("convex hull: numerical failure (edge reused)");
+    }
+    faces_.push_back(std::move(face));
+  }
+
+  int neighbour(int face, int e) const {
+    const HullFace& f = faces_[static_cast<std::size_t>(face)];
+    return edge_face_.at(edge_key(f.v[(e + 1) % 3], f.v[e]));
+  }
+
+  const Vec3& point(int i) const { return points_[static_cast<std::size_t>(i)]; }
+
+  void build_initial_simplex() {
+    const int n = static_cast<int>(points_.size());
+    if (n < 4) throw std::invalid_argument(kDegenerateHullMessage);
+    // The two farthest apart of the axis-extreme points.
+    std::array<int, 6> extremes{};
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int i = 0; i < n; ++i) {
+        if (point(i)[axis] < point(extremes[2 * axis])[axis]) extremes[2 * axis] = i;
+        if (point(i)[axis] > point(extremes[2 * axis + 1])[axis]) extremes[2 * axis + 1] = i;
+      }
+    }
+    int i0 = 0;
+    int i1 = 0;
+    double best = -1.0;
+    for (int a : extremes) {
+      for (int b : extremes) {
+        const double d = (point(a) - point(b)).squaredNorm();
+        if (d > best) {
+          best = d;
+          i0 = a;
+          i1 = b;
+        }
+      }
+    }
+    // The farthest from their line, then the farthest from the plane of the three.
+    const Vec3 direction = (point(i1) - point(i0)).normalized();
+    int i2 = -1;
+    best = tolerance_;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 offset = point(i) - point(i0);
+      const double d = (offset - direction * direction.dot(offset)).norm();
+      if (d > best) {
+        best = d;
+        i2 = i;
+      }
+    }
+    if (i2 < 0) throw std::invalid_argument(kDegenerateHullMessage);
+    const Vec3 normal = (point(i1) - point(i0)).cross(point(i2) - point(i0)).normalized();
+    int i3 = -1;
+    best = tolerance_;
+    for (int i = 0; i < n; ++i) {
+      const double d = std::abs(normal.dot(point(i) - point(i0)));
+      if (d > best) {
+        best = d;
+        i3 = i;
+      }
+    }
+    if (i3 < 0) throw std::invalid_argument(kDegenerateHullMessage);
+
+    const std::array<int, 4> simplex = {i0, i1, i2, i3};
+    const Vec3 inside = 0.25 * (point(i0) + point(i1) + point(i2) + point(i3));
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> v{};
+      int k = 0;
+      for (int j = 0; j < 4; ++j) {
+        if (j != skip) v[static_cast<std::size_t>(k++)] = simplex[static_cast<std::size_t>(j)];
+      }
+      HullFace face = make_face(v[0], v[1], v[2]);
+      if (face.height(inside) > 0.0) face = make_face(v[0], v[2], v[1]);
+      add_face(std::move(face));
+    }
+    std::vector<int> candidates;
+    for (int i = 0; i < n; ++i) {
+      if (std::find(simplex.begin(), simplex.end(), i) == simplex.end()) candidates.push_back(i);
+    }
+    assign_outside(candidates, 0);
+  }
+
+  /// Gives each candidate to the face from first_face on that it is highest above (if above
+  /// any by more than the tolerance; otherwise it is inside the hull and dropped).
+  void assign_outside(const std::vector<int>& candidates, std::size_t first_face) {
+    for (int i : candidates) {
+      int best_face = -1;
+      double best_height = tolerance_;
+      for (std::size_t f = first_face; f < faces_.size(); ++f) {
+        if (!faces_[f].alive) continue;
+        const double h = faces_[f].height(point(i));
+        if (h > best_height) {
+          best_height = h;
+          best_face = static_cast<int>(f);
+        }
+      }
+      if (best_face >= 0) faces_[static_cast<std::size_t>(best_face)].outside.push_back(i);
+    }
+  }
+
+  void add_farthest_point_of(int start) {
+    const int visible_mark = ++iteration_ * 2;
+    const int hidden_mark = visible_mark + 1;
+    int apex = -1;
+    double apex_height = -std::numeric_limits<double>::infinity();
+    for (int i : faces_[static_cast<std::size_t>(start)].outside) {
+      const double h = faces_[static_cast<std::size_t>(start)].height(point(i));
+      if (h > apex_height) {
+        apex_height = h;
+        apex = i;
+      }
+    }
+    // The faces the apex sees, as a connected region grown from the start face.
+    std::vector<int> visible;
+    std::vector<int> stack = {start};
+    faces_[static_cast<std::size_t>(start)].mark = visible_mark;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      visible.push_back(f);
+      for (int e = 0; e < 3; ++e) {
+        const int g = neighbour(f, e);
+        HullFace& face = faces_[static_cast<std::size_t>(g)];
+        if (face.mark == visible_mark || face.mark == hidden_mark) continue;
+        if (face.height(point(apex)) > tolerance_) {
+          face.mark = visible_mark;
+          stack.push_back(g);
+        } else {
+          face.mark = hidden_mark;
+        }
+      }
+    }
+    std::vector<std::pair<int, int>> horizon;
+    std::vector<int> orphans;
+    for (int f : visible) {
+      for (int e = 0; e < 3; ++e) {
+        if (faces_[static_cast<std::size_t>(neighbour(f, e))].mark != visible_mark) {
+          const HullFace& face = faces_[static_cast<std::size_t>(f)];
+          horizon.emplace_back(face.v[e], face.v[(e + 1) % 3]);
+        }
+      }
+    }
+    for (int f : visible) {
+      HullFace& face = faces_[static_cast<std::size_t>(f)];
+      face.alive = false;
+      for (int e = 0; e < 3; ++e) edge_face_.erase(edge_key(face.v[e], face.v[(e + 1) % 3]));
+      for (int i : face.outside) {
+        if (i != apex) orphans.push_back(i);
+      }
+      face.outside.clear();
+      face.outside.shrink_to_fit();
+    }
+    const std::size_t first_new = faces_.size();
+    for (const auto& [a, b] : horizon) add_face(make_face(a, b, apex));
+    std::sort(orphans.begin(), orphans.end());  // input order, whatever order faces died in
+    assign_outside(orphans, first_new);
+  }
+
+  /// Turns the triangles into polygons (maximal groups of coplanar neighbours), keeps only their
+  /// corners as vertices (points inside a face or an edge are not vertices).
+  Polytope merge_coplanar_faces() const {
+    std::vector<int> alive;
+    for (std::size_t f = 0; f < faces_.size(); ++f) {
+      if (faces_[f].alive) alive.push_back(static_cast<int>(f));
+    }
+    // Seeds by decreasing area: a large triangle's plane is the best defined one.
+    auto area = [&](int f) {
+      const HullFace& face = faces_[static_cast<std::size_t>(f)];
+      return (point(face.v[1]) - point(face.v[0])).cross(point(face.v[2]) - point(face.v[0])).norm();
+    };
+    std::vector<double> areas(faces_.size(), 0.0);
+    for (int f : alive) areas[static_cast<std::size_t>(f)] = area(f);
+    std::stable_sort(alive.begin(), alive.end(), [&](int f, int g) {
+      return areas[static_cast<std::size_t>(f)] > areas[static_cast<std::size_t>(g)];
+    });
+
+    std::vector<int> group_of(faces_.size(), -1);
+    std::vector<std::vector<int>> polygons;  // point indices
+    std::vector<Vec3> normals;
+    for (int seed : alive) {
+      if (group_of[static_cast<std::size_t>(seed)] >= 0) continue;
+      const int group = static_cast<int>(polygons.size());
+      const HullFace& plane = faces_[static_cast<std::size_t>(seed)];
+      std::vector<int> members = {seed};
+      group_of[static_cast<std::size_t>(seed)] = group;
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        for (int e = 0; e < 3; ++e) {
+          const int g = neighbour(members[k], e);
+          if (group_of[static_cast<std::size_t>(g)] >= 0) continue;
+          const HullFace& face = faces_[static_cast<std::size_t>(g)];
+          const bool coplanar = face.normal.dot(plane.normal) > 0.0 &&
+                                std::all_of(face.v.begin(), face.v.end(), [&](int i) {
+                                  return std::abs(plane.height(point(i))) <= tolerance_;
+                                });
+          if (coplanar) {
+            group_of[static_cast<std::size_t>(g)] = group;
+            members.push_back(g);
+          }
+        }
+      }
+      // The polygon: 2-D hull of the members' vertices in the plane's coordinates (u, w, normal).
+      std::vector<int> corners;
+      for (int f : members) {
+        for (int i : faces_[static_cast<std::size_t>(f)].v) corners.push_back(i);
+      }
+      std::sort(corners.begin(), corners.end());
+      corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+      const Vec3 u = (point(plane.v[1]) - point(plane.v[0])).normalized();
+      const Vec3 w = plane.normal.cross(u);
+      std::vector<Vec2> projected;
+      projected.reserve(corners.size());
+      for (int i : corners) projected.emplace_back(u.dot(point(i)), w.dot(point(i)));
+      const std::vector<int> ring = internal::convex_hull_2d_indices(projected, tolerance_);
+      if (ring.size() < 3) continue;  // a sliver: its area belongs to its neighbours' polygons
+      std::vector<int> polygon;
+      polygon.reserve(ring.size());
+      for (int r : ring) polygon.push_back(corners[static_cast<std::size_t>(r)]);
+      // Newell's normal of the polygon: exact for planar polygons, robust for nearly planar ones.
+      Vec3 normal = Vec3::Zero();
+      for (std::size_t k = 0; k < polygon.size(); ++k) {
+        normal += point(polygon[k]).cross(point(polygon[(k + 1) % polygon.size()]));
+      }
+      polygons.push_back(std::move(polygon));
+      normals.push_back(normal.normalized());
+    }
+
+    // Vertices: the polygons' corners, in input order.
+    std::vector<int> new_index(points_.size(), -1);
+    for (const auto& polygon : polygons) {
+      for (int i : polygon) new_index[static_cast<std::size_t>(i)] = 0;
+    }
+    Polytope result;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      if (new_index[i] < 0) continue;
+      new_index[i] = static_cast<int>(result.vertices.size());
+      result.vertices.push_back(points_[i]);
+    }
+    for (auto& polygon : polygons) {
+      for (int& i : polygon) i = new_index[static_cast<std::size_t>(i)];
+    }
+    result.faces = std::move(polygons);
+    result.face_normals = std::move(normals);
+    return result;
+  }
+
+  std::vector<Vec3> points_;
+  double tolerance_;
+  std::vector<HullFace> faces_;
+  std::unordered_map<std::uint64_t, int> edge_face_;  // directed edge → face; lookups only
+  int iteration_ = 0;
+};
+
+/// Adds direction (unit) to directions unless it is parallel or antiparallel to one of them.
+void add_axis(std::vector<Vec3>& directions, const Vec3& direction) {
+  for (const Vec3& d : directions) {
+    if (d.cross(direction).norm() < kParallelSine) return;
+  }
+  directions.push_back(direction);
+}
+
+void set_bounds(ConvexSolid::Impl& impl) {
+  impl.min_W = impl.vertices.front();
+  impl.max_W = impl.vertices.front();
+  for (const Vec3& p : impl.vertices) {
+    impl.min_W = impl.min_W.cwiseMin(p);
+    impl.max_W = impl.max_W.cwiseMax(p);
+  }
+}
+
+const ConvexSolid::Impl& checked(const ConvexSolid& solid, const char* what) {
+  if (solid.vertices().empty()) {
+    throw std::invalid_argument(std::string(what) + ": the solid is empty (default-constructed)");
+  }
+  return solid.impl();
+}
+
+/// Interval of the vertices' projections onto axis.
+std::pair<double, double> project(const std::vector<Vec3>& vertices, const Vec3& axis) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (const Vec3& p : vertices) {
+    const double d = axis.dot(p);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  return {lo, hi};
+}
+
+void check_positive(double value, const char* what) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string(what) + " must be a positive number, got " +
+                                std::to_string(value));
+  }
+}
+
+
+// ---- distance: certification of GJK answers and the exact fallback ---------------------------
+
+struct DistanceCounters {
+  std::atomic<long> fcl_indep{0};
+  std::atomic<long> fcl_libccd{0};
+  std::atomic<long> exact{0};
+};
+DistanceCounters& distance_counters() {
+  static DistanceCounters counters;
+  return counters;
+}
+
+bool contains(const ConvexSolid::Impl& solid, const Vec3& p) {
+  return std::all_of(solid.face_planes.begin(), solid.face_planes.end(), [&](const auto& plane) {
+    return plane.first.dot(p) - plane.second <= kDistanceCertificate;
+  });
+}
+
+/// FCL's GJK distance between the solids, if it can be certified (see kDistanceCertificate).
+std::optional<double> certified_fcl_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b,
+                                             fcl::GJKSolverType solver) {
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.gjk_solver_type = solver;
+  request.distance_tolerance = kGjkDistanceTolerance;
+  fcl::DistanceResultd result;
+  const fcl::Transform3d identity = fcl::Transform3d::Identity();
+  fcl::distance(&a.fcl_geometry(), identity, &b.fcl_geometry(), identity, request, result);
+  if (!(result.min_distance >= 0.0)) return std::nullopt;  // FCL reports a collision (-1)
+  const Vec3 p_a = result.nearest_points[0];
+  const Vec3 p_b = result.nearest_points[1];
+  if (!contains(a, p_a) || !contains(b, p_b)) return std::nullopt;
+  const double upper = (p_b - p_a).norm();  // distance ≤ |p_b − p_a|: points of the solids
+  if (upper <= kDistanceCertificate) return upper;
+  const Vec3 axis = (p_b - p_a) / upper;
+  const double lower = project(b.vertices, axis).first - project(a.vertices, axis).second;
+  if (upper - lower > kDistanceCertificate) return std::nullopt;  // not the closest points
+  return lower;  // distance ≥ the gap along any axis
+}
+
+/// Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a;
+  const Vec3 ac = c - a;
+  const Vec3 ap = p - a;
+  const double d1 = ab.dot(ap);
+  const double d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp);
+  const double d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp);
+  const double d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const double scale = 1.0 / (va + vb + vc);
+  return a + ab * (vb * scale) + ac * (vc * scale);
+}
+
+/// Distance between segments p1q1 and p2q2 (Ericson 5.1.9; segments of hull edges: not points).
+double segment_distance(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2) {
+  const Vec3 d1 = q1 - p1;
+  const Vec3 d2 = q2 - p2;
+  const Vec3 r = p1 - p2;
+  const double a = d1.squaredNorm();
+  const double e = d2.squaredNorm();
+  const double f = d2.dot(r);
+  const double c = d1.dot(r);
+  const double b = d1.dot(d2);
+  const double denominator = a * e - b * b;  // ≥ 0, 0 for parallel segments
+  double s = denominator > 0.0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+  double t = (b * s + f) / e;
+  if (t < 0.0) {
+    t = 0.0;
+    s = std::clamp(-c / a, 0.0, 1.0);
+  } else if (t > 1.0) {
+    t = 1.0;
+    s = std::clamp((b - c) / a, 0.0, 1.0);
+  }
+  return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
+}
+
+double vertex_triangle_distance(const ConvexSolid::Impl& points, const ConvexSolid::Impl& solid) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : solid.triangles) {
+    const Vec3& a = solid.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3& b = solid.vertices[static_cast<std::size_t>(t[1])];
+    const Vec3& c = solid.vertices[static_cast<std::size_t>(t[2])];
+    for (const Vec3& p : points.vertices) {
+      best = std::min(best, (p - closest_on_triangle(p, a, b, c)).norm());
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+namespace internal {
+
+DistanceStatistics distance_statistics() {
+  const DistanceCounters& counters = distance_counters();
+  return {counters.fcl_indep.load(), counters.fcl_libccd.load(), counters.exact.load()};
+}
+
+double exact_disjoint_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b) {
+  // The closest points of disjoint convex polytopes are a vertex and a face or two edges.
+  double best = std::min(vertex_triangle_distance(a, b), vertex_triangle_distance(b, a));
+  for (const auto& ea : a.edges) {
+    const Vec3& p1 = a.vertices[static_cast<std::size_t>(ea[0])];
+    const Vec3& q1 = a.vertices[static_cast<std::size_t>(ea[1])];
+    for (const auto& eb : b.edges) {
+      best = std::min(best, segment_distance(p1, q1, b.vertices[static_cast<std::size_t>(eb[0])],
+                                             b.vertices[static_cast<std::size_t>(eb[1])]));
+    }
+  }
+  return best;
+}
+
+}  // namespace internal
+
+// ---- ConvexSolid ------------------------------------------------------------------------------
+
+const fcl::CollisionGeometryd& ConvexSolid::Impl::fcl_geometry() const {
+  std::call_once(fcl->built, [this] {
+    auto points = std::make_shared<std::vector<fcl::Vector3d>>(vertices.begin(), vertices.end());
+    auto faces = std::make_shared<std::vector<int>>();
+    faces->reserve(4 * triangles.size());
+    for (const auto& t : triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+    auto convex = std::make_shared<fcl::Convexd>(points, static_cast<int>(triangles.size()), faces);
+    convex->computeLocalAABB();
+    fcl->geometry = std::move(convex);
+  });
+  return *fcl->geometry;
+}
+
+ConvexSolid::ConvexSolid() : impl_(std::make_unique<Impl>()) {}
+ConvexSolid::~ConvexSolid() = default;
+ConvexSolid::ConvexSolid(const ConvexSolid& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+ConvexSolid& ConvexSolid::operator=(const ConvexSolid& other) {
+  if (this != &other) *impl_ = *other.impl_;
+  return *this;
+}
+// Moved-from solids stay valid (empty): the source gets a fresh empty Impl.
+ConvexSolid::ConvexSolid(ConvexSolid&& other) noexcept : impl_(std::make_unique<Impl>()) {
+  impl_.swap(other.impl_);
+}
+ConvexSolid& ConvexSolid::operator=(ConvexSolid&& other) noexcept {
+  impl_.swap(other.impl_);
+  return *this;
+}
+
+ConvexSolid ConvexSolid::hull_of(const std::vector<Vec3>& points) {
+  if (points.size() < 4) throw std::invalid_argument(kDegenerateHullMessage);
+  Vec3 lo = points.front();
+  Vec3 hi = points.front();
+  for (const Vec3& p : points) {
+    if (!p.allFinite()) throw std::invalid_argument("convex hull: a point is not finite");
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double tolerance = kHullRelativeTolerance * (hi - lo).norm();
+  if (!(tolerance > 0.0)) throw std::invalid_argument(kDegenerateHullMessage);
+
+  // Merge near-duplicates (the first of a cluster stays), keeping input order.
+  std::vector<Vec3> distinct;
+  distinct.reserve(points.size());
+  const double tolerance_squared = tolerance * tolerance;
+  for (const Vec3& p : points) {
+    const bool duplicate = std::any_of(distinct.begin(), distinct.end(), [&](const Vec3& q) {
+      return (p - q).squaredNorm() <= tolerance_squared;
+    });
+    if (!duplicate) distinct.push_back(p);
+  }
+
+  Polytope polytope = Quickhull(std::move(distinct), tolerance).run();
+  ConvexSolid solid;
+  Impl& impl = *solid.impl_;
+  impl.vertices = std::move(polytope.vertices);
+  for (std::size_t f = 0; f < polytope.faces.size(); ++f) {
+    const std::vector<int>& polygon = polytope.faces[f];
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
+      impl.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+    }
+    const Vec3& normal = polytope.face_normals[f];
+    add_axis(impl.face_normals, normal);
+    double offset = -std::numeric_limits<double>::infinity();  // the outermost corner's
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      const int from = polygon[k];
+      const int to = polygon[(k + 1) % polygon.size()];
+      const Vec3& p = impl.vertices[static_cast<std::size_t>(from)];
+      offset = std::max(offset, normal.dot(p));
+      add_axis(impl.edge_directions, (impl.vertices[static_cast<std::size_t>(to)] - p).normalized());
+      impl.edges.push_back({std::min(from, to), std::max(from, to)});
+    }
+    impl.face_planes.emplace_back(normal, offset);
+  }
+  std::sort(impl.edges.begin(), impl.edges.end());
+  impl.edges.erase(std::unique(impl.edges.begin(), impl.edges.end()), impl.edges.end());
+  set_bounds(impl);
+  return solid;
+}
+
+const std::vector<Vec3>& ConvexSolid::vertices() const { return impl_->vertices; }
+const std::vector<std::array<int, 3>>& ConvexSolid::triangles() const { return impl_->triangles; }
+
+ConvexSolid ConvexSolid::translated(const Vec3& v_W) const {
+  checked(*this, "translated");
+  ConvexSolid moved;
+  Impl& impl = *moved.impl_;
+  impl.vertices = impl_->vertices;
+  for (Vec3& p : impl.vertices) p += v_W;
+  impl.triangles = impl_->triangles;
+  impl.face_normals = impl_->face_normals;
+  impl.edge_directions = impl_->edge_directions;
+  impl.edges = impl_->edges;
+  impl.face_planes = impl_->face_planes;
+  for (auto& [normal, offset] : impl.face_planes) offset += normal.dot(v_W);
+  impl.min_W = impl_->min_W + v_W;
+  impl.max_W = impl_->max_W + v_W;
+  return moved;  // with a fresh FCL cache: the vertices moved
+}
+
+ConvexSolid ConvexSolid::swept(const Vec3& v_W) const {
+  checked(*this, "swept");
+  if (v_W.isZero(0.0)) return *this;
+  std::vector<Vec3> points = impl_->vertices;
+  points.reserve(2 * points.size());
+  for (const Vec3& p : impl_->vertices) points.push_back(p + v_W);
+  return hull_of(points);
+}
+
+double ConvexSolid::min_z() const { return checked(*this, "min_z").min_W.z(); }
+double ConvexSolid::max_z() const { return checked(*this, "max_z").max_W.z(); }
+
+Vec3 ConvexSolid::centroid() const {
+  const Impl& impl = checked(*this, "centroid");
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& p : impl.vertices) sum += p;
+  return sum / static_cast<double>(impl.vertices.size());
+}
+
+// ---- shapes -----------------------------------------------------------------------------------
+
+ConvexSolid make_box(const Vec3& size, const Pose& X_WB) {
+  for (int axis = 0; axis < 3; ++axis) check_positive(size[axis], "box: size");
+  std::vector<Vec3> corners;
+  corners.reserve(8);
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 p_B(((i & 1) ? 0.5 : -0.5) * size.x(), ((i & 2) ? 0.5 : -0.5) * size.y(),
+                   ((i & 4) ? 0.5 : -0.5) * size.z());
+    corners.push_back(X_WB * p_B);
+  }
+  return ConvexSolid::hull_of(corners);
+}
+
+ConvexSolid make_cylinder(double radius, double height, const Pose& X_WC, int sides) {
+  check_positive(radius, "cylinder: radius");
+  check_positive(height, "cylinder: height");
+  constexpr int kMinSides = 3;
+  if (sides < kMinSides) {
+    throw std::invalid_argument("cylinder: sides must be at least 3, got " + std::to_string(sides));
+  }
+  std::vector<Vec3> points;
+  points.reserve(2 * static_cast<std::size_t>(sides));
+  for (double z : {-0.5 * height, 0.5 * height}) {
+    for (int i = 0; i < sides; ++i) {
+      const double angle = 2.0 * M_PI * i / sides;
+      points.push_back(X_WC * Vec3(radius * std::cos(angle), radius * std::sin(angle), z));
+    }
+  }
+  return ConvexSolid::hull_of(points);
+}
+
+ConvexSolid make_aabb(const Vec3& min_W, const Vec3& max_W) {
+  for (int axis = 0; axis < 3; ++axis) check_positive(max_W[axis] - min_W[axis], "aabb: max - min");
+  Pose X_WB = Pose::Identity();
+  X_WB.translation() = 0.5 * (min_W + max_W);
+  return make_box(max_W - min_W, X_WB);
+}
+
+// ---- queries ----------------------------------------------------------------------------------
+
+// FCL 0.7 distances between fcl::Convex are not always right: libccd's GJK is off by millimetres
+// for a cube turned 45° with its corner facing another cube's face (it stops early on the tie),
+// FCL's own GJK on a few random rotated pairs, and the latter reports touching solids as
+// colliding (−1). So an answer is only taken when certified (certified_fcl_distance), trying
+// FCL's GJK first (right on the symmetric cases the scenes are full of), then libccd's, then the
+// exact feature-pair distance. Overlap is decided by the exact separating-axis test.
+double distance(const ConvexSolid& a, const ConvexSolid& b) {
+  const ConvexSolid::Impl& ia = checked(a, "distance");
+  const ConvexSolid::Impl& ib = checked(b, "distance");
+  DistanceCounters& counters = distance_counters();
+  if (const auto d = certified_fcl_distance(ia, ib, fcl::GST_INDEP)) {
+    counters.fcl_indep.fetch_add(1, std::memory_order_relaxed);
+    return *d;
+  }
+  if (penetration_depth(a, b) > 0.0) return 0.0;
+  if (const auto d = certified_fcl_distance(ia, ib, fcl::GST_LIBCCD)) {
+    counters.fcl_libccd.fetch_add(1, std::memory_order_relaxed);
+    return *d;
+  }
+  counters.exact.fetch_add(1, std::memory_order_relaxed);
+  return internal::exact_disjoint_distance(ia, ib);
+}
+
+double penetration_depth(const ConvexSolid& a, const ConvexSolid& b) {
+  const ConvexSolid::Impl& ia = checked(a, "penetration_depth");
+  const ConvexSolid::Impl& ib = checked(b, "penetration_depth");
+  if ((ia.min_W.array() >= ib.max_W.array()).any() || (ib.min_W.array() >= ia.max_W.array()).any()) {
+    return 0.0;  // bounding boxes apart or touching
+  }
+  double depth = std::numeric_limits<double>::infinity();
+  // Overlap of the projections on axis; false when they are apart or touch (depth 0).
+  auto overlaps_along = [&](const Vec3& axis) {
+    const auto [a_lo, a_hi] = project(ia.vertices, axis);
+    const auto [b_lo, b_hi] = project(ib.vertices, axis);
+    const double overlap = std::min(a_hi - b_lo, b_hi - a_lo);
+    if (overlap <= 0.0) return false;
+    depth = std::min(depth, overlap);
+    return true;
+  };
+  for (const Vec3& n : ia.face_normals) {
+    if (!overlaps_along(n)) return 0.0;
+  }
+  for (const Vec3& n : ib.face_normals) {
+    if (!overlaps_along(n)) return 0.0;
+  }
+  for (const Vec3& ea : ia.edge_directions) {
+    for (const Vec3& eb : ib.edge_directions) {
+      const Vec3 axis = ea.cross(eb);
+      const double length = axis.norm();
+      if (length < kParallelSine) continue;  // parallel edges: covered by the face normals
+      if (!overlaps_along(axis / length)) return 0.0;
+    }
+  }
+  return depth;
+}
+
+}  // namespace tabula::geometry
