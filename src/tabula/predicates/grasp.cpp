@@ -1,1 +1,92 @@
-// implemented by the predicates stage
+#include "tabula/predicates/grasp.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "tabula/predicates/gripper.hpp"
+#include "tabula/predicates/internal/world.hpp"
+#include "tabula/predicates/object_model.hpp"
+
+namespace tabula::predicates {
+
+using geometry::Vec2;
+using geometry::Vec3;
+
+namespace {
+// Widths (metres) closer than this are equal when choosing the grasp orientation.
+constexpr double kWidthTieTolerance = 1e-9;
+}  // namespace
+
+double max_grasp_width(const scene::GripperParameters& gripper) {
+  return gripper.opening - 2 * gripper.width_margin;
+}
+
+double grasp_fingertip_depth(const ObjectModel& object, const scene::PlanningParameters& planning) {
+  return std::min(planning.grasp_depth, (object.top_z - object.bottom_z) / 2);
+}
+
+GraspOption grasp_of(const ObjectModel& object, const scene::GripperParameters& gripper,
+                     const scene::PlanningParameters& planning) {
+  struct Orientation {
+    Vec3 closing_axis_W;
+    double width;
+  };
+  auto orientation = [&object](const Vec3& axis_W) {
+    return Orientation{axis_W, extent_along(object.footprint, Vec2(axis_W.x(), axis_W.y()))};
+  };
+  std::array<Orientation, 2> orientations = {orientation(object.push_directions_W[0]),
+                                             orientation(object.push_directions_W[2])};
+  // Equal widths (squares, circles) up to rounding keep d1, so the choice cannot flip on noise.
+  if (orientations[1].width < orientations[0].width - kWidthTieTolerance) {
+    std::swap(orientations[0], orientations[1]);
+  }
+
+  const double fits = max_grasp_width(gripper);
+  const auto chosen = std::find_if(orientations.begin(), orientations.end(),
+                                   [fits](const Orientation& o) { return o.width <= fits; });
+  const Orientation& used = chosen != orientations.end() ? *chosen : orientations[0];
+
+  GraspOption grasp;
+  grasp.graspable = chosen != orientations.end();
+  grasp.width = used.width;
+  const Vec2 centroid = footprint_centroid(object.footprint);
+  const Vec3 p_WG(centroid.x(), centroid.y(),
+                  object.top_z - grasp_fingertip_depth(object, planning));
+  grasp.X_WG = pointing_down_pose(p_WG, used.closing_axis_W);
+  if (!grasp.graspable) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "wider than the gripper opening (%.3f m > %.3f m: the %.3f m opening less a "
+                  "%.3f m margin per finger)",
+                  used.width, fits, gripper.opening, gripper.width_margin);
+    grasp.reason = text;
+  }
+  return grasp;
+}
+
+namespace internal {
+
+std::vector<int> grasp_blockers(const World& world, int o) {
+  std::vector<int> blockers;
+  const GraspOption& grasp = world.grasps[o];
+  if (!grasp.graspable) return blockers;
+  const scene::PlanningParameters& planning = world.planning();
+  const GripperBody& gripper = world.grasp_grippers[o];
+  const double fingertip_z = grasp.X_WG.translation().z();
+  const std::vector<int>& supports = world.supports[o];
+  for (int b = 0; b < static_cast<int>(world.objects.size()); ++b) {
+    if (b == o) continue;
+    // The object o rests on is no blocker while the fingers stay above its top.
+    const bool is_support = std::binary_search(supports.begin(), supports.end(), b);
+    if (is_support && fingertip_z >= world.objects[b].top_z) continue;
+    if (blocks_gripper(world.body(b), gripper, planning.grasp_clearance,
+                       planning.contact_tolerance)) {
+      blockers.push_back(b);
+    }
+  }
+  return blockers;
+}
+
+}  // namespace internal
+}  // namespace tabula::predicates
