@@ -11,15 +11,16 @@ namespace tabula::pddl::detail {
 namespace {
 
 TEST(Lexer, TokenKindsAndLowerCase) {
-  const Node root = read_document("(Define ?X :Keyword 42 -3 1.50 = <= >= < > + - * / a_b-C9)", "f");
+  const Node root =
+      read_document("(Define ?X :Keyword 42 -3 1.50 = <= >= < > + - * / a_b-C9)", "f");
   ASSERT_TRUE(root.is_list);
   ASSERT_EQ(root.items.size(), 16u);
   const std::vector<std::pair<AtomKind, std::string>> expected = {
-      {AtomKind::Name, "define"},  {AtomKind::Variable, "?x"}, {AtomKind::Keyword, ":keyword"},
-      {AtomKind::Number, "42"},    {AtomKind::Number, "-3"},   {AtomKind::Number, "1.50"},
-      {AtomKind::Symbol, "="},     {AtomKind::Symbol, "<="},   {AtomKind::Symbol, ">="},
-      {AtomKind::Symbol, "<"},     {AtomKind::Symbol, ">"},    {AtomKind::Symbol, "+"},
-      {AtomKind::Symbol, "-"},     {AtomKind::Symbol, "*"},    {AtomKind::Symbol, "/"},
+      {AtomKind::Name, "define"}, {AtomKind::Variable, "?x"}, {AtomKind::Keyword, ":keyword"},
+      {AtomKind::Number, "42"},   {AtomKind::Number, "-3"},   {AtomKind::Number, "1.50"},
+      {AtomKind::Symbol, "="},    {AtomKind::Symbol, "<="},   {AtomKind::Symbol, ">="},
+      {AtomKind::Symbol, "<"},    {AtomKind::Symbol, ">"},    {AtomKind::Symbol, "+"},
+      {AtomKind::Symbol, "-"},    {AtomKind::Symbol, "*"},    {AtomKind::Symbol, "/"},
       {AtomKind::Name, "a_b-c9"}};
   for (std::size_t i = 0; i < expected.size(); ++i) {
     SCOPED_TRACE(i);

@@ -28,6 +28,7 @@ std::string domain_error(const std::string& text) {
 ///   8     :effect
 ///   9       EFF))
 std::string action_error(const std::string& pre, const std::string& eff = "(clear ?x)") {
+  // clang-format off
   return domain_error(
       "(define (domain d)\n"
       "  (:requirements :strips :action-costs)\n"
@@ -38,6 +39,7 @@ std::string action_error(const std::string& pre, const std::string& eff = "(clea
       "      " + pre + "\n"
       "    :effect\n"
       "      " + eff + "))\n");
+  // clang-format on
 }
 
 std::string effect_error(const std::string& eff) { return action_error("(clear ?x)", eff); }
@@ -71,6 +73,7 @@ std::string problem_error(const std::string& text) {
 ///   6   EXTRA)
 std::string problem_part_error(const std::string& init, const std::string& goal = "(clear a)",
                                const std::string& extra = "") {
+  // clang-format off
   return problem_error(
       "(define (problem p)\n"
       "  (:domain d)\n"
@@ -78,6 +81,7 @@ std::string problem_part_error(const std::string& init, const std::string& goal 
       "  (:init " + init + ")\n"
       "  (:goal " + goal + ")\n"
       "  " + extra + ")\n");
+  // clang-format on
 }
 
 // ---- lexical and structural errors ------------------------------------------------------------
@@ -100,16 +104,19 @@ TEST(ParserErrors, UnexpectedCloseAndTrailingText) {
 
 TEST(ParserErrors, EmptyText) {
   EXPECT_EQ(domain_error(""), "domain.pddl:1:1: expected a definition, got end of file");
-  EXPECT_EQ(domain_error("; nothing\n  "), "domain.pddl:2:3: expected a definition, got end of file");
+  EXPECT_EQ(domain_error("; nothing\n  "),
+            "domain.pddl:2:3: expected a definition, got end of file");
 }
 
 TEST(ParserErrors, StrayCharacters) {
   EXPECT_EQ(domain_error("(define (domain d)\n  (:predicates (p #x)))"),
             "domain.pddl:2:19: unexpected character '#'");
-  EXPECT_EQ(domain_error("(define (domain d) \"x\")"), "domain.pddl:1:20: unexpected character '\"'");
+  EXPECT_EQ(domain_error("(define (domain d) \"x\")"),
+            "domain.pddl:1:20: unexpected character '\"'");
   EXPECT_EQ(domain_error("(define (domain caf\xc3\xa9))"),
             "domain.pddl:1:20: unexpected character 0xc3");
-  EXPECT_EQ(domain_error(std::string("(define\0", 8)), "domain.pddl:1:8: unexpected character 0x00");
+  EXPECT_EQ(domain_error(std::string("(define\0", 8)),
+            "domain.pddl:1:8: unexpected character 0x00");
 }
 
 TEST(ParserErrors, MalformedTokens) {
@@ -157,7 +164,8 @@ TEST(ParserErrors, WrongArity) {
             "domain.pddl:9:30: function dist expects 2 arguments, got 1");
   EXPECT_EQ(action_error("(not (on ?x ?y) (clear ?x))"),
             "domain.pddl:7:7: not expects 1 argument, got 2");
-  EXPECT_EQ(action_error("(imply (clear ?x))"), "domain.pddl:7:7: imply expects 2 arguments, got 1");
+  EXPECT_EQ(action_error("(imply (clear ?x))"),
+            "domain.pddl:7:7: imply expects 2 arguments, got 1");
   EXPECT_EQ(action_error("(= ?x)"), "domain.pddl:7:7: = expects 2 arguments, got 1");
 }
 
@@ -286,8 +294,7 @@ TEST(ParserErrors, DurativeActions) {
             "domain.pddl:2:4: durative actions are not supported");
 }
 
-const std::string kNumeric =
-    "numeric fluents are not supported (only (increase (total-cost) ...))";
+const std::string kNumeric = "numeric fluents are not supported (only (increase (total-cost) ...))";
 
 TEST(ParserErrors, NumericComparisons) {
   EXPECT_EQ(action_error("(and (clear ?x) (< (dist ?x ?y) 3))"), "domain.pddl:7:23: " + kNumeric);
@@ -369,9 +376,11 @@ TEST(ParserErrors, WrongDomainName) {
 TEST(ParserErrors, MissingProblemSections) {
   EXPECT_EQ(problem_error("(define (problem p) (:goal (clear home)))"),
             "problem.pddl:1:1: missing (:domain NAME)");
-  EXPECT_EQ(problem_error("(define (problem p) (:domain d))"), "problem.pddl:1:1: missing (:goal ...)");
-  EXPECT_EQ(problem_error("(define (problem p) (:domain d) (:goal (clear home)) (:goal (clear home)))"),
-            "problem.pddl:1:54: duplicate :goal section");
+  EXPECT_EQ(problem_error("(define (problem p) (:domain d))"),
+            "problem.pddl:1:1: missing (:goal ...)");
+  EXPECT_EQ(
+      problem_error("(define (problem p) (:domain d) (:goal (clear home)) (:goal (clear home)))"),
+      "problem.pddl:1:54: duplicate :goal section");
   EXPECT_EQ(problem_error("(define (problem p) (:domain d) (:goal (clear home)) (:length 3))"),
             "problem.pddl:1:54: unknown problem section :length");
   EXPECT_EQ(problem_error("(define (problem p) (:domain d) (:goal))"),
@@ -379,24 +388,29 @@ TEST(ParserErrors, MissingProblemSections) {
 }
 
 TEST(ParserErrors, DuplicateObjects) {
-  EXPECT_EQ(problem_error("(define (problem p) (:domain d)\n  (:objects a b a - t) (:goal (clear a)))"),
-            "problem.pddl:2:17: duplicate object a");
-  EXPECT_EQ(problem_error("(define (problem p) (:domain d)\n  (:objects home - t) (:goal (clear home)))"),
-            "problem.pddl:2:13: duplicate object home");
+  EXPECT_EQ(
+      problem_error("(define (problem p) (:domain d)\n  (:objects a b a - t) (:goal (clear a)))"),
+      "problem.pddl:2:17: duplicate object a");
+  EXPECT_EQ(
+      problem_error("(define (problem p) (:domain d)\n  (:objects home - t) (:goal (clear home)))"),
+      "problem.pddl:2:13: duplicate object home");
 }
 
 TEST(ParserErrors, BadInit) {
   EXPECT_EQ(problem_part_error("(clear c)"), "problem.pddl:4:17: undeclared object c");
   EXPECT_EQ(problem_part_error("(clear ?x)"), "problem.pddl:4:17: unbound variable ?x");
-  EXPECT_EQ(problem_part_error("(on a)"), "problem.pddl:4:10: predicate on expects 2 arguments, got 1");
-  EXPECT_EQ(problem_part_error("(clear a) (blocked a)"), "problem.pddl:4:21: undeclared predicate blocked");
+  EXPECT_EQ(problem_part_error("(on a)"),
+            "problem.pddl:4:10: predicate on expects 2 arguments, got 1");
+  EXPECT_EQ(problem_part_error("(clear a) (blocked a)"),
+            "problem.pddl:4:21: undeclared predicate blocked");
   EXPECT_EQ(problem_part_error("(not (clear a))"),
             "problem.pddl:4:10: negative literals are not allowed in :init");
   EXPECT_EQ(problem_part_error("(= (dist a c) 1)"), "problem.pddl:4:21: undeclared object c");
   EXPECT_EQ(problem_part_error("(= (len a b) 1)"), "problem.pddl:4:14: undeclared function len");
   EXPECT_EQ(problem_part_error("(= (dist a b) 1) (= (dist a b) 2)"),
             "problem.pddl:4:27: duplicate value for (dist a b)");
-  EXPECT_EQ(problem_part_error("(= a b)"), "problem.pddl:4:10: expected (= (FUNCTION OBJECTS...) VALUE)");
+  EXPECT_EQ(problem_part_error("(= a b)"),
+            "problem.pddl:4:10: expected (= (FUNCTION OBJECTS...) VALUE)");
   EXPECT_EQ(problem_part_error("clear"), "problem.pddl:4:10: expected a ground atom, got 'clear'");
 }
 

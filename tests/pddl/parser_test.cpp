@@ -388,10 +388,10 @@ TEST(ParserConstructs, AllEffects) {
 }
 
 TEST(ParserConstructs, CostByFunctionOfParametersAndConstants) {
-  const Domain d = parse(
-      "(:action a :parameters (?x) :effect (increase (total-cost) (dist ?x home)))",
-      "(:constants home)" + kPredicates +
-          "(:functions (total-cost) - number (dist ?a ?b) - number)");
+  const Domain d =
+      parse("(:action a :parameters (?x) :effect (increase (total-cost) (dist ?x home)))",
+            "(:constants home)" + kPredicates +
+                "(:functions (total-cost) - number (dist ?a ?b) - number)");
   const Effect& e = d.actions[0].effect;
   ASSERT_EQ(e.kind, EK::IncreaseCost);
   EXPECT_EQ(e.cost.function.predicate, "dist");
@@ -402,15 +402,16 @@ TEST(ParserConstructs, CostByFunctionOfParametersAndConstants) {
 
 TEST(ParserConstructs, ZeroAndIntegralDecimalCosts) {
   const Domain d = parse(
-      "(:action a :effect (increase (total-cost) 0)) (:action b :effect (increase (total-cost) 5.00))",
+      "(:action a :effect (increase (total-cost) 0))"
+      "(:action b :effect (increase (total-cost) 5.00))",
       kPredicates + "(:functions (total-cost))");
   EXPECT_EQ(d.actions[0].effect.cost.value, 0);
   EXPECT_EQ(d.actions[1].effect.cost.value, 5);
 }
 
 TEST(ParserConstructs, QuantifiersMayShadowParameters) {
-  const Domain d = parse("(:action a :parameters (?x) :precondition (forall (?x) (p ?x)))",
-                         kPredicates);
+  const Domain d =
+      parse("(:action a :parameters (?x) :precondition (forall (?x) (p ?x)))", kPredicates);
   EXPECT_EQ(d.actions[0].precondition.kind, CK::Forall);
 }
 
@@ -444,8 +445,9 @@ TEST(ParserConstructs, CaseInsensitiveWithCommentsAndCrlf) {
 }
 
 TEST(ParserConstructs, HeaderSectionsInAnyOrder) {
-  const Domain d = parse("(:action a :parameters (?x - t) :effect (p ?x))"
-                         "(:predicates (p ?x - t)) (:types t) (:requirements :typing)");
+  const Domain d = parse(
+      "(:action a :parameters (?x - t) :effect (p ?x))"
+      "(:predicates (p ?x - t)) (:types t) (:requirements :typing)");
   EXPECT_EQ(d.types.size(), 1u);
   EXPECT_EQ(d.actions[0].parameters[0].type, "t");
 }

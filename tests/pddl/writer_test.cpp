@@ -92,7 +92,8 @@ TEST(WriterRoundTrip, EveryConstruct) {
       (:init (p o1) (q k1 o2) (= (f k1) 4) (r) (= (total-cost) 0))
       (:goal (and (forall (?x - t) (exists (?y) (q ?x ?y))) (not (r)) (imply (r) (p k3))))
       (:metric minimize (total-cost)))
-  )", domain);
+  )",
+      domain);
   round_trip(problem, again);
 }
 
@@ -163,7 +164,7 @@ TEST(WriterOutput, LongFormulasBreakOneChildPerLine) {
   for (int i = 0; i < 4; ++i) atoms += " (long-predicate-name ?x)";
   const Domain domain = parse_domain(
       "(define (domain d) (:predicates (long-predicate-name ?x))"
-      " (:action a :parameters (?x) :precondition (and" + atoms + ")"
+      " (:action a :parameters (?x) :precondition (and" + atoms + ")" +
       " :effect (forall (?y) (when (and" + atoms + ") (long-predicate-name ?y)))))");
   EXPECT_EQ(write_domain(domain),
             "(define (domain d)\n"
@@ -194,10 +195,10 @@ TEST(WriterOutput, LongInitIsOneAtomPerLine) {
     objects += " location" + std::to_string(i);
     init += " (visited-location location" + std::to_string(i) + ")";
   }
-  const Problem problem = parse_problem(
-      "(define (problem p) (:domain d) (:objects" + objects + ") (:init" + init +
-          ") (:goal (visited-location location0)))",
-      domain);
+  const Problem problem =
+      parse_problem("(define (problem p) (:domain d) (:objects" + objects + ") (:init" + init +
+                        ") (:goal (visited-location location0)))",
+                    domain);
   EXPECT_EQ(write_problem(problem),
             "(define (problem p)\n"
             "  (:domain d)\n"
@@ -252,14 +253,16 @@ TEST(WriterFormulas, EveryConditionKind) {
   EXPECT_EQ(write_condition(implication), "(imply (p ?x) (p ?x))");
   Condition exists;
   exists.kind = Condition::Kind::Exists;
-  exists.variables = {TypedName{"?x", "t", {}}, TypedName{"?y", "t", {}}, TypedName{"?z", "object", {}}};
+  exists.variables = {TypedName{"?x", "t", {}}, TypedName{"?y", "t", {}},
+                      TypedName{"?z", "object", {}}};
   exists.children = {p};
   EXPECT_EQ(write_condition(exists), "(exists (?x ?y - t ?z) (p ?x))");
   Condition forall;
   forall.kind = Condition::Kind::Forall;
   forall.variables = {TypedName{"?z", "object", {}}, TypedName{"?x", "t", {}}};
   forall.children = {exists};
-  EXPECT_EQ(write_condition(forall), "(forall (?z - object ?x - t) (exists (?x ?y - t ?z) (p ?x)))");
+  EXPECT_EQ(write_condition(forall),
+            "(forall (?z - object ?x - t) (exists (?x ?y - t ?z) (p ?x)))");
   Condition conjunction;
   conjunction.kind = Condition::Kind::And;
   conjunction.children = {p, forall};
@@ -311,8 +314,8 @@ TEST(WriterFormulas, DeepNestingStaysLinearInSize) {
   std::string pre;
   for (int i = 0; i < kDepth; ++i) pre += "(not ";
   pre += "(r)" + std::string(kDepth, ')');
-  const Domain domain = parse_domain("(define (domain d) (:predicates (r)) (:action a :precondition " +
-                                     pre + "))");
+  const Domain domain =
+      parse_domain("(define (domain d) (:predicates (r)) (:action a :precondition " + pre + "))");
   const std::string text = write_domain(domain);
   EXPECT_LT(text.size(), 100000u);
   round_trip(domain);
@@ -347,8 +350,9 @@ TEST(AstEqual, ProblemsAndCosts) {
   const Domain domain = read_domain_file(kData / "elevators-opt08-strips/domain.pddl");
   Domain other = domain;
   other.actions[0].effect.children[2].cost.function.predicate = "travel-fast";
-  EXPECT_EQ(first_difference(domain, other),
-            "actions[0].effect.children[2].cost.function.predicate: 'travel-slow' vs 'travel-fast'");
+  EXPECT_EQ(
+      first_difference(domain, other),
+      "actions[0].effect.children[2].cost.function.predicate: 'travel-slow' vs 'travel-fast'");
   const Problem problem = read_problem_file(kData / "elevators-opt08-strips/p01.pddl", domain);
   Problem changed = problem;
   changed.function_values[3].value = 1;

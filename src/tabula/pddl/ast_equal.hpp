@@ -85,10 +85,8 @@ inline std::string diff_effect(const Effect& a, const Effect& b) {
   if (a.kind != b.kind) return diff_kind(static_cast<int>(a.kind), static_cast<int>(b.kind));
   switch (a.kind) {
     case Effect::Kind::Add:
-    case Effect::Kind::Delete:
-      return in("atom", diff_atom(a.atom, b.atom));
-    case Effect::Kind::IncreaseCost:
-      return in("cost", diff_cost(a.cost, b.cost));
+    case Effect::Kind::Delete: return in("atom", diff_atom(a.atom, b.atom));
+    case Effect::Kind::IncreaseCost: return in("cost", diff_cost(a.cost, b.cost));
     case Effect::Kind::When: {
       std::string d = in("condition", diff_condition(a.condition, b.condition));
       return d.empty() ? in("children", diff_list(a.children, b.children, diff_effect)) : d;
@@ -151,8 +149,7 @@ inline std::string first_difference(const Problem& a, const Problem& b) {
   if (d.empty()) d = in("objects", diff_list(a.objects, b.objects, diff_typed_name));
   if (d.empty()) d = in("init", diff_list(a.init, b.init, diff_atom));
   if (d.empty()) {
-    d = in("function_values",
-           diff_list(a.function_values, b.function_values, diff_function_value));
+    d = in("function_values", diff_list(a.function_values, b.function_values, diff_function_value));
   }
   if (d.empty()) d = in("goal", diff_condition(a.goal, b.goal));
   if (d.empty()) {

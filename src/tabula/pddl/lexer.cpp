@@ -23,10 +23,16 @@ bool is_name_char(char c) { return is_letter(c) || is_digit(c) || c == '-' || c 
 /// arrangements are valid is decided once the whole word is read.
 bool is_word_char(char c) {
   switch (c) {
-    case '?': case ':': case '.': case '=': case '<': case '>': case '+': case '*': case '/':
-      return true;
-    default:
-      return is_name_char(c);
+    case '?':
+    case ':':
+    case '.':
+    case '=':
+    case '<':
+    case '>':
+    case '+':
+    case '*':
+    case '/': return true;
+    default: return is_name_char(c);
   }
 }
 
@@ -55,8 +61,8 @@ bool is_number(std::string_view word) {
 }
 
 bool is_symbol(std::string_view word) {
-  static constexpr std::array<std::string_view, 9> kSymbols = {"=", "<", ">", "<=", ">=",
-                                                               "+", "-", "*", "/"};
+  static constexpr std::array<std::string_view, 9> kSymbols = {
+      "=", "<", ">", "<=", ">=", "+", "-", "*", "/"};
   for (std::string_view s : kSymbols) {
     if (word == s) return true;
   }
@@ -89,7 +95,9 @@ class Reader {
       const int column = column_;
       if (have_document && open.empty()) fail(line, column, "unexpected text after the definition");
       if (c == '(') {
-        if (static_cast<int>(open.size()) >= kMaxNestingDepth) fail(line, column, "nesting too deep");
+        if (static_cast<int>(open.size()) >= kMaxNestingDepth) {
+          fail(line, column, "nesting too deep");
+        }
         advance();
         Node list;
         list.is_list = true;

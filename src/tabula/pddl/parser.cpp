@@ -34,11 +34,13 @@ const std::string kObjectType = "object";
 const std::string kNumberType = "number";
 const std::string kTotalCost = "total-cost";
 
-const std::string kNumericError = "numeric fluents are not supported (only (increase (total-cost) ...))";
+const std::string kNumericError =
+    "numeric fluents are not supported (only (increase (total-cost) ...))";
 const std::string kCostValueError = "action costs must be non-negative integers";
 const std::string kMetricError = "only the metric (minimize (total-cost)) is supported";
 
 /// Requirement flags tabula plans with.
+// clang-format off
 constexpr std::array<std::string_view, 11> kSupportedRequirements = {
     ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
     ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
@@ -48,6 +50,7 @@ constexpr std::array<std::string_view, 10> kDeclaredOnlyRequirements = {
     ":fluents", ":numeric-fluents", ":durative-actions", ":derived-predicates",
     ":timed-initial-literals", ":preferences", ":constraints", ":object-fluents",
     ":duration-inequalities", ":continuous-effects"};
+// clang-format on
 
 bool is_known_requirement(const std::string& flag) {
   for (std::string_view f : kSupportedRequirements) {
@@ -87,7 +90,9 @@ class Parser {
   explicit Parser(const std::string& file) : file_(file) {}
 
  protected:
-  SourceLocation loc(const Node& node) const { return SourceLocation{file_, node.line, node.column}; }
+  SourceLocation loc(const Node& node) const {
+    return SourceLocation{file_, node.line, node.column};
+  }
 
   [[noreturn]] void fail(const Node& node, const std::string& message) const {
     throw ParseError(loc(node), message);
@@ -127,7 +132,9 @@ class Parser {
     std::vector<std::string> flags;
     for (std::size_t i = 1; i < section.items.size(); ++i) {
       const Node& item = section.items[i];
-      if (!item.is_atom(AtomKind::Keyword)) fail(item, "expected a requirement flag, got " + describe(item));
+      if (!item.is_atom(AtomKind::Keyword)) {
+        fail(item, "expected a requirement flag, got " + describe(item));
+      }
       if (!is_known_requirement(item.text)) fail(item, "unknown requirement " + item.text);
       flags.push_back(item.text);
     }
@@ -167,7 +174,9 @@ class Parser {
         continue;
       }
       if (kind == NameKind::Variable) {
-        if (!item.is_atom(AtomKind::Variable)) fail(item, "expected a variable, got " + describe(item));
+        if (!item.is_atom(AtomKind::Variable)) {
+          fail(item, "expected a variable, got " + describe(item));
+        }
       } else {
         expect_name(item, kind == NameKind::Type ? "a type name" : "an object name");
       }
@@ -244,7 +253,9 @@ class Parser {
 
   std::vector<std::string> parse_terms(const Node& list, std::size_t begin) const {
     std::vector<std::string> args;
-    for (std::size_t i = begin; i < list.items.size(); ++i) args.push_back(parse_term(list.items[i]));
+    for (std::size_t i = begin; i < list.items.size(); ++i) {
+      args.push_back(parse_term(list.items[i]));
+    }
     return args;
   }
 
@@ -348,7 +359,8 @@ class Parser {
       condition.atom.loc = loc(node);
       return condition;
     }
-    if (head.is_symbol("<") || head.is_symbol(">") || head.is_symbol("<=") || head.is_symbol(">=")) {
+    if (head.is_symbol("<") || head.is_symbol(">") || head.is_symbol("<=") ||
+        head.is_symbol(">=")) {
       fail(node, kNumericError);
     }
     fail(head, "expected a condition, got " + describe(head));
@@ -376,7 +388,9 @@ class Parser {
       if (word == "not") {
         expect_arguments(node, 1);
         const Node& inner = node.items[1];
-        if (!inner.is_list || inner.items.empty()) fail(inner, "expected an atom, got " + describe(inner));
+        if (!inner.is_list || inner.items.empty()) {
+          fail(inner, "expected an atom, got " + describe(inner));
+        }
         if (inner.items[0].is_symbol("=")) fail(inner, "equality cannot be an effect");
         if (!inner.items[0].is_atom(AtomKind::Name) || is_effect_keyword(inner.items[0].text)) {
           fail(inner, "expected an atom after not");
@@ -431,7 +445,9 @@ class Parser {
     if (!target.is_list || target.items.size() != 1 || !target.items[0].is_name(kTotalCost)) {
       fail(node, kNumericError);
     }
-    if (symbols_->function_arity.count(kTotalCost) == 0) fail(target, "undeclared function total-cost");
+    if (symbols_->function_arity.count(kTotalCost) == 0) {
+      fail(target, "undeclared function total-cost");
+    }
     if (conditional) fail(node, "cost effects inside forall or when are not supported");
     if (context.has_cost) fail(node, "an action can increase total-cost only once");
     context.has_cost = true;
@@ -574,7 +590,8 @@ class DomainParser : public Parser {
   }
 
   void parse_constants(const Node& section) {
-    for (TypedEntry& entry : parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
+    for (TypedEntry& entry :
+         parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
       if (!symbols_storage_.objects.insert(entry.name.name).second) {
         throw ParseError(entry.name.loc, "duplicate constant " + entry.name.name);
       }
@@ -590,9 +607,10 @@ class DomainParser : public Parser {
       predicate.name = expect_name(item.items[0], "a predicate name");
       predicate.parameters = parse_variables(item.items, 1, symbols_storage_);
       predicate.loc = loc(item);
-      if (!symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size()).second) {
-        fail(item.items[0], "duplicate predicate " + predicate.name);
-      }
+      const bool is_new =
+          symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size())
+              .second;
+      if (!is_new) fail(item.items[0], "duplicate predicate " + predicate.name);
       domain_.predicates.push_back(std::move(predicate));
     }
   }
@@ -607,8 +625,9 @@ class DomainParser : public Parser {
         if (i + 1 >= items.size()) fail(item, "expected a type after '-'");
         const Node& type = items[++i];
         if (!type.is_name(kNumberType)) {
-          fail(type, type.is_atom(AtomKind::Name) || type.is_list ? "object fluents are not supported"
-                                                                  : "expected a type after '-'");
+          fail(type, type.is_atom(AtomKind::Name) || type.is_list
+                         ? "object fluents are not supported"
+                         : "expected a type after '-'");
         }
         continue;
       }
@@ -620,9 +639,9 @@ class DomainParser : public Parser {
       if (function.name == kTotalCost && !function.parameters.empty()) {
         fail(item, "total-cost takes no arguments");
       }
-      if (!symbols_storage_.function_arity.emplace(function.name, function.parameters.size()).second) {
-        fail(item.items[0], "duplicate function " + function.name);
-      }
+      const bool is_new =
+          symbols_storage_.function_arity.emplace(function.name, function.parameters.size()).second;
+      if (!is_new) fail(item.items[0], "duplicate function " + function.name);
       domain_.functions.push_back(std::move(function));
     }
   }
@@ -639,7 +658,10 @@ class DomainParser : public Parser {
     const Node* effect = nullptr;
     for (std::size_t i = 2; i < section.items.size(); i += 2) {
       const Node& key = section.items[i];
-      if (!key.is_atom(AtomKind::Keyword)) fail(key, "expected an action field (:parameters, :precondition, :effect), got " + describe(key));
+      if (!key.is_atom(AtomKind::Keyword)) {
+        fail(key, "expected an action field (:parameters, :precondition, :effect), got " +
+                      describe(key));
+      }
       const Node** slot = nullptr;
       if (key.text == ":parameters") {
         slot = &parameters;
@@ -702,7 +724,9 @@ class ProblemParser : public Parser {
       reject_unsupported_section(section, keyword);
       const int rank = section_rank(keyword);
       if (rank < 0) fail(section, "unknown problem section " + keyword);
-      if (!sections.emplace(rank, &section).second) fail(section, "duplicate " + keyword + " section");
+      if (!sections.emplace(rank, &section).second) {
+        fail(section, "duplicate " + keyword + " section");
+      }
     }
     if (sections.count(kDomain) == 0) fail(root, "missing (:domain NAME)");
     if (sections.count(kGoal) == 0) fail(root, "missing (:goal ...)");
@@ -737,12 +761,14 @@ class ProblemParser : public Parser {
     if (section.items.size() != 2) fail(section, "expected (:domain NAME)");
     problem_.domain_name = expect_name(section.items[1], "a domain name");
     if (problem_.domain_name != domain_.name) {
-      fail(section.items[1], "problem is for domain " + problem_.domain_name + ", not " + domain_.name);
+      fail(section.items[1],
+           "problem is for domain " + problem_.domain_name + ", not " + domain_.name);
     }
   }
 
   void parse_objects(const Node& section) {
-    for (TypedEntry& entry : parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
+    for (TypedEntry& entry :
+         parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
       if (!symbols_storage_.objects.insert(entry.name.name).second) {
         throw ParseError(entry.name.loc, "duplicate object " + entry.name.name);
       }
@@ -754,7 +780,9 @@ class ProblemParser : public Parser {
     std::set<std::pair<std::string, std::vector<std::string>>> valued;
     for (std::size_t i = 1; i < section.items.size(); ++i) {
       const Node& item = section.items[i];
-      if (!item.is_list || item.items.empty()) fail(item, "expected a ground atom, got " + describe(item));
+      if (!item.is_list || item.items.empty()) {
+        fail(item, "expected a ground atom, got " + describe(item));
+      }
       const Node& head = item.items[0];
       if (head.is_symbol("=")) {
         FunctionValue value = parse_function_value(item);
@@ -814,7 +842,9 @@ std::string read_file(const std::filesystem::path& path) {
   std::error_code error;
   const bool is_directory = std::filesystem::is_directory(path, error);
   std::ifstream in(path, std::ios::binary);
-  if (is_directory || !in) throw ParseError(SourceLocation{path.string(), 0, 0}, "cannot read file");
+  if (is_directory || !in) {
+    throw ParseError(SourceLocation{path.string(), 0, 0}, "cannot read file");
+  }
   std::ostringstream contents;
   contents << in.rdbuf();
   if (in.bad()) throw ParseError(SourceLocation{path.string(), 0, 0}, "cannot read file");

@@ -110,10 +110,8 @@ std::string signature(const std::string& name, const std::vector<TypedName>& par
 
 Doc condition_doc(const Condition& c) {
   switch (c.kind) {
-    case Condition::Kind::True:
-      return Doc::leaf("(and)");
-    case Condition::Kind::Atom:
-      return Doc::leaf(write_atom(c.atom));
+    case Condition::Kind::True: return Doc::leaf("(and)");
+    case Condition::Kind::Atom: return Doc::leaf(write_atom(c.atom));
     case Condition::Kind::Not:
     case Condition::Kind::And:
     case Condition::Kind::Or:
@@ -153,10 +151,8 @@ Doc effect_doc(const Effect& e) {
       for (const Effect& child : e.children) children.push_back(effect_doc(child));
       return Doc::list("and", std::move(children));
     }
-    case Effect::Kind::Add:
-      return Doc::leaf(write_atom(e.atom));
-    case Effect::Kind::Delete:
-      return Doc::leaf("(not " + write_atom(e.atom) + ")");
+    case Effect::Kind::Add: return Doc::leaf(write_atom(e.atom));
+    case Effect::Kind::Delete: return Doc::leaf("(not " + write_atom(e.atom) + ")");
     case Effect::Kind::Forall: {
       std::vector<Doc> children;
       for (const Effect& child : e.children) children.push_back(effect_doc(child));
@@ -168,8 +164,7 @@ Doc effect_doc(const Effect& e) {
       for (const Effect& child : e.children) children.push_back(effect_doc(child));
       return Doc::list("when", std::move(children));
     }
-    case Effect::Kind::IncreaseCost:
-      return Doc::leaf(cost_text(e.cost));
+    case Effect::Kind::IncreaseCost: return Doc::leaf(cost_text(e.cost));
   }
   return Doc::leaf("(and)");
 }
@@ -245,7 +240,9 @@ std::string write_domain(const Domain& domain) {
   if (!domain.constants.empty()) write_section(":constants", typed_groups(domain.constants), out);
   if (!domain.predicates.empty()) {
     std::vector<std::string> items;
-    for (const PredicateDecl& p : domain.predicates) items.push_back(signature(p.name, p.parameters));
+    for (const PredicateDecl& p : domain.predicates) {
+      items.push_back(signature(p.name, p.parameters));
+    }
     write_section(":predicates", items, out);
   }
   if (!domain.functions.empty()) {
