@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tabula/geometry/convex_solid.hpp"
+#include "tabula/geometry/convex_solid_impl.hpp"  // the exact fallback, as a reference
 
 namespace tabula::geometry {
 namespace {
@@ -98,6 +99,61 @@ TEST(Distance, MatchesTheClosestPointsOfRandomBoxesToAPointSizedBox) {
   }
 }
 
+TEST(Distance, ExactFallbackMatchesAnalyticCases) {
+  const ConvexSolid a = cube(Vec3(0, 0, 0));
+  auto exact = [&](const ConvexSolid& b) { return internal::exact_disjoint_distance(a.impl(), b.impl()); };
+  EXPECT_NEAR(exact(cube(Vec3(0.2, 0.05, -0.03))), 0.1, 1e-15);
+  EXPECT_NEAR(exact(cube(Vec3(0.2, 0.2, 0.2))), std::sqrt(3.0) * 0.1, 1e-15);
+  EXPECT_NEAR(exact(cube(Vec3(0.3, 0, 0), 0.1, Vec3(0, 0, M_PI / 4))), 0.25 - 0.05 * std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(exact(cube(Vec3(0.1, 0.1, 0))), 0.0, 1e-15);
+  // Crossed edges: a's top edge along x (rolled 45°), b's bottom edge along y (pitched 45°).
+  const ConvexSolid rolled = cube(Vec3(0, 0, 0), 0.1, Vec3(M_PI / 4, 0, 0));
+  const ConvexSolid pitched = cube(Vec3(0.01, 0.02, 0.1 * std::sqrt(2.0) + 0.004), 0.1, Vec3(0, M_PI / 4, 0));
+  EXPECT_NEAR(internal::exact_disjoint_distance(rolled.impl(), pitched.impl()), 0.004, 1e-15);
+  EXPECT_NEAR(distance(rolled, pitched), 0.004, 1e-9);
+}
+
+TEST(Distance, AgreesWithTheExactFeatureDistanceOnRandomPairs) {
+  // Boxes, cylinders and swept solids in random orientations, and upright ones in scene-like
+  // (axis-aligned, touching, stacked) placements: the certified answer is the exact one.
+  std::mt19937 random(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> size(0.02, 0.12);
+  std::uniform_real_distribution<double> offset(-0.15, 0.15);
+  auto random_solid = [&](const Vec3& centre, bool upright) {
+    const double yaw = unit(random) < 0.3 ? 0.0 : angle(random);
+    const Vec3 rpy = upright ? Vec3(0, 0, yaw) : Vec3(angle(random), angle(random), yaw);
+    const Pose X = at(centre, rpy);
+    const double kind = unit(random);
+    ConvexSolid solid = kind < 0.4 ? make_box(Vec3(size(random), size(random), size(random)), X)
+                                   : make_cylinder(0.5 * size(random), size(random), X, 8 + static_cast<int>(unit(random) * 30));
+    if (unit(random) < 0.3) solid = solid.swept(Vec3(offset(random), offset(random), upright ? 0.0 : offset(random)));
+    return solid;
+  };
+  int disjoint = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const bool upright = trial % 2 == 0;
+    const ConvexSolid a = random_solid(Vec3::Zero(), upright);
+    ConvexSolid b = random_solid(Vec3(offset(random), unit(random) < 0.3 ? 0.0 : offset(random), upright ? 0.0 : offset(random)), upright);
+    if (upright && unit(random) < 0.3) {  // put b against a along x: touching or 1 µm to 1 mm apart
+      const double gap = unit(random) < 0.5 ? 0.0 : std::pow(10.0, -6 + 3 * unit(random));
+      const double shift = a.impl().max_W.x() - b.impl().min_W.x() + gap;
+      b = b.translated(Vec3(shift, 0, 0));
+    }
+    const double depth = penetration_depth(a, b);
+    const double d = distance(a, b);
+    if (depth > 0.0) {
+      EXPECT_EQ(d, 0.0) << trial;
+      continue;
+    }
+    ++disjoint;
+    EXPECT_NEAR(d, internal::exact_disjoint_distance(a.impl(), b.impl()), 1e-9) << trial;
+    EXPECT_NEAR(distance(b, a), d, 1e-9) << trial;
+  }
+  EXPECT_GT(disjoint, 200);
+}
+
 // ---- penetration depth ------------------------------------------------------------------------
 
 TEST(PenetrationDepth, OverlappingBoxesOverlapAlongTheShallowAxis) {
@@ -138,6 +194,15 @@ TEST(PenetrationDepth, SmallBoxInsideABigOneIsTheDistanceToEscape) {
   EXPECT_NEAR(penetration_depth(big, cube(Vec3(-0.1, -0.13, 0.01), 0.02)), 0.03, kDepthTolerance);
   // Centred: the nearest faces are the z faces, 0.1 + 0.01 to go.
   EXPECT_NEAR(penetration_depth(big, cube(Vec3(0, 0, 0), 0.02)), 0.11, kDepthTolerance);
+}
+
+TEST(PenetrationDepth, NearlyTouchingOverlapsAreResolved) {
+  const ConvexSolid a = cube(Vec3(0, 0, 0));
+  for (double overlap : {1e-6, 1e-5, 1e-3}) {
+    EXPECT_NEAR(penetration_depth(a, cube(Vec3(0.1 - overlap, 0.01, 0.02))), overlap, kDepthTolerance);
+    EXPECT_NEAR(penetration_depth(a, cube(Vec3(0.1 - overlap, 0.1 - overlap, 0.03))), overlap, kDepthTolerance);
+    EXPECT_EQ(distance(a, cube(Vec3(0.1 - overlap, 0.01, 0.02))), 0.0);
+  }
 }
 
 TEST(PenetrationDepth, TouchingIsZero) {

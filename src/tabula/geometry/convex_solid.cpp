@@ -361,7 +361,7 @@ class Quickhull {
 /// Adds direction (unit) to directions unless it is parallel or antiparallel to one of them.
 void add_axis(std::vector<Vec3>& directions, const Vec3& direction) {
   for (const Vec3& d : directions) {
-    if (d.cross(direction).norm() < kParallelSine) return;
+    if (d.cross(direction).squaredNorm() < kParallelSine * kParallelSine) return;
   }
   directions.push_back(direction);
 }
@@ -536,10 +536,8 @@ double exact_disjoint_distance(const ConvexSolid::Impl& a, const ConvexSolid::Im
 const fcl::CollisionGeometryd& ConvexSolid::Impl::fcl_geometry() const {
   std::call_once(fcl->built, [this] {
     auto points = std::make_shared<std::vector<fcl::Vector3d>>(vertices.begin(), vertices.end());
-    auto faces = std::make_shared<std::vector<int>>();
-    faces->reserve(4 * triangles.size());
-    for (const auto& t : triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-    auto convex = std::make_shared<fcl::Convexd>(points, static_cast<int>(triangles.size()), faces);
+    auto faces = std::make_shared<const std::vector<int>>(polygons);
+    auto convex = std::make_shared<fcl::Convexd>(points, static_cast<int>(face_planes.size()), faces);
     convex->computeLocalAABB();
     fcl->geometry = std::move(convex);
   });
@@ -574,15 +572,32 @@ ConvexSolid ConvexSolid::hull_of(const std::vector<Vec3>& points) {
   const double tolerance = kHullRelativeTolerance * (hi - lo).norm();
   if (!(tolerance > 0.0)) throw std::invalid_argument(kDegenerateHullMessage);
 
-  // Merge near-duplicates (the first of a cluster stays), keeping input order.
+  // Merge near-duplicates (the first in input order stays), keeping input order. Sorted by x, a
+  // point's duplicates are within tolerance of it in x: a short scan back finds them.
+  std::vector<int> by_x(points.size());
+  std::iota(by_x.begin(), by_x.end(), 0);
+  std::sort(by_x.begin(), by_x.end(), [&](int i, int j) {
+    const double xi = points[static_cast<std::size_t>(i)].x();
+    const double xj = points[static_cast<std::size_t>(j)].x();
+    return xi < xj || (xi == xj && i < j);
+  });
+  std::vector<bool> duplicate(points.size(), false);
+  const double tolerance_squared = tolerance * tolerance;
+  for (std::size_t k = 0; k < by_x.size(); ++k) {
+    const Vec3& p = points[static_cast<std::size_t>(by_x[k])];
+    for (std::size_t j = k; j-- > 0;) {
+      const Vec3& q = points[static_cast<std::size_t>(by_x[j])];
+      if (p.x() - q.x() > tolerance) break;
+      if (duplicate[static_cast<std::size_t>(by_x[j])] || (p - q).squaredNorm() > tolerance_squared) continue;
+      // Of the two, the later in input order is the duplicate.
+      duplicate[static_cast<std::size_t>(std::max(by_x[j], by_x[k]))] = true;
+      break;
+    }
+  }
   std::vector<Vec3> distinct;
   distinct.reserve(points.size());
-  const double tolerance_squared = tolerance * tolerance;
-  for (const Vec3& p : points) {
-    const bool duplicate = std::any_of(distinct.begin(), distinct.end(), [&](const Vec3& q) {
-      return (p - q).squaredNorm() <= tolerance_squared;
-    });
-    if (!duplicate) distinct.push_back(p);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!duplicate[i]) distinct.push_back(points[i]);
   }
 
   Polytope polytope = Quickhull(std::move(distinct), tolerance).run();
@@ -602,13 +617,19 @@ ConvexSolid ConvexSolid::hull_of(const std::vector<Vec3>& points) {
       const int to = polygon[(k + 1) % polygon.size()];
       const Vec3& p = impl.vertices[static_cast<std::size_t>(from)];
       offset = std::max(offset, normal.dot(p));
-      add_axis(impl.edge_directions, (impl.vertices[static_cast<std::size_t>(to)] - p).normalized());
       impl.edges.push_back({std::min(from, to), std::max(from, to)});
     }
     impl.face_planes.emplace_back(normal, offset);
+    impl.polygons.push_back(static_cast<int>(polygon.size()));
+    impl.polygons.insert(impl.polygons.end(), polygon.begin(), polygon.end());
   }
   std::sort(impl.edges.begin(), impl.edges.end());
   impl.edges.erase(std::unique(impl.edges.begin(), impl.edges.end()), impl.edges.end());
+  for (const auto& [from, to] : impl.edges) {
+    add_axis(impl.edge_directions,
+             (impl.vertices[static_cast<std::size_t>(to)] - impl.vertices[static_cast<std::size_t>(from)])
+                 .normalized());
+  }
   set_bounds(impl);
   return solid;
 }
@@ -626,6 +647,7 @@ ConvexSolid ConvexSolid::translated(const Vec3& v_W) const {
   impl.face_normals = impl_->face_normals;
   impl.edge_directions = impl_->edge_directions;
   impl.edges = impl_->edges;
+  impl.polygons = impl_->polygons;
   impl.face_planes = impl_->face_planes;
   for (auto& [normal, offset] : impl.face_planes) offset += normal.dot(v_W);
   impl.min_W = impl_->min_W + v_W;

@@ -31,11 +31,14 @@ struct ConvexSolid::Impl {
   /// (vertex index pairs, each once): for containment tests and the exact distance fallback.
   std::vector<std::pair<Vec3, double>> face_planes;
   std::vector<std::array<int, 2>> edges;
+  /// The faces as polygons, flat as FCL wants them: [n, i1 … in, n, …], counter-clockwise.
+  std::vector<int> polygons;
   Vec3 min_W = Vec3::Zero();  ///< axis-aligned bounds of the vertices
   Vec3 max_W = Vec3::Zero();
   std::shared_ptr<FclGeometryCache> fcl = std::make_shared<FclGeometryCache>();
 
-  /// The fcl::Convexd of vertices and triangles (identity transform: vertices are in world).
+  /// The fcl::Convexd of the vertices and polygons (identity transform: vertices are in world).
+  /// Polygons rather than triangles: the same solid, and FCL builds it faster from fewer faces.
   const fcl::CollisionGeometryd& fcl_geometry() const;
 };
 
