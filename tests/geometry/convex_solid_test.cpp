@@ -277,6 +277,45 @@ TEST(Swept, CylinderKeepsTheSidesFacingThePush) {
   EXPECT_LT(volume(swept), (cap_area + 2 * 0.03 * length) * 0.05 + 1e-15);
 }
 
+TEST(Swept, EqualsTheHullOfBothEndsForRandomSolidsAndDirections) {
+  // swept() builds the Minkowski sum with the segment directly; hull_of is the definition.
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> coordinate(-0.2, 0.2);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Pose X = at(Vec3(0.8, 0.1, 0.8), trial % 3 == 0 ? Vec3(0, 0, angle(random))
+                                                          : Vec3(angle(random), angle(random), angle(random)));
+    const ConvexSolid solid = trial % 2 == 0 ? make_box(Vec3(0.05, 0.1, 0.03), X)
+                                             : make_cylinder(0.03, 0.06, X, 5 + trial % 20);
+    // Directions: horizontal, along a solid axis (parallel faces), general, and tiny.
+    Vec3 v(coordinate(random), coordinate(random), 0.0);
+    if (trial % 5 == 1) v = 0.2 * X.linear().col(trial % 3);
+    if (trial % 5 == 2) v.z() = coordinate(random);
+    if (trial % 5 == 3) v *= 1e-4;
+    const ConvexSolid swept = solid.swept(v);
+    std::vector<Vec3> both = solid.vertices();
+    for (const Vec3& p : solid.vertices()) both.push_back(p + v);
+    const ConvexSolid hull = ConvexSolid::hull_of(both);
+    expect_outward_and_convex(swept, 1e-12);
+    expect_closed_surface(swept);
+    EXPECT_NEAR(volume(swept), volume(hull), 1e-15) << trial;
+    ASSERT_EQ(swept.vertices().size(), hull.vertices().size()) << trial;
+    for (std::size_t i = 0; i < hull.vertices().size(); ++i) {
+      EXPECT_TRUE(swept.vertices()[i].isApprox(hull.vertices()[i], 1e-15)) << trial << " vertex " << i;
+    }
+  }
+}
+
+TEST(Swept, TwiceIsSweptByTheSum) {
+  const ConvexSolid box = make_aabb(Vec3(0, 0, 0), Vec3(0.1, 0.2, 0.3));
+  const ConvexSolid twice = box.swept(Vec3(0.5, 0, 0)).swept(Vec3(0, 0.4, 0));
+  // A box 0.6 × 0.6 × 0.3 minus two triangular prisms? No: sweeping along x then y gives the box
+  // [0, 0.6] × [0, 0.6] × [0, 0.3] exactly (Minkowski sum of a box and two axis segments).
+  EXPECT_EQ(twice.vertices().size(), 8u);
+  EXPECT_NEAR(volume(twice), 0.6 * 0.6 * 0.3, 1e-15);
+}
+
 TEST(ConvexSolid, CopiesAndMovesKeepTheGeometry) {
   const ConvexSolid box = make_aabb(Vec3(0, 0, 0), Vec3(1, 1, 1));
   ConvexSolid copy = box;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gmock/gmock.h>
@@ -21,6 +22,20 @@ TEST(ConvexHull2d, CounterClockwiseFromTheLowestXWithoutInteriorCollinearOrRepea
                                                  {0, 1}, {0, 0.5}, {1, 1}, {0, 0}, {1, 0.5 + 1e-14}});
   EXPECT_THAT(hull, ElementsAre(Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)));
   EXPECT_DOUBLE_EQ(polygon_area(hull), 1.0);
+}
+
+TEST(ConvexHull2d, KeepsCornersWhoseXDiffersFromTheirNeighboursByRoundingOnly) {
+  // The left edge's points sort by x against their y order (x differs by 1e-17): the corners
+  // (1e-17, 0) and (2e-17, 1) stay, the middle point (0, 0.3) goes.
+  const std::vector<Vec2> hull = convex_hull_2d({{0, 0.3}, {1e-17, 0}, {2e-17, 1}, {1, 0}, {1, 1}});
+  EXPECT_THAT(hull, ElementsAre(Vec2(1e-17, 0), Vec2(1, 0), Vec2(1, 1), Vec2(2e-17, 1)));
+}
+
+TEST(ConvexHull2d, DropsPointsWithinTheToleranceOfAnEdgeOnly) {
+  // The tolerance is 1e-10 of the extent: 1e-12 outside an edge is on it, 1e-6 is a corner.
+  EXPECT_EQ(convex_hull_2d({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, -1e-12}}).size(), 4u);
+  EXPECT_THAT(convex_hull_2d({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, -1e-6}}),
+              ElementsAre(Vec2(0, 0), Vec2(0.5, -1e-6), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)));
 }
 
 TEST(ConvexHull2d, DegenerateInputs) {

@@ -291,6 +291,36 @@ TEST(PenetrationDepth, TranslatingByTheDepthSeparatesExactly) {
   }
 }
 
+TEST(Penetrates, IsDepthAboveTheTolerance) {
+  const ConvexSolid a = cube(Vec3(0, 0, 0));
+  constexpr double kContactTolerance = 0.002;
+  EXPECT_FALSE(penetrates(a, cube(Vec3(0.1, 0, 0)), kContactTolerance));            // touching
+  EXPECT_FALSE(penetrates(a, cube(Vec3(0.099, 0, 0)), kContactTolerance));          // 1 mm in
+  EXPECT_FALSE(penetrates(a, cube(Vec3(0.0981, 0, 0)), kContactTolerance));         // 1.9 mm in
+  EXPECT_TRUE(penetrates(a, cube(Vec3(0.0979, 0, 0)), kContactTolerance));          // 2.1 mm
+  EXPECT_TRUE(penetrates(a, cube(Vec3(0, 0, 0), 0.01), kContactTolerance));         // inside
+  EXPECT_FALSE(penetrates(a, cube(Vec3(0.3, 0, 0)), kContactTolerance));            // apart
+  EXPECT_TRUE(penetrates(a, cube(Vec3(0.1, 0, 0)), -1.0));  // a negative tolerance: depth > 0
+  // Rotated: a turned cube's corner 1.5 mm and 2.5 mm into a's face.
+  for (double depth : {0.0015, 0.0025}) {
+    const ConvexSolid b = cube(Vec3(0.05 + 0.05 * std::sqrt(2.0) - depth, 0, 0), 0.1, Vec3(0, 0, M_PI / 4));
+    EXPECT_EQ(penetrates(a, b, kContactTolerance), depth > kContactTolerance) << depth;
+    EXPECT_EQ(penetrates(a, b, kContactTolerance), penetration_depth(a, b) > kContactTolerance);
+  }
+}
+
+TEST(PenetrationDepth, PrismsOfManySidesInsideAndAcross) {
+  // Upright 32-gon prisms (their 300 edge-pair axes repeat face normals) side by side with
+  // vertices facing, 0.004 deep along x: along the side faces' normals, π/32 off x, they
+  // overlap by 0.004·cos(π/32) only.
+  const ConvexSolid a = make_cylinder(0.03, 0.05, at(Vec3(0, 0, 0)));
+  EXPECT_NEAR(penetration_depth(a, make_cylinder(0.03, 0.05, at(Vec3(0.056, 0, 0)))),
+              0.004 * std::cos(M_PI / kCylinderSides), kDepthTolerance);
+  // A thin rod through the axis of a: it leaves through the cap nearest to its end.
+  const ConvexSolid rod = make_box(Vec3(0.004, 0.004, 0.03), at(Vec3(0, 0, 0.01)));
+  EXPECT_NEAR(penetration_depth(a, rod), 0.025 - (0.01 - 0.015), kDepthTolerance);
+}
+
 // ---- swept volumes ----------------------------------------------------------------------------
 
 TEST(SweptQuery, BoxPushedPastANeighbourAtOneMillimetreDoesNotPenetrate) {

@@ -366,13 +366,66 @@ void add_axis(std::vector<Vec3>& directions, const Vec3& direction) {
   directions.push_back(direction);
 }
 
+/// Sets what follows from the vertices: bounds and the coordinate columns.
 void set_bounds(ConvexSolid::Impl& impl) {
+  impl.coordinates.resize(static_cast<Eigen::Index>(impl.vertices.size()), 3);
+  for (std::size_t i = 0; i < impl.vertices.size(); ++i) {
+    impl.coordinates.row(static_cast<Eigen::Index>(i)) = impl.vertices[i].transpose().array();
+  }
   impl.min_W = impl.vertices.front();
   impl.max_W = impl.vertices.front();
   for (const Vec3& p : impl.vertices) {
     impl.min_W = impl.min_W.cwiseMin(p);
     impl.max_W = impl.max_W.cwiseMax(p);
   }
+}
+
+
+/// Fills a solid from a polytope: only the polygons' corners become vertices (in point order);
+/// triangles fan out from each polygon's first corner.
+void fill_from_polytope(ConvexSolid::Impl& impl, Polytope polytope) {
+  std::vector<int> new_index(polytope.vertices.size(), -1);
+  for (const auto& polygon : polytope.faces) {
+    for (int i : polygon) new_index[static_cast<std::size_t>(i)] = 0;
+  }
+  int used = 0;
+  for (std::size_t i = 0; i < polytope.vertices.size(); ++i) {
+    if (new_index[i] < 0) continue;
+    new_index[i] = used;
+    polytope.vertices[static_cast<std::size_t>(used++)] = polytope.vertices[i];
+  }
+  polytope.vertices.resize(static_cast<std::size_t>(used));
+  for (auto& polygon : polytope.faces) {
+    for (int& i : polygon) i = new_index[static_cast<std::size_t>(i)];
+  }
+  impl.vertices = std::move(polytope.vertices);
+  for (std::size_t f = 0; f < polytope.faces.size(); ++f) {
+    const std::vector<int>& polygon = polytope.faces[f];
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
+      impl.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+    }
+    const Vec3& normal = polytope.face_normals[f];
+    add_axis(impl.face_normals, normal);
+    double offset = -std::numeric_limits<double>::infinity();  // the outermost corner's
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      const int from = polygon[k];
+      const int to = polygon[(k + 1) % polygon.size()];
+      const Vec3& p = impl.vertices[static_cast<std::size_t>(from)];
+      offset = std::max(offset, normal.dot(p));
+      impl.edges.push_back({std::min(from, to), std::max(from, to)});
+    }
+    impl.face_planes.emplace_back(normal, offset);
+    impl.polygons.push_back(static_cast<int>(polygon.size()));
+    impl.polygons.insert(impl.polygons.end(), polygon.begin(), polygon.end());
+  }
+  std::sort(impl.edges.begin(), impl.edges.end());
+  impl.edges.erase(std::unique(impl.edges.begin(), impl.edges.end()), impl.edges.end());
+  for (const auto& [from, to] : impl.edges) {
+    add_axis(impl.edge_directions,
+             (impl.vertices[static_cast<std::size_t>(to)] - impl.vertices[static_cast<std::size_t>(from)])
+                 .normalized());
+  }
+  set_bounds(impl);
 }
 
 const ConvexSolid::Impl& checked(const ConvexSolid& solid, const char* what) {
@@ -382,16 +435,15 @@ const ConvexSolid::Impl& checked(const ConvexSolid& solid, const char* what) {
   return solid.impl();
 }
 
-/// Interval of the vertices' projections onto axis.
-std::pair<double, double> project(const std::vector<Vec3>& vertices, const Vec3& axis) {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  for (const Vec3& p : vertices) {
-    const double d = axis.dot(p);
-    lo = std::min(lo, d);
-    hi = std::max(hi, d);
-  }
-  return {lo, hi};
+/// Interval of the solid's vertices' projections onto axis.
+std::pair<double, double> project(const ConvexSolid::Impl& solid, const Vec3& axis) {
+  thread_local Eigen::ArrayXd scratch;  // no allocation per query
+  const Eigen::Index n = solid.coordinates.rows();
+  if (scratch.size() < n) scratch.resize(n);
+  auto projections = scratch.head(n);
+  projections = axis.x() * solid.coordinates.col(0) + axis.y() * solid.coordinates.col(1) +
+                axis.z() * solid.coordinates.col(2);
+  return {projections.minCoeff(), projections.maxCoeff()};
 }
 
 void check_positive(double value, const char* what) {
@@ -437,7 +489,7 @@ std::optional<double> certified_fcl_distance(const ConvexSolid::Impl& a, const C
   const double upper = (p_b - p_a).norm();  // distance ≤ |p_b − p_a|: points of the solids
   if (upper <= kDistanceCertificate) return upper;
   const Vec3 axis = (p_b - p_a) / upper;
-  const double lower = project(b.vertices, axis).first - project(a.vertices, axis).second;
+  const double lower = project(b, axis).first - project(a, axis).second;
   if (upper - lower > kDistanceCertificate) return std::nullopt;  // not the closest points
   return lower;  // distance ≥ the gap along any axis
 }
@@ -504,6 +556,182 @@ double vertex_triangle_distance(const ConvexSolid::Impl& points, const ConvexSol
     }
   }
   return best;
+}
+
+/// The polytope swept by translating solid by v (its Minkowski sum with the segment [0, v]),
+/// built directly from the solid's faces: faces facing away from v stay at the start, faces
+/// facing v move to the end, faces parallel to v (within tolerance) stretch to the hull of their
+/// start and end corners, and each edge between a face facing v and one facing away (the
+/// silhouette) sweeps a parallelogram. Vertices: the start points, then the end points (the
+/// order of hull_of(vertices ∪ vertices + v)). Empty if the faces do not pair up their edges
+/// (then the caller takes the general hull).
+std::optional<Polytope> sweep_polytope(const ConvexSolid::Impl& solid, const Vec3& v, double tolerance) {
+  const int n = static_cast<int>(solid.vertices.size());
+  Polytope result;
+  result.vertices.reserve(2 * solid.vertices.size());
+  result.vertices = solid.vertices;
+  for (const Vec3& p : solid.vertices) result.vertices.push_back(p + v);
+
+  // Faces as index ranges into the flat polygon list, and each directed edge's face.
+  std::vector<std::pair<std::size_t, int>> face_range;  // (first corner, corner count)
+  for (std::size_t k = 0; k < solid.polygons.size(); k += static_cast<std::size_t>(solid.polygons[k]) + 1) {
+    face_range.emplace_back(k + 1, solid.polygons[k]);
+  }
+  std::vector<std::pair<std::uint64_t, int>> edge_face;
+  for (std::size_t f = 0; f < face_range.size(); ++f) {
+    const auto [first, count] = face_range[f];
+    for (int k = 0; k < count; ++k) {
+      const int from = solid.polygons[first + static_cast<std::size_t>(k)];
+      const int to = solid.polygons[first + static_cast<std::size_t>((k + 1) % count)];
+      edge_face.emplace_back(edge_key(from, to), static_cast<int>(f));
+    }
+  }
+  std::sort(edge_face.begin(), edge_face.end());
+
+  enum class Facing { kAway, kParallel, kToward };
+  std::vector<Facing> facing(face_range.size());
+  for (std::size_t f = 0; f < face_range.size(); ++f) {
+    const double s = solid.face_planes[f].first.dot(v);
+    facing[f] = s < -tolerance ? Facing::kAway : (s > tolerance ? Facing::kToward : Facing::kParallel);
+  }
+  for (std::size_t f = 0; f < face_range.size(); ++f) {
+    const auto [first, count] = face_range[f];
+    const Vec3& normal = solid.face_planes[f].first;
+    std::vector<int> polygon(solid.polygons.begin() + static_cast<std::ptrdiff_t>(first),
+                             solid.polygons.begin() + static_cast<std::ptrdiff_t>(first) + count);
+    if (facing[f] == Facing::kToward) {
+      for (int& i : polygon) i += n;
+    } else if (facing[f] == Facing::kParallel) {
+      // The hull of the start and end corners in the face's plane (u, w, normal).
+      const Vec3 u = (solid.vertices[static_cast<std::size_t>(polygon[1])] -
+                      solid.vertices[static_cast<std::size_t>(polygon[0])])
+                         .normalized();
+      const Vec3 w = normal.cross(u);
+      std::vector<int> corners = polygon;
+      for (int i : polygon) corners.push_back(i + n);
+      std::vector<Vec2> projected;
+      projected.reserve(corners.size());
+      for (int i : corners) {
+        const Vec3& p = result.vertices[static_cast<std::size_t>(i)];
+        projected.emplace_back(u.dot(p), w.dot(p));
+      }
+      polygon.clear();
+      for (int r : internal::convex_hull_2d_indices(projected, tolerance)) {
+        polygon.push_back(corners[static_cast<std::size_t>(r)]);
+      }
+      if (polygon.size() < 3) return std::nullopt;
+    }
+    result.faces.push_back(std::move(polygon));
+    result.face_normals.push_back(normal);
+    if (facing[f] != Facing::kToward) continue;
+    // Silhouette edges of this face: their other face looks away from v.
+    for (int k = 0; k < count; ++k) {
+      const int a = solid.polygons[first + static_cast<std::size_t>(k)];
+      const int b = solid.polygons[first + static_cast<std::size_t>((k + 1) % count)];
+      const auto twin = std::lower_bound(edge_face.begin(), edge_face.end(),
+                                         std::make_pair(edge_key(b, a), std::numeric_limits<int>::min()));
+      if (twin == edge_face.end() || twin->first != edge_key(b, a)) return std::nullopt;
+      if (facing[static_cast<std::size_t>(twin->second)] != Facing::kAway) continue;
+      // Counter-clockwise from outside: a → b is shared with the face left at the start (which
+      // has b → a), b + v → a + v with this face moved to the end (which has a + v → b + v).
+      result.faces.push_back({a, b, b + n, a + n});
+      const Vec3& pa = solid.vertices[static_cast<std::size_t>(a)];
+      const Vec3& pb = solid.vertices[static_cast<std::size_t>(b)];
+      result.face_normals.push_back((pb - pa).cross(v).normalized());
+    }
+  }
+  return result;
+}
+
+/// Candidate separating axes without repeats, for one query at a time: a direction and its
+/// opposite are one axis, and so are directions within kAxisQuantum of each other in every
+/// component (skipping such a near-twin changes an overlap by at most kAxisQuantum times the
+/// solids' size: nanometres). Two upright prisms, for instance, have 300 edge-pair axes, all
+/// of them repeats of their face normals.
+class AxisSet {
+ public:
+  void reset(std::size_t expected) {
+    std::size_t size = kMinimumSize;
+    while (size < 2 * expected) size *= 2;
+    if (keys_.size() < size) {
+      keys_.resize(size);
+      stamps_.assign(size, 0);
+      stamp_ = 0;
+    }
+    mask_ = size - 1;
+    if (++stamp_ == 0) {  // wrapped: forget every old stamp
+      std::fill(stamps_.begin(), stamps_.end(), 0);
+      stamp_ = 1;
+    }
+  }
+
+  /// True if unit_axis is not (nearly) one of the axes inserted since reset().
+  bool insert(const Vec3& unit_axis) {
+    // The sign is fixed by the largest component (at least 1/√3 in size, never near 0).
+    Eigen::Index largest = 0;
+    unit_axis.cwiseAbs().maxCoeff(&largest);
+    const double sign = unit_axis[largest] < 0.0 ? -1.0 : 1.0;
+    std::array<std::int64_t, 3> key{};
+    std::uint64_t hash = 0;
+    for (int k = 0; k < 3; ++k) {
+      key[static_cast<std::size_t>(k)] = std::llround(sign * unit_axis[k] / kAxisQuantum);
+      hash = hash * kHashMultiplier + static_cast<std::uint64_t>(key[static_cast<std::size_t>(k)]);
+    }
+    std::size_t slot = static_cast<std::size_t>(hash ^ (hash >> 29)) & mask_;
+    while (stamps_[slot] == stamp_) {
+      if (keys_[slot] == key) return false;
+      slot = (slot + 1) & mask_;
+    }
+    stamps_[slot] = stamp_;
+    keys_[slot] = key;
+    return true;
+  }
+
+ private:
+  static constexpr std::size_t kMinimumSize = 64;
+  static constexpr double kAxisQuantum = 1e-10;
+  static constexpr std::uint64_t kHashMultiplier = 0x9E3779B97F4A7C15ull;
+  std::vector<std::array<std::int64_t, 3>> keys_;
+  std::vector<std::uint32_t> stamps_;
+  std::uint32_t stamp_ = 0;
+  std::size_t mask_ = 0;
+};
+
+/// The penetration depth by the separating-axis theorem (exact for convex polytopes, see the top
+/// of this file), or 0 as soon as one axis shows an overlap of at most stop_at (apart, touching,
+/// or — for stop_at > 0 — not deeper than stop_at).
+double separating_axis_depth(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b, double stop_at) {
+  const Vec3 gap = (a.min_W - b.max_W).cwiseMax(b.min_W - a.max_W);
+  if (gap.maxCoeff() >= -stop_at) return 0.0;  // the bounding boxes already tell
+  thread_local AxisSet axes;
+  axes.reset(a.face_normals.size() + b.face_normals.size() +
+             a.edge_directions.size() * b.edge_directions.size());
+  double depth = std::numeric_limits<double>::infinity();
+  // Overlap of the projections on a new axis; false when it is at most stop_at.
+  auto overlaps_along = [&](const Vec3& axis) {
+    if (!axes.insert(axis)) return true;
+    const auto [a_lo, a_hi] = project(a, axis);
+    const auto [b_lo, b_hi] = project(b, axis);
+    const double overlap = std::min(a_hi - b_lo, b_hi - a_lo);
+    if (overlap <= stop_at) return false;
+    depth = std::min(depth, overlap);
+    return true;
+  };
+  for (const Vec3& n : a.face_normals) {
+    if (!overlaps_along(n)) return 0.0;
+  }
+  for (const Vec3& n : b.face_normals) {
+    if (!overlaps_along(n)) return 0.0;
+  }
+  for (const Vec3& ea : a.edge_directions) {
+    for (const Vec3& eb : b.edge_directions) {
+      const Vec3 axis = ea.cross(eb);
+      const double length = axis.norm();
+      if (length < kParallelSine) continue;  // parallel edges: covered by the face normals
+      if (!overlaps_along(axis / length)) return 0.0;
+    }
+  }
+  return depth;
 }
 
 }  // namespace
@@ -602,35 +830,7 @@ ConvexSolid ConvexSolid::hull_of(const std::vector<Vec3>& points) {
 
   Polytope polytope = Quickhull(std::move(distinct), tolerance).run();
   ConvexSolid solid;
-  Impl& impl = *solid.impl_;
-  impl.vertices = std::move(polytope.vertices);
-  for (std::size_t f = 0; f < polytope.faces.size(); ++f) {
-    const std::vector<int>& polygon = polytope.faces[f];
-    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
-      impl.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
-    }
-    const Vec3& normal = polytope.face_normals[f];
-    add_axis(impl.face_normals, normal);
-    double offset = -std::numeric_limits<double>::infinity();  // the outermost corner's
-    for (std::size_t k = 0; k < polygon.size(); ++k) {
-      const int from = polygon[k];
-      const int to = polygon[(k + 1) % polygon.size()];
-      const Vec3& p = impl.vertices[static_cast<std::size_t>(from)];
-      offset = std::max(offset, normal.dot(p));
-      impl.edges.push_back({std::min(from, to), std::max(from, to)});
-    }
-    impl.face_planes.emplace_back(normal, offset);
-    impl.polygons.push_back(static_cast<int>(polygon.size()));
-    impl.polygons.insert(impl.polygons.end(), polygon.begin(), polygon.end());
-  }
-  std::sort(impl.edges.begin(), impl.edges.end());
-  impl.edges.erase(std::unique(impl.edges.begin(), impl.edges.end()), impl.edges.end());
-  for (const auto& [from, to] : impl.edges) {
-    add_axis(impl.edge_directions,
-             (impl.vertices[static_cast<std::size_t>(to)] - impl.vertices[static_cast<std::size_t>(from)])
-                 .normalized());
-  }
-  set_bounds(impl);
+  fill_from_polytope(*solid.impl_, std::move(polytope));
   return solid;
 }
 
@@ -650,14 +850,22 @@ ConvexSolid ConvexSolid::translated(const Vec3& v_W) const {
   impl.polygons = impl_->polygons;
   impl.face_planes = impl_->face_planes;
   for (auto& [normal, offset] : impl.face_planes) offset += normal.dot(v_W);
-  impl.min_W = impl_->min_W + v_W;
-  impl.max_W = impl_->max_W + v_W;
+  set_bounds(impl);
   return moved;  // with a fresh FCL cache: the vertices moved
 }
 
 ConvexSolid ConvexSolid::swept(const Vec3& v_W) const {
   checked(*this, "swept");
   if (v_W.isZero(0.0)) return *this;
+  const Vec3 lo = impl_->min_W.cwiseMin(impl_->min_W + v_W);
+  const Vec3 hi = impl_->max_W.cwiseMax(impl_->max_W + v_W);
+  const double tolerance = kHullRelativeTolerance * (hi - lo).norm();
+  if (v_W.norm() <= tolerance) return *this;  // hull_of would merge the ends: the same solid
+  if (auto polytope = sweep_polytope(*impl_, v_W, tolerance)) {
+    ConvexSolid solid;
+    fill_from_polytope(*solid.impl_, std::move(*polytope));
+    return solid;
+  }
   std::vector<Vec3> points = impl_->vertices;
   points.reserve(2 * points.size());
   for (const Vec3& p : impl_->vertices) points.push_back(p + v_W);
@@ -729,7 +937,7 @@ double distance(const ConvexSolid& a, const ConvexSolid& b) {
     counters.fcl_indep.fetch_add(1, std::memory_order_relaxed);
     return *d;
   }
-  if (penetration_depth(a, b) > 0.0) return 0.0;
+  if (separating_axis_depth(ia, ib, 0.0) > 0.0) return 0.0;
   if (const auto d = certified_fcl_distance(ia, ib, fcl::GST_LIBCCD)) {
     counters.fcl_libccd.fetch_add(1, std::memory_order_relaxed);
     return *d;
@@ -739,36 +947,13 @@ double distance(const ConvexSolid& a, const ConvexSolid& b) {
 }
 
 double penetration_depth(const ConvexSolid& a, const ConvexSolid& b) {
-  const ConvexSolid::Impl& ia = checked(a, "penetration_depth");
-  const ConvexSolid::Impl& ib = checked(b, "penetration_depth");
-  if ((ia.min_W.array() >= ib.max_W.array()).any() || (ib.min_W.array() >= ia.max_W.array()).any()) {
-    return 0.0;  // bounding boxes apart or touching
-  }
-  double depth = std::numeric_limits<double>::infinity();
-  // Overlap of the projections on axis; false when they are apart or touch (depth 0).
-  auto overlaps_along = [&](const Vec3& axis) {
-    const auto [a_lo, a_hi] = project(ia.vertices, axis);
-    const auto [b_lo, b_hi] = project(ib.vertices, axis);
-    const double overlap = std::min(a_hi - b_lo, b_hi - a_lo);
-    if (overlap <= 0.0) return false;
-    depth = std::min(depth, overlap);
-    return true;
-  };
-  for (const Vec3& n : ia.face_normals) {
-    if (!overlaps_along(n)) return 0.0;
-  }
-  for (const Vec3& n : ib.face_normals) {
-    if (!overlaps_along(n)) return 0.0;
-  }
-  for (const Vec3& ea : ia.edge_directions) {
-    for (const Vec3& eb : ib.edge_directions) {
-      const Vec3 axis = ea.cross(eb);
-      const double length = axis.norm();
-      if (length < kParallelSine) continue;  // parallel edges: covered by the face normals
-      if (!overlaps_along(axis / length)) return 0.0;
-    }
-  }
-  return depth;
+  return separating_axis_depth(checked(a, "penetration_depth"), checked(b, "penetration_depth"), 0.0);
+}
+
+bool penetrates(const ConvexSolid& a, const ConvexSolid& b, double tolerance) {
+  const ConvexSolid::Impl& ia = checked(a, "penetrates");
+  const ConvexSolid::Impl& ib = checked(b, "penetrates");
+  return separating_axis_depth(ia, ib, std::max(tolerance, 0.0)) > tolerance;
 }
 
 }  // namespace tabula::geometry

@@ -67,6 +67,9 @@ ConvexSolid make_aabb(const Vec3& min_W, const Vec3& max_W);
 double distance(const ConvexSolid& a, const ConvexSolid& b);
 /// Depth of overlap (the shortest translation that separates them); 0 when disjoint or touching.
 double penetration_depth(const ConvexSolid& a, const ConvexSolid& b);
+/// penetration_depth(a, b) > tolerance, often faster: it stops at the first axis along which the
+/// solids overlap by at most tolerance (touching neighbours, objects resting on each other).
+bool penetrates(const ConvexSolid& a, const ConvexSolid& b, double tolerance);
 
 /// The 2-D convex hull of the solid's projection onto the xy plane, counter-clockwise, no
 /// repeated or collinear points.

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
 #include <fcl/geometry/collision_geometry.h>
 
 #include "tabula/geometry/convex_solid.hpp"
@@ -33,6 +34,8 @@ struct ConvexSolid::Impl {
   std::vector<std::array<int, 2>> edges;
   /// The faces as polygons, flat as FCL wants them: [n, i1 … in, n, …], counter-clockwise.
   std::vector<int> polygons;
+  /// The vertices again, one column per coordinate: projections onto an axis vectorise.
+  Eigen::Array<double, Eigen::Dynamic, 3> coordinates;
   Vec3 min_W = Vec3::Zero();  ///< axis-aligned bounds of the vertices
   Vec3 max_W = Vec3::Zero();
   std::shared_ptr<FclGeometryCache> fcl = std::make_shared<FclGeometryCache>();

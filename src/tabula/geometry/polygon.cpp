@@ -35,23 +35,20 @@ double hull_2d_tolerance(const std::vector<Vec2>& points) {
 }
 
 std::vector<int> convex_hull_2d_indices(const std::vector<Vec2>& points, double tolerance) {
+  auto at = [&](int i) -> const Vec2& { return points[static_cast<std::size_t>(i)]; };
+  auto lexicographic_less = [&](int i, int j) {
+    return at(i).x() < at(j).x() || (at(i).x() == at(j).x() && at(i).y() < at(j).y());
+  };
   std::vector<int> order(points.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
-    const Vec2& p = points[static_cast<std::size_t>(i)];
-    const Vec2& q = points[static_cast<std::size_t>(j)];
-    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-  });
-  // Drop near-duplicates (kept: the first in sorted order).
+  std::stable_sort(order.begin(), order.end(), lexicographic_less);
+  // Drop near-duplicates (kept: the first in sorted order). Sorted by x, a point's duplicates
+  // are within tolerance of it in x: a short scan back finds them.
   std::vector<int> unique;
   for (int i : order) {
-    const Vec2& p = points[static_cast<std::size_t>(i)];
     bool duplicate = false;
-    // Sorted by x: only points within tolerance in x can be duplicates; scan back.
-    for (auto it = unique.rbegin(); it != unique.rend(); ++it) {
-      const Vec2& q = points[static_cast<std::size_t>(*it)];
-      if (p.x() - q.x() > tolerance) break;
-      if ((p - q).norm() <= tolerance) {
+    for (auto it = unique.rbegin(); it != unique.rend() && at(i).x() - at(*it).x() <= tolerance; ++it) {
+      if ((at(i) - at(*it)).norm() <= tolerance) {
         duplicate = true;
         break;
       }
@@ -60,30 +57,58 @@ std::vector<int> convex_hull_2d_indices(const std::vector<Vec2>& points, double 
   }
   if (unique.size() < 3) return unique;
 
-  // A point b is dropped from ...a, b when the turn a→b→c is not a left turn by more than
-  // tolerance (b within tolerance of the line a c, or to its right).
-  auto keeps_left_turn = [&](int a, int b, int c) {
-    const Vec2& pa = points[static_cast<std::size_t>(a)];
-    const Vec2& pb = points[static_cast<std::size_t>(b)];
-    const Vec2& pc = points[static_cast<std::size_t>(c)];
-    return cross(pa, pb, pc) > tolerance * (pc - pa).norm();
-  };
+  // Andrew's monotone chain on the exact coordinates (a point leaves the chain unless the turn
+  // is strictly to the left): tolerances in this loop would misjudge points whose x differ by
+  // rounding only, when they sort against their y.
   std::vector<int> hull;
   hull.reserve(2 * unique.size());
   for (int pass = 0; pass < 2; ++pass) {  // lower chain, then upper chain
     const std::size_t base = hull.size();
     for (std::size_t k = 0; k < unique.size(); ++k) {
       const int i = pass == 0 ? unique[k] : unique[unique.size() - 1 - k];
-      while (hull.size() >= base + 2 && !keeps_left_turn(hull[hull.size() - 2], hull.back(), i)) {
+      while (hull.size() >= base + 2 && cross(at(hull[hull.size() - 2]), at(hull.back()), at(i)) <= 0.0) {
         hull.pop_back();
       }
       hull.push_back(i);
     }
     hull.pop_back();  // the last point of each chain starts the other
   }
-  if (hull.size() < 3) {  // collinear: the two extremes
-    return {unique.front(), unique.back()};
+  // Then drop corners within tolerance of the segment between their neighbours (nearly
+  // collinear), until none is left. A corner near the line but beyond the segment is the tip of
+  // a thin spike and stays.
+  auto near_segment = [&](int a, int b, int c) {
+    const Vec2 ac = at(c) - at(a);
+    const double t = std::clamp((at(b) - at(a)).dot(ac) / ac.squaredNorm(), 0.0, 1.0);
+    return (at(a) + t * ac - at(b)).norm() <= tolerance;
+  };
+  for (bool removed = true; removed && hull.size() >= 3;) {
+    removed = false;
+    for (std::size_t k = 0; k < hull.size() && hull.size() >= 3; ++k) {
+      const int before = hull[(k + hull.size() - 1) % hull.size()];
+      const int after = hull[(k + 1) % hull.size()];
+      if (near_segment(before, hull[k], after)) {
+        hull.erase(hull.begin() + static_cast<std::ptrdiff_t>(k));
+        removed = true;
+      }
+    }
   }
+  if (hull.size() < 3) {  // (nearly) collinear: the two points farthest apart
+    std::pair<int, int> ends{unique.front(), unique.front()};
+    double longest = -1.0;
+    for (int i : hull) {
+      for (int j : unique) {
+        if ((at(i) - at(j)).norm() > longest) {
+          longest = (at(i) - at(j)).norm();
+          ends = {std::min(i, j), std::max(i, j)};
+        }
+      }
+    }
+    if (lexicographic_less(ends.second, ends.first)) std::swap(ends.first, ends.second);
+    return {ends.first, ends.second};
+  }
+  // Start at the lowest x (then lowest y) of the corners left.
+  const auto first = std::min_element(hull.begin(), hull.end(), lexicographic_less);
+  std::rotate(hull.begin(), first, hull.end());
   return hull;
 }
 
