@@ -26,6 +26,8 @@ std::vector<Case> cases() {
   return out;
 }
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.domain << "/" << c.problem; }
+
 class IpcBenchmark : public ::testing::TestWithParam<Case> {};
 
 void expect_optimal(const Case& c, bool pruning) {

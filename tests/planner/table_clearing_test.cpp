@@ -28,6 +28,16 @@ std::vector<Case> cases() {
   return out;
 }
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.problem; }
+
+std::vector<Case> small_cases() {
+  std::vector<Case> out;
+  for (const Case& c : cases()) {
+    if (c.has_grounded_form) out.push_back(c);
+  }
+  return out;
+}
+
 PlannerResult solve_and_validate(const test::LoadedProblem& p, const PlannerOptions& options) {
   PlannerResult r = plan(p.domain, p.problem, options);
   EXPECT_EQ(r.status, SearchStatus::Solved);
@@ -37,6 +47,8 @@ PlannerResult solve_and_validate(const test::LoadedProblem& p, const PlannerOpti
 }
 
 class TableClearing : public ::testing::TestWithParam<Case> {};
+/// The problems with at most 10 objects, which also have a grounded form.
+class SmallTableClearing : public ::testing::TestWithParam<Case> {};
 
 TEST_P(TableClearing, LiftedFormIsSolvedOptimally) {
   const Case& c = GetParam();
@@ -47,18 +59,16 @@ TEST_P(TableClearing, LiftedFormIsSolvedOptimally) {
   EXPECT_EQ(r.cost, c.optimal_cost);
 }
 
-TEST_P(TableClearing, GroundedFormHasTheSameOptimalCost) {
+TEST_P(SmallTableClearing, GroundedFormHasTheSameOptimalCost) {
   const Case& c = GetParam();
-  if (!c.has_grounded_form) GTEST_SKIP() << "no grounded form above 10 objects";
   const auto p = test::load("pddl/table-clearing/grounded/" + c.problem + "-domain.pddl",
                             "pddl/table-clearing/grounded/" + c.problem + ".pddl");
   const PlannerResult r = solve_and_validate(p, PlannerOptions{});
   EXPECT_EQ(r.cost, c.optimal_cost);
 }
 
-TEST_P(TableClearing, HmaxAndBlindAgreeOnSmallProblems) {
+TEST_P(SmallTableClearing, HmaxAndBlindAgreeOnSmallProblems) {
   const Case& c = GetParam();
-  if (!c.has_grounded_form) GTEST_SKIP() << "blind search is for the small problems";
   const auto p = test::load("pddl/table-clearing/lifted/domain.pddl",
                             "pddl/table-clearing/lifted/" + c.problem + ".pddl");
   for (const char* h : {"hmax", "blind"}) {
@@ -68,9 +78,8 @@ TEST_P(TableClearing, HmaxAndBlindAgreeOnSmallProblems) {
   }
 }
 
-TEST_P(TableClearing, PruningKeepsTheOptimalCost) {
+TEST_P(SmallTableClearing, PruningKeepsTheOptimalCost) {
   const Case& c = GetParam();
-  if (!c.has_grounded_form) GTEST_SKIP() << "unpruned search is for the small problems";
   const auto p = test::load("pddl/table-clearing/lifted/domain.pddl",
                             "pddl/table-clearing/lifted/" + c.problem + ".pddl");
   PlannerOptions options;
@@ -98,6 +107,16 @@ TEST_P(TableClearing, SatisficingSearchesGiveValidPlansNoCheaperThanOptimal) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FastDownwardCosts, TableClearing, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& test_info) {
+                           std::string name = test_info.param.problem;
+                           for (char& ch : name) {
+                             if (ch == '-') ch = '_';
+                           }
+                           return name;
+                         });
+
+
+INSTANTIATE_TEST_SUITE_P(FastDownwardCosts, SmallTableClearing, ::testing::ValuesIn(small_cases()),
                          [](const ::testing::TestParamInfo<Case>& test_info) {
                            std::string name = test_info.param.problem;
                            for (char& ch : name) {
