@@ -195,6 +195,28 @@ TEST(MakeCylinder, IsAnInscribedPrismStartingOnTheLocalXAxis) {
   EXPECT_EQ(make_cylinder(0.1, 0.1, Pose::Identity(), 6).vertices().size(), 12u);
 }
 
+TEST(MakeShapes, AreTheHullsOfTheirCorners) {
+  // make_box and make_cylinder build their faces directly; hull_of is the definition.
+  std::mt19937 random(8);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Pose X = at(Vec3(0.8, -0.1, 0.77), Vec3(angle(random), angle(random), angle(random)));
+    for (const ConvexSolid& solid : {make_box(Vec3(0.06, 0.15, 0.02), X), make_cylinder(0.03, 0.05, X, 3 + trial)}) {
+      const ConvexSolid hull = ConvexSolid::hull_of(solid.vertices());
+      EXPECT_EQ(hull.vertices(), solid.vertices());
+      EXPECT_EQ(hull.triangles().size(), solid.triangles().size());
+      EXPECT_NEAR(volume(hull), volume(solid), 1e-16);
+      expect_outward_and_convex(solid);
+      expect_closed_surface(solid);
+    }
+  }
+  // A pose with a reflection still gives outward faces (through hull_of).
+  Pose mirrored = Pose::Identity();
+  mirrored.linear() = Eigen::Vector3d(1, 1, -1).asDiagonal();
+  expect_outward_and_convex(make_box(Vec3(0.1, 0.2, 0.3), mirrored));
+  expect_outward_and_convex(make_cylinder(0.1, 0.2, mirrored));
+}
+
 TEST(MakeShapes, RejectNonPositiveSizes) {
   EXPECT_THROW(make_box(Vec3(0.1, 0, 0.1), Pose::Identity()), std::invalid_argument);
   EXPECT_THROW(make_cylinder(-0.1, 0.1, Pose::Identity()), std::invalid_argument);

@@ -734,6 +734,19 @@ double separating_axis_depth(const ConvexSolid::Impl& a, const ConvexSolid::Impl
   return depth;
 }
 
+/// A solid's Impl for the functions here that build one (they are not members). The Impl
+/// object is never const (ConvexSolid allocates it), so writing through it is defined.
+ConvexSolid::Impl& mutable_impl(ConvexSolid& solid) {
+  return const_cast<ConvexSolid::Impl&>(solid.impl());
+}
+
+/// Whether a box or prism with this pose and these dimensions can be built face by face: a
+/// proper rotation (a reflection would turn its faces inside out) and no dimension so thin that
+/// hull_of would call it flat (then hull_of decides, and throws).
+bool is_proper_and_thick(const Pose& X, double thinnest, double diagonal) {
+  return X.linear().determinant() > 0.0 && thinnest > kHullRelativeTolerance * diagonal;
+}
+
 }  // namespace
 
 namespace internal {
@@ -886,14 +899,23 @@ Vec3 ConvexSolid::centroid() const {
 
 ConvexSolid make_box(const Vec3& size, const Pose& X_WB) {
   for (int axis = 0; axis < 3; ++axis) check_positive(size[axis], "box: size");
-  std::vector<Vec3> corners;
-  corners.reserve(8);
-  for (int i = 0; i < 8; ++i) {
+  Polytope box;
+  box.vertices.reserve(8);
+  for (int i = 0; i < 8; ++i) {  // corner i: bit 0 → +x, bit 1 → +y, bit 2 → +z
     const Vec3 p_B(((i & 1) ? 0.5 : -0.5) * size.x(), ((i & 2) ? 0.5 : -0.5) * size.y(),
                    ((i & 4) ? 0.5 : -0.5) * size.z());
-    corners.push_back(X_WB * p_B);
+    box.vertices.push_back(X_WB * p_B);
   }
-  return ConvexSolid::hull_of(corners);
+  if (!is_proper_and_thick(X_WB, size.minCoeff(), size.norm())) return ConvexSolid::hull_of(box.vertices);
+  // Counter-clockwise seen from outside: −x, +x, −y, +y, −z, +z.
+  box.faces = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (int axis = 0; axis < 3; ++axis) {
+    box.face_normals.push_back(-X_WB.linear().col(axis));
+    box.face_normals.push_back(X_WB.linear().col(axis));
+  }
+  ConvexSolid solid;
+  fill_from_polytope(mutable_impl(solid), std::move(box));
+  return solid;
 }
 
 ConvexSolid make_cylinder(double radius, double height, const Pose& X_WC, int sides) {
@@ -903,15 +925,37 @@ ConvexSolid make_cylinder(double radius, double height, const Pose& X_WC, int si
   if (sides < kMinSides) {
     throw std::invalid_argument("cylinder: sides must be at least 3, got " + std::to_string(sides));
   }
-  std::vector<Vec3> points;
-  points.reserve(2 * static_cast<std::size_t>(sides));
-  for (double z : {-0.5 * height, 0.5 * height}) {
+  Polytope prism;
+  prism.vertices.reserve(2 * static_cast<std::size_t>(sides));
+  for (double z : {-0.5 * height, 0.5 * height}) {  // bottom cap 0 … n−1, top cap n … 2n−1
     for (int i = 0; i < sides; ++i) {
       const double angle = 2.0 * M_PI * i / sides;
-      points.push_back(X_WC * Vec3(radius * std::cos(angle), radius * std::sin(angle), z));
+      prism.vertices.push_back(X_WC * Vec3(radius * std::cos(angle), radius * std::sin(angle), z));
     }
   }
-  return ConvexSolid::hull_of(points);
+  const double side_length = 2.0 * radius * std::sin(M_PI / sides);
+  if (!is_proper_and_thick(X_WC, std::min(side_length, height), std::hypot(2.0 * radius, height))) {
+    return ConvexSolid::hull_of(prism.vertices);
+  }
+  // Sides (counter-clockwise seen from outside: bottom i, bottom i+1, top i+1, top i), then the
+  // bottom cap (clockwise seen from above) and the top cap.
+  for (int i = 0; i < sides; ++i) {
+    const int next = (i + 1) % sides;
+    prism.faces.push_back({i, next, sides + next, sides + i});
+    const double angle = 2.0 * M_PI * (i + 0.5) / sides;
+    prism.face_normals.push_back(X_WC.linear() * Vec3(std::cos(angle), std::sin(angle), 0.0));
+  }
+  std::vector<int> bottom = {0};
+  for (int i = sides - 1; i > 0; --i) bottom.push_back(i);
+  std::vector<int> top;
+  for (int i = 0; i < sides; ++i) top.push_back(sides + i);
+  prism.faces.push_back(std::move(bottom));
+  prism.face_normals.push_back(-X_WC.linear().col(2));
+  prism.faces.push_back(std::move(top));
+  prism.face_normals.push_back(X_WC.linear().col(2));
+  ConvexSolid solid;
+  fill_from_polytope(mutable_impl(solid), std::move(prism));
+  return solid;
 }
 
 ConvexSolid make_aabb(const Vec3& min_W, const Vec3& max_W) {
