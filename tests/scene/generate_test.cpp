@@ -23,7 +23,7 @@ constexpr double kExact = 1e-9;
 constexpr double kGraspableWidth = 0.10 - 2 * 0.005;  // default gripper
 constexpr int kSeeds = 20;
 const int kObjectCounts[] = {5, 10, 20, 50};
-// The default spread (a 0.5 m square) holds about 25 objects for every seed; 50 need more room.
+// A 0.5 m square holds about 25 objects for every seed; 50 need more room.
 constexpr double kSpreadFor50 = 0.4;
 
 bool inside_convex(const std::vector<Vec2>& polygon, const Vec2& p) {
@@ -77,8 +77,8 @@ int check_scene(const Scene& scene, const GenerateOptions& options) {
     SCOPED_TRACE(scene.objects[i].id);
     const Vec3 centre = scene.objects[i].X_WO.translation() - scene.table.X_WT.translation();
     if (std::abs(solids[i].min_z() - table_top) <= kExact) {
-      EXPECT_LE(std::abs(centre.x()), options.spread);
-      EXPECT_LE(std::abs(centre.y()), options.spread);
+      EXPECT_LE(std::abs(centre.x()), effective_spread(options));
+      EXPECT_LE(std::abs(centre.y()), effective_spread(options));
       continue;
     }
     // Stacked: its bottom on exactly one supporter's top, its footprint inside the supporter's.
@@ -180,9 +180,18 @@ TEST(GenerateScene, TooManyObjectsForTheSpread) {
   }
 }
 
+TEST(GenerateScene, AutomaticSpreadGrowsWithTheObjectCountAndFitsFifty) {
+  EXPECT_DOUBLE_EQ(effective_spread(GenerateOptions{4, 1, 0, 0.1}), kMinAutoSpread);
+  EXPECT_NEAR(effective_spread(GenerateOptions{50, 1, 0, 0.1}), 0.06 * std::sqrt(50.0), 1e-12);
+  EXPECT_DOUBLE_EQ(effective_spread(GenerateOptions{50, 1, 0.3, 0.1}), 0.3);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    EXPECT_EQ(generate_scene(GenerateOptions{50, seed, 0, 0.1}).objects.size(), 50u);
+  }
+}
+
 TEST(GenerateScene, RejectsBadOptions) {
   EXPECT_THROW((void)generate_scene(GenerateOptions{-1, 1, 0.25, 0.1}), std::invalid_argument);
-  EXPECT_THROW((void)generate_scene(GenerateOptions{5, 1, 0, 0.1}), std::invalid_argument);
+  EXPECT_THROW((void)generate_scene(GenerateOptions{5, 1, -0.1, 0.1}), std::invalid_argument);
   EXPECT_THROW((void)generate_scene(GenerateOptions{5, 1, 0.25, 1.5}), std::invalid_argument);
 }
 

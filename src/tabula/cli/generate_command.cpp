@@ -54,9 +54,9 @@ void register_generate_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--seed", args->options.seed, "random seed")->capture_default_str();
   sub->add_option("--spread", args->options.spread,
-                  "half side of the square around the table centre where objects are placed, m")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+                  "half side of the square around the table centre where objects are placed, m "
+                  "(default: 0.06 * sqrt(objects), at least 0.15)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--stack-prob", args->options.stack_probability,
                   "probability that an object is placed on top of another")
       ->check(CLI::Range(0.0, 1.0))

@@ -286,8 +286,16 @@ class Generator {
 
 }  // namespace
 
-Scene generate_scene(const GenerateOptions& options) {
+double effective_spread(const GenerateOptions& options) {
+  if (options.spread != 0) return options.spread;
+  return std::max(kMinAutoSpread,
+                  kAutoSpreadPerSqrtObject * std::sqrt(static_cast<double>(std::max(options.objects, 0))));
+}
+
+Scene generate_scene(const GenerateOptions& requested) {
+  GenerateOptions options = requested;
   if (options.objects < 0) throw std::invalid_argument("the number of objects must be >= 0");
+  options.spread = effective_spread(requested);
   if (!(options.spread > 0)) throw std::invalid_argument("the spread must be positive");
   if (!(options.stack_probability >= 0 && options.stack_probability <= 1)) {
     throw std::invalid_argument("the stack probability must be in [0, 1]");

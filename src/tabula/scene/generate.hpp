@@ -13,12 +13,20 @@
 
 namespace tabula::scene {
 
+/// The automatic spread: kAutoSpreadPerSqrtObject · √objects, at least kMinAutoSpread, so that
+/// the objects cover about the same fraction of the square at any count (50 objects: 0.42 m).
+inline constexpr double kAutoSpreadPerSqrtObject = 0.06;
+inline constexpr double kMinAutoSpread = 0.15;
+
 struct GenerateOptions {
   int objects = 10;
   std::uint64_t seed = 1;
-  double spread = 0.25;            ///< half side of the placement square, metres
+  double spread = 0;               ///< half side of the placement square, metres; 0: automatic
   double stack_probability = 0.1;  ///< chance that an object is placed on another one
 };
+
+/// The spread actually used: options.spread, or the automatic one when it is 0.
+double effective_spread(const GenerateOptions& options);
 
 /// Throws std::invalid_argument when the objects cannot be placed (too many for the spread).
 Scene generate_scene(const GenerateOptions& options);
