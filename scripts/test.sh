@@ -25,6 +25,7 @@ cmake -S examples -B build-examples -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev
 cmake --build build-examples -j "$JOBS"
 build-examples/solve_pddl tests/data/pddl/gripper/domain.pddl tests/data/pddl/gripper/prob01.pddl \
   | grep -qx '; cost = 11'
+TABULA_DATA_DIR="$prefix/share/tabula" build-examples/plan_scene data/scenes/paper_fig1.json | grep -q '^total cost '
 rm -rf "$prefix"
 
 echo "== sanitizer build (ASan + UBSan)"
