@@ -73,7 +73,7 @@ endif()
 
 # ---- install: find_package(tabula) gives tabula::pddl, tabula::planner -------------------------
 install(DIRECTORY src/tabula DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.hpp" PATTERN "internal" EXCLUDE)
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "internal" EXCLUDE PATTERN "cli" EXCLUDE)
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tabula)
 install(TARGETS tabula_warnings EXPORT tabulaTargets)
 install(EXPORT tabulaTargets NAMESPACE tabula:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tabula)
