@@ -132,14 +132,18 @@ TEST(Distance, AgreesWithTheExactFeatureDistanceOnRandomPairs) {
     return solid;
   };
   int disjoint = 0;
+  const internal::DistanceStatistics before = internal::distance_statistics();
   for (int trial = 0; trial < 600; ++trial) {
     const bool upright = trial % 2 == 0;
     const ConvexSolid a = random_solid(Vec3::Zero(), upright);
     ConvexSolid b = random_solid(Vec3(offset(random), unit(random) < 0.3 ? 0.0 : offset(random), upright ? 0.0 : offset(random)), upright);
-    if (upright && unit(random) < 0.3) {  // put b against a along x: touching or 1 µm to 1 mm apart
+    const double placement = unit(random);
+    if (upright && placement < 0.45) {  // b against a along x, or on top: touching or 1 µm–1 mm apart
       const double gap = unit(random) < 0.5 ? 0.0 : std::pow(10.0, -6 + 3 * unit(random));
-      const double shift = a.impl().max_W.x() - b.impl().min_W.x() + gap;
-      b = b.translated(Vec3(shift, 0, 0));
+      const int axis = placement < 0.3 ? 0 : 2;
+      Vec3 shift = Vec3::Zero();
+      shift[axis] = a.impl().max_W[axis] - b.impl().min_W[axis] + gap;
+      b = b.translated(shift);
     }
     const double depth = penetration_depth(a, b);
     const double d = distance(a, b);
@@ -152,6 +156,10 @@ TEST(Distance, AgreesWithTheExactFeatureDistanceOnRandomPairs) {
     EXPECT_NEAR(distance(b, a), d, 1e-9) << trial;
   }
   EXPECT_GT(disjoint, 200);
+  // Every way to an answer was taken (so each was checked here).
+  const internal::DistanceStatistics after = internal::distance_statistics();
+  EXPECT_GT(after.fcl_indep, before.fcl_indep);
+  EXPECT_GT(after.touching, before.touching);
 }
 
 // ---- penetration depth ------------------------------------------------------------------------

@@ -459,6 +459,7 @@ void check_positive(double value, const char* what) {
 struct DistanceCounters {
   std::atomic<long> fcl_indep{0};
   std::atomic<long> fcl_libccd{0};
+  std::atomic<long> touching{0};
   std::atomic<long> exact{0};
 };
 DistanceCounters& distance_counters() {
@@ -697,12 +698,29 @@ class AxisSet {
   std::size_t mask_ = 0;
 };
 
+/// An axis along which two solids overlap by at most some amount: unit, pointing from a to b
+/// (a's projections end where b's begin, −overlap apart).
+struct SeparatingAxis {
+  Vec3 axis = Vec3::UnitX();
+  double overlap = 0.0;
+};
+
 /// The penetration depth by the separating-axis theorem (exact for convex polytopes, see the top
 /// of this file), or 0 as soon as one axis shows an overlap of at most stop_at (apart, touching,
-/// or — for stop_at > 0 — not deeper than stop_at).
-double separating_axis_depth(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b, double stop_at) {
-  const Vec3 gap = (a.min_W - b.max_W).cwiseMax(b.min_W - a.max_W);
-  if (gap.maxCoeff() >= -stop_at) return 0.0;  // the bounding boxes already tell
+/// or — for stop_at > 0 — not deeper than stop_at); that axis goes to *separation if given.
+double separating_axis_depth(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b, double stop_at,
+                             SeparatingAxis* separation = nullptr) {
+  const Vec3 a_below = b.min_W - a.max_W;  // per coordinate axis: how far b lies beyond a
+  const Vec3 b_below = a.min_W - b.max_W;
+  const Vec3 gap = a_below.cwiseMax(b_below);
+  Eigen::Index widest = 0;
+  if (gap.maxCoeff(&widest) >= -stop_at) {  // the bounding boxes already tell
+    if (separation != nullptr) {
+      const double sign = a_below[widest] >= b_below[widest] ? 1.0 : -1.0;
+      *separation = {sign * Vec3::Unit(widest), -gap[widest]};
+    }
+    return 0.0;
+  }
   thread_local AxisSet axes;
   axes.reset(a.face_normals.size() + b.face_normals.size() +
              a.edge_directions.size() * b.edge_directions.size());
@@ -713,7 +731,10 @@ double separating_axis_depth(const ConvexSolid::Impl& a, const ConvexSolid::Impl
     const auto [a_lo, a_hi] = project(a, axis);
     const auto [b_lo, b_hi] = project(b, axis);
     const double overlap = std::min(a_hi - b_lo, b_hi - a_lo);
-    if (overlap <= stop_at) return false;
+    if (overlap <= stop_at) {
+      if (separation != nullptr) *separation = {a_hi - b_lo <= b_hi - a_lo ? axis : Vec3(-axis), overlap};
+      return false;
+    }
     depth = std::min(depth, overlap);
     return true;
   };
@@ -732,6 +753,90 @@ double separating_axis_depth(const ConvexSolid::Impl& a, const ConvexSolid::Impl
     }
   }
   return depth;
+}
+
+// ---- distance of touching solids --------------------------------------------------------------
+
+/// Slab thickness of a contact patch (metres): see touching_distance.
+constexpr double kContactSlab = 0.25 * kDistanceCertificate;
+
+double point_segment_distance_2d(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length_squared = ab.squaredNorm();
+  const double t = length_squared > 0.0 ? std::clamp((p - a).dot(ab) / length_squared, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+double cross_2d(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+/// Distance between two convex sets of the plane, each the hull of its corners (1 point, a
+/// segment, or a counter-clockwise polygon).
+double convex_distance_2d(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+  auto inside = [](const Vec2& point, const std::vector<Vec2>& polygon) {
+    if (polygon.size() < 3) return false;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+      if (cross_2d(polygon[i], polygon[(i + 1) % polygon.size()], point) < 0.0) return false;
+    }
+    return true;
+  };
+  for (const Vec2& point : p) {
+    if (inside(point, q)) return 0.0;
+  }
+  for (const Vec2& point : q) {
+    if (inside(point, p)) return 0.0;
+  }
+  // Edges (a single point is an edge of length 0, a segment has one edge).
+  auto edge_count = [](const std::vector<Vec2>& corners) { return corners.size() < 3 ? 1 : corners.size(); };
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < edge_count(p); ++i) {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % p.size()];
+    for (std::size_t j = 0; j < edge_count(q); ++j) {
+      const Vec2& c = q[j];
+      const Vec2& d = q[(j + 1) % q.size()];
+      const double c_side = cross_2d(a, b, c);
+      const double d_side = cross_2d(a, b, d);
+      const double a_side = cross_2d(c, d, a);
+      const double b_side = cross_2d(c, d, b);
+      if (((c_side < 0.0 && d_side > 0.0) || (c_side > 0.0 && d_side < 0.0)) &&
+          ((a_side < 0.0 && b_side > 0.0) || (a_side > 0.0 && b_side < 0.0))) {
+        return 0.0;  // the edges cross
+      }
+      best = std::min({best, point_segment_distance_2d(a, c, d), point_segment_distance_2d(b, c, d),
+                       point_segment_distance_2d(c, a, b), point_segment_distance_2d(d, a, b)});
+    }
+  }
+  return best;
+}
+
+/// The distance of solids that a separating axis shows at most kContactSlab apart, if they touch:
+/// the contact patches (the hulls of each solid's vertices within kContactSlab of its support
+/// plane facing the other) come within kContactSlab of each other across the axis. Then the
+/// distance is at least the gap along the axis and at most √(slab² + (gap + 2 slab)²) <
+/// kDistanceCertificate: the gap is returned. Empty when the patches do not meet (the solids
+/// may still touch elsewhere, through an edge crossing the slab: the caller falls back).
+std::optional<double> touching_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b,
+                                        const SeparatingAxis& separation) {
+  const double gap = std::max(0.0, -separation.overlap);
+  if (gap > kContactSlab) return std::nullopt;
+  const Vec3& n = separation.axis;
+  const Vec3 u = n.unitOrthogonal();
+  const Vec3 w = n.cross(u);
+  auto patch = [&](const ConvexSolid::Impl& solid, double sign) {
+    const auto [lo, hi] = project(solid, n);
+    const double top = sign > 0.0 ? hi : -lo;  // the support value along sign · n
+    std::vector<Vec2> projected;
+    for (const Vec3& p : solid.vertices) {
+      if (sign * n.dot(p) >= top - kContactSlab) projected.emplace_back(u.dot(p), w.dot(p));
+    }
+    return convex_hull_2d(std::move(projected));
+  };
+  const std::vector<Vec2> patch_a = patch(a, 1.0);   // a's side facing b (towards +n)
+  const std::vector<Vec2> patch_b = patch(b, -1.0);  // b's side facing a
+  if (convex_distance_2d(patch_a, patch_b) > kContactSlab) return std::nullopt;
+  return gap;
 }
 
 /// A solid's Impl for the functions here that build one (they are not members). The Impl
@@ -753,7 +858,8 @@ namespace internal {
 
 DistanceStatistics distance_statistics() {
   const DistanceCounters& counters = distance_counters();
-  return {counters.fcl_indep.load(), counters.fcl_libccd.load(), counters.exact.load()};
+  return {counters.fcl_indep.load(), counters.fcl_libccd.load(), counters.touching.load(),
+          counters.exact.load()};
 }
 
 double exact_disjoint_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b) {
@@ -969,10 +1075,12 @@ ConvexSolid make_aabb(const Vec3& min_W, const Vec3& max_W) {
 
 // FCL 0.7 distances between fcl::Convex are not always right: libccd's GJK is off by millimetres
 // for a cube turned 45° with its corner facing another cube's face (it stops early on the tie),
-// FCL's own GJK on a few random rotated pairs, and the latter reports touching solids as
-// colliding (−1). So an answer is only taken when certified (certified_fcl_distance), trying
-// FCL's GJK first (right on the symmetric cases the scenes are full of), then libccd's, then the
-// exact feature-pair distance. Overlap is decided by the exact separating-axis test.
+// FCL's own GJK on a few random rotated pairs, and both report touching solids as colliding
+// (−1, no closest points). So an answer is only taken when certified (certified_fcl_distance):
+// FCL's own GJK first (right on the symmetric cases the scenes are full of); if it reports a
+// collision, the exact separating-axis test decides overlap (0); solids it shows touching get
+// their distance from the contact patches (touching_distance); then libccd's GJK, and last the
+// exact feature-pair distance.
 double distance(const ConvexSolid& a, const ConvexSolid& b) {
   const ConvexSolid::Impl& ia = checked(a, "distance");
   const ConvexSolid::Impl& ib = checked(b, "distance");
@@ -981,7 +1089,12 @@ double distance(const ConvexSolid& a, const ConvexSolid& b) {
     counters.fcl_indep.fetch_add(1, std::memory_order_relaxed);
     return *d;
   }
-  if (separating_axis_depth(ia, ib, 0.0) > 0.0) return 0.0;
+  SeparatingAxis separation;
+  if (separating_axis_depth(ia, ib, 0.0, &separation) > 0.0) return 0.0;
+  if (const auto d = touching_distance(ia, ib, separation)) {
+    counters.touching.fetch_add(1, std::memory_order_relaxed);
+    return *d;
+  }
   if (const auto d = certified_fcl_distance(ia, ib, fcl::GST_LIBCCD)) {
     counters.fcl_libccd.fetch_add(1, std::memory_order_relaxed);
     return *d;
