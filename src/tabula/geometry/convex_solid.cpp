@@ -1,14 +1,18 @@
-// Convex solids: a quickhull for their construction, FCL (GJK) for distances and an exact
-// separating-axis test for penetration depths. See convex_solid.hpp for the contract.
+// Convex solids: boxes and prisms built face by face, a quickhull for any other point set, the
+// swept solid built directly as the Minkowski sum with the segment; FCL's GJK for distances
+// (certified, with fallbacks) and an exact separating-axis test for penetration depths. See
+// convex_solid.hpp for the contract; tests/geometry/ for the cases checked.
 //
 // Why the penetration depth is not FCL's: fcl::collide with the libccd solver computes contact
 // depths with MPR, which measures the overlap along the ray between the shapes' interior points,
-// not the least separating translation (a small box off-centre inside a big one gets the depth
-// towards the far side). For two convex polytopes the separating-axis theorem gives the exact
-// minimum: the least translation separating A and B is a facet normal of the Minkowski difference
-// A − B, and every facet normal of A − B is a face normal of A, of B, or the cross product of an
-// edge of A with an edge of B. Overlap along any other axis only overestimates, so the minimum
-// over these candidate axes is exact (tests/geometry/convex_solid_test.cpp checks it).
+// not the least separating translation (wrong for a small box off-centre inside a big one), and
+// with its own solver (GST_INDEP, EPA) FCL 0.7 returned −0.0058 for two cubes overlapping by
+// 0.01; signed distances with GST_INDEP trip an assertion inside libfcl for touching pairs. For
+// two convex polytopes the separating-axis theorem gives the exact minimum: the least
+// translation separating A and B is along a facet normal of the Minkowski difference A − B, and
+// every facet normal of A − B is a face normal of A, of B, or the cross product of an edge of A
+// with an edge of B. Overlap along any other axis only overestimates, so the minimum over these
+// candidate axes is exact.
 #include "tabula/geometry/convex_solid.hpp"
 
 #include <algorithm>
