@@ -1,6 +1,5 @@
 // System tests of `tabula plan` and `tabula generate`: the built binary on the bundled scenes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,55 +8,20 @@
 #include <sstream>
 #include <string>
 
+#include "support/cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using tabula::test::CommandRun;
+using tabula::test::slurp;
 
 std::string scene_path(const std::string& name) {
   return (fs::path(TABULA_TEST_DATA_DIR) / ".." / ".." / "data" / "scenes" / name).string();
 }
 
-class PlanCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tabula_plan_cli_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CommandRun run(const std::string& args) {
-    const fs::path err_file = dir_ / "stderr.txt";
-    const std::string cmd =
-        "cd '" + dir_.string() + "' && '" TABULA_BIN "' " + args + " 2>'" + err_file.string() + "'";
-    CommandRun r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err_file);
-    return r;
-  }
-
-  fs::path dir_;
-};
+class PlanCli : public tabula::test::CliTest {};
 
 TEST_F(PlanCli, JsonHasObjectsFactsPlanAndTimings) {
   const CommandRun r = run("plan --json '" + scene_path("paper_fig1.json") + "'");

@@ -1,7 +1,6 @@
 // System tests of `tabula solve`: the built binary run as a user would, checking stdout, stderr,
 // the plan file and the documented exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,57 +9,18 @@
 #include <sstream>
 #include <string>
 
+#include "support/cli_run.hpp"
+
 #include "support/pddl_files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using tabula::test::CommandRun;
+using tabula::test::slurp;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class SolveCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tabula_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CommandRun run(const std::string& args) {
-    const fs::path err_file = dir_ / "stderr.txt";
-    const std::string cmd =
-        "cd '" + dir_.string() + "' && '" TABULA_BIN "' " + args + " 2>'" + err_file.string() + "'";
-    CommandRun r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err_file);
-    return r;
-  }
-
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-
-  fs::path dir_;
-};
+class SolveCli : public tabula::test::CliTest {};
 
 std::string tc(const std::string& rel) { return tabula::test::data_path("pddl/table-clearing/" + rel); }
 

@@ -2,6 +2,8 @@
 // 2x out of resources, 3x bad input or internal error. The README lists them.
 #pragma once
 
+#include "tabula/planner/search.hpp"
+
 namespace tabula::cli {
 
 enum ExitCode : int {
@@ -15,5 +17,20 @@ enum ExitCode : int {
   kOutputError = 33,       ///< an output file cannot be written
   kValidationFailed = 34,  ///< the plan failed validation (a planner bug: please report it)
 };
+
+/// The exit code of a search outcome.
+inline int exit_code_for(planner::SearchStatus status) {
+  switch (status) {
+    case planner::SearchStatus::Solved:
+      return kSolved;
+    case planner::SearchStatus::Unsolvable:
+      return kUnsolvable;
+    case planner::SearchStatus::OutOfTime:
+      return kOutOfTime;
+    case planner::SearchStatus::OutOfMemory:
+      return kOutOfMemory;
+  }
+  return kUnsolvable;
+}
 
 }  // namespace tabula::cli

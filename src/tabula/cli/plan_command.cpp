@@ -260,17 +260,7 @@ int run_plan(const PlanArguments& args) {
   } else {
     print_text(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file);
   }
-  switch (plan.status) {
-    case planner::SearchStatus::Solved:
-      return kSolved;
-    case planner::SearchStatus::Unsolvable:
-      return kUnsolvable;
-    case planner::SearchStatus::OutOfTime:
-      return kOutOfTime;
-    case planner::SearchStatus::OutOfMemory:
-      return kOutOfMemory;
-  }
-  return kSolved;
+  return exit_code_for(plan.status);
 }
 
 }  // namespace

@@ -46,20 +46,6 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-int exit_code_for(SearchStatus status) {
-  switch (status) {
-    case SearchStatus::Solved:
-      return kSolved;
-    case SearchStatus::Unsolvable:
-      return kUnsolvable;
-    case SearchStatus::OutOfTime:
-      return kOutOfTime;
-    case SearchStatus::OutOfMemory:
-      return kOutOfMemory;
-  }
-  return kUnsolvable;
-}
-
 SearchAlgorithm algorithm_named(const std::string& name) {
   if (name == "gbfs") return SearchAlgorithm::GreedyBestFirst;
   if (name == "wastar") return SearchAlgorithm::WeightedAStar;
