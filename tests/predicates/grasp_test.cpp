@@ -11,11 +11,11 @@
 namespace tabula::predicates {
 namespace {
 
-using ::testing::ElementsAre;
-using ::testing::IsEmpty;
 using geometry::Vec3;
 using testing::add_box;
+using ::testing::ElementsAre;
 using testing::empty_table;
+using ::testing::IsEmpty;
 using testing::kTableTopZ;
 
 constexpr double kTight = 1e-9;
@@ -128,7 +128,8 @@ TEST(GraspBlockers, ThinObjectOnAWideOneIgnoresTheSupportWhileTheFingersStayAbov
   const SymbolicState state = compute_predicates(scene);
   EXPECT_THAT(state.on, ElementsAre(std::pair{1, 0}));
   // The fingertips are 5 mm above the board, within the clearance: only the rule frees it.
-  const GripperSolids open = gripper_solids(scene.gripper, state.grasps[1].X_WG, scene.gripper.opening);
+  const GripperSolids open =
+      gripper_solids(scene.gripper, state.grasps[1].X_WG, scene.gripper.opening);
   EXPECT_NEAR(geometry::distance(state.objects[0].solid, open[0]), 0.005, 1e-6);
   EXPECT_THAT(state.grasps[1].blockers, IsEmpty());
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tabula/predicates/internal/bounds.hpp"
 
 namespace tabula::predicates {
@@ -28,8 +30,8 @@ TEST(Gripper, OpenPartsInTheGripperFrame) {
 }
 
 TEST(Gripper, ClosedOriginalPreset) {
-  const scene::GripperParameters gripper = scene::GripperParameters{
-      "original", 0.07, 0.03, 0.03, 0.06, 0.045, 0.055, 0.005};
+  const scene::GripperParameters gripper =
+      scene::GripperParameters{"original", 0.07, 0.03, 0.03, 0.06, 0.045, 0.055, 0.005};
   const GripperSolids parts = gripper_solids(gripper, Pose::Identity(), gripper.closed_opening);
   expect_bounds(parts[0], {-0.045, -0.03, -0.045}, {-0.015, 0.03, 0});
   expect_bounds(parts[2], {-0.045, -0.03, -0.1}, {0.045, 0.03, -0.045});  // outer width 0.09
@@ -62,6 +64,24 @@ TEST(Gripper, TranslatedAndSwept) {
   const GripperSolids sweep = swept(parts, {0.1, 0, 0});
   expect_bounds(sweep[1], {0.05, -0.03, -0.045}, {0.18, 0.03, 0});
   expect_bounds(sweep[2], {-0.08, -0.03, -0.1}, {0.18, 0.03, -0.045});
+}
+
+TEST(Gripper, PartsDescribeTheSolids) {
+  const scene::GripperParameters gripper;
+  const Pose X_WG = pointing_down_pose({0.7, 0.1, 0.76}, {std::cos(0.7), std::sin(0.7), 0});
+  const GripperParts parts = gripper_parts(gripper, X_WG, gripper.closed_opening);
+  const GripperSolids solids = gripper_solids(gripper, X_WG, gripper.closed_opening);
+  for (int i = 0; i < kGripperParts; ++i) {
+    const geometry::ConvexSolid box = geometry::make_box(parts[i].size, parts[i].X_WP);
+    const Aabb a = Aabb::of(box), b = Aabb::of(solids[i]),
+               c = Aabb::of_box(parts[i].size, parts[i].X_WP);
+    EXPECT_NEAR((a.min_W - b.min_W).norm(), 0, 1e-12);
+    EXPECT_NEAR((a.max_W - b.max_W).norm(), 0, 1e-12);
+    EXPECT_NEAR((a.min_W - c.min_W).norm(), 0, 1e-12);
+    EXPECT_NEAR((a.max_W - c.max_W).norm(), 0, 1e-12);
+  }
+  EXPECT_NEAR((parts[0].size - Vec3(0.03, 0.06, 0.045)).norm(), 0, 1e-15);
+  EXPECT_NEAR((parts[2].size - Vec3(0.09, 0.06, 0.055)).norm(), 0, 1e-15);
 }
 
 }  // namespace

@@ -19,11 +19,14 @@ using testing::kTableTopZ;
 
 constexpr double kTight = 1e-9;
 
-ObjectModel model_of(const scene::Scene& scene, int i) { return make_object_model(scene.objects[i]); }
+ObjectModel model_of(const scene::Scene& scene, int i) {
+  return make_object_model(scene.objects[i]);
+}
 
 void expect_axis(const ObjectModel& model, double angle) {
   const Vec3 a(std::cos(angle), std::sin(angle), 0);
-  EXPECT_NEAR((model.push_directions_W[0] - a).norm(), 0, kTight) << model.push_directions_W[0].transpose();
+  EXPECT_NEAR((model.push_directions_W[0] - a).norm(), 0, kTight)
+      << model.push_directions_W[0].transpose();
   EXPECT_NEAR((model.push_directions_W[1] + a).norm(), 0, kTight);
   const Vec3 side(-a.y(), a.x(), 0);  // z × a
   EXPECT_NEAR((model.push_directions_W[2] - side).norm(), 0, kTight);
@@ -75,7 +78,8 @@ TEST(ObjectModel, SquareAtFortyFiveDegreesTakesPlusFortyFive) {
   scene::Scene scene = empty_table();
   add_box(scene, "cube", {0.08, 0.08, 0.08}, 0.8, 0.0, std::numbers::pi / 4);
   expect_axis(model_of(scene, 0), std::numbers::pi / 4);
-  scene.objects[0].X_WO = geometry::pose_from_xyz_rpy({0.8, 0, 0.78}, {0, 0, -std::numbers::pi / 4});
+  scene.objects[0].X_WO =
+      geometry::pose_from_xyz_rpy({0.8, 0, 0.78}, {0, 0, -std::numbers::pi / 4});
   expect_axis(model_of(scene, 0), std::numbers::pi / 4);
 }
 
@@ -102,7 +106,8 @@ TEST(ObjectModel, PrincipalAxisIsAreaWeightedNotVertexCounted) {
     const double x = -kHalfX + 2 * kHalfX * i / (kSamples - 1);
     const double y = kHalfY + kBulge * (1 - (x / kHalfX) * (x / kHalfX));
     for (const double side : {1.0, -1.0}) {
-      for (const double z : {-kHeight / 2, kHeight / 2}) object.shape.vertices_O.push_back({x, side * y, z});
+      for (const double z : {-kHeight / 2, kHeight / 2})
+        object.shape.vertices_O.push_back({x, side * y, z});
     }
   }
   object.X_WO = geometry::pose_from_xyz_rpy({0.8, 0, kTableTopZ + kHeight / 2}, {0, 0, 0});
@@ -148,8 +153,9 @@ TEST(RestsOn, NeighboursAndEdgeContactAreNotSupport) {
   const scene::PlanningParameters planning;
   scene::Scene scene = empty_table();
   add_box(scene, "a", {0.06, 0.06, 0.06}, 0.8, 0.0);
-  add_box(scene, "b", {0.06, 0.06, 0.06}, 0.86, 0.0);                    // touching side
-  add_box(scene, "c", {0.06, 0.06, 0.02}, 0.92, 0.0, 0, kTableTopZ + 0.06);  // at b's top, edge only
+  add_box(scene, "b", {0.06, 0.06, 0.06}, 0.86, 0.0);  // touching side
+  add_box(scene, "c", {0.06, 0.06, 0.02}, 0.92, 0.0, 0,
+          kTableTopZ + 0.06);  // at b's top, edge only
   EXPECT_FALSE(rests_on(model_of(scene, 0), model_of(scene, 1), planning));
   EXPECT_FALSE(rests_on(model_of(scene, 1), model_of(scene, 0), planning));
   EXPECT_FALSE(rests_on(model_of(scene, 2), model_of(scene, 1), planning));

@@ -13,12 +13,12 @@
 namespace tabula::predicates {
 namespace {
 
-using ::testing::ElementsAre;
-using ::testing::IsEmpty;
 using geometry::Vec2;
 using geometry::Vec3;
 using testing::add_box;
+using ::testing::ElementsAre;
 using testing::empty_table;
+using ::testing::IsEmpty;
 using testing::kTableTopZ;
 
 constexpr double kTight = 1e-9;
@@ -49,8 +49,7 @@ TEST(PushPose, BehindTheBackFaceAlongAnyDirection) {
   for (int k = 0; k < kPushDirections; ++k) {
     const Vec3 d = model.push_directions_W[k];
     const geometry::Pose X_WG = push_start_pose(model, d, kTableTopZ, planning);
-    const Vec3 expected =
-        Vec3(0.8, 0.0, kTableTopZ + 0.015) - (behind[k] + 0.045 + 0.03) * d;
+    const Vec3 expected = Vec3(0.8, 0.0, kTableTopZ + 0.015) - (behind[k] + 0.045 + 0.03) * d;
     SCOPED_TRACE(k);
     EXPECT_NEAR(back_face_distance(model, d), behind[k], kTight);
     EXPECT_NEAR((X_WG.translation() - expected).norm(), 0, kTight);
@@ -77,7 +76,8 @@ TEST(TableEdge, DistanceToTheEdgeAlongTheDirection) {
   EXPECT_NEAR(table_edge_limit(model.footprint, {-1, 0, 0}, scene.table), 0.62, kTight);
   EXPECT_NEAR(table_edge_limit(model.footprint, {0, 1, 0}, scene.table), 0.27, kTight);
   const Vec3 diagonal = Vec3(1, 1, 0).normalized();
-  EXPECT_NEAR(table_edge_limit(model.footprint, diagonal, scene.table), 0.22 * std::sqrt(2.0), kTight);
+  EXPECT_NEAR(table_edge_limit(model.footprint, diagonal, scene.table), 0.22 * std::sqrt(2.0),
+              kTight);
 }
 
 TEST(Push, IsolatedObjectIsPushedByTheMinimumLength) {
@@ -141,7 +141,7 @@ TEST(Push, BoxBehindAnotherBlocksExactlyThatDirection) {
     EXPECT_NEAR(pushes[k].length, 0.165, kTight);
   }
   EXPECT_THAT(pushes[kPlusX].blockers, ElementsAre(1));
-  EXPECT_THAT(pushes[kMinusX].blockers, IsEmpty());  // the gripper fits between a and b
+  EXPECT_THAT(pushes[kMinusX].blockers, IsEmpty());      // the gripper fits between a and b
   EXPECT_THAT(pushes[kPlusY].blockers, ElementsAre(2));  // the gripper would stand in c
   EXPECT_THAT(pushes[kMinusY].blockers, ElementsAre(2));
 }
@@ -161,20 +161,35 @@ TEST(Push, FixedLengthModePushesByTheExtent) {
   EXPECT_THAT(pushes[kPlusY].blockers, IsEmpty());
 }
 
+TEST(Push, FixedLengthModeReasons) {
+  scene::Scene scene = empty_table();
+  scene.planning.fixed_length_push = true;
+  scene.planning.max_push = 0.05;
+  add_box(scene, "edge", {0.06, 0.04, 0.06}, 1.25 - 0.03 - 0.015, 0.0);  // 15 mm from the edge
+  const SymbolicState state = compute_predicates(scene);
+  EXPECT_EQ(state.pushes[0][kPlusX].reason, "longer than the maximum push (0.060 m > 0.050 m)");
+  EXPECT_TRUE(state.pushes[0][kPlusY].offered);  // 0.04 along y
+  scene.planning.max_push = 0.6;
+  EXPECT_EQ(compute_predicates(scene).pushes[0][kPlusX].reason,
+            "would leave the table (a 0.060 m push, the table edge is 0.015 m away)");
+}
+
 TEST(Push, WouldLeaveTheTable) {
   scene::Scene scene = empty_table();
   add_box(scene, "edge", {0.06, 0.06, 0.06}, 1.25 - 0.03 - 0.015, 0.0);  // 15 mm from the edge
   const SymbolicState state = compute_predicates(scene);
   const PushOption& push = state.pushes[0][kPlusX];
   EXPECT_FALSE(push.offered);
-  EXPECT_EQ(push.reason, "would leave the table before it is graspable (the table edge is 0.015 m away)");
+  EXPECT_EQ(push.reason,
+            "would leave the table before it is graspable (the table edge is 0.015 m away)");
   EXPECT_TRUE(state.pushes[0][kMinusX].offered);
 }
 
 TEST(Push, WouldLeaveTheTableBeforeItIsGraspable) {
   // box_behind_another's a needs 0.165 along −x; the table edge is 0.10 behind it.
   scene::Scene scene = box_behind_another();
-  for (scene::SceneObject& object : scene.objects) object.X_WO.translation().x() -= 0.8 - 0.03 - 0.35 - 0.1;
+  for (scene::SceneObject& object : scene.objects)
+    object.X_WO.translation().x() -= 0.8 - 0.03 - 0.35 - 0.1;
   const SymbolicState state = compute_predicates(scene);
   EXPECT_FALSE(state.pushes[0][kMinusX].offered);
   EXPECT_EQ(state.pushes[0][kMinusX].reason,

@@ -1,14 +1,15 @@
 #include "tabula/predicates/gripper.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace tabula::predicates {
 
 using geometry::Pose;
 using geometry::Vec3;
 
-GripperSolids gripper_solids(const scene::GripperParameters& gripper, const Pose& X_WG,
-                             double opening) {
+GripperParts gripper_parts(const scene::GripperParameters& gripper, const Pose& X_WG,
+                           double opening) {
   const double finger_offset_x = opening / 2 + gripper.finger_width / 2;
   const Vec3 finger_size(gripper.finger_width, gripper.finger_depth, gripper.finger_length);
   const Vec3 palm_size(opening + 2 * gripper.finger_width, gripper.finger_depth,
@@ -16,14 +17,28 @@ GripperSolids gripper_solids(const scene::GripperParameters& gripper, const Pose
   const double finger_centre_z = -gripper.finger_length / 2;
   const double palm_centre_z = -gripper.finger_length - gripper.palm_height / 2;
 
-  auto part_pose = [&X_WG](const Vec3& p_GC) {
-    Pose X_GC = Pose::Identity();
-    X_GC.translation() = p_GC;
-    return X_WG * X_GC;
+  auto part = [&X_WG](const Vec3& size, const Vec3& p_GP) {
+    Pose X_GP = Pose::Identity();
+    X_GP.translation() = p_GP;
+    return GripperPart{size, X_WG * X_GP};
   };
-  return {geometry::make_box(finger_size, part_pose(Vec3(-finger_offset_x, 0, finger_centre_z))),
-          geometry::make_box(finger_size, part_pose(Vec3(finger_offset_x, 0, finger_centre_z))),
-          geometry::make_box(palm_size, part_pose(Vec3(0, 0, palm_centre_z)))};
+  return {part(finger_size, Vec3(-finger_offset_x, 0, finger_centre_z)),
+          part(finger_size, Vec3(finger_offset_x, 0, finger_centre_z)),
+          part(palm_size, Vec3(0, 0, palm_centre_z))};
+}
+
+GripperSolids solids_of(const GripperParts& parts) {
+  // The fingers are the same box: build one and move it (cheaper than a second hull).
+  geometry::ConvexSolid finger = geometry::make_box(parts[0].size, parts[0].X_WP);
+  geometry::ConvexSolid other_finger =
+      finger.translated(parts[1].X_WP.translation() - parts[0].X_WP.translation());
+  return {std::move(finger), std::move(other_finger),
+          geometry::make_box(parts[2].size, parts[2].X_WP)};
+}
+
+GripperSolids gripper_solids(const scene::GripperParameters& gripper, const Pose& X_WG,
+                             double opening) {
+  return solids_of(gripper_parts(gripper, X_WG, opening));
 }
 
 GripperSolids translated(const GripperSolids& parts, const Vec3& v_W) {

@@ -20,10 +20,21 @@ inline constexpr int kGripperParts = 3;
 /// Finger at −x, finger at +x, palm; each in the world frame.
 using GripperSolids = std::array<geometry::ConvexSolid, kGripperParts>;
 
+/// One part of the gripper: a box of this size (along its axes) centred at X_WP.
+struct GripperPart {
+  geometry::Vec3 size = geometry::Vec3::Zero();
+  geometry::Pose X_WP = geometry::Pose::Identity();
+};
+using GripperParts = std::array<GripperPart, kGripperParts>;
+
 /// The gripper's parts at pose X_WG with the given inner distance between the fingers (use
 /// gripper.opening for the open gripper, gripper.closed_opening for the closed one).
+GripperParts gripper_parts(const scene::GripperParameters& gripper, const geometry::Pose& X_WG,
+                           double opening);
 GripperSolids gripper_solids(const scene::GripperParameters& gripper, const geometry::Pose& X_WG,
                              double opening);
+/// The solids of the parts (parts[0] and parts[1] must be the two fingers, as gripper_parts gives).
+GripperSolids solids_of(const GripperParts& parts);
 
 /// Every part translated by v_W / swept by v_W (see geometry::ConvexSolid::swept).
 GripperSolids translated(const GripperSolids& parts, const geometry::Vec3& v_W);

@@ -28,9 +28,9 @@ Moments polygon_moments(const std::vector<Vec2>& polygon) {
   Moments moments;
   if (polygon.empty()) return moments;
   const Vec2 origin = polygon.front();
-  double area2 = 0;                      // twice the area
-  Vec2 first = Vec2::Zero();             // 6·A·centroid
-  double xx = 0, yy = 0, xy = 0;         // 12·∫x², 12·∫y², 24·∫xy
+  double area2 = 0;               // twice the area
+  Vec2 first = Vec2::Zero();      // 6·A·centroid
+  double xx = 0, yy = 0, xy = 0;  // 12·∫x², 12·∫y², 24·∫xy
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Vec2 p = polygon[i] - origin;
     const Vec2 q = polygon[(i + 1) % polygon.size()] - origin;
@@ -68,10 +68,9 @@ Vec2 edge_axis_closest_to_x(const std::vector<Vec2>& polygon) {
     if (edge.norm() == 0) continue;
     const double angle = std::atan2(edge.y(), edge.x());
     const double folded = angle - kQuarterTurn * std::round(angle / kQuarterTurn);
-    const bool better =
-        !found || std::abs(folded) < std::abs(best_angle) - kAngleTieTolerance ||
-        (std::abs(folded) <= std::abs(best_angle) + kAngleTieTolerance &&
-         folded > best_angle + kAngleTieTolerance);
+    const bool better = !found || std::abs(folded) < std::abs(best_angle) - kAngleTieTolerance ||
+                        (std::abs(folded) <= std::abs(best_angle) + kAngleTieTolerance &&
+                         folded > best_angle + kAngleTieTolerance);
     if (better) {
       best_angle = folded;
       found = true;
@@ -95,8 +94,8 @@ Vec2 footprint_principal_axis(const std::vector<Vec2>& footprint) {
     return edge_axis_closest_to_x(footprint);
   }
   Vec2 axis = solver.eigenvectors().col(1).normalized();
-  const bool flip = axis.x() < -kAngleTieTolerance ||
-                    (std::abs(axis.x()) <= kAngleTieTolerance && axis.y() < 0);
+  const bool flip =
+      axis.x() < -kAngleTieTolerance || (std::abs(axis.x()) <= kAngleTieTolerance && axis.y() < 0);
   return flip ? Vec2(-axis) : axis;
 }
 
@@ -124,7 +123,8 @@ ObjectModel make_object_model(const scene::SceneObject& object) {
   return model;
 }
 
-bool rests_on(const ObjectModel& a, const ObjectModel& b, const scene::PlanningParameters& planning) {
+bool rests_on(const ObjectModel& a, const ObjectModel& b,
+              const scene::PlanningParameters& planning) {
   if (std::abs(a.bottom_z - b.top_z) > planning.contact_tolerance) return false;
   return geometry::convex_intersection_area(a.footprint, b.footprint) > kMinSupportOverlapArea;
 }

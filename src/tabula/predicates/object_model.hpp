@@ -36,6 +36,7 @@ double extent_along(const std::vector<geometry::Vec2>& footprint, const geometry
 
 /// on(a, b): a's bottom within planning.contact_tolerance of b's top and footprints overlapping
 /// by more than kMinSupportOverlapArea.
-bool rests_on(const ObjectModel& a, const ObjectModel& b, const scene::PlanningParameters& planning);
+bool rests_on(const ObjectModel& a, const ObjectModel& b,
+              const scene::PlanningParameters& planning);
 
 }  // namespace tabula::predicates

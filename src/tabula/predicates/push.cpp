@@ -45,8 +45,8 @@ Pose push_start_pose(const ObjectModel& object, const Vec3& direction_W, double 
   const double behind =
       back_face_distance(object, direction_W) + planning.push_backoff + planning.push_gap;
   const Vec2 p = footprint_centroid(object.footprint) - behind * d;
-  const double fingertip_z = std::max(table_top_z + planning.push_tip_clearance,
-                                      object.top_z - planning.push_below_top);
+  const double fingertip_z =
+      std::max(table_top_z + planning.push_tip_clearance, object.top_z - planning.push_below_top);
   return pointing_down_pose(Vec3(p.x(), p.y(), fingertip_z), Vec3(d.x(), d.y(), 0));
 }
 
@@ -76,17 +76,117 @@ double table_edge_limit(const std::vector<Vec2>& footprint, const Vec3& directio
 namespace internal {
 namespace {
 
-// One push being computed: the scan grid and, per candidate, the swept solids (built lazily and
-// shared by every neighbour's query).
+// One push being computed: the scan grid, the swept solids at each candidate (built lazily,
+// shared by every neighbour's query), and what is known so far about when each neighbour b is
+// first met. met(b, j) is monotone in j (the sweep over [0, s] grows with s), so every answer
+// bounds the others; so do the swept bounds, which give for free the first candidate at which
+// the exact query can succeed at all.
 class PushScan {
  public:
-  PushScan(const World& world, int o, const Vec3& d, const GripperBody& gripper_start,
+  PushScan(const World& world, int o, int k, const GripperParts& gripper_start,
            std::vector<double> lengths)
-      : world_(world), o_(o), d_(d), gripper_start_(gripper_start), lengths_(std::move(lengths)),
-        object_sweeps_(lengths_.size()), gripper_sweeps_(lengths_.size()) {}
+      : world_(world),
+        o_(o),
+        k_(k),
+        d_(world.objects[o].push_directions_W[k]),
+        gripper_start_(gripper_start),
+        lengths_(std::move(lengths)),
+        object_sweeps_(lengths_.size()),
+        part_sweeps_(lengths_.size()),
+        met_from_(world.objects.size(), size()),
+        not_met_up_to_(world.objects.size(), -1),
+        reach_(world.objects.size()) {
+    for (int p = 0; p < kGripperParts; ++p) {
+      part_bounds_[p] = Aabb::of_box(gripper_start_[p].size, gripper_start_[p].X_WP);
+    }
+  }
 
   int size() const { return static_cast<int>(lengths_.size()); }
   double length(int j) const { return lengths_[j]; }
+  double travel(int j) const { return push_travel(lengths_[j], world_.planning()); }
+
+  /// The whole gripper's sweep over candidate j.
+  GripperBody gripper_sweep(int j) {
+    GripperBody body;
+    for (int p = 0; p < kGripperParts; ++p) body.parts[p] = part_sweep(j, p);
+    body.bounds = body.parts[0].bounds;
+    for (const Body& part : body.parts) body.bounds = body.bounds.merged(part.bounds);
+    return body;
+  }
+
+  /// Whether b is met by o's or the gripper's sweep over candidate j.
+  bool met(int b, int j) {
+    if (j >= met_from_[b]) return true;
+    if (j <= not_met_up_to_[b]) return false;
+    const Reach& reach = reach_of(b);
+    const double tolerance = world_.planning().contact_tolerance;
+    bool result = j >= reach.object_from && meets(world_.body(b), object_sweep(j), tolerance);
+    for (int p = 0; p < kGripperParts && !result; ++p) {
+      result = j >= reach.part_from[p] && meets(world_.body(b), part_sweep(j, p), tolerance);
+    }
+    if (result)
+      met_from_[b] = j;
+    else
+      not_met_up_to_[b] = j;
+    return result;
+  }
+
+  /// The first candidate in (j, k] at which b is met, given it is not met at j and is at k.
+  int first_met(int b, int j, int k) {
+    int low = std::max({j + 1, not_met_up_to_[b] + 1, reach_of(b).first()});
+    int high = std::min(k, met_from_[b]);
+    while (low < high) {
+      const int middle = (low + high) / 2;
+      if (met(b, middle))
+        high = middle;
+      else
+        low = middle + 1;
+    }
+    return low;
+  }
+
+ private:
+  // The first candidates at which b's bounds and those of each sweep overlap deeper than the
+  // tolerance (size() if never): before them the exact queries cannot succeed.
+  struct Reach {
+    int object_from = 0;
+    std::array<int, kGripperParts> part_from{};
+    int first() const {
+      return std::min(object_from, *std::min_element(part_from.begin(), part_from.end()));
+    }
+  };
+
+  const Reach& reach_of(int b) {
+    if (!reach_[b]) {
+      const double tolerance = world_.planning().contact_tolerance;
+      const Aabb& bounds = world_.bounds[b];
+      Reach reach;
+      reach.object_from = first_candidate([&](int k) {
+        return may_penetrate(bounds, world_.bounds[o_].swept(lengths_[k] * d_), tolerance);
+      });
+      for (int p = 0; p < kGripperParts; ++p) {
+        reach.part_from[p] = first_candidate([&](int k) {
+          return may_penetrate(bounds, part_bounds_[p].swept(travel(k) * d_), tolerance);
+        });
+      }
+      reach_[b] = reach;
+    }
+    return *reach_[b];
+  }
+
+  // The least candidate satisfying a predicate monotone in the candidate (size() if none).
+  template <class Predicate>
+  int first_candidate(Predicate holds) const {
+    int low = 0, high = size();
+    while (low < high) {
+      const int middle = (low + high) / 2;
+      if (holds(middle))
+        high = middle;
+      else
+        low = middle + 1;
+    }
+    return low;
+  }
 
   const Body& object_sweep(int j) {
     if (!object_sweeps_[j]) {
@@ -95,83 +195,142 @@ class PushScan {
     }
     return *object_sweeps_[j];
   }
-  const GripperBody& gripper_sweep(int j) {
-    if (!gripper_sweeps_[j]) {
-      gripper_sweeps_[j] = gripper_start_.swept(push_travel(lengths_[j], world_.planning()) * d_);
+  const Body& part_sweep(int j, int p) {
+    std::optional<Body>& sweep = part_sweeps_[j][p];
+    if (!sweep) {
+      if (!start_solids_) {
+        const GripperShapes& shapes = world_.gripper_shapes[o_];
+        const int axis = k_ / kDirectionsPerAxis;
+        start_solids_ = GripperSolids{shapes.finger[axis].at(gripper_start_[0]),
+                                      shapes.finger[axis].at(gripper_start_[1]),
+                                      shapes.closed_palm[axis].at(gripper_start_[2])};
+      }
+      const Vec3 v = travel(j) * d_;
+      sweep = Body{(*start_solids_)[p].swept(v), part_bounds_[p].swept(v)};
     }
-    return *gripper_sweeps_[j];
+    return *sweep;
   }
 
-  // Whether b is met by o's or the gripper's sweep up to candidate j (monotone in j).
-  bool met(int b, int j) {
-    const Body body = world_.body(b);
-    const double tolerance = world_.planning().contact_tolerance;
-    return meets(body, object_sweep(j), tolerance) || meets(body, gripper_sweep(j), tolerance);
-  }
-
-  // The first candidate index at which b is met, or size() if never.
-  int first_met(int b) {
-    const int last = size() - 1;
-    const double tolerance = world_.planning().contact_tolerance;
-    const Vec3 object_travel = lengths_[last] * d_;
-    const Vec3 gripper_travel = push_travel(lengths_[last], world_.planning()) * d_;
-    const bool may_meet =
-        may_penetrate(world_.bounds[b], world_.bounds[o_].swept(object_travel), tolerance) ||
-        may_penetrate(world_.bounds[b], gripper_start_.bounds.swept(gripper_travel), tolerance);
-    if (!may_meet || !met(b, last)) return size();
-    int low = 0, high = last;  // met at high; find the least such index
-    while (low < high) {
-      const int middle = (low + high) / 2;
-      if (met(b, middle)) high = middle; else low = middle + 1;
-    }
-    return low;
-  }
-
- private:
   const World& world_;
   int o_;
+  int k_;
   Vec3 d_;
-  const GripperBody& gripper_start_;
+  const GripperParts& gripper_start_;
+  std::array<Aabb, kGripperParts> part_bounds_;
+  std::optional<GripperSolids> start_solids_;  ///< the gripper at the push start
   std::vector<double> lengths_;
   std::vector<std::optional<Body>> object_sweeps_;
-  std::vector<std::optional<GripperBody>> gripper_sweeps_;
+  std::vector<std::array<std::optional<Body>, kGripperParts>> part_sweeps_;
+  std::vector<int> met_from_;       ///< met at and after this candidate (size(): not known)
+  std::vector<int> not_met_up_to_;  ///< not met up to this candidate (−1: not known)
+  std::vector<std::optional<Reach>> reach_;
 };
 
 bool may_block(const Aabb& a, const Aabb& gripper, double clearance, double tolerance) {
   return lower_bound_distance(a, gripper) < clearance || may_penetrate(a, gripper, tolerance);
 }
 
-// Whether o, translated by v, is graspable there and clear of every other grasp, ignoring the
-// objects marked in `ignored`.
-bool clear_after(const World& world, int o, const Vec3& v, const std::vector<char>& ignored) {
+// One way in which a neighbour b spoils a candidate: b too close to part `part` of o's grasp
+// (of_o_grasp), or o too close to part `part` of b's grasp. Each is a distance between a fixed
+// convex solid and one translated along d, a convex function of s, so the lengths at which it
+// holds form one interval.
+struct Obstruction {
+  int b = -1;
+  bool of_o_grasp = true;
+  int part = 0;
+};
+
+bool obstructs(const World& world, int o, const Obstruction& obstruction, const Vec3& v) {
+  const scene::PlanningParameters& planning = world.planning();
+  const double clearance = planning.grasp_clearance;
+  const double tolerance = planning.contact_tolerance;
+  if (obstruction.of_o_grasp) {
+    const Body& part = world.grasp_grippers[o].parts[obstruction.part];
+    return blocks_part(world.body(obstruction.b),
+                       Body{part.solid.translated(v), part.bounds.translated(v)}, clearance,
+                       tolerance);
+  }
+  return blocks_part(Body{world.objects[o].solid.translated(v), world.bounds[o].translated(v)},
+                     world.grasp_grippers[obstruction.b].parts[obstruction.part], clearance,
+                     tolerance);
+}
+
+// Something that keeps o, translated by v (candidate j), from being graspable there or clear of
+// every other grasp, ignoring the excluded objects and blockers(s_j); nothing if o is clear. A
+// neighbour in the way is asked whether it is a blocker only then, so most neighbours never
+// need a swept solid.
+std::optional<Obstruction> find_obstruction(const World& world, int o, int j, const Vec3& v,
+                                            const std::vector<char>& excluded, PushScan& scan) {
   const scene::PlanningParameters& planning = world.planning();
   const double clearance = planning.grasp_clearance;
   const double tolerance = planning.contact_tolerance;
   const int n = static_cast<int>(world.objects.size());
+  auto in_the_way = [&](int b) { return !scan.met(b, j); };
 
   if (world.grasps[o].graspable) {
-    const Aabb gripper_bounds = world.grasp_grippers[o].bounds.translated(v);
-    std::optional<GripperBody> gripper;
+    const GripperBody& grasp = world.grasp_grippers[o];
+    std::array<std::optional<Body>, kGripperParts> moved_parts;
     for (int b = 0; b < n; ++b) {
-      if (ignored[b] || !may_block(world.bounds[b], gripper_bounds, clearance, tolerance)) continue;
-      if (!gripper) gripper = world.grasp_grippers[o].translated(v);
-      if (blocks_gripper(world.body(b), *gripper, clearance, tolerance)) return false;
+      if (excluded[b] ||
+          !may_block(world.bounds[b], grasp.bounds.translated(v), clearance, tolerance)) {
+        continue;
+      }
+      for (int p = 0; p < kGripperParts; ++p) {
+        const Aabb part_bounds = grasp.parts[p].bounds.translated(v);
+        if (!may_block(world.bounds[b], part_bounds, clearance, tolerance)) continue;
+        if (!moved_parts[p]) moved_parts[p] = Body{grasp.parts[p].solid.translated(v), part_bounds};
+        if (blocks_part(world.body(b), *moved_parts[p], clearance, tolerance)) {
+          if (!in_the_way(b)) break;
+          return Obstruction{b, true, p};
+        }
+      }
     }
   }
   const Aabb moved_bounds = world.bounds[o].translated(v);
   std::optional<Body> moved;
   for (int b = 0; b < n; ++b) {
-    if (ignored[b] || !world.grasps[b].graspable) continue;
-    if (!may_block(moved_bounds, world.grasp_grippers[b].bounds, clearance, tolerance)) continue;
-    if (!moved) moved = Body{world.objects[o].solid.translated(v), moved_bounds};
-    if (blocks_gripper(*moved, world.grasp_grippers[b], clearance, tolerance)) return false;
+    if (excluded[b] || !world.grasps[b].graspable) continue;
+    const GripperBody& grasp = world.grasp_grippers[b];
+    if (!may_block(moved_bounds, grasp.bounds, clearance, tolerance)) continue;
+    for (int p = 0; p < kGripperParts; ++p) {
+      if (!may_block(moved_bounds, grasp.parts[p].bounds, clearance, tolerance)) continue;
+      if (!moved) moved = Body{world.objects[o].solid.translated(v), moved_bounds};
+      if (blocks_part(*moved, grasp.parts[p], clearance, tolerance)) {
+        if (!in_the_way(b)) break;
+        return Obstruction{b, false, p};
+      }
+    }
   }
-  return true;
+  return std::nullopt;
 }
 
-// The least clearance between the moving gripper and the objects not ignored (+∞ if none).
-double least_clearance(const World& world, const GripperBody& gripper_sweep,
+// The least candidate after j that the obstruction (present at j) leaves free: it holds on an
+// interval of lengths, so from j on it is monotone — gallop, then bisect. size() if none.
+int obstruction_end(const World& world, int o, const Obstruction& obstruction, int j,
+                    const PushScan& scan, const Vec3& d, int limit) {
+  auto holds = [&](int k) { return obstructs(world, o, obstruction, scan.length(k) * d); };
+  int low = j + 1;  // holds before low
+  int step = 1;
+  while (low + step - 1 < limit && holds(low + step - 1)) {
+    low += step;
+    step *= 2;
+  }
+  int high = std::min(low + step - 1, limit);  // free at high, or high == limit
+  while (low < high) {
+    const int middle = (low + high) / 2;
+    if (holds(middle))
+      low = middle + 1;
+    else
+      high = middle;
+  }
+  return low;
+}
+
+// The least clearance between the gripper moving over candidate j and the objects not ignored
+// (+∞ if none): exact distances in order of their lower bounds, until no bound can beat the best.
+double least_clearance(const World& world, PushScan& scan, int j,
                        const std::vector<char>& ignored) {
+  const GripperBody gripper_sweep = scan.gripper_sweep(j);
   struct Candidate {
     double lower_bound;
     int object;
@@ -191,8 +350,8 @@ double least_clearance(const World& world, const GripperBody& gripper_sweep,
   double best = std::numeric_limits<double>::infinity();
   for (const Candidate& c : candidates) {
     if (c.lower_bound >= best) break;
-    best = std::min(best, geometry::distance(world.objects[c.object].solid,
-                                             gripper_sweep.parts[c.part].solid));
+    best = std::min(
+        best, geometry::distance(world.objects[c.object].solid, gripper_sweep.parts[c.part].solid));
   }
   return std::max(best, 0.0);
 }
@@ -217,8 +376,8 @@ PushOption compute_push(const World& world, int o, int k) {
   PushOption push;
   push.direction_W = d;
   push.X_WG_start = push_start_pose(object, d, scene.table.top_z(), planning);
-  const GripperBody gripper_start = GripperBody::of(
-      gripper_solids(scene.gripper, push.X_WG_start, scene.gripper.closed_opening));
+  const GripperParts gripper_start =
+      gripper_parts(scene.gripper, push.X_WG_start, scene.gripper.closed_opening);
 
   // o itself and its stack partners are never blockers, obstacles or grasps to keep clear of.
   std::vector<char> excluded(n, 0);
@@ -231,10 +390,11 @@ PushOption compute_push(const World& world, int o, int k) {
 
   std::vector<double> lengths;
   if (planning.fixed_length_push) {
-    const double extent = std::max(planning.min_push, extent_along(object.footprint, horizontal_unit(d)));
+    const double extent =
+        std::max(planning.min_push, extent_along(object.footprint, horizontal_unit(d)));
     if (extent > planning.max_push + kLengthEpsilon) {
-      push.reason = format("longer than the maximum push (%.3f m > %.3f m)", extent,
-                           planning.max_push);
+      push.reason =
+          format("longer than the maximum push (%.3f m > %.3f m)", extent, planning.max_push);
       return push;
     }
     if (extent > edge + kLengthEpsilon) {
@@ -253,19 +413,26 @@ PushOption compute_push(const World& world, int o, int k) {
     lengths = scan_lengths(planning.min_push, std::max(end, planning.min_push));
   }
 
-  PushScan scan(world, o, d, gripper_start, std::move(lengths));
-  std::vector<int> first_met(n, scan.size());
-  for (int b = 0; b < n; ++b) {
-    if (!excluded[b]) first_met[b] = scan.first_met(b);
-  }
-
+  PushScan scan(world, o, k, gripper_start, std::move(lengths));
   int found = -1;
-  std::vector<char> ignored = excluded;  // excluded ∪ blockers(s_j)
-  for (int j = 0; j < scan.size() && found < 0; ++j) {
-    for (int b = 0; b < n; ++b) {
-      if (first_met[b] <= j) ignored[b] = 1;
+  if (planning.fixed_length_push) {
+    found = 0;
+  } else {
+    // Candidates skipped are spoilt by the obstruction found: until it ends or its object
+    // becomes a blocker (then ignored), whichever comes first.
+    for (int j = 0; j < scan.size();) {
+      const std::optional<Obstruction> obstruction =
+          find_obstruction(world, o, j, scan.length(j) * d, excluded, scan);
+      if (!obstruction) {
+        found = j;
+        break;
+      }
+      const int end = obstruction_end(world, o, *obstruction, j, scan, d, scan.size());
+      // Its object may become a blocker before the obstruction ends: then from there on.
+      j = end - 1 > j && scan.met(obstruction->b, end - 1)
+              ? scan.first_met(obstruction->b, j, end - 1)
+              : end;
     }
-    if (planning.fixed_length_push || clear_after(world, o, scan.length(j) * d, ignored)) found = j;
   }
   if (found < 0) {
     push.reason = edge < planning.max_push
@@ -277,10 +444,14 @@ PushOption compute_push(const World& world, int o, int k) {
 
   push.offered = true;
   push.length = scan.length(found);
+  std::vector<char> ignored = excluded;  // excluded ∪ blockers(L)
   for (int b = 0; b < n; ++b) {
-    if (first_met[b] <= found) push.blockers.push_back(b);
+    if (!excluded[b] && scan.met(b, found)) {
+      push.blockers.push_back(b);
+      ignored[b] = 1;
+    }
   }
-  push.d_min = least_clearance(world, scan.gripper_sweep(found), ignored);
+  push.d_min = least_clearance(world, scan, found, ignored);
   push.cost = push_cost(push.d_min, planning);
   return push;
 }

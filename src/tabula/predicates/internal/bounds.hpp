@@ -25,6 +25,11 @@ struct Aabb {
     }
     return box;
   }
+  /// The bounds of a box of edge lengths size centred at X_WB.
+  static Aabb of_box(const geometry::Vec3& size, const geometry::Pose& X_WB) {
+    const geometry::Vec3 half = X_WB.linear().cwiseAbs() * (size / 2);
+    return {X_WB.translation() - half, X_WB.translation() + half};
+  }
   Aabb translated(const geometry::Vec3& v_W) const { return {min_W + v_W, max_W + v_W}; }
   /// The bounds of this box swept by v_W (the union of its start and end).
   Aabb swept(const geometry::Vec3& v_W) const {

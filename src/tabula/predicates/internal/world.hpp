@@ -12,6 +12,12 @@
 
 namespace tabula::predicates::internal {
 
+/// A solid and its bounds, not owned (what the queries take: copying a solid copies its hull).
+struct SolidRef {
+  const geometry::ConvexSolid* solid = nullptr;
+  Aabb bounds;
+};
+
 /// A solid with its bounds.
 struct Body {
   geometry::ConvexSolid solid;
@@ -21,6 +27,7 @@ struct Body {
     Aabb bounds = Aabb::of(solid_W);
     return {std::move(solid_W), bounds};
   }
+  operator SolidRef() const { return {&solid, bounds}; }  // NOLINT: a view of it
 };
 
 /// The gripper's parts with their bounds.
@@ -35,22 +42,27 @@ struct GripperBody {
     for (const Body& part : body.parts) body.bounds = body.bounds.merged(part.bounds);
     return body;
   }
-  GripperBody translated(const geometry::Vec3& v_W) const {
-    GripperBody body;
-    for (int i = 0; i < kGripperParts; ++i) {
-      body.parts[i] = {parts[i].solid.translated(v_W), parts[i].bounds.translated(v_W)};
-    }
-    body.bounds = bounds.translated(v_W);
-    return body;
+};
+
+/// A box built once and moved where needed: the gripper's boxes at one orientation differ only by
+/// where they are (a box turned 180° about one of its axes is the same box), so every gripper
+/// pose of an object — grasp, four pushes — reuses a few hulls.
+struct ReferenceBox {
+  geometry::ConvexSolid solid;
+  geometry::Vec3 centre_W = geometry::Vec3::Zero();
+
+  static ReferenceBox of(const GripperPart& part) {
+    return {geometry::make_box(part.size, part.X_WP), part.X_WP.translation()};
   }
-  GripperBody swept(const geometry::Vec3& v_W) const {
-    GripperBody body;
-    for (int i = 0; i < kGripperParts; ++i) {
-      body.parts[i] = {parts[i].solid.swept(v_W), parts[i].bounds.swept(v_W)};
-    }
-    body.bounds = bounds.swept(v_W);
-    return body;
+  geometry::ConvexSolid at(const GripperPart& part) const {
+    return solid.translated(part.X_WP.translation() - centre_W);
   }
+};
+
+/// An object's reference boxes, per closing axis: index 0 along d1 (and d2), 1 along d3 (and d4).
+struct GripperShapes {
+  std::array<ReferenceBox, 2> finger;
+  std::array<ReferenceBox, 2> closed_palm;
 };
 
 struct World {
@@ -61,23 +73,29 @@ struct World {
   std::vector<std::vector<int>> loads;      ///< loads[b]: every a with on(a, b), ascending
   std::vector<GraspOption> grasps;          ///< without blockers until grasp_blockers() ran
   std::vector<GripperBody> grasp_grippers;  ///< the open gripper at each grasp pose
+  std::vector<GripperShapes> gripper_shapes;
 
   const scene::PlanningParameters& planning() const { return scene->planning; }
-  Body body(int i) const { return {objects[i].solid, bounds[i]}; }
+  SolidRef body(int i) const { return {&objects[i].solid, bounds[i]}; }
   /// Objects stacked directly with o (on o, or under o), ascending.
   std::vector<int> stack_partners(int o) const;
 };
+
+/// Push directions d(2·axis + 1) and d(2·axis + 2) (d1, d2 | d3, d4) share closing axis `axis`.
+inline constexpr int kDirectionsPerAxis = 2;
+/// Which of the object's two axes (0: d1, 1: d3) the closing axis of a gripper at X_WG is along.
+int closing_axis_index(const ObjectModel& object, const geometry::Pose& X_WG);
 
 /// World with models, bounds, stack relations and grasp poses (blockers not yet computed).
 World build_world(const scene::Scene& scene);
 
 /// "Meets": penetration deeper than tolerance.
-bool meets(const Body& a, const Body& b, double tolerance);
-bool meets(const Body& a, const GripperBody& gripper, double tolerance);
-/// a blocks a gripper: closer than clearance to any part, or meeting one.
-bool blocks_gripper(const Body& a, const GripperBody& gripper, double clearance, double tolerance);
-/// Least distance from a to any part of the gripper (exact, no bounds cut-off).
-double distance_to(const Body& a, const GripperBody& gripper);
+bool meets(const SolidRef& a, const SolidRef& b, double tolerance);
+/// a blocks one part of a gripper: closer than clearance, or meeting it.
+bool blocks_part(const SolidRef& a, const SolidRef& part, double clearance, double tolerance);
+/// a blocks a gripper: blocks one of its parts.
+bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double clearance,
+                    double tolerance);
 
 /// block_grasp(b, o) for every b, ascending (empty when o is not graspable).
 std::vector<int> grasp_blockers(const World& world, int o);
