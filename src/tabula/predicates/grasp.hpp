@@ -1,4 +1,4 @@
-// tabula::predicates — the grasp pose of an object (the paper's top grasp). World frame W, metres.
+// tabula::predicates — the grasp pose of an object (the paper's top grasp). Frame W, metres.
 //
 // From above (G z = −W z, see gripper.hpp), fingertip-plane centre over the footprint's area
 // centroid, fingertips grasp_fingertip_depth() below the object's top, the closing axis G x along
