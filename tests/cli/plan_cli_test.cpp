@@ -70,6 +70,7 @@ TEST_F(PlanCli, WrittenPddlSolvesToTheSameCostLiftedAndGrounded) {
               std::string::npos);
   }
   EXPECT_NE(slurp(dir_ / "grounded" / "sas_plan").find("(grasp-o"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "lifted" / "problem.pddl").find("; o6 = obj6\n"), std::string::npos);
 }
 
 TEST_F(PlanCli, ExternalPlannerCommandGivesTheSameCost) {

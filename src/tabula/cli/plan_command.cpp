@@ -241,6 +241,13 @@ int run_plan(const PlanArguments& args) {
         for (const clearing::PlannedStep& s : plan.steps) plan_text += step_text(s) + "\n";
       }
       plan_text += "; cost = " + std::to_string(plan.cost) + " (general cost)\n";
+      // The PDDL names stand for the scene's ids: say which, in a comment PDDL readers skip.
+      std::string mapping = "; " + args.scene_file + "\n";
+      for (std::size_t o = 0; o < state.objects.size(); ++o) {
+        mapping += "; " + object_name(static_cast<int>(o)) + " = " + state.objects[o].id + "\n";
+      }
+      problem_text = mapping + problem_text;
+      plan_text = mapping + plan_text;
       write_file_atomically(fs::path(args.pddl_out) / "domain.pddl", domain_text);
       write_file_atomically(fs::path(args.pddl_out) / "problem.pddl", problem_text);
       if (plan.status == planner::SearchStatus::Solved) {
