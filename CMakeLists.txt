@@ -23,10 +23,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_library(tabula_warnings INTERFACE)
 target_compile_options(tabula_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual)
-# GCC 12 at -O2/-O3 reports false -Wrestrict errors inside libstdc++ for `"literal" + std::string`
-# (GCC bug 105329); it is not about our code.
+# GCC 12 at -O2/-O3 reports false positives inside libstdc++: -Wrestrict for
+# `"literal" + std::string` (GCC bug 105329) and -Wmaybe-uninitialized for a default-constructed
+# std::function member of a temporary (seen with PlannerOptions{}). They are not about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(tabula_warnings INTERFACE -Wno-restrict)
+  target_compile_options(tabula_warnings INTERFACE -Wno-restrict -Wno-maybe-uninitialized)
 endif()
 if(TABULA_WERROR)
   target_compile_options(tabula_warnings INTERFACE -Werror)
