@@ -141,10 +141,18 @@ TEST(ScenePlanner, ExternalPlannerFollowingTheIpcConventionGivesTheSameCost) {
   EXPECT_FALSE(external.optimal);  // an external planner's word is not taken for it
 }
 
-TEST(ScenePlanner, FailingExternalPlannerIsAnError) {
+TEST(ScenePlanner, FailingExternalPlannerIsAnErrorWithItsLastWords) {
   ScenePlanOptions options;
   options.planner_command = "false";
   EXPECT_THROW(plan_scene(free_objects(1), options), std::runtime_error);
+  options.planner_command = "sh -c 'echo cannot parse domain >&2; exit 31' --";
+  try {
+    plan_scene(free_objects(1), options);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("failed (exit 31): cannot parse domain"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -18,6 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The exit code with which Fast Downward (and tabula solve) say that no plan exists.
+constexpr int kIpcUnsolvableExitCode = 11;
+
 /// The number in a PDDL name: 3 for "o3", 2 for "dir2".
 int parse_index(const std::string& name) {
   const std::size_t at = name.find_first_of("0123456789");
@@ -71,11 +74,18 @@ planner::PlannerResult run_external_planner(const std::string& command, const pd
   const int status = std::system(cmd.c_str());
   planner::PlannerResult result;
   if (!fs::exists(plan_file)) {
+    // The convention gives no plan file when no plan exists; a failing command is reported with
+    // the last line it printed.
+    std::string last_line;
+    std::ifstream output(dir / "output.txt");
+    for (std::string line; std::getline(output, line);) {
+      if (!line.empty()) last_line = line;
+    }
     fs::remove_all(dir);
-    // The convention gives no plan file when no plan exists; a failing command is reported.
-    if (status != 0 && WEXITSTATUS(status) != 11) {
+    if (status != 0 && WEXITSTATUS(status) != kIpcUnsolvableExitCode) {
       throw std::runtime_error("external planner '" + command + "' failed (exit " +
-                               std::to_string(WEXITSTATUS(status)) + ")");
+                               std::to_string(WEXITSTATUS(status)) + ")" +
+                               (last_line.empty() ? "" : ": " + last_line));
     }
     result.status = planner::SearchStatus::Unsolvable;
     return result;
