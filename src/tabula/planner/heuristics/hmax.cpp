@@ -19,8 +19,7 @@ Cost HMaxHeuristic::evaluate(StateView s) {
     fact_cost_[static_cast<std::size_t>(f)] = 0;
     queue_.push(0, f);
   };
-  start(relaxed_.always_true_fact());
-  for_each_true_fact(s, relaxed_.num_task_facts(), start);
+  for_each_start_fact(relaxed_, s, start);
 
   const FactId goal = relaxed_.goal_fact();
   while (!queue_.empty()) {

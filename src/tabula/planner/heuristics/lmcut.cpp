@@ -101,8 +101,7 @@ void LmCutHeuristic::first_exploration(StateView s) {
   queue_.clear();
 
   auto start = [this](FactId f) { enqueue_if_cheaper(f, 0); };
-  start(relaxed_.always_true_fact());
-  for_each_true_fact(s, relaxed_.num_task_facts(), start);
+  for_each_start_fact(relaxed_, s, start);
 
   while (!queue_.empty()) {
     const auto [cost, fact] = queue_.pop();
@@ -170,8 +169,7 @@ void LmCutHeuristic::find_cut(StateView s) {
     before_goal_zone_.mark(f);
     stack_.push_back(f);
   };
-  start(relaxed_.always_true_fact());
-  for_each_true_fact(s, relaxed_.num_task_facts(), start);
+  for_each_start_fact(relaxed_, s, start);
 
   while (!stack_.empty()) {
     const FactId f = stack_.back();

@@ -115,6 +115,14 @@ inline void for_each_true_fact(StateView s, int num_facts, Visit&& visit) {
   }
 }
 
+/// Calls visit(f) for the facts a relaxed exploration from s starts with, in this order: the
+/// always-true fact, then the true facts of s (ascending).
+template <typename Visit>
+inline void for_each_start_fact(const RelaxedTask& relaxed, StateView s, Visit&& visit) {
+  visit(relaxed.always_true_fact());
+  for_each_true_fact(s, relaxed.num_task_facts(), visit);
+}
+
 /// Min-priority queue of (cost, fact) entries for the Dijkstra-style explorations: a radix heap
 /// (Ahuja, Mehlhorn, Orlin & Tarjan 1990). It relies on the keys being monotone, as they are in
 /// these explorations: no key pushed is smaller than the last key popped. Bucket i > 0 holds the
