@@ -1,0 +1,2 @@
+tabula_add_library(reachability SOURCES action_reachability.cpp
+  DEPS tabula::kinematics tabula::predicates)

@@ -1,0 +1,93 @@
+// tabula::reachability — can the arm do an action? The IK of its waypoints, as a controller would
+// move through them (Algorithm 1 checks this lazily, for the first action of a plan only).
+//
+// A grasp is reachable when the approach pose (grasp_approach back along the gripper's z), the
+// grasp pose and the lift pose (grasp_lift straight up in W) have IK solutions, each seeded from
+// the one before (the first from the arm's home). A push is reachable when the pose push_above
+// above its start, the start, the points every push_step along the straight push line, its end,
+// the pose push_above above the end, and then the grasp at the object's new place (its grasp
+// pose moved by the push; skipped for an object too wide to grasp) are. Along the push line
+// consecutive solutions may differ by at most max_joint_step per joint (a straight push is not
+// executed through a reconfiguration). Both orientations of the parallel gripper (the poses
+// turned by π about the gripper's z) are tried, the plan's own first.
+//
+// Poses of the gripper frame G in W (predicates/gripper.hpp); the arm's tool frame T is G, its
+// base B at X_WB (kinematics/robot_model.hpp). Joint vectors in the robot's chain order.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "tabula/geometry/pose.hpp"
+#include "tabula/kinematics/inverse_kinematics.hpp"
+#include "tabula/predicates/predicates.hpp"
+
+namespace tabula::reachability {
+
+struct ReachabilityParameters {
+  double grasp_approach = 0.10;  ///< m, approach pose back along the gripper's z
+  double grasp_lift = 0.30;      ///< m, lift straight up after the grasp
+  double push_above = 0.20;      ///< m, poses above the push start and end
+  double push_step = 0.01;       ///< m, spacing of the checked points along the push line
+  double max_joint_step = 0.5;   ///< rad, largest joint change between two push-line points
+};
+
+/// One pose of an action with the joint vector that reaches it.
+struct Waypoint {
+  std::string label;  ///< "approach", "grasp", "lift", "above start", "push 0.030", ...
+  geometry::Pose X_WG = geometry::Pose::Identity();
+  kinematics::JointVector q;
+};
+
+struct ActionReachability {
+  bool reachable = false;
+  std::string reason;               ///< the first pose without IK, when not reachable
+  std::vector<Waypoint> waypoints;  ///< the joint path, when reachable
+  bool flipped = false;             ///< reached with the gripper turned by π
+  int ik_solves = 0;                ///< IK calls this check made
+  double ik_ms = 0;                 ///< their time
+};
+
+/// Checks actions with IK and caches the results by the action's geometry (the object, its
+/// poses, the push length): a result is kept across steps while the object has not moved.
+class ReachabilityChecker {
+ public:
+  ReachabilityChecker(kinematics::RobotModel robot, geometry::Pose X_WB,
+                      ReachabilityParameters parameters = {}, kinematics::IkOptions ik = {});
+
+  /// Grasp of object o of `state` (its GraspOption, graspable or not).
+  const ActionReachability& grasp(const predicates::SymbolicState& state, int o);
+  /// Push of object o along direction k (an offered PushOption), with the grasp that follows.
+  const ActionReachability& push(const predicates::SymbolicState& state, int o, int k);
+  /// The cached result for this action and geometry, or nullptr when it was never checked.
+  const ActionReachability* cached_grasp(const predicates::SymbolicState& state, int o) const;
+  const ActionReachability* cached_push(const predicates::SymbolicState& state, int o,
+                                        int k) const;
+
+  struct Counters {
+    std::uint64_t checks = 0;      ///< actions checked with IK (cache misses)
+    std::uint64_t cache_hits = 0;  ///< actions answered from the cache
+    std::uint64_t ik_solves = 0;
+    double ik_ms = 0;
+  };
+  const Counters& counters() const { return counters_; }
+  const kinematics::RobotModel& robot() const { return solver_.robot(); }
+  const ReachabilityParameters& parameters() const { return parameters_; }
+
+ private:
+  using Key = std::tuple<std::string, int, std::vector<double>>;  // id, −1 grasp / k, geometry
+  ActionReachability check_waypoints(const std::vector<std::vector<Waypoint>>& variants,
+                                     const std::vector<bool>& straight_after);
+  const ActionReachability& remember(Key key, ActionReachability result);
+
+  kinematics::IkSolver solver_;
+  geometry::Pose X_BW_;
+  ReachabilityParameters parameters_;
+  std::map<Key, ActionReachability> cache_;
+  Counters counters_;
+};
+
+}  // namespace tabula::reachability

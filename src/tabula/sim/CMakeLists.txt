@@ -1,0 +1,1 @@
+tabula_add_library(sim SOURCES kinematic_executor.cpp DEPS tabula::scene tabula::geometry)
