@@ -48,15 +48,20 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.6 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(orocos_kdl REQUIRED)
 
 # Two strands (see the README): symbolic (pddl → planner) and geometric (geometry → scene →
-# predicates); the cli joins them.
+# predicates, kinematics → reachability, sim); clearing and the cli join them.
 add_subdirectory(src/tabula/common)
 add_subdirectory(src/tabula/pddl)
 add_subdirectory(src/tabula/planner)
 add_subdirectory(src/tabula/geometry)
 add_subdirectory(src/tabula/scene)
 add_subdirectory(src/tabula/predicates)
+add_subdirectory(src/tabula/kinematics)
+add_subdirectory(src/tabula/reachability)
+add_subdirectory(src/tabula/sim)
 add_subdirectory(src/tabula/clearing)
 add_subdirectory(src/tabula/viz)
 add_subdirectory(src/tabula/cli)

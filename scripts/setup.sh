@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# One list, grouped by what needs it. Later stages (PCL, KDL, MuJoCo) add their packages here.
+# One list, grouped by what needs it. Later stages (PCL, MuJoCo) add their packages here.
 PACKAGES=(
   # toolchain
   g++ cmake ninja-build make pkg-config
@@ -19,6 +19,8 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev
   # geometry: linear algebra, collision and distance queries
   libeigen3-dev libfcl-dev
+  # kinematics: URDF parsing and KDL chains, FK, Jacobians, IK
+  liburdfdom-dev liborocos-kdl-dev
 )
 
 missing=()

@@ -53,7 +53,18 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
+
+planner::SearchOptions greedy_fallback(double time_limit_s) {
+  planner::SearchOptions search;
+  search.algorithm = planner::SearchAlgorithm::GreedyBestFirst;
+  search.time_limit_s = time_limit_s;
+  return search;
+}
 
 planner::PlannerResult run_external_planner(const std::string& command, const pddl::Domain& domain,
                                             const pddl::Problem& problem) {
@@ -131,9 +142,23 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
     }
     if (goal.empty()) continue;
     const pddl::Problem problem = make_problem(state, group, goal, options.reachability);
-    const planner::PlannerResult r = options.planner_command.empty()
-                                         ? planner::plan(domain, problem, options.planner)
-                                         : run_external_planner(options.planner_command, domain, problem);
+    planner::PlannerResult r;
+    if (options.planner_command.empty()) {
+      planner::PlannerOptions planner_options = options.planner;
+      const double remaining = options.time_budget_s - seconds_since(start);
+      planner_options.search.time_limit_s =
+          std::min(planner_options.search.time_limit_s, std::max(remaining, 0.0));
+      r = planner::plan(domain, problem, planner_options);
+      if (r.status == planner::SearchStatus::OutOfTime && options.fallback) {
+        out.expanded += r.statistics.expanded;
+        planner_options.search = *options.fallback;
+        r = planner::plan(domain, problem, planner_options);
+        r.optimal = false;
+        ++out.groups_fallback;
+      }
+    } else {
+      r = run_external_planner(options.planner_command, domain, problem);
+    }
     ++out.groups_planned;
     out.expanded += r.statistics.expanded;
     if (r.status != planner::SearchStatus::Solved) {

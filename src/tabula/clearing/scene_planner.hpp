@@ -8,6 +8,8 @@
 // checked with tabula's validator.
 #pragma once
 
+#include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +24,11 @@ struct ScenePlanOptions {
   /// Objects to remove (scene indices); empty: every graspable object.
   std::vector<int> goal;
   planner::PlannerOptions planner;
+  /// Time for the whole scene's optimal search (all groups together), seconds. A group whose
+  /// optimal search runs out of it is planned again with `fallback` (a plan that may not be
+  /// optimal: ScenePlan::optimal is false); without a fallback it stays OutOfTime.
+  double time_budget_s = std::numeric_limits<double>::infinity();
+  std::optional<planner::SearchOptions> fallback;
   std::string planner_command;  ///< empty: the built-in planner
   ReachabilityFacts reachability;
 };
@@ -41,9 +48,14 @@ struct ScenePlan {
   std::vector<int> goal;                              ///< objects to remove, ascending
   std::vector<std::pair<int, std::string>> dropped;   ///< (object, why) left out of the goal
   int groups_planned = 0;
+  int groups_fallback = 0;   ///< groups planned by the fallback search past the budget
   std::uint64_t expanded = 0;
   double planning_ms = 0;
 };
+
+/// Greedy best-first search (same heuristic), time-limited to `time_limit_s`: the fallback for
+/// a decision's budget.
+planner::SearchOptions greedy_fallback(double time_limit_s);
 
 /// Throws std::runtime_error when the external planner fails or returns an invalid plan.
 ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options);

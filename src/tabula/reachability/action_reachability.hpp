@@ -79,8 +79,9 @@ class ReachabilityChecker {
 
  private:
   using Key = std::tuple<std::string, int, std::vector<double>>;  // id, −1 grasp / k, geometry
-  ActionReachability check_waypoints(const std::vector<std::vector<Waypoint>>& variants,
-                                     const std::vector<bool>& straight_after);
+  struct Leg;  // poses to pass through, in order
+  /// Joint path through the legs, each leg tried in both gripper orientations.
+  ActionReachability check_legs(const std::vector<Leg>& legs);
   const ActionReachability& remember(Key key, ActionReachability result);
 
   kinematics::IkSolver solver_;

@@ -1,0 +1,398 @@
+#include "tabula/clearing/clearing_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+#include "tabula/kinematics/robot_model.hpp"
+#include "tabula/predicates/predicates.hpp"
+
+namespace tabula::clearing {
+
+const char* to_string(ClearingStatus status) {
+  switch (status) {
+    case ClearingStatus::Cleared:
+      return "cleared";
+    case ClearingStatus::PartiallyCleared:
+      return "partially cleared";
+    case ClearingStatus::NoProgress:
+      return "no progress";
+    case ClearingStatus::StepLimit:
+      return "step limit";
+    case ClearingStatus::PlanningFailed:
+      return "planning failed";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using predicates::SymbolicState;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// Executed actions allowed per object, and in addition, when ClearingOptions::max_steps is 0.
+constexpr int kDefaultStepsPerObject = 4;
+constexpr int kDefaultExtraSteps = 10;
+/// The greedy fallback's time limit, as a multiple of the decision budget (at least 1 s).
+constexpr double kFallbackBudgetFactor = 5;
+constexpr double kMinFallbackSeconds = 1;
+
+std::string action_text(const PlannedStep& step) {
+  if (step.action == "grasp") return "(grasp " + object_name(step.object) + ")";
+  return "(push " + object_name(step.object) + " " + direction_name(step.direction) + ")";
+}
+
+std::string join_ids(const std::vector<std::string>& ids) {
+  std::string out;
+  for (const std::string& id : ids) out += (out.empty() ? "" : ", ") + id;
+  return out;
+}
+
+/// The reachability facts already known for this geometry (cached IK results).
+ReachabilityFacts known_facts(const SymbolicState& state,
+                              const reachability::ReachabilityChecker* checker, int& known) {
+  ReachabilityFacts facts;
+  if (checker == nullptr) return facts;
+  for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
+    if (const auto* r = checker->cached_grasp(state, o)) {
+      ++known;
+      if (!r->reachable) facts.grasp_unfeasible.insert(o);
+    }
+    for (int k = 0; k < predicates::kPushDirections; ++k) {
+      if (!state.pushes[o][k].offered) continue;
+      if (const auto* r = checker->cached_push(state, o, k)) {
+        ++known;
+        if (!r->reachable) facts.push_unfeasible.emplace(o, k);
+      }
+    }
+  }
+  return facts;
+}
+
+/// Every action of the problem: what an eager reachability check would check.
+int count_actions(const SymbolicState& state) {
+  int actions = 0;
+  for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
+    actions += state.grasps[o].graspable ? 1 : 0;
+    for (const predicates::PushOption& push : state.pushes[o]) actions += push.offered ? 1 : 0;
+  }
+  return actions;
+}
+
+/// Why object o cannot be removed, given the other objects that cannot (`stuck`).
+std::string why_stuck(const SymbolicState& state, int o, const std::set<int>& stuck,
+                      const ReachabilityFacts& facts) {
+  std::vector<std::string> parts;
+  if (facts.grasp_unfeasible.count(o) != 0) parts.emplace_back("grasp unreachable");
+  std::set<int> blockers;
+  for (const int b : state.grasps[o].blockers) {
+    if (stuck.count(b) != 0) blockers.insert(b);
+  }
+  for (const auto& [a, b] : state.on) {
+    if (b == o && stuck.count(a) != 0) blockers.insert(a);
+  }
+  if (!blockers.empty()) {
+    std::vector<std::string> ids;
+    for (const int b : blockers) ids.push_back(state.objects[b].id);
+    parts.push_back("blocked by " + join_ids(ids));
+  }
+  if (parts.empty()) parts.emplace_back("no plan removes it");
+  std::string out;
+  for (const std::string& part : parts) out += (out.empty() ? "" : ", ") + part;
+  return out;
+}
+
+struct Decision {
+  enum class Outcome { Act, NothingLeft, PlanningFailed } outcome = Outcome::Act;
+  PlannedStep first;
+  ScenePlan plan;
+  const reachability::ActionReachability* reach = nullptr;
+  std::string failure;
+};
+
+class ClearingLoop {
+ public:
+  ClearingLoop(sim::Executor& executor, const ClearingOptions& options,
+               const ClearingCallbacks& callbacks)
+      : executor_(executor), options_(options), callbacks_(callbacks) {}
+
+  ClearingResult run();
+
+ private:
+  Decision decide(const SymbolicState& state, const std::vector<int>& goal, StepRecord& record);
+  ScenePlan plan(const SymbolicState& state, const std::vector<int>& goal,
+                 const ReachabilityFacts& facts, Clock::time_point start, StepRecord& record) const;
+
+  sim::Executor& executor_;
+  const ClearingOptions& options_;
+  const ClearingCallbacks& callbacks_;
+  std::optional<reachability::ReachabilityChecker> checker_;
+  std::map<std::string, std::string> dropped_;  ///< id → why, as of the last decision
+};
+
+ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>& goal,
+                             const ReachabilityFacts& facts, Clock::time_point start,
+                             StepRecord& record) const {
+  ScenePlanOptions plan_options;
+  plan_options.goal = goal;
+  plan_options.planner = options_.planner;
+  plan_options.reachability = facts;
+  plan_options.time_budget_s =
+      std::max(0.0, options_.decision_budget_s - ms_since(start) / 1000.0);
+  plan_options.fallback = greedy_fallback(
+      std::max(kMinFallbackSeconds, kFallbackBudgetFactor * options_.decision_budget_s));
+  ScenePlan result = plan_scene(state, plan_options);
+  record.planning_ms += result.planning_ms;
+  return result;
+}
+
+Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>& goal_in,
+                              StepRecord& record) {
+  const Clock::time_point start = Clock::now();
+  reachability::ReachabilityChecker* checker = checker_ ? &*checker_ : nullptr;
+  const reachability::ReachabilityChecker::Counters before =
+      checker ? checker->counters() : reachability::ReachabilityChecker::Counters{};
+  ReachabilityFacts facts = known_facts(state, checker, record.ik_cache_hits);
+  record.eager_checks = count_actions(state);
+
+  std::vector<int> goal = goal_in;
+  std::map<int, std::string> dropped;
+  Decision decision;
+  // Each round adds a reachability fact or drops an object, so this bounds the rounds.
+  const int max_rounds =
+      static_cast<int>(state.objects.size()) * (1 + predicates::kPushDirections + 1) + 2;
+  for (int round = 0;; ++round) {
+    if (round > max_rounds) throw std::logic_error("clearing loop: a decision did not converge");
+    if (goal.empty()) {
+      decision.outcome = Decision::Outcome::NothingLeft;
+      break;
+    }
+    ScenePlan plan = this->plan(state, goal, facts, start, record);
+    for (const auto& [o, why] : plan.dropped) {
+      dropped[o] = why;
+      goal.erase(std::remove(goal.begin(), goal.end(), o), goal.end());
+    }
+    if (plan.status == planner::SearchStatus::Solved) {
+      if (plan.steps.empty()) {
+        decision.outcome = Decision::Outcome::NothingLeft;
+        break;
+      }
+      const PlannedStep& first = plan.steps.front();
+      const reachability::ActionReachability* reach = nullptr;
+      if (checker != nullptr) {
+        reach = first.action == "grasp" ? &checker->grasp(state, first.object)
+                                        : &checker->push(state, first.object, first.direction);
+      }
+      if (reach == nullptr || reach->reachable) {
+        decision.first = first;
+        decision.plan = std::move(plan);
+        decision.reach = reach;
+        break;
+      }
+      // Algorithm 1: the first action is unreachable; add the fact, replan, same geometry.
+      if (first.action == "grasp") {
+        facts.grasp_unfeasible.insert(first.object);
+        record.facts_added.push_back("ik_unfeasible_grasp " + object_name(first.object) + " (" +
+                                     state.objects[first.object].id + "): " + reach->reason);
+      } else {
+        facts.push_unfeasible.emplace(first.object, first.direction);
+        record.facts_added.push_back("ik_unfeasible_push " + object_name(first.object) + " " +
+                                     direction_name(first.direction) + " (" +
+                                     state.objects[first.object].id + "): " + reach->reason);
+      }
+      ++record.replans;
+      continue;
+    }
+    if (plan.status != planner::SearchStatus::Unsolvable) {
+      decision.outcome = Decision::Outcome::PlanningFailed;
+      decision.failure = std::string("the planner ran ") +
+                         (plan.status == planner::SearchStatus::OutOfTime ? "out of time"
+                                                                           : "out of memory");
+      break;
+    }
+    // No plan: keep the objects that can be removed on their own (removing one object never
+    // hinders removing another in this domain, so together they can be removed too).
+    std::vector<int> removable;
+    std::set<int> stuck;
+    for (const int o : goal) {
+      const ScenePlan alone = this->plan(state, {o}, facts, start, record);
+      if (alone.status == planner::SearchStatus::Solved) {
+        removable.push_back(o);
+      } else if (alone.status == planner::SearchStatus::Unsolvable) {
+        stuck.insert(o);
+      } else {
+        decision.outcome = Decision::Outcome::PlanningFailed;
+        decision.failure = "the planner ran out of time deciding what can be removed";
+        break;
+      }
+    }
+    if (decision.outcome == Decision::Outcome::PlanningFailed) break;
+    if (stuck.empty()) throw std::logic_error("clearing loop: no plan, yet every object removable");
+    // Objects that are not in the goal any more (e.g. ungraspable) block like stuck ones.
+    std::set<int> obstacles = stuck;
+    for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
+      if (std::find(goal.begin(), goal.end(), o) == goal.end()) obstacles.insert(o);
+    }
+    for (const int o : stuck) dropped[o] = why_stuck(state, o, obstacles, facts);
+    goal = std::move(removable);
+    ++record.replans;
+  }
+  for (const auto& [o, why] : dropped) record.dropped.push_back({state.objects[o].id, why});
+  if (checker != nullptr) {
+    const auto& after = checker->counters();
+    record.ik_checks = static_cast<int>(after.checks - before.checks);
+    record.ik_cache_hits += static_cast<int>(after.cache_hits - before.cache_hits);
+    record.ik_solves = static_cast<int>(after.ik_solves - before.ik_solves);
+    record.ik_ms = after.ik_ms - before.ik_ms;
+  }
+  return decision;
+}
+
+ClearingResult ClearingLoop::run() {
+  ClearingResult result;
+  scene::Scene scene = executor_.observe();
+  // The goal, as ids.
+  if (options_.goal.empty()) {
+    for (const scene::SceneObject& object : scene.objects) result.goal.push_back(object.id);
+  } else {
+    for (const std::string& id : options_.goal) {
+      if (scene::find_object(scene, id) < 0) {
+        throw std::invalid_argument("goal object '" + id + "' is not in the scene");
+      }
+      if (std::find(result.goal.begin(), result.goal.end(), id) == result.goal.end()) {
+        result.goal.push_back(id);
+      }
+    }
+  }
+  if (options_.check_reachability) {
+    checker_.emplace(kinematics::load_robot(scene.robot.model), scene.robot.X_WB,
+                     options_.reachability, options_.ik);
+  }
+  const int max_steps = options_.max_steps > 0
+                            ? options_.max_steps
+                            : kDefaultStepsPerObject * static_cast<int>(scene.objects.size()) +
+                                  kDefaultExtraSteps;
+
+  SymbolicState state;
+  scene::Scene previous;
+  bool first = true;
+  std::vector<LeftObject> last_dropped;
+  for (int step = 1;; ++step) {
+    const Clock::time_point start = Clock::now();
+    state = first ? predicates::compute_predicates(scene)
+                  : predicates::compute_predicates(scene);  // TEMP until update_predicates lands
+    first = false;
+    const double predicates_ms = ms_since(start);
+    std::vector<int> goal;
+    for (const std::string& id : result.goal) {
+      const int o = scene::find_object(scene, id);
+      if (o >= 0) goal.push_back(o);
+    }
+    std::sort(goal.begin(), goal.end());
+    if (goal.empty()) {
+      result.status = ClearingStatus::Cleared;
+      result.stop_reason = "every goal object is off the table";
+      break;
+    }
+    if (step > max_steps) {
+      result.status = ClearingStatus::StepLimit;
+      result.stop_reason = "stopped after " + std::to_string(max_steps) + " actions";
+      for (const int o : goal) {
+        result.left.push_back({state.objects[o].id, "still on the table after the step limit"});
+      }
+      break;
+    }
+
+    StepRecord record;
+    record.index = step;
+    record.objects = static_cast<int>(scene.objects.size());
+    record.predicates_ms = predicates_ms;
+    const Decision decision = decide(state, goal, record);
+    last_dropped = record.dropped;
+    if (decision.outcome != Decision::Outcome::Act) {
+      if (decision.outcome == Decision::Outcome::PlanningFailed) {
+        result.status = ClearingStatus::PlanningFailed;
+        result.stop_reason = decision.failure;
+        for (const int o : goal) result.left.push_back({state.objects[o].id, decision.failure});
+      } else {
+        result.status = ClearingStatus::PartiallyCleared;
+        result.stop_reason = "the objects left cannot be removed";
+        result.left = record.dropped;
+      }
+      break;
+    }
+
+    const PlannedStep& chosen = decision.first;
+    const int o = chosen.object;
+    record.action = chosen.action;
+    record.object_id = state.objects[o].id;
+    record.pddl = action_text(chosen);
+    record.cost = chosen.cost;
+    record.plan_cost = decision.plan.cost;
+    record.optimal = decision.plan.optimal;
+    for (const PlannedStep& s : decision.plan.steps) record.plan.push_back(action_text(s));
+    sim::ActionCommand command;
+    command.object_id = record.object_id;
+    if (chosen.action == "push") {
+      const predicates::PushOption& push = state.pushes[o][chosen.direction];
+      command.kind = sim::ActionKind::Push;
+      command.push_direction_W = push.direction_W;
+      command.push_length = push.length;
+      record.direction = chosen.direction;
+      record.direction_W = push.direction_W;
+      record.push_length = push.length;
+    }
+    if (decision.reach != nullptr) {
+      record.waypoints = decision.reach->waypoints;
+      for (const reachability::Waypoint& w : record.waypoints) {
+        command.joint_waypoints.push_back(w.q);
+      }
+    }
+    record.decision_ms = ms_since(start);
+    if (callbacks_.before_step) callbacks_.before_step(scene, state, decision.plan, step);
+
+    const sim::ExecutionOutcome outcome = executor_.execute(command);
+    record.events = outcome.events;
+    previous = scene;
+    scene = executor_.observe();
+    for (const scene::SceneObject& object : previous.objects) {
+      if (object.id != record.object_id || chosen.action != "grasp") {
+        if (scene::find_object(scene, object.id) < 0) result.fell_off.push_back(object.id);
+      }
+    }
+    result.executed_cost += record.cost;
+    result.ik_checks += static_cast<std::uint64_t>(record.ik_checks);
+    result.eager_checks += static_cast<std::uint64_t>(record.eager_checks);
+    result.replans += static_cast<std::uint64_t>(record.replans);
+    result.steps.push_back(record);
+    if (callbacks_.after_step) callbacks_.after_step(result.steps.back());
+    if (!outcome.changed) {
+      result.status = ClearingStatus::NoProgress;
+      result.stop_reason = "the " + record.action + " of " + record.object_id + " changed nothing";
+      for (const int g : goal) {
+        if (scene::find_object(scene, state.objects[g].id) >= 0) {
+          result.left.push_back({state.objects[g].id, "the loop stopped: no progress"});
+        }
+      }
+      break;
+    }
+  }
+  result.final_scene = scene;
+  return result;
+}
+
+}  // namespace
+
+ClearingResult run_clearing(sim::Executor& executor, const ClearingOptions& options,
+                            const ClearingCallbacks& callbacks) {
+  return ClearingLoop(executor, options, callbacks).run();
+}
+
+}  // namespace tabula::clearing

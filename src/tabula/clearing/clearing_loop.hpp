@@ -1,0 +1,121 @@
+// tabula::clearing — the closed loop: observe, derive the facts, plan, check the reachability of
+// the first action only (Algorithm 1 of the paper), execute it, and again, until the table is
+// clear or nothing more can be done.
+//
+// One decision:
+//   1. observe the world (sim::Executor), derive its facts (the first time in full, then only
+//      what moved, added or removed objects affect: predicates::update_predicates);
+//   2. start from the reachability facts already known for this geometry (the checker's cache:
+//      an action whose object has not moved keeps its result);
+//   3. plan the cheapest clearing plan (within the decision's time budget, past it greedily);
+//   4. check the first action's IK; unreachable → add ik_unfeasible_grasp / ik_unfeasible_push
+//      and replan with the same geometric state (3);
+//   5. no plan → drop from the goal every object that cannot be removed on its own (each says
+//      why: "grasp unreachable", "blocked by obj4", "ungraspable: ..."), and replan (3);
+//   6. execute the first action and record it.
+// The loop stops when the goal is clear (cleared), when only unremovable objects remain
+// (partially cleared), when a step changes nothing, or after max_steps.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tabula/clearing/scene_planner.hpp"
+#include "tabula/reachability/action_reachability.hpp"
+#include "tabula/scene/scene.hpp"
+#include "tabula/sim/executor.hpp"
+
+namespace tabula::clearing {
+
+struct ClearingOptions {
+  /// Ids of the objects to clear; empty: every object of the first observation.
+  std::vector<std::string> goal;
+  /// Executed actions at most; 0: 4 × objects + 10.
+  int max_steps = 0;
+  /// Planning time per decision (all replans together), seconds; past it, greedy search.
+  double decision_budget_s = 0.2;
+  planner::PlannerOptions planner;
+  /// Check the arm's reachability (IK) of first actions; false: every action is reachable.
+  bool check_reachability = true;
+  reachability::ReachabilityParameters reachability;
+  kinematics::IkOptions ik;
+};
+
+/// An object left out of the goal (or left on the table) and why.
+struct LeftObject {
+  std::string id;
+  std::string reason;
+};
+
+/// One decision and the action it executed.
+struct StepRecord {
+  int index = 0;                  ///< 1-based
+  std::string action;             ///< "grasp" or "push"
+  std::string object_id;
+  std::string pddl;               ///< "(push o3 dir2)", names of this step's scene
+  int direction = -1;             ///< push direction 0..3
+  geometry::Vec3 direction_W = geometry::Vec3::Zero();
+  double push_length = 0;         ///< m
+  planner::Cost cost = 0;         ///< of this action
+  planner::Cost plan_cost = 0;    ///< of the plan it starts
+  std::vector<std::string> plan;  ///< that plan, PDDL
+  bool optimal = true;            ///< the plan is provably the cheapest (else: budget exceeded)
+  int objects = 0;                ///< on the table before the step
+  int replans = 0;                ///< plans made again after an IK failure or a goal drop
+  std::vector<std::string> facts_added;  ///< "ik_unfeasible_grasp o3: no IK solution for ..."
+  std::vector<LeftObject> dropped;       ///< objects dropped from the goal at this step
+  int ik_checks = 0;              ///< actions checked with IK at this step (lazy)
+  int ik_cache_hits = 0;          ///< actions whose reachability was known
+  int eager_checks = 0;           ///< actions an eager check of every action would check
+  int ik_solves = 0;
+  double predicates_ms = 0;
+  double planning_ms = 0;
+  double ik_ms = 0;
+  double decision_ms = 0;         ///< everything but the execution
+  std::vector<reachability::Waypoint> waypoints;  ///< the arm's path (with IK checks on)
+  std::vector<std::string> events;               ///< what the executor reported
+};
+
+enum class ClearingStatus {
+  Cleared,           ///< every goal object is off the table
+  PartiallyCleared,  ///< the objects left cannot be removed (each with its reason)
+  NoProgress,        ///< an executed action changed nothing
+  StepLimit,         ///< max_steps actions executed
+  PlanningFailed,    ///< the planner ran out of time or memory, even greedily
+};
+const char* to_string(ClearingStatus status);
+
+struct ClearingResult {
+  ClearingStatus status = ClearingStatus::Cleared;
+  std::string stop_reason;               ///< one line
+  std::vector<StepRecord> steps;
+  std::vector<std::string> goal;         ///< ids of the objects to clear
+  std::vector<LeftObject> left;          ///< goal objects still on the table, with reasons
+  std::vector<std::string> fell_off;     ///< objects that left the table other than by a grasp
+  planner::Cost executed_cost = 0;       ///< sum of the executed actions' costs
+  std::uint64_t ik_checks = 0;           ///< all steps (lazy)
+  std::uint64_t eager_checks = 0;        ///< all steps (eager)
+  std::uint64_t replans = 0;
+  scene::Scene final_scene;
+};
+
+/// Hooks for progress and reports; each may be empty.
+struct ClearingCallbacks {
+  /// Before executing a step: the observed scene, its facts and the plan chosen.
+  std::function<void(const scene::Scene&, const predicates::SymbolicState&, const ScenePlan&,
+                     int step)>
+      before_step;
+  /// After a step was executed.
+  std::function<void(const StepRecord&)> after_step;
+};
+
+/// Runs the loop on `executor`'s world with the arm of the scene's robot.model placed at its
+/// robot.base. Throws std::invalid_argument for a goal id not in the first observation, and
+/// kinematics::RobotModelError for an unknown robot model.
+ClearingResult run_clearing(sim::Executor& executor, const ClearingOptions& options,
+                            const ClearingCallbacks& callbacks = {});
+
+}  // namespace tabula::clearing
