@@ -9,6 +9,9 @@ namespace tabula::cli {
 enum ExitCode : int {
   kSolved = 0,             ///< a plan was found (and, with --validate, validated)
   kUnsolvable = 11,        ///< the search space was exhausted: no plan exists
+  kCleared = 0,            ///< tabula clear: every goal object is off the table
+  kPartiallyCleared = 12,  ///< tabula clear: the objects left cannot be removed
+  kNotCleared = 13,        ///< tabula clear: stopped (step limit, or a step changed nothing)
   kOutOfMemory = 22,       ///< the memory limit was reached before a plan was found
   kOutOfTime = 23,         ///< the time limit was reached before a plan was found
   kUsageError = 30,        ///< bad command line

@@ -9,13 +9,15 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "tabula: plan pushes and grasps that clear a cluttered table.\n"
-      "Exit codes: 0 success; 11 no plan exists; 22 out of memory; 23 out of time;\n"
+      "Exit codes: 0 success; 11 no plan exists; 12 partially cleared; 13 stopped before\n"
+      "clearing; 22 out of memory; 23 out of time;\n"
       "30 bad command line; 31 bad input file; 32 unsupported input; 33 cannot write output;\n"
       "34 plan failed validation.",
       "tabula"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tabula 0.1.0");
   int exit_code = tabula::cli::kSolved;
+  tabula::cli::register_clear_command(app, exit_code);
   tabula::cli::register_plan_command(app, exit_code);
   tabula::cli::register_generate_command(app, exit_code);
   tabula::cli::register_solve_command(app, exit_code);

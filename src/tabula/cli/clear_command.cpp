@@ -1,0 +1,270 @@
+// `tabula clear SCENE`: the closed loop — plan, check the first action's reachability, execute
+// it in a simulation, observe, replan, until the table is clear.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "output.hpp"
+#include "tabula/clearing/clearing_loop.hpp"
+#include "tabula/kinematics/robot_model.hpp"
+#include "tabula/scene/scene_io.hpp"
+#include "tabula/sim/kinematic_executor.hpp"
+#include "tabula/viz/scene_svg.hpp"
+
+namespace tabula::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ClearArguments {
+  std::string scene_file;
+  std::string sim = "kinematic";
+  double push_noise = 0;
+  std::uint64_t seed = 0;
+  int max_steps = 0;
+  bool json = false;
+  std::string report_dir;
+  std::vector<std::string> goal_ids;
+  double budget_ms = 200;
+  bool no_ik = false;
+};
+
+constexpr const char* kClearFormat = "tabula-clear/1";
+
+nlohmann::json vec(const geometry::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json pose_json(const geometry::Pose& X) {
+  return {{"xyz", vec(X.translation())}, {"rpy", vec(geometry::rpy_from_rotation(X.linear()))}};
+}
+
+nlohmann::json left_json(const std::vector<clearing::LeftObject>& objects) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const clearing::LeftObject& o : objects) out.push_back({{"id", o.id}, {"reason", o.reason}});
+  return out;
+}
+
+nlohmann::json step_json(const clearing::StepRecord& s) {
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (const reachability::Waypoint& w : s.waypoints) {
+    waypoints.push_back({{"label", w.label},
+                         {"X_WG", pose_json(w.X_WG)},
+                         {"q", std::vector<double>(w.q.data(), w.q.data() + w.q.size())}});
+  }
+  nlohmann::json j = {{"step", s.index},
+                      {"action", s.action},
+                      {"object", s.object_id},
+                      {"pddl", s.pddl},
+                      {"cost", s.cost},
+                      {"plan_cost", s.plan_cost},
+                      {"plan", s.plan},
+                      {"optimal", s.optimal},
+                      {"objects_on_table", s.objects},
+                      {"replans", s.replans},
+                      {"facts_added", s.facts_added},
+                      {"dropped", left_json(s.dropped)},
+                      {"ik", {{"checked", s.ik_checks},
+                              {"known", s.ik_cache_hits},
+                              {"eager", s.eager_checks},
+                              {"solves", s.ik_solves}}},
+                      {"timings_ms", {{"predicates", s.predicates_ms},
+                                      {"planning", s.planning_ms},
+                                      {"ik", s.ik_ms},
+                                      {"decision", s.decision_ms}}},
+                      {"waypoints", waypoints},
+                      {"events", s.events}};
+  if (s.action == "push") {
+    j["direction"] = s.direction + 1;
+    j["direction_W"] = vec(s.direction_W);
+    j["length"] = s.push_length;
+  }
+  return j;
+}
+
+nlohmann::json result_json(const ClearArguments& args, const scene::Scene& scene,
+                           const clearing::ClearingResult& r) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const clearing::StepRecord& s : r.steps) steps.push_back(step_json(s));
+  std::vector<std::string> joints;
+  if (!args.no_ik) joints = kinematics::load_robot(scene.robot.model).joint_names();
+  return {{"format", kClearFormat},
+          {"scene", args.scene_file},
+          {"robot", {{"model", scene.robot.model}, {"X_WB", pose_json(scene.robot.X_WB)},
+                     {"joints", joints}}},
+          {"sim", {{"executor", args.sim}, {"push_noise", args.push_noise}, {"seed", args.seed}}},
+          {"status", clearing::to_string(r.status)},
+          {"stop_reason", r.stop_reason},
+          {"goal", r.goal},
+          {"left", left_json(r.left)},
+          {"fell_off", r.fell_off},
+          {"executed_cost", r.executed_cost},
+          {"ik_checks", {{"lazy", r.ik_checks}, {"eager", r.eager_checks}}},
+          {"replans", r.replans},
+          {"steps", steps}};
+}
+
+std::string step_line(const clearing::StepRecord& s) {
+  char text[256];
+  std::string action = s.action + " " + s.object_id;
+  if (s.action == "push") action += " dir" + std::to_string(s.direction + 1);
+  std::snprintf(text, sizeof text,
+                "step %2d  %-24s cost %-4lld plan %-5lld%s IK %d checked, %d known  replans %d  "
+                "%.1f ms",
+                s.index, action.c_str(), static_cast<long long>(s.cost),
+                static_cast<long long>(s.plan_cost), s.optimal ? " " : "~", s.ik_checks,
+                s.ik_cache_hits, s.replans, s.decision_ms);
+  std::string line = text;
+  for (const std::string& fact : s.facts_added) line += "\n         unreachable: " + fact;
+  for (const clearing::LeftObject& d : s.dropped) line += "\n         left out: " + d.id + " (" + d.reason + ")";
+  for (const std::string& e : s.events) line += "\n         " + e;
+  return line;
+}
+
+int exit_code_for(clearing::ClearingStatus status) {
+  switch (status) {
+    case clearing::ClearingStatus::Cleared:
+      return kCleared;
+    case clearing::ClearingStatus::PartiallyCleared:
+      return kPartiallyCleared;
+    case clearing::ClearingStatus::NoProgress:
+    case clearing::ClearingStatus::StepLimit:
+      return kNotCleared;
+    case clearing::ClearingStatus::PlanningFailed:
+      return kOutOfTime;
+  }
+  return kNotCleared;
+}
+
+int run_clear(const ClearArguments& args) {
+  scene::Scene scene;
+  try {
+    scene = scene::read_scene_file(args.scene_file);
+  } catch (const scene::SceneError& e) {
+    std::cerr << "tabula clear: " << e.what() << "\n";
+    return kInputError;
+  }
+  for (const std::string& id : args.goal_ids) {
+    if (scene::find_object(scene, id) < 0) {
+      std::cerr << "tabula clear: --goal: no object \"" << id << "\" in " << args.scene_file << "\n";
+      return kUsageError;
+    }
+  }
+  if (!args.no_ik) {
+    try {
+      (void)kinematics::load_robot(scene.robot.model);
+    } catch (const kinematics::RobotModelError& e) {
+      std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
+      return kInputError;
+    }
+  }
+
+  clearing::ClearingOptions options;
+  options.goal = args.goal_ids;
+  options.max_steps = args.max_steps;
+  options.decision_budget_s = args.budget_ms / 1000.0;
+  options.check_reachability = !args.no_ik;
+  sim::KinematicOptions sim_options;
+  sim_options.push_noise = args.push_noise;
+  sim_options.seed = args.seed;
+  sim::KinematicExecutor executor(scene, sim_options);
+
+  std::ostream& progress = args.json ? std::cerr : std::cout;
+  std::vector<std::pair<std::string, std::string>> svgs;  // written at the end, all or nothing
+  clearing::ClearingCallbacks callbacks;
+  callbacks.after_step = [&](const clearing::StepRecord& s) { progress << step_line(s) << "\n"; };
+  if (!args.report_dir.empty()) {
+    callbacks.before_step = [&](const scene::Scene& now, const predicates::SymbolicState& state,
+                                const clearing::ScenePlan& plan, int step) {
+      char name[32];
+      std::snprintf(name, sizeof name, "step-%03d.svg", step);
+      svgs.emplace_back(name, viz::scene_svg(now, state, &plan));
+    };
+  }
+  if (!args.json) {
+    std::cout << "clearing " << args.scene_file << ": " << scene.objects.size() << " objects, "
+              << (args.no_ik ? "no reachability checks" : "arm " + scene.robot.model) << ", "
+              << args.sim << " executor"
+              << (args.push_noise > 0 ? ", push noise " + std::to_string(args.push_noise) : "")
+              << "\n";
+  }
+  clearing::ClearingResult result;
+  try {
+    result = clearing::run_clearing(executor, options, callbacks);
+  } catch (const std::exception& e) {
+    std::cerr << "tabula clear: " << e.what() << "\n";
+    return kInputError;
+  }
+  const nlohmann::json j = result_json(args, scene, result);
+  try {
+    if (!args.report_dir.empty()) {
+      fs::create_directories(args.report_dir);
+      for (const auto& [name, svg] : svgs) write_file_atomically(fs::path(args.report_dir) / name, svg);
+      write_file_atomically(fs::path(args.report_dir) / "clear.json", j.dump(2) + "\n");
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "tabula clear: " << e.what() << "\n";
+    return kOutputError;
+  }
+  if (args.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    const std::size_t removed = result.goal.size() - result.left.size();
+    std::cout << clearing::to_string(result.status) << ": " << removed << " of "
+              << result.goal.size() << " objects removed in " << result.steps.size()
+              << " actions, cost " << result.executed_cost << "; IK checks " << result.ik_checks
+              << " (an eager check of every action: " << result.eager_checks << "), replans "
+              << result.replans << "\n";
+    if (result.status != clearing::ClearingStatus::Cleared) {
+      std::cout << "stopped: " << result.stop_reason << "\n";
+    }
+    for (const clearing::LeftObject& o : result.left) {
+      std::cout << "left: " << o.id << " (" << o.reason << ")\n";
+    }
+    for (const std::string& id : result.fell_off) std::cout << "fell off the table: " << id << "\n";
+  }
+  return exit_code_for(result.status);
+}
+
+}  // namespace
+
+void register_clear_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ClearArguments>();
+  CLI::App* sub = app.add_subcommand(
+      "clear",
+      "Clear a scene in a closed loop: plan the cheapest push/grasp sequence, check the arm\n"
+      "can reach its first action (IK; unreachable actions are added as facts and the plan\n"
+      "redone), execute it in a simulation, observe the world again and repeat.\n"
+      "One line per step; --json for the whole record (joint waypoints included).\n"
+      "Exit codes: 0 cleared; 12 partially cleared (the objects left cannot be removed, each\n"
+      "with its reason); 13 stopped before clearing (step limit, or a step changed nothing);\n"
+      "23 the planner ran out of time; 30 bad command line; 31 bad scene; 33 cannot write.");
+  sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")->required();
+  sub->add_option("--sim", args->sim, "executor: kinematic (a grasp removes, a push slides)")
+      ->check(CLI::IsMember({"kinematic"}))
+      ->capture_default_str();
+  sub->add_option("--push-noise", args->push_noise,
+                  "relative push noise σ: distance L·(1+N(0,σ)), turn N(0,σ) rad")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--seed", args->seed, "seed of the push noise")->capture_default_str();
+  sub->add_option("--max-steps", args->max_steps, "stop after K actions (default 4 × objects + 10)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--budget-ms", args->budget_ms,
+                  "planning time per decision; past it, greedy search (plan may not be optimal)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_flag("--no-ik", args->no_ik, "skip reachability checks (every action reachable)");
+  sub->add_flag("--json", args->json, "print the whole run as JSON (format tabula-clear/1)");
+  sub->add_option("--report", args->report_dir,
+                  "write DIR/clear.json and DIR/step-NNN.svg (the scene before each step)");
+  sub->add_option("--goal", args->goal_ids, "clear only these object ids (comma-separated)")
+      ->delimiter(',');
+  sub->callback([args, &exit_code] { exit_code = run_clear(*args); });
+}
+
+}  // namespace tabula::cli
