@@ -1,0 +1,163 @@
+// The closed loop (Algorithm 1) on the bundled demo and on scenes built to exercise lazy
+// reachability: objects beyond the arm's reach, a cheapest plan whose first action is
+// unreachable, the step limit, the decision budget, determinism.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "tabula/clearing/clearing_loop.hpp"
+#include "tabula/kinematics/robot_model.hpp"
+#include "tabula/scene/scene_io.hpp"
+#include "tabula/sim/kinematic_executor.hpp"
+
+namespace tabula::clearing {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::Field;
+using ::testing::IsEmpty;
+using ::testing::UnorderedElementsAre;
+
+scene::Scene bundled(const std::string& name) {
+  return scene::read_scene_file(std::filesystem::path(TABULA_TEST_DATA_DIR) / ".." / ".." /
+                                "data" / "scenes" / name);
+}
+
+ClearingResult clear(const scene::Scene& scene, ClearingOptions options = {},
+                     sim::KinematicOptions sim = {}) {
+  sim::KinematicExecutor executor(scene, sim);
+  return run_clearing(executor, options);
+}
+
+std::vector<std::string> actions(const ClearingResult& r) {
+  std::vector<std::string> out;
+  for (const StepRecord& s : r.steps) {
+    out.push_back(s.action + " " + s.object_id +
+                  (s.action == "push" ? " dir" + std::to_string(s.direction + 1) : ""));
+  }
+  return out;
+}
+
+TEST(ClearingLoop, ClearsPaperFig1WithTheWam) {
+  const ClearingResult r = clear(bundled("paper_fig1.json"));
+  EXPECT_EQ(r.status, ClearingStatus::Cleared) << r.stop_reason;
+  EXPECT_THAT(r.left, IsEmpty());
+  EXPECT_TRUE(r.final_scene.objects.empty());
+  ASSERT_FALSE(r.steps.empty());
+  // The first decision is the cheapest plan of `tabula plan` (cost 130, grasp obj4 first): the
+  // whole demo is within the WAM's reach, so no fact is added.
+  EXPECT_EQ(r.steps[0].plan_cost, 130);
+  EXPECT_EQ(r.steps[0].pddl, "(grasp o4)");
+  EXPECT_EQ(r.steps[0].object_id, "obj4");
+  EXPECT_EQ(r.replans, 0u);
+  EXPECT_EQ(r.executed_cost, 130);
+  // Every executed action came with its joint path: approach, grasp, lift for a grasp.
+  const kinematics::RobotModel wam = kinematics::load_robot("wam");
+  for (const StepRecord& s : r.steps) {
+    ASSERT_FALSE(s.waypoints.empty()) << s.pddl;
+    for (const reachability::Waypoint& w : s.waypoints) {
+      EXPECT_TRUE(wam.within_limits(w.q)) << s.pddl << " " << w.label;
+    }
+  }
+  EXPECT_EQ(r.steps[0].waypoints.size(), 3u);
+  EXPECT_EQ(r.steps[0].waypoints[0].label, "approach");
+  // Lazy checking: one check per executed action at most; an eager check of every action of
+  // every decision needs many more.
+  EXPECT_LE(r.ik_checks, r.steps.size());
+  EXPECT_GT(r.eager_checks, 4 * r.ik_checks);
+}
+
+TEST(ClearingLoop, IsDeterministic) {
+  sim::KinematicOptions noisy;
+  noisy.push_noise = 0.1;
+  noisy.seed = 3;
+  const ClearingResult a = clear(bundled("paper_fig1.json"), {}, noisy);
+  const ClearingResult b = clear(bundled("paper_fig1.json"), {}, noisy);
+  ASSERT_EQ(actions(a), actions(b));
+  for (std::size_t i = 0; i < a.steps.size(); ++i) {
+    ASSERT_EQ(a.steps[i].waypoints.size(), b.steps[i].waypoints.size());
+    for (std::size_t w = 0; w < a.steps[i].waypoints.size(); ++w) {
+      EXPECT_EQ(a.steps[i].waypoints[w].q, b.steps[i].waypoints[w].q);
+    }
+    EXPECT_EQ(a.steps[i].push_length, b.steps[i].push_length);
+  }
+}
+
+TEST(ClearingLoop, ClearsPaperFig1WithThePanda) {
+  const ClearingResult r = clear(bundled("paper_fig1_panda.json"));
+  EXPECT_EQ(r.status, ClearingStatus::Cleared) << r.stop_reason;
+  EXPECT_TRUE(r.final_scene.objects.empty());
+  EXPECT_EQ(kinematics::load_robot("panda").dof(),
+            static_cast<int>(r.steps.at(0).waypoints.at(0).q.size()));
+}
+
+TEST(ClearingLoop, ObjectsBeyondReachAreLeftWithTheirReasons) {
+  // Three objects within reach, and far out on a long table a stack: its top cannot be reached
+  // (nor pushed: it rests on the bottom one), so the bottom one is blocked by it.
+  const ClearingResult r = clear(bundled("beyond_reach.json"));
+  EXPECT_EQ(r.status, ClearingStatus::PartiallyCleared);
+  EXPECT_THAT(r.left, UnorderedElementsAre(
+                          AllOf(Field(&LeftObject::id, "far_top"),
+                                Field(&LeftObject::reason, "grasp unreachable")),
+                          AllOf(Field(&LeftObject::id, "far_bottom"),
+                                Field(&LeftObject::reason, "blocked by far_top"))));
+  std::set<std::string> on_table;
+  for (const scene::SceneObject& o : r.final_scene.objects) on_table.insert(o.id);
+  EXPECT_THAT(on_table, UnorderedElementsAre("far_top", "far_bottom"));
+  // The unreachable grasp was found once, by the check of a first action, and kept.
+  int facts = 0;
+  for (const StepRecord& s : r.steps) facts += static_cast<int>(s.facts_added.size());
+  EXPECT_EQ(facts, 1);
+}
+
+TEST(ClearingLoop, StepLimitStopsTheLoop) {
+  ClearingOptions options;
+  options.max_steps = 2;
+  const ClearingResult r = clear(bundled("paper_fig1.json"), options);
+  EXPECT_EQ(r.status, ClearingStatus::StepLimit);
+  EXPECT_EQ(r.steps.size(), 2u);
+  EXPECT_EQ(r.left.size(), 5u);
+  EXPECT_EQ(r.stop_reason, "stopped after 2 actions");
+}
+
+TEST(ClearingLoop, GoalSubsetStopsWhenItIsOff) {
+  ClearingOptions options;
+  options.goal = {"obj6"};
+  const ClearingResult r = clear(bundled("paper_fig1.json"), options);
+  EXPECT_EQ(r.status, ClearingStatus::Cleared);
+  // obj6 is graspable only after it is pushed (data/scenes/README.md).
+  ASSERT_EQ(r.steps.size(), 2u);
+  EXPECT_EQ(r.steps[0].action, "push");
+  EXPECT_EQ(r.steps[0].object_id, "obj6");
+  EXPECT_EQ(r.steps[1].pddl.substr(0, 7), "(grasp ");
+  EXPECT_EQ(r.final_scene.objects.size(), 6u);
+}
+
+TEST(ClearingLoop, UnknownGoalIsAnError) {
+  ClearingOptions options;
+  options.goal = {"nope"};
+  EXPECT_THROW(clear(bundled("paper_fig1.json"), options), std::invalid_argument);
+}
+
+TEST(ClearingLoop, PastTheBudgetPlansAreGreedyAndSaySo) {
+  ClearingOptions options;
+  options.decision_budget_s = 1e-9;
+  const ClearingResult r = clear(bundled("paper_fig1.json"), options);
+  EXPECT_EQ(r.status, ClearingStatus::Cleared);
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_FALSE(r.steps[0].optimal);
+}
+
+TEST(ClearingLoop, WithoutReachabilityChecksNoWaypoints) {
+  ClearingOptions options;
+  options.check_reachability = false;
+  const ClearingResult r = clear(bundled("paper_fig1.json"), options);
+  EXPECT_EQ(r.status, ClearingStatus::Cleared);
+  EXPECT_EQ(r.ik_checks, 0u);
+  EXPECT_THAT(r.steps.at(0).waypoints, IsEmpty());
+}
+
+}  // namespace
+}  // namespace tabula::clearing
