@@ -147,7 +147,7 @@ scene::Scene random_clutter(unsigned seed, int objects) {
 TEST(PushCrosscheck, ScanAgreesWithThePlainDefinition) {
   constexpr int kScenes = 8;
   constexpr int kObjects = 7;
-  int offered = 0, with_blockers = 0, longer = 0;
+  int offered = 0, with_blockers = 0, longer = 0, far = 0;
   for (unsigned seed = 1; seed <= kScenes; ++seed) {
     const scene::Scene scene = random_clutter(seed, kObjects);
     ASSERT_EQ(static_cast<int>(scene.objects.size()), kObjects);
@@ -162,7 +162,13 @@ TEST(PushCrosscheck, ScanAgreesWithThePlainDefinition) {
         if (!expected.offered) continue;
         EXPECT_DOUBLE_EQ(push.length, expected.length);
         EXPECT_EQ(push.blockers, expected.blockers);
-        EXPECT_NEAR(std::min(push.d_min, 1.0), std::min(expected.d_min, 1.0), 1e-9);
+        // d_min is the least clearance when below the safe distance, +∞ otherwise.
+        if (expected.d_min < scene.planning.safe_distance) {
+          EXPECT_NEAR(push.d_min, expected.d_min, 1e-9);
+        } else {
+          EXPECT_TRUE(std::isinf(push.d_min)) << push.d_min << " vs " << expected.d_min;
+          far += 1;
+        }
         ++offered;
         with_blockers += !push.blockers.empty();
         longer += push.length > scene.planning.min_push;
@@ -173,6 +179,7 @@ TEST(PushCrosscheck, ScanAgreesWithThePlainDefinition) {
   EXPECT_GT(offered, 100);
   EXPECT_GT(with_blockers, 10);
   EXPECT_GT(longer, 10);
+  EXPECT_GT(far, 10);
 }
 
 }  // namespace

@@ -221,6 +221,25 @@ TEST(Push, DminExcludesBlockersAndTheTable) {
   EXPECT_EQ(push.cost, 5);  // ⌈e^1.5⌉
 }
 
+TEST(Push, DminIsInfiniteWhenNothingComesCloserThanTheSafeDistance) {
+  scene::Scene scene = empty_table();
+  add_box(scene, "cube", {0.06, 0.06, 0.06}, 0.8, 0.0);
+  // Beside the gripper's path (y ±0.03), 0.06 from its side: farther than n = 0.05.
+  add_box(scene, "beside", {0.06, 0.06, 0.06}, 0.65, 0.03 + 0.06 + 0.03);
+  const SymbolicState state = compute_predicates(scene);
+  const PushOption& push = state.pushes[0][kPlusX];
+  ASSERT_TRUE(push.offered) << push.reason;
+  EXPECT_THAT(push.blockers, IsEmpty());
+  EXPECT_TRUE(std::isinf(push.d_min)) << push.d_min;
+  EXPECT_EQ(push.cost, 1);
+  // 0.045 from its side: the clearance itself.
+  scene.objects[1].X_WO.translation().y() -= 0.015;
+  const SymbolicState nearer_state = compute_predicates(scene);
+  const PushOption& nearer = nearer_state.pushes[0][kPlusX];
+  EXPECT_NEAR(nearer.d_min, 0.045, 1e-6);
+  EXPECT_EQ(nearer.cost, 2);  // ⌈e^0.5⌉
+}
+
 TEST(Push, DminIsMeasuredAlongThePathNotAtTheStart) {
   scene::Scene scene = empty_table();
   add_box(scene, "cube", {0.06, 0.06, 0.06}, 0.8, 0.0);

@@ -67,23 +67,21 @@ GraspOption grasp_of(const ObjectModel& object, const scene::GripperParameters& 
 
 namespace internal {
 
+bool blocks_grasp(const World& world, int o, int b) {
+  const scene::PlanningParameters& planning = world.planning();
+  // The object o rests on is no blocker while the fingers stay above its top.
+  const std::vector<int>& supports = world.supports[o];
+  const bool is_support = std::binary_search(supports.begin(), supports.end(), b);
+  if (is_support && world.grasps[o].X_WG.translation().z() >= world.objects[b].top_z) return false;
+  return blocks_gripper(world.body(b), world.grasp_grippers[o], planning.grasp_clearance,
+                        planning.contact_tolerance);
+}
+
 std::vector<int> grasp_blockers(const World& world, int o) {
   std::vector<int> blockers;
-  const GraspOption& grasp = world.grasps[o];
-  if (!grasp.graspable) return blockers;
-  const scene::PlanningParameters& planning = world.planning();
-  const GripperBody& gripper = world.grasp_grippers[o];
-  const double fingertip_z = grasp.X_WG.translation().z();
-  const std::vector<int>& supports = world.supports[o];
+  if (!world.grasps[o].graspable) return blockers;
   for (int b = 0; b < static_cast<int>(world.objects.size()); ++b) {
-    if (b == o) continue;
-    // The object o rests on is no blocker while the fingers stay above its top.
-    const bool is_support = std::binary_search(supports.begin(), supports.end(), b);
-    if (is_support && fingertip_z >= world.objects[b].top_z) continue;
-    if (blocks_gripper(world.body(b), gripper, planning.grasp_clearance,
-                       planning.contact_tolerance)) {
-      blockers.push_back(b);
-    }
+    if (b != o && blocks_grasp(world, o, b)) blockers.push_back(b);
   }
   return blockers;
 }

@@ -1,8 +1,14 @@
 #include "tabula/predicates/predicates.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "tabula/predicates/grasp.hpp"
 #include "tabula/predicates/gripper.hpp"
@@ -39,13 +45,14 @@ std::vector<int> World::stack_partners(int o) const {
   return partners;
 }
 
-World build_world(const scene::Scene& scene) {
+World build_world(const scene::Scene& scene, const std::vector<const ObjectModel*>& known_models) {
   World world;
   world.scene = &scene;
   const int n = static_cast<int>(scene.objects.size());
   world.objects.reserve(n);
-  for (const scene::SceneObject& object : scene.objects) {
-    world.objects.push_back(make_object_model(object));
+  for (int i = 0; i < n; ++i) {
+    const bool known = i < static_cast<int>(known_models.size()) && known_models[i] != nullptr;
+    world.objects.push_back(known ? *known_models[i] : make_object_model(scene.objects[i]));
     world.bounds.push_back(Aabb::of(world.objects.back().solid));
   }
   world.supports.resize(n);
@@ -99,26 +106,300 @@ bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double cleara
 
 }  // namespace internal
 
-SymbolicState compute_predicates(const scene::Scene& scene) {
-  internal::World world = internal::build_world(scene);
+namespace {
+
+// The state of a world whose grasp blockers and pushes are known.
+SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp_blockers,
+                     std::vector<std::array<PushOption, kPushDirections>> pushes) {
   const int n = static_cast<int>(world.objects.size());
-
-  std::vector<std::vector<int>> grasp_blockers(n);
-  for (int o = 0; o < n; ++o) grasp_blockers[o] = internal::grasp_blockers(world, o);
   for (int o = 0; o < n; ++o) world.grasps[o].blockers = std::move(grasp_blockers[o]);
-
   SymbolicState state;
-  state.pushes.resize(n);
-  for (int o = 0; o < n; ++o) {
-    for (int k = 0; k < kPushDirections; ++k)
-      state.pushes[o][k] = internal::compute_push(world, o, k);
-  }
+  state.pushes = std::move(pushes);
   for (int a = 0; a < n; ++a) {
     for (const int b : world.supports[a]) state.on.emplace_back(a, b);
   }
   state.objects = std::move(world.objects);
   state.grasps = std::move(world.grasps);
   return state;
+}
+
+}  // namespace
+
+SymbolicState compute_predicates(const scene::Scene& scene) {
+  internal::World world = internal::build_world(scene);
+  const int n = static_cast<int>(world.objects.size());
+  std::vector<std::vector<int>> grasp_blockers(n);
+  for (int o = 0; o < n; ++o) grasp_blockers[o] = internal::grasp_blockers(world, o);
+  std::vector<std::array<PushOption, kPushDirections>> pushes(n);
+  for (int o = 0; o < n; ++o) {
+    for (int k = 0; k < kPushDirections; ++k) pushes[o][k] = internal::compute_push(world, o, k);
+  }
+  return finish(world, std::move(grasp_blockers), std::move(pushes));
+}
+
+namespace {
+
+using internal::Aabb;
+
+// Bounds computed in two ways (a box's corners, its hull's vertices) differ by rounding; this
+// much (metres) more than every clearance keeps the "too far to matter" tests conservative.
+constexpr double kBoundsSlack = 1e-6;
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+template <class Matrix>
+bool same_bits(const Matrix& a, const Matrix& b) {
+  if (a.size() != b.size()) return false;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    if (!same_bits(a.data()[i], b.data()[i])) return false;
+  }
+  return true;
+}
+
+// Everything compute_predicates reads besides the objects. A field added to these structs must
+// be compared here too: the sizes catch the addition.
+static_assert(sizeof(scene::PlanningParameters) == 12 * sizeof(double),
+              "a planning parameter was added: compare it in same_parameters");
+static_assert(sizeof(scene::GripperParameters) == sizeof(std::string) + 7 * sizeof(double),
+              "a gripper parameter was added: compare it in same_parameters");
+bool same_parameters(const scene::Scene& a, const scene::Scene& b) {
+  const scene::PlanningParameters& p = a.planning;
+  const scene::PlanningParameters& q = b.planning;
+  const scene::GripperParameters& g = a.gripper;
+  const scene::GripperParameters& h = b.gripper;
+  return same_bits(a.table.X_WT.matrix(), b.table.X_WT.matrix()) &&
+         same_bits(a.table.size, b.table.size) &&
+         same_bits(p.contact_tolerance, q.contact_tolerance) &&
+         same_bits(p.grasp_clearance, q.grasp_clearance) &&
+         same_bits(p.grasp_depth, q.grasp_depth) && same_bits(p.push_backoff, q.push_backoff) &&
+         same_bits(p.push_gap, q.push_gap) &&
+         same_bits(p.push_tip_clearance, q.push_tip_clearance) &&
+         same_bits(p.push_below_top, q.push_below_top) && same_bits(p.min_push, q.min_push) &&
+         same_bits(p.max_push, q.max_push) && p.fixed_length_push == q.fixed_length_push &&
+         same_bits(p.cost_gain, q.cost_gain) && same_bits(p.safe_distance, q.safe_distance) &&
+         same_bits(g.opening, h.opening) && same_bits(g.closed_opening, h.closed_opening) &&
+         same_bits(g.finger_width, h.finger_width) && same_bits(g.finger_depth, h.finger_depth) &&
+         same_bits(g.finger_length, h.finger_length) && same_bits(g.palm_height, h.palm_height) &&
+         same_bits(g.width_margin, h.width_margin);
+}
+
+bool same_object(const scene::SceneObject& a, const scene::SceneObject& b) {
+  const scene::Shape& s = a.shape;
+  const scene::Shape& t = b.shape;
+  if (a.id != b.id || s.kind != t.kind || !same_bits(s.size, t.size) ||
+      !same_bits(s.radius, t.radius) || !same_bits(s.height, t.height) ||
+      s.vertices_O.size() != t.vertices_O.size() || !same_bits(a.X_WO.matrix(), b.X_WO.matrix())) {
+    return false;
+  }
+  for (std::size_t i = 0; i < s.vertices_O.size(); ++i) {
+    if (!same_bits(s.vertices_O[i], t.vertices_O[i])) return false;
+  }
+  return true;
+}
+
+// Index of each id, or nothing when an id repeats.
+std::optional<std::map<std::string, int>> index_by_id(const scene::Scene& scene) {
+  std::map<std::string, int> index;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    if (!index.emplace(scene.objects[i].id, i).second) return std::nullopt;
+  }
+  return index;
+}
+
+// Whether boxes a and b come within `pad` of each other along every axis (else some axis
+// separates them by more than pad, so they are farther apart than pad).
+bool within(const Aabb& a, const Aabb& b, double pad) {
+  return ((a.min_W.array() - pad <= b.max_W.array()) && (b.min_W.array() - pad <= a.max_W.array()))
+      .all();
+}
+
+// A changed object as the previous or the new world saw it: the bounds of its solid and of its
+// open gripper at its grasp pose (when graspable).
+struct ChangedBounds {
+  Aabb body;
+  std::optional<Aabb> grasp;
+};
+
+// The bounds of the open gripper at X_WG, from its parts' boxes.
+Aabb open_gripper_bounds(const scene::GripperParameters& gripper, const geometry::Pose& X_WG) {
+  const GripperParts parts = gripper_parts(gripper, X_WG, gripper.opening);
+  Aabb bounds = Aabb::of_box(parts[0].size, parts[0].X_WP);
+  for (const GripperPart& part : parts) bounds = bounds.merged(Aabb::of_box(part.size, part.X_WP));
+  return bounds;
+}
+
+// What a push does with the changed objects near its region (see internal::PushRegion).
+enum class PushReuse { Keep, MeasureClearance, Rescan };
+
+PushReuse push_reuse(const internal::PushRegion& region, bool offered,
+                     const std::vector<ChangedBounds>& changed,
+                     const scene::PlanningParameters& planning) {
+  const double contact_pad = std::max(0.0, -planning.contact_tolerance) + kBoundsSlack;
+  const double clearance_pad = std::max(0.0, planning.grasp_clearance) + contact_pad;
+  const double safe_pad = std::max(0.0, planning.safe_distance) + contact_pad;
+  PushReuse reuse = PushReuse::Keep;
+  for (const ChangedBounds& c : changed) {
+    if (within(c.body, region.object_sweep, contact_pad) ||
+        within(c.body, region.gripper_sweep, contact_pad) ||
+        (region.grasp_sweep && within(c.body, *region.grasp_sweep, clearance_pad)) ||
+        (c.grasp && within(*c.grasp, region.object_sweep, clearance_pad))) {
+      return PushReuse::Rescan;
+    }
+    if (offered && within(c.body, region.gripper_sweep, safe_pad)) {
+      reuse = PushReuse::MeasureClearance;
+    }
+  }
+  return reuse;
+}
+
+}  // namespace
+
+SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
+                                const SymbolicState& previous, UpdateStatistics* statistics) {
+  const int n = static_cast<int>(scene.objects.size());
+  const int m = static_cast<int>(previous_scene.objects.size());
+  const std::size_t previous_size = previous.objects.size();
+  if (static_cast<int>(previous_size) != m || previous.grasps.size() != previous_size ||
+      previous.pushes.size() != previous_size) {
+    throw std::invalid_argument("update_predicates: the previous state has " +
+                                std::to_string(previous.objects.size()) +
+                                " objects, the previous scene " + std::to_string(m));
+  }
+  for (int j = 0; j < m; ++j) {
+    if (previous.objects[j].id != previous_scene.objects[j].id) {
+      throw std::invalid_argument("update_predicates: previous state object " + std::to_string(j) +
+                                  " is \"" + previous.objects[j].id +
+                                  "\", the previous scene's \"" + previous_scene.objects[j].id +
+                                  "\"");
+    }
+  }
+  UpdateStatistics counts;
+  auto from_scratch = [&] {
+    counts = UpdateStatistics{n, kPushDirections * n, 0, true};
+    if (statistics) *statistics = counts;
+    return compute_predicates(scene);
+  };
+  const auto new_index = index_by_id(scene);
+  const auto old_index = index_by_id(previous_scene);
+  if (!same_parameters(scene, previous_scene) || !new_index || !old_index) return from_scratch();
+
+  // Match by id. Reuse relies on the unchanged objects keeping their relative order: ties
+  // between them are broken by index in the scan, as in the previous computation.
+  std::vector<int> old_of(n, -1), new_of(m, -1);
+  std::vector<char> unchanged(n, 0);
+  int last_unchanged_old = -1;
+  for (int i = 0; i < n; ++i) {
+    const auto found = old_index->find(scene.objects[i].id);
+    if (found == old_index->end()) continue;
+    old_of[i] = found->second;
+    new_of[found->second] = i;
+    unchanged[i] = same_object(scene.objects[i], previous_scene.objects[found->second]);
+    if (unchanged[i]) {
+      if (found->second < last_unchanged_old) return from_scratch();
+      last_unchanged_old = found->second;
+    }
+  }
+  auto kept = [&](int old) { return new_of[old] >= 0 && unchanged[new_of[old]]; };
+
+  std::vector<const ObjectModel*> known_models(n, nullptr);
+  for (int i = 0; i < n; ++i) {
+    if (unchanged[i]) known_models[i] = &previous.objects[old_of[i]];
+  }
+  internal::World world = internal::build_world(scene, known_models);
+
+  // Every changed object, as it was (gone or moved) and as it is (new or moved).
+  std::vector<ChangedBounds> changed;
+  for (int j = 0; j < m; ++j) {
+    if (kept(j)) continue;
+    ChangedBounds c{Aabb::of(previous.objects[j].solid), std::nullopt};
+    if (previous.grasps[j].graspable) {
+      c.grasp = open_gripper_bounds(scene.gripper, previous.grasps[j].X_WG);
+    }
+    changed.push_back(c);
+  }
+  std::vector<int> changed_now;
+  for (int i = 0; i < n; ++i) {
+    if (unchanged[i]) continue;
+    changed_now.push_back(i);
+    ChangedBounds c{world.bounds[i], std::nullopt};
+    if (world.grasps[i].graspable) c.grasp = world.grasp_grippers[i].bounds;
+    changed.push_back(c);
+  }
+
+  // Grasp blockers: an unchanged pair keeps its answer; pairs with a changed object are tested.
+  std::vector<std::vector<int>> grasp_blockers(n);
+  for (int o = 0; o < n; ++o) {
+    if (!unchanged[o]) {
+      grasp_blockers[o] = internal::grasp_blockers(world, o);
+      ++counts.grasps_recomputed;
+      continue;
+    }
+    if (!world.grasps[o].graspable) continue;
+    std::vector<int>& blockers = grasp_blockers[o];
+    for (const int old : previous.grasps[old_of[o]].blockers) {
+      if (kept(old)) blockers.push_back(new_of[old]);
+    }
+    for (const int c : changed_now) {
+      if (internal::blocks_grasp(world, o, c)) blockers.push_back(c);
+    }
+    std::sort(blockers.begin(), blockers.end());
+  }
+
+  // The previous stack partners, to see whether an unchanged object's have changed.
+  std::vector<std::vector<int>> old_partners(m);
+  for (const auto& [a, b] : previous.on) {
+    old_partners[a].push_back(b);
+    old_partners[b].push_back(a);
+  }
+  for (std::vector<int>& partners : old_partners) {
+    std::sort(partners.begin(), partners.end());
+    partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
+  }
+
+  std::vector<std::array<PushOption, kPushDirections>> pushes(n);
+  for (int o = 0; o < n; ++o) {
+    bool rescan = !unchanged[o];
+    if (!rescan) {
+      // The same partners, all unchanged (the order is kept, so the lists compare directly).
+      std::vector<int> partners_before;
+      for (const int partner : world.stack_partners(o)) {
+        partners_before.push_back(unchanged[partner] ? old_of[partner] : -1);
+      }
+      rescan = partners_before != old_partners[old_of[o]];
+    }
+    for (int k = 0; k < kPushDirections; ++k) {
+      PushOption& push = pushes[o][k];
+      PushReuse reuse = PushReuse::Rescan;
+      if (!rescan) {
+        const PushOption& before = previous.pushes[old_of[o]][k];
+        const std::optional<internal::PushRegion> region =
+            internal::push_region(world, o, k, before);
+        reuse = region ? push_reuse(*region, before.offered, changed, scene.planning)
+                       : PushReuse::Keep;
+      }
+      if (reuse == PushReuse::Rescan) {
+        push = internal::compute_push(world, o, k);
+        ++counts.pushes_recomputed;
+        continue;
+      }
+      // Every blocker was met, so it is near the region: none changed.
+      push = previous.pushes[old_of[o]][k];
+      if (!std::all_of(push.blockers.begin(), push.blockers.end(), kept)) {
+        push = internal::compute_push(world, o, k);  // not reached: a blocker is in the region
+        ++counts.pushes_recomputed;
+        continue;
+      }
+      for (int& b : push.blockers) b = new_of[b];
+      if (reuse == PushReuse::MeasureClearance) {
+        push.d_min = internal::push_clearance(world, o, k, push);
+        push.cost = push_cost(push.d_min, scene.planning);
+        ++counts.clearances_recomputed;
+      }
+    }
+  }
+  if (statistics) *statistics = counts;
+  return finish(world, std::move(grasp_blockers), std::move(pushes));
 }
 
 }  // namespace tabula::predicates

@@ -19,7 +19,9 @@
 //   every other object's grasp, ignoring blockers(s); block_push(b, o, d) for b in blockers(L).
 //   L ≤ max_push and o stays on the table; otherwise the push is not offered and `reason` says
 //   why. d_min = least clearance between the moving gripper and the non-blocking objects over
-//   [0, L] (table excluded, ≥ 0); cost = ⌈e^(k(n − d_min))⌉, or 1 when d_min ≥ n.
+//   [0, L] (table excluded, ≥ 0), or +∞ when none comes closer than n = safe_distance (farther
+//   clearances change no cost, so a far object never changes a push); cost = ⌈e^(k(n − d_min))⌉,
+//   or 1 when d_min ≥ n.
 // "Meets" is penetration deeper than planning.contact_tolerance (so sliding contact is free).
 #pragma once
 
@@ -77,5 +79,27 @@ Cost push_cost(double d_min, const scene::PlanningParameters& parameters);
 
 /// All facts of a scene. Deterministic.
 SymbolicState compute_predicates(const scene::Scene& scene);
+
+/// How much update_predicates computed again (the rest it kept from the previous state).
+struct UpdateStatistics {
+  int grasps_recomputed = 0;      ///< grasps whose blockers were all tested again
+  int pushes_recomputed = 0;      ///< pushes scanned again
+  int clearances_recomputed = 0;  ///< pushes kept except d_min (and cost), measured again
+  bool from_scratch = false;      ///< nothing reused (parameters changed, order changed, ...)
+};
+
+/// The facts of `scene`, reusing `previous` = compute_predicates(previous_scene) (objects matched
+/// by id; an object whose pose or shape differs, or that is new or gone, is changed): only what a
+/// changed object can affect is recomputed. Equal to compute_predicates(scene), bit for bit.
+/// A grasp of an unchanged object keeps its answers for unchanged neighbours; a push of an
+/// unchanged object with unchanged stack partners is kept when no changed object, as it was or
+/// as it is, comes near what its scan consulted (and d_min is measured again when one comes
+/// within safe_distance of the gripper's path). Everything is computed again when the table,
+/// gripper or planning parameters differ, an id repeats, or the unchanged objects are not in the
+/// same relative order. Throws std::invalid_argument when `previous` does not have
+/// previous_scene's objects (by count and id, in order).
+SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
+                                const SymbolicState& previous,
+                                UpdateStatistics* statistics = nullptr);
 
 }  // namespace tabula::predicates

@@ -327,9 +327,12 @@ int obstruction_end(const World& world, int o, const Obstruction& obstruction, i
 }
 
 // The least clearance between the gripper moving over candidate j and the objects not ignored
-// (+∞ if none): exact distances in order of their lower bounds, until no bound can beat the best.
+// whose bounds come closer than the safe distance n (+∞ if none, or if the least is ≥ n: only a
+// clearance below n changes a cost, and so a far object never changes d_min). Exact distances
+// in order of their lower bounds, until no bound can beat the best.
 double least_clearance(const World& world, PushScan& scan, int j,
                        const std::vector<char>& ignored) {
+  const double safe_distance = world.planning().safe_distance;
   const GripperBody gripper_sweep = scan.gripper_sweep(j);
   struct Candidate {
     double lower_bound;
@@ -340,8 +343,9 @@ double least_clearance(const World& world, PushScan& scan, int j,
   for (int b = 0; b < static_cast<int>(world.objects.size()); ++b) {
     if (ignored[b]) continue;
     for (int part = 0; part < kGripperParts; ++part) {
-      candidates.push_back(
-          {lower_bound_distance(world.bounds[b], gripper_sweep.parts[part].bounds), b, part});
+      const double lower_bound =
+          lower_bound_distance(world.bounds[b], gripper_sweep.parts[part].bounds);
+      if (lower_bound < safe_distance) candidates.push_back({lower_bound, b, part});
     }
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
@@ -353,7 +357,7 @@ double least_clearance(const World& world, PushScan& scan, int j,
     best = std::min(
         best, geometry::distance(world.objects[c.object].solid, gripper_sweep.parts[c.part].solid));
   }
-  return std::max(best, 0.0);
+  return best < safe_distance ? std::max(best, 0.0) : std::numeric_limits<double>::infinity();
 }
 
 std::vector<double> scan_lengths(double first, double last) {
@@ -364,56 +368,74 @@ std::vector<double> scan_lengths(double first, double last) {
   return lengths;
 }
 
-}  // namespace
+// What a push is before any neighbour is consulted: its direction, start pose and gripper, the
+// objects it never considers, and its candidate lengths — none when o alone rules the push out
+// (then push.reason says why).
+struct PushSetup {
+  PushOption push;
+  GripperParts gripper_start;
+  std::vector<char> excluded;  ///< o and its stack partners
+  double edge = 0;             ///< table_edge_limit
+  std::vector<double> lengths;
+};
 
-PushOption compute_push(const World& world, int o, int k) {
+PushSetup push_setup(const World& world, int o, int k) {
   const scene::Scene& scene = *world.scene;
   const scene::PlanningParameters& planning = scene.planning;
   const ObjectModel& object = world.objects[o];
   const Vec3 d = object.push_directions_W[k];
   const int n = static_cast<int>(world.objects.size());
 
-  PushOption push;
+  PushSetup setup;
+  PushOption& push = setup.push;
   push.direction_W = d;
   push.X_WG_start = push_start_pose(object, d, scene.table.top_z(), planning);
-  const GripperParts gripper_start =
-      gripper_parts(scene.gripper, push.X_WG_start, scene.gripper.closed_opening);
+  setup.gripper_start = gripper_parts(scene.gripper, push.X_WG_start, scene.gripper.closed_opening);
 
   // o itself and its stack partners are never blockers, obstacles or grasps to keep clear of.
-  std::vector<char> excluded(n, 0);
-  excluded[o] = 1;
-  for (const int partner : world.stack_partners(o)) excluded[partner] = 1;
+  setup.excluded.assign(n, 0);
+  setup.excluded[o] = 1;
+  for (const int partner : world.stack_partners(o)) setup.excluded[partner] = 1;
 
-  const double edge = table_edge_limit(object.footprint, d, scene.table);
-  const bool graspable = world.grasps[o].graspable;
-  const char* goal = graspable ? "graspable" : "clear of the other grasps";
-
-  std::vector<double> lengths;
+  setup.edge = table_edge_limit(object.footprint, d, scene.table);
+  const double edge = setup.edge;
+  const char* goal = world.grasps[o].graspable ? "graspable" : "clear of the other grasps";
   if (planning.fixed_length_push) {
     const double extent =
         std::max(planning.min_push, extent_along(object.footprint, horizontal_unit(d)));
     if (extent > planning.max_push + kLengthEpsilon) {
       push.reason =
           format("longer than the maximum push (%.3f m > %.3f m)", extent, planning.max_push);
-      return push;
-    }
-    if (extent > edge + kLengthEpsilon) {
+    } else if (extent > edge + kLengthEpsilon) {
       push.reason = format("would leave the table (a %.3f m push, the table edge is %.3f m away)",
                            extent, std::max(edge, 0.0));
-      return push;
+    } else {
+      setup.lengths = {extent};
     }
-    lengths = {extent};
-  } else {
-    const double end = std::min(planning.max_push, edge);
-    if (end < planning.min_push - kLengthEpsilon) {
-      push.reason = std::string("would leave the table before it is ") + goal +
-                    format(" (the table edge is %.3f m away)", std::max(edge, 0.0));
-      return push;
-    }
-    lengths = scan_lengths(planning.min_push, std::max(end, planning.min_push));
+    return setup;
   }
+  const double end = std::min(planning.max_push, edge);
+  if (end < planning.min_push - kLengthEpsilon) {
+    push.reason = std::string("would leave the table before it is ") + goal +
+                  format(" (the table edge is %.3f m away)", std::max(edge, 0.0));
+    return setup;
+  }
+  setup.lengths = scan_lengths(planning.min_push, std::max(end, planning.min_push));
+  return setup;
+}
 
-  PushScan scan(world, o, k, gripper_start, std::move(lengths));
+}  // namespace
+
+PushOption compute_push(const World& world, int o, int k) {
+  const scene::PlanningParameters& planning = world.planning();
+  PushSetup setup = push_setup(world, o, k);
+  PushOption& push = setup.push;
+  if (setup.lengths.empty()) return push;
+  const Vec3 d = push.direction_W;
+  const int n = static_cast<int>(world.objects.size());
+  const std::vector<char>& excluded = setup.excluded;
+
+  PushScan scan(world, o, k, setup.gripper_start, std::move(setup.lengths));
   int found = -1;
   if (planning.fixed_length_push) {
     found = 0;
@@ -435,9 +457,10 @@ PushOption compute_push(const World& world, int o, int k) {
     }
   }
   if (found < 0) {
-    push.reason = edge < planning.max_push
+    const char* goal = world.grasps[o].graspable ? "graspable" : "clear of the other grasps";
+    push.reason = setup.edge < planning.max_push
                       ? std::string("would leave the table before it is ") + goal +
-                            format(" (the table edge is %.3f m away)", edge)
+                            format(" (the table edge is %.3f m away)", setup.edge)
                       : std::string("not ") + goal + format(" within %.2f m", planning.max_push);
     return push;
   }
@@ -454,6 +477,32 @@ PushOption compute_push(const World& world, int o, int k) {
   push.d_min = least_clearance(world, scan, found, ignored);
   push.cost = push_cost(push.d_min, planning);
   return push;
+}
+
+std::optional<PushRegion> push_region(const World& world, int o, int k, const PushOption& push) {
+  const PushSetup setup = push_setup(world, o, k);
+  if (setup.lengths.empty()) return std::nullopt;
+  // The scan looks no further than the length it found, or its last candidate.
+  const double reach = push.offered ? push.length : setup.lengths.back();
+  const Vec3 v = reach * setup.push.direction_W;
+  PushRegion region;
+  region.object_sweep = world.bounds[o].swept(v);
+  if (world.grasps[o].graspable) region.grasp_sweep = world.grasp_grippers[o].bounds.swept(v);
+  const Vec3 travel = push_travel(reach, world.planning()) * setup.push.direction_W;
+  for (int p = 0; p < kGripperParts; ++p) {
+    const GripperPart& part = setup.gripper_start[p];
+    const Aabb sweep = Aabb::of_box(part.size, part.X_WP).swept(travel);
+    region.gripper_sweep = p == 0 ? sweep : region.gripper_sweep.merged(sweep);
+  }
+  return region;
+}
+
+double push_clearance(const World& world, int o, int k, const PushOption& push) {
+  PushSetup setup = push_setup(world, o, k);
+  std::vector<char> ignored = std::move(setup.excluded);
+  for (const int b : push.blockers) ignored[b] = 1;
+  PushScan scan(world, o, k, setup.gripper_start, {push.length});
+  return least_clearance(world, scan, 0, ignored);
 }
 
 }  // namespace internal

@@ -3,6 +3,7 @@
 // grasp and push computations share.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "tabula/predicates/gripper.hpp"
@@ -87,7 +88,10 @@ inline constexpr int kDirectionsPerAxis = 2;
 int closing_axis_index(const ObjectModel& object, const geometry::Pose& X_WG);
 
 /// World with models, bounds, stack relations and grasp poses (blockers not yet computed).
-World build_world(const scene::Scene& scene);
+/// known_models[i], when given and not null, is object i's model, already made (it must equal
+/// make_object_model(scene.objects[i])).
+World build_world(const scene::Scene& scene,
+                  const std::vector<const ObjectModel*>& known_models = {});
 
 /// "Meets": penetration deeper than tolerance.
 bool meets(const SolidRef& a, const SolidRef& b, double tolerance);
@@ -99,8 +103,32 @@ bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double cleara
 
 /// block_grasp(b, o) for every b, ascending (empty when o is not graspable).
 std::vector<int> grasp_blockers(const World& world, int o);
+/// block_grasp(b, o) for one b ≠ o, o graspable.
+bool blocks_grasp(const World& world, int o, int b);
 
 /// The push of object o along its direction index k (0..3).
 PushOption compute_push(const World& world, int o, int k);
+
+/// Where the push scan of o along k, whose result was `push`, consulted its neighbours: the
+/// bounds of o's sweep, of its open gripper's sweep (at the grasp pose, when o is graspable) and
+/// of the pushing gripper's sweep, each up to the length found (or the last candidate when none
+/// was). An object b enters the scan only through bounds tests against these, so b cannot
+/// change the push if
+///   - b's bounds stay farther than the contact tolerance from object_sweep and gripper_sweep
+///     (blockers), and farther than grasp_clearance from grasp_sweep (o's grasp at its new place);
+///   - b's open gripper at its grasp pose, when b is graspable, stays farther than
+///     grasp_clearance from object_sweep (o clear of b's grasp);
+/// nor d_min if b's bounds stay farther than safe_distance from gripper_sweep. Nothing (no
+/// region) when o alone decided the push, before any neighbour was consulted.
+struct PushRegion {
+  Aabb object_sweep;
+  std::optional<Aabb> grasp_sweep;
+  Aabb gripper_sweep;
+};
+std::optional<PushRegion> push_region(const World& world, int o, int k, const PushOption& push);
+
+/// d_min of an offered push of o along k with the given length and blockers (as compute_push
+/// finds it).
+double push_clearance(const World& world, int o, int k, const PushOption& push);
 
 }  // namespace tabula::predicates::internal
