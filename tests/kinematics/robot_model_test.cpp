@@ -2,15 +2,15 @@
 // Jacobian against finite differences, the model's facts, and the errors for broken URDFs.
 #include "tabula/kinematics/robot_model.hpp"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <kdl/frames.hpp>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-#include <kdl/frames.hpp>
 
 namespace tabula::kinematics {
 namespace {
@@ -19,8 +19,8 @@ using geometry::Pose;
 using geometry::Vec3;
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kExact = 1e-12;          // same kinematics, different evaluation order
-constexpr double kFiniteStep = 1e-6;      // rad, central differences
+constexpr double kExact = 1e-12;      // same kinematics, different evaluation order
+constexpr double kFiniteStep = 1e-6;  // rad, central differences
 constexpr double kJacobianTolerance = 1e-6;
 constexpr int kRandomConfigurations = 200;
 const std::string kRobotsDirectory = std::string(TABULA_TEST_DATA_DIR) + "/../../data/robots";
@@ -29,16 +29,18 @@ struct DhRow {
   double a, alpha, d;
 };
 
-// shared/original-implementation.md: (alpha, a, d) per joint, standard DH.
-const std::vector<DhRow> kWamDh = {{0, -kPi / 2, 0},     {0, kPi / 2, 0},   {0.045, -kPi / 2, 0.55},
-                                   {-0.045, kPi / 2, 0}, {0, -kPi / 2, 0.3}, {0, kPi / 2, 0},
-                                   {0, 0, 0.06}};
+// shared/original-implementation.md, standard DH, here as (a, alpha, d) per joint.
+const std::vector<DhRow> kWamDh = {
+    {0, -kPi / 2, 0},     {0, kPi / 2, 0},    {0.045, -kPi / 2, 0.55},
+    {-0.045, kPi / 2, 0}, {0, -kPi / 2, 0.3}, {0, kPi / 2, 0},
+    {0, 0, 0.06}};
 constexpr double kWamToolOffset = 0.115;
 
-// Franka's published modified (Craig) DH: (a, d, alpha) per joint, then the flange.
-const std::vector<DhRow> kPandaDh = {{0, 0, 0.333},           {0, -kPi / 2, 0},     {0, kPi / 2, 0.316},
-                                     {0.0825, kPi / 2, 0},    {-0.0825, -kPi / 2, 0.384},
-                                     {0, kPi / 2, 0},         {0.088, kPi / 2, 0}};
+// Franka's published modified (Craig) DH as (a, alpha, d) per joint, then the flange.
+const std::vector<DhRow> kPandaDh = {
+    {0, 0, 0.333},        {0, -kPi / 2, 0},           {0, kPi / 2, 0.316},
+    {0.0825, kPi / 2, 0}, {-0.0825, -kPi / 2, 0.384}, {0, kPi / 2, 0},
+    {0.088, kPi / 2, 0}};
 const DhRow kPandaFlange = {0, 0, 0.107};
 constexpr double kPandaTcpOffset = 0.1034;
 
@@ -57,9 +59,9 @@ KDL::Frame panda_dh_fk(const JointVector& q) {
                                      q(static_cast<int>(i)));
   }
   X = X * KDL::Frame::DH_Craig1989(kPandaFlange.a, kPandaFlange.alpha, kPandaFlange.d, 0);
-  X = X * KDL::Frame(KDL::Rotation::RotZ(-kPi / 4));                // the hand as mounted
-  X = X * KDL::Frame(KDL::Vector(0, 0, kPandaTcpOffset));           // panda_hand_tcp
-  return X * KDL::Frame(KDL::Rotation::RotZ(kPi / 2));              // x = finger-closing axis
+  X = X * KDL::Frame(KDL::Rotation::RotZ(-kPi / 4));       // the hand as mounted
+  X = X * KDL::Frame(KDL::Vector(0, 0, kPandaTcpOffset));  // panda_hand_tcp
+  return X * KDL::Frame(KDL::Rotation::RotZ(kPi / 2));     // x = finger-closing axis
 }
 
 JointVector random_within_limits(const RobotModel& robot, std::mt19937_64& random) {
@@ -75,7 +77,8 @@ double frame_difference(const Pose& X, const KDL::Frame& F) {
   double worst = 0;
   for (int row = 0; row < 3; ++row) {
     worst = std::max(worst, std::abs(X.translation()(row) - F.p(row)));
-    for (int col = 0; col < 3; ++col) worst = std::max(worst, std::abs(X.linear()(row, col) - F.M(row, col)));
+    for (int col = 0; col < 3; ++col)
+      worst = std::max(worst, std::abs(X.linear()(row, col) - F.M(row, col)));
   }
   return worst;
 }
@@ -94,13 +97,15 @@ TEST(RobotModel, PandaUrdfEqualsItsModifiedDhTable) {
   std::mt19937_64 random(8);
   for (int sample = 0; sample < kRandomConfigurations; ++sample) {
     const JointVector q = random_within_limits(panda, random);
-    ASSERT_LT(frame_difference(forward_kinematics(panda, q), panda_dh_fk(q)), kExact) << q.transpose();
+    ASSERT_LT(frame_difference(forward_kinematics(panda, q), panda_dh_fk(q)), kExact)
+        << q.transpose();
   }
 }
 
 TEST(RobotModel, PandaToolXIsTheHandsFingerAxis) {
   // The fingers of the Franka Hand slide along panda_hand's y: tool x must be that axis.
-  const RobotModel tcp = RobotModel::from_urdf_file(kRobotsDirectory + "/panda.urdf", "panda_hand_tcp");
+  const RobotModel tcp =
+      RobotModel::from_urdf_file(kRobotsDirectory + "/panda.urdf", "panda_hand_tcp");
   const RobotModel panda = load_robot("panda");
   const JointVector q = panda.home();
   const Pose X_tcp = forward_kinematics(tcp, q);
@@ -116,18 +121,18 @@ TEST(RobotModel, WamFacts) {
   EXPECT_EQ(wam.base_link(), "wam_base");
   EXPECT_EQ(wam.tool_link(), "tool");
   EXPECT_EQ(wam.dof(), 7);
-  EXPECT_THAT(wam.joint_names(),
-              testing::ElementsAre("wam_j1", "wam_j2", "wam_j3", "wam_j4", "wam_j5", "wam_j6", "wam_j7"));
-  const std::vector<std::pair<double, double>> expected = {{-2.6, 2.6}, {-2.0, 2.0},   {-2.8, 2.8},
-                                                           {-0.9, 3.1}, {-4.76, 1.24}, {-1.6, 1.6},
-                                                           {-2.2, 2.2}};
+  EXPECT_THAT(wam.joint_names(), testing::ElementsAre("wam_j1", "wam_j2", "wam_j3", "wam_j4",
+                                                      "wam_j5", "wam_j6", "wam_j7"));
+  const std::vector<std::pair<double, double>> expected = {
+      {-2.6, 2.6}, {-2.0, 2.0}, {-2.8, 2.8}, {-0.9, 3.1}, {-4.76, 1.24}, {-1.6, 1.6}, {-2.2, 2.2}};
   ASSERT_EQ(wam.limits().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(wam.limits()[i].lower, expected[i].first) << i;
     EXPECT_EQ(wam.limits()[i].upper, expected[i].second) << i;
   }
   EXPECT_EQ(wam.p_B_first_joint(), Vec3::Zero());
-  EXPECT_NEAR(wam.reach_bound(), std::hypot(0.045, 0.55) + 0.045 + 0.3 + 0.06 + kWamToolOffset, kExact);
+  EXPECT_NEAR(wam.reach_bound(), std::hypot(0.045, 0.55) + 0.045 + 0.3 + 0.06 + kWamToolOffset,
+              kExact);
   // At q = 0 the standard-DH WAM stands straight up with the offsets a3 = -a4 cancelling.
   const Pose X_zero = forward_kinematics(wam, JointVector::Zero(7));
   EXPECT_LT((X_zero.translation() - Vec3(0, 0, 0.55 + 0.3 + 0.06 + kWamToolOffset)).norm(), kExact);
@@ -211,8 +216,10 @@ TEST(RobotModel, JacobianMatchesCentralDifferencesOfFk) {
         const Vec3 linear = (X_plus.translation() - X_minus.translation()) / (2 * kFiniteStep);
         const Vec3 angular =
             rotation_vector(X_plus.linear() * X_minus.linear().transpose()) / (2 * kFiniteStep);
-        EXPECT_LT((J.col(i).head<3>() - linear).norm(), kJacobianTolerance) << model << " joint " << i;
-        EXPECT_LT((J.col(i).tail<3>() - angular).norm(), kJacobianTolerance) << model << " joint " << i;
+        EXPECT_LT((J.col(i).head<3>() - linear).norm(), kJacobianTolerance)
+            << model << " joint " << i;
+        EXPECT_LT((J.col(i).tail<3>() - angular).norm(), kJacobianTolerance)
+            << model << " joint " << i;
       }
     }
   }
@@ -225,7 +232,8 @@ TEST(RobotModel, WrongJointVectorSizeThrows) {
 }
 
 TEST(RobotModel, OtherToolLinkEndsTheChainThere) {
-  const RobotModel flange = RobotModel::from_urdf_file(kRobotsDirectory + "/wam.urdf", "wam_flange");
+  const RobotModel flange =
+      RobotModel::from_urdf_file(kRobotsDirectory + "/wam.urdf", "wam_flange");
   const RobotModel wam = load_robot("wam");
   EXPECT_EQ(flange.tool_link(), "wam_flange");
   const JointVector q = JointVector::Constant(7, 0.3);
@@ -237,8 +245,8 @@ TEST(RobotModel, OtherToolLinkEndsTheChainThere) {
 // --- Small URDFs: continuous and prismatic joints, and what is refused. ---
 
 std::string urdf_with_joints(const std::string& joints, const std::string& links = "") {
-  return "<robot name=\"toy\"><link name=\"base\"/><link name=\"a\"/><link name=\"tool\"/>" + links +
-         joints + "</robot>";
+  return "<robot name=\"toy\"><link name=\"base\"/><link name=\"a\"/><link name=\"tool\"/>" +
+         links + joints + "</robot>";
 }
 
 const std::string kFixedToTool =
@@ -260,10 +268,11 @@ TEST(RobotModel, ContinuousJointGetsPlusMinusTwoPi) {
 
 TEST(RobotModel, PrismaticJointSlidesAlongItsAxisAndExtendsTheReach) {
   const RobotModel toy = RobotModel::from_urdf_string(
-      urdf_with_joints(joint("slide", "prismatic",
-                             "<origin xyz=\"1 0 0\" rpy=\"0 0 1.5707963267948966\"/><axis xyz=\"2 0 0\"/>"
-                             "<limit lower=\"-0.2\" upper=\"0.7\" effort=\"1\" velocity=\"1\"/>") +
-                       kFixedToTool),
+      urdf_with_joints(
+          joint("slide", "prismatic",
+                "<origin xyz=\"1 0 0\" rpy=\"0 0 1.5707963267948966\"/><axis xyz=\"2 0 0\"/>"
+                "<limit lower=\"-0.2\" upper=\"0.7\" effort=\"1\" velocity=\"1\"/>") +
+          kFixedToTool),
       "toy");
   ASSERT_EQ(toy.dof(), 1);
   // The axis (normalised) is the child's x, i.e. the base's y after the yaw of π/2.
@@ -273,7 +282,8 @@ TEST(RobotModel, PrismaticJointSlidesAlongItsAxisAndExtendsTheReach) {
   EXPECT_NEAR(toy.reach_bound(), 0.5 + 0.7, kExact);
 }
 
-void expect_error(const std::string& urdf, const std::string& message, const std::string& tool = "tool") {
+void expect_error(const std::string& urdf, const std::string& message,
+                  const std::string& tool = "tool") {
   try {
     RobotModel::from_urdf_string(urdf, "toy.urdf", tool);
     ADD_FAILURE() << "no error, expected: " << message;
@@ -313,16 +323,18 @@ TEST(RobotModelErrors, FloatingJointInTheChain) {
 }
 
 TEST(RobotModelErrors, PlanarJointInTheChain) {
-  expect_error(urdf_with_joints(joint("plane", "planar",
-                                      "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>") +
-                                kFixedToTool),
-               "toy.urdf: joint 'plane': planar joint in the chain (only revolute, continuous, "
-               "prismatic and fixed joints are supported)");
+  expect_error(
+      urdf_with_joints(
+          joint("plane", "planar", "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>") +
+          kFixedToTool),
+      "toy.urdf: joint 'plane': planar joint in the chain (only revolute, continuous, "
+      "prismatic and fixed joints are supported)");
 }
 
 TEST(RobotModelErrors, FloatingJointOffTheChainIsFine) {
   const std::string off_chain =
-      "<joint name=\"free\" type=\"floating\"><parent link=\"base\"/><child link=\"loose\"/></joint>";
+      "<joint name=\"free\" type=\"floating\"><parent link=\"base\"/><child "
+      "link=\"loose\"/></joint>";
   const RobotModel toy = RobotModel::from_urdf_string(
       urdf_with_joints(joint("spin", "continuous", "") + kFixedToTool + off_chain,
                        "<link name=\"loose\"/>"),
@@ -331,10 +343,11 @@ TEST(RobotModelErrors, FloatingJointOffTheChainIsFine) {
 }
 
 TEST(RobotModelErrors, LowerLimitAboveUpper) {
-  expect_error(urdf_with_joints(joint("j", "revolute",
-                                      "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>") +
-                                kFixedToTool),
-               "toy.urdf: joint 'j': lower limit 1 above upper limit -1");
+  expect_error(
+      urdf_with_joints(
+          joint("j", "revolute", "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>") +
+          kFixedToTool),
+      "toy.urdf: joint 'j': lower limit 1 above upper limit -1");
 }
 
 TEST(RobotModelErrors, NoMovingJoint) {

@@ -2,10 +2,16 @@
 //
 // KDL's Levenberg–Marquardt solver (ChainIkSolverPos_LMA) from the given seed, then from seeded
 // random restarts inside the limits; LMA ignores limits, so a solution is first wrapped by ±2π
-// into the limits where possible and rejected otherwise. A solution is accepted when FK of it is
-// within position_tolerance and orientation_tolerance of the target. Deterministic: restarts
-// draw from a generator seeded with `options.seed` at every solve, and the attempt count, not
-// the clock, ends a search normally; the time budget is a guard for slow machines.
+// into the limits where possible. A result near the target is then refined by a few
+// Gauss–Newton steps of our own: they bring the orientation error below KDL's resolution
+// (its rotation error reads angles under ~1e-6 rad as 0) and, for a joint past a limit, move
+// along the Jacobian's null space (a redundant arm's self-motion, which keeps the pose) back
+// inside; a result still outside the limits is rejected. A solution is accepted when FK of it
+// is within position_tolerance and orientation_tolerance of the target (angle of R_target⁻¹R).
+// Deterministic: restarts draw from a generator seeded with `options.seed` at every solve, and
+// the attempt count, not the clock, ends a search normally; the time budget is a guard for slow
+// machines (wall-clock: on a loaded machine it can end a search early, so tests that need exact
+// repeatability raise it).
 // Positions beyond RobotModel::reach_bound() are NotFound at once (no attempt).
 #pragma once
 
@@ -19,8 +25,13 @@ namespace tabula::kinematics {
 struct IkOptions {
   double position_tolerance = 1e-7;     ///< m
   double orientation_tolerance = 1e-7;  ///< rad
-  int max_attempts = 12;                ///< the seed, then random restarts
-  int max_iterations = 200;             ///< LMA iterations per attempt
+  /// Measured (bench/kinematics_bench.cpp): LMA from a random start within the limits converges
+  /// in 12 to 18 iterations (99th percentile 23 for the WAM, 43 for the Panda), but about half
+  /// the time to a solution outside the limits; with the refinement, 24 attempts of 30
+  /// iterations find 99.7–99.9% of sampled reachable poses, and give up on an unreachable pose
+  /// in about 5 ms of one core here.
+  int max_attempts = 24;                ///< the seed, then random restarts
+  int max_iterations = 30;              ///< LMA iterations per attempt
   double time_budget_s = 0.008;         ///< guard: give up past this wall-clock time
   std::uint64_t seed = 1;               ///< restarts' random generator
 };

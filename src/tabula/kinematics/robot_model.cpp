@@ -1,22 +1,22 @@
 #include "tabula/kinematics/robot_model.hpp"
 
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/jacobian.hpp>
 #include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
-
-#include <console_bridge/console.h>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainjnttojacsolver.hpp>
-#include <kdl/jacobian.hpp>
-#include <tinyxml.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "robot_model_impl.hpp"
 #include "tabula/common/data_path.hpp"
@@ -120,8 +120,8 @@ std::vector<urdf::JointConstSharedPtr> joints_to(const urdf::ModelInterface& mod
 void add_joint(const urdf::Joint& joint, const std::string& source, RobotModel::Impl& impl) {
   const KDL::Frame X_parent_child = to_kdl(joint.parent_to_joint_origin_transform);
   if (joint.type == urdf::Joint::FIXED) {
-    impl.chain.addSegment(
-        KDL::Segment(joint.child_link_name, KDL::Joint(joint.name, KDL::Joint::Fixed), X_parent_child));
+    impl.chain.addSegment(KDL::Segment(joint.child_link_name,
+                                       KDL::Joint(joint.name, KDL::Joint::Fixed), X_parent_child));
     return;
   }
   const bool revolute =
@@ -134,7 +134,8 @@ void add_joint(const urdf::Joint& joint, const std::string& source, RobotModel::
                                " joint in the chain (only revolute, continuous, prismatic and "
                                "fixed joints are supported)");
   }
-  if (joint.mimic) throw error_in(source, joint_context(joint) + ": mimic joints are not supported");
+  if (joint.mimic)
+    throw error_in(source, joint_context(joint) + ": mimic joints are not supported");
   const KDL::Vector axis(joint.axis.x, joint.axis.y, joint.axis.z);
   if (axis.Norm() == 0) throw error_in(source, joint_context(joint) + ": zero <axis>");
   // The joint turns (or slides) about its axis through the child frame's origin, the axis given
@@ -149,8 +150,8 @@ void add_joint(const urdf::Joint& joint, const std::string& source, RobotModel::
     limits = {-kContinuousJointRange, kContinuousJointRange};
   } else {
     if (!joint.limits) {  // urdfdom rejects this already; kept for safety
-      throw error_in(source, joint_context(joint) + ": " +
-                                 (revolute ? "revolute" : "prismatic") + " joint without <limit>");
+      throw error_in(source, joint_context(joint) + ": " + (revolute ? "revolute" : "prismatic") +
+                                 " joint without <limit>");
     }
     limits = {joint.limits->lower, joint.limits->upper};
     if (!(limits.lower <= limits.upper)) {
@@ -199,7 +200,8 @@ std::string bundled_models() {
   try {
     const std::filesystem::path directory = common::data_file(kRobotsDirectory);
     for (const auto& entry : std::filesystem::directory_iterator(directory)) {
-      if (entry.path().extension() == kUrdfExtension) models.push_back(entry.path().stem().string());
+      if (entry.path().extension() == kUrdfExtension)
+        models.push_back(entry.path().stem().string());
     }
   } catch (const std::exception&) {  // no robots directory: say so below
   }
@@ -211,8 +213,8 @@ std::string bundled_models() {
 
 bool is_model_name(const std::string& model) {
   return !model.empty() && std::all_of(model.begin(), model.end(), [](unsigned char c) {
-           return std::isalnum(c) != 0 || c == '_' || c == '-';
-         });
+    return std::isalnum(c) != 0 || c == '_' || c == '-';
+  });
 }
 
 }  // namespace
@@ -251,8 +253,8 @@ RobotModel RobotModel::from_urdf_string(const std::string& urdf_xml, const std::
     add_joint(*joint, source_name, *impl);
   }
   if (impl->joint_names.empty()) {
-    throw error_in(source_name, "no moving joint between '" + impl->base_link + "' and '" +
-                                    tool_link + "'");
+    throw error_in(source_name,
+                   "no moving joint between '" + impl->base_link + "' and '" + tool_link + "'");
   }
   compute_reach(*impl);
   return RobotModel(std::move(impl));

@@ -1,12 +1,11 @@
 // tabula::kinematics (internal) — RobotModel::Impl, the KDL chain, and Eigen ↔ KDL conversions.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
+#include <string>
+#include <vector>
 
 #include "tabula/kinematics/robot_model.hpp"
 
