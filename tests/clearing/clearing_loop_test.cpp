@@ -9,6 +9,7 @@
 
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/kinematics/robot_model.hpp"
+#include "tabula/predicates/predicates.hpp"
 #include "tabula/scene/scene_io.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
 
@@ -52,7 +53,15 @@ TEST(ClearingLoop, ClearsPaperFig1WithTheWam) {
   EXPECT_EQ(r.steps[0].pddl, "(grasp o4)");
   EXPECT_EQ(r.steps[0].object_id, "obj4");
   EXPECT_EQ(r.replans, 0u);
-  EXPECT_EQ(r.executed_cost, 130);
+  // Without noise each step keeps to the plan or finds it cheaper once the facts are derived
+  // again (removing obj4 makes later pushes cheaper): no plan costs more than what remained.
+  planner::Cost executed = 0;
+  for (std::size_t i = 0; i + 1 < r.steps.size(); ++i) {
+    EXPECT_LE(r.steps[i + 1].plan_cost, r.steps[i].plan_cost - r.steps[i].cost) << i;
+  }
+  for (const StepRecord& s : r.steps) executed += s.cost;
+  EXPECT_EQ(r.executed_cost, executed);
+  EXPECT_LT(r.executed_cost, 130);
   // Every executed action came with its joint path: approach, grasp, lift for a grasp.
   const kinematics::RobotModel wam = kinematics::load_robot("wam");
   for (const StepRecord& s : r.steps) {
@@ -109,7 +118,57 @@ TEST(ClearingLoop, ObjectsBeyondReachAreLeftWithTheirReasons) {
   // The unreachable grasp was found once, by the check of a first action, and kept.
   int facts = 0;
   for (const StepRecord& s : r.steps) facts += static_cast<int>(s.facts_added.size());
+  facts += static_cast<int>(r.final_decision.facts_added.size());
   EXPECT_EQ(facts, 1);
+  EXPECT_EQ(r.final_decision.facts_added.size(), 1u);
+}
+
+/// The cheapest plan of a state whose every action's reachability is checked first (eager).
+ScenePlan eager_plan(const scene::Scene& scene) {
+  const predicates::SymbolicState state = predicates::compute_predicates(scene);
+  reachability::ReachabilityChecker checker(kinematics::load_robot(scene.robot.model),
+                                            scene.robot.X_WB);
+  ScenePlanOptions options;
+  for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
+    if (!checker.grasp(state, o).reachable) options.reachability.grasp_unfeasible.insert(o);
+    for (int k = 0; k < predicates::kPushDirections; ++k) {
+      if (state.pushes[o][k].offered && !checker.push(state, o, k).reachable) {
+        options.reachability.push_unfeasible.emplace(o, k);
+      }
+    }
+  }
+  return plan_scene(state, options);
+}
+
+TEST(ClearingLoop, UnreachableFirstActionIsReplannedToTheCheapestReachablePlan) {
+  // Two bars side by side, each blocking the other's grasp, at the edge of the WAM's reach
+  // (data/scenes/README.md). Cheapest: push far_bar sideways (34), two grasps: 36. But far_bar's
+  // sideways pushes cannot be reached (the grasp after one, the pose above the other), so the
+  // loop adds both facts and pushes near_bar instead (55): 57, as an eager check finds.
+  const scene::Scene scene = bundled("reach_replan.json");
+  EXPECT_EQ(plan_scene(predicates::compute_predicates(scene), {}).cost, 36);
+  const ScenePlan eager = eager_plan(scene);
+  ASSERT_EQ(eager.status, planner::SearchStatus::Solved);
+  EXPECT_EQ(eager.cost, 57);
+
+  const ClearingResult r = clear(scene);
+  EXPECT_EQ(r.status, ClearingStatus::Cleared);
+  ASSERT_FALSE(r.steps.empty());
+  const StepRecord& first = r.steps[0];
+  EXPECT_EQ(first.plan_cost, eager.cost);
+  EXPECT_EQ(first.action, "push");
+  EXPECT_EQ(first.object_id, "near_bar");
+  EXPECT_EQ(first.pddl, "(push o0 dir1)");
+  EXPECT_EQ(first.object_id, scene.objects[static_cast<std::size_t>(eager.steps[0].object)].id);
+  EXPECT_EQ(first.cost, 55);
+  EXPECT_EQ(first.replans, 2);
+  ASSERT_EQ(first.facts_added.size(), 2u);
+  EXPECT_EQ(first.facts_added[0].substr(0, 34), "ik_unfeasible_push o1 dir1 (far_ba");
+  EXPECT_EQ(first.facts_added[1].substr(0, 34), "ik_unfeasible_push o1 dir2 (far_ba");
+  EXPECT_EQ(r.executed_cost, 57);
+  // Lazy: the three first actions checked, against every action of the scene for eager.
+  EXPECT_EQ(first.ik_checks, 3);
+  EXPECT_GT(first.eager_checks, first.ik_checks);
 }
 
 TEST(ClearingLoop, StepLimitStopsTheLoop) {
@@ -118,7 +177,7 @@ TEST(ClearingLoop, StepLimitStopsTheLoop) {
   const ClearingResult r = clear(bundled("paper_fig1.json"), options);
   EXPECT_EQ(r.status, ClearingStatus::StepLimit);
   EXPECT_EQ(r.steps.size(), 2u);
-  EXPECT_EQ(r.left.size(), 5u);
+  EXPECT_EQ(r.left.size(), 6u);  // grasp obj4, push obj2: six objects still on the table
   EXPECT_EQ(r.stop_reason, "stopped after 2 actions");
 }
 

@@ -283,11 +283,10 @@ ClearingResult ClearingLoop::run() {
   SymbolicState state;
   scene::Scene previous;
   bool first = true;
-  std::vector<LeftObject> last_dropped;
   for (int step = 1;; ++step) {
     const Clock::time_point start = Clock::now();
     state = first ? predicates::compute_predicates(scene)
-                  : predicates::compute_predicates(scene);  // TEMP until update_predicates lands
+                  : predicates::update_predicates(scene, previous, state);
     first = false;
     const double predicates_ms = ms_since(start);
     std::vector<int> goal;
@@ -315,8 +314,12 @@ ClearingResult ClearingLoop::run() {
     record.objects = static_cast<int>(scene.objects.size());
     record.predicates_ms = predicates_ms;
     const Decision decision = decide(state, goal, record);
-    last_dropped = record.dropped;
     if (decision.outcome != Decision::Outcome::Act) {
+      record.decision_ms = ms_since(start);
+      result.ik_checks += static_cast<std::uint64_t>(record.ik_checks);
+      result.eager_checks += static_cast<std::uint64_t>(record.eager_checks);
+      result.replans += static_cast<std::uint64_t>(record.replans);
+      result.final_decision = record;
       if (decision.outcome == Decision::Outcome::PlanningFailed) {
         result.status = ClearingStatus::PlanningFailed;
         result.stop_reason = decision.failure;

@@ -91,7 +91,10 @@ const char* to_string(ClearingStatus status);
 struct ClearingResult {
   ClearingStatus status = ClearingStatus::Cleared;
   std::string stop_reason;               ///< one line
-  std::vector<StepRecord> steps;
+  std::vector<StepRecord> steps;         ///< the executed actions
+  /// The decision that ended the loop without an action (partially cleared, planning failed):
+  /// its facts added and objects dropped; index 0 when the loop ended otherwise.
+  StepRecord final_decision;
   std::vector<std::string> goal;         ///< ids of the objects to clear
   std::vector<LeftObject> left;          ///< goal objects still on the table, with reasons
   std::vector<std::string> fell_off;     ///< objects that left the table other than by a grasp

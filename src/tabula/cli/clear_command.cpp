@@ -105,7 +105,9 @@ nlohmann::json result_json(const ClearArguments& args, const scene::Scene& scene
           {"executed_cost", r.executed_cost},
           {"ik_checks", {{"lazy", r.ik_checks}, {"eager", r.eager_checks}}},
           {"replans", r.replans},
-          {"steps", steps}};
+          {"steps", steps},
+          {"final_decision", r.final_decision.index == 0 ? nlohmann::json(nullptr)
+                                                          : step_json(r.final_decision)}};
 }
 
 std::string step_line(const clearing::StepRecord& s) {
@@ -213,6 +215,9 @@ int run_clear(const ClearArguments& args) {
   if (args.json) {
     std::cout << j.dump(2) << "\n";
   } else {
+    for (const std::string& fact : result.final_decision.facts_added) {
+      std::cout << "last decision: unreachable: " << fact << "\n";
+    }
     const std::size_t removed = result.goal.size() - result.left.size();
     std::cout << clearing::to_string(result.status) << ": " << removed << " of "
               << result.goal.size() << " objects removed in " << result.steps.size()
