@@ -18,7 +18,7 @@ import sys
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
 TABLE = {"pose": {"xyz": [0.8, 0.0, 0.74], "rpy": [0.0, 0.0, 0.0]}, "size": [0.9, 1.0]}
-ROBOT = {"model": "wam", "base": {"xyz": [0.06, 0.0, 1.071], "rpy": [0.0, 0.0, 0.0]}}
+ROBOT = {"model": "wam", "base": {"xyz": [0.1, 0.0, 1.071], "rpy": [0.0, 0.0, 0.0]}}
 
 
 def number(text):
