@@ -42,7 +42,8 @@ struct IkResult {
   IkStatus status = IkStatus::NotFound;
   JointVector q;                 ///< the solution (within limits) when Found
   int attempts = 0;              ///< LMA runs made
-  double position_error = 0;     ///< m, of q (or of the best attempt when NotFound)
+  /// m, of q (or of the best attempt when NotFound; beyond the reach bound, how far beyond)
+  double position_error = 0;
   double orientation_error = 0;  ///< rad
   bool found() const { return status == IkStatus::Found; }
 };
