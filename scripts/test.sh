@@ -26,6 +26,7 @@ cmake --build build-examples -j "$JOBS"
 build-examples/solve_pddl tests/data/pddl/gripper/domain.pddl tests/data/pddl/gripper/prob01.pddl \
   | grep -qx '; cost = 11'
 TABULA_DATA_DIR="$prefix/share/tabula" build-examples/plan_scene data/scenes/paper_fig1.json | grep -q '^total cost '
+TABULA_DATA_DIR="$prefix/share/tabula" build-examples/clear_scene data/scenes/paper_fig1.json | grep -qx 'cleared'
 rm -rf "$prefix"
 
 echo "== sanitizer build (ASan + UBSan)"

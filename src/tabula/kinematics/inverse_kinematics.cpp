@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
@@ -177,11 +177,21 @@ IkSolver::IkSolver(RobotModel robot, IkOptions options)
   workspace_ = std::make_unique<Workspace>(robot_.impl().chain, options_);
 }
 
+namespace {
+
+/// CPU time of the calling thread: other processes on a loaded machine do not eat the budget.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
+}  // namespace
+
 IkSolver::~IkSolver() = default;
 
 IkResult IkSolver::solve(const geometry::Pose& X_BT, const JointVector& seed) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point start = Clock::now();
+  const double start = thread_cpu_seconds();
   detail::check_size(robot_, seed, "IkSolver::solve (seed)");
   const RobotModel::Impl& impl = robot_.impl();
   Workspace& ws = *workspace_;
@@ -194,14 +204,13 @@ IkResult IkSolver::solve(const geometry::Pose& X_BT, const JointVector& seed) {
   }
 
   const KDL::Frame target = detail::to_kdl(X_BT);
-  const auto budget = std::chrono::duration<double>(options_.time_budget_s);
   ws.random.seed(options_.seed);
   double best_error = std::numeric_limits<double>::infinity();
   result.position_error = std::numeric_limits<double>::infinity();
   result.orientation_error = std::numeric_limits<double>::infinity();
 
   for (int attempt = 0; attempt < options_.max_attempts; ++attempt) {
-    if (attempt > 0 && Clock::now() - start > budget) break;
+    if (attempt > 0 && thread_cpu_seconds() - start > options_.time_budget_s) break;
     for (unsigned int i = 0; i < ws.q_init.rows(); ++i) {
       const JointLimits& limits = impl.limits[i];
       if (attempt == 0) {

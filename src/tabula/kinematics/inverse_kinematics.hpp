@@ -9,9 +9,9 @@
 // inside; a result still outside the limits is rejected. A solution is accepted when FK of it
 // is within position_tolerance and orientation_tolerance of the target (angle of R_target⁻¹R).
 // Deterministic: restarts draw from a generator seeded with `options.seed` at every solve, and
-// the attempt count, not the clock, ends a search normally; the time budget is a guard for slow
-// machines (wall-clock: on a loaded machine it can end a search early, so tests that need exact
-// repeatability raise it).
+// the attempt count, not the clock, ends a search normally; the time budget is a guard against
+// pathological cases, in CPU time of the calling thread (so a loaded machine does not end a
+// search early), set well above the normal give-up time.
 // Positions beyond RobotModel::reach_bound() are NotFound at once (no attempt).
 #pragma once
 
@@ -32,7 +32,7 @@ struct IkOptions {
   /// in about 5 ms of one core here.
   int max_attempts = 24;                ///< the seed, then random restarts
   int max_iterations = 30;              ///< LMA iterations per attempt
-  double time_budget_s = 0.008;         ///< guard: give up past this wall-clock time
+  double time_budget_s = 0.05;          ///< guard: give up past this much thread CPU time, s
   std::uint64_t seed = 1;               ///< restarts' random generator
 };
 
