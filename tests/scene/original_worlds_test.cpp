@@ -92,7 +92,7 @@ TEST(OriginalWorlds, FilesHoldTheTsvValues) {
     EXPECT_EQ(vec3(json.at("table").at("pose").at("xyz")), Vec3(0.8, 0.0, 0.74));
     EXPECT_EQ(json.at("table").at("size"), nlohmann::json::parse("[0.9, 1.0]"));
     EXPECT_EQ(json.at("robot").at("model"), "wam");
-    EXPECT_EQ(vec3(json.at("robot").at("base").at("xyz")), Vec3(0.06, 0.0, 1.071));
+    EXPECT_EQ(vec3(json.at("robot").at("base").at("xyz")), Vec3(0.1, 0.0, 1.071));
     EXPECT_EQ(vec3(json.at("robot").at("base").at("rpy")), Vec3::Zero());
     EXPECT_EQ(json.at("gripper"), nlohmann::json::parse(R"({"preset": "default"})"));
     const nlohmann::json& objects = json.at("objects");
