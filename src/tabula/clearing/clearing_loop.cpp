@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "tabula/clearing/removability.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/predicates/predicates.hpp"
 
@@ -49,12 +50,6 @@ std::string action_text(const PlannedStep& step) {
   return "(push " + object_name(step.object) + " " + direction_name(step.direction) + ")";
 }
 
-std::string join_ids(const std::vector<std::string>& ids) {
-  std::string out;
-  for (const std::string& id : ids) out += (out.empty() ? "" : ", ") + id;
-  return out;
-}
-
 /// The reachability facts already known for this geometry (cached IK results).
 ReachabilityFacts known_facts(const SymbolicState& state,
                               const reachability::ReachabilityChecker* checker, int& known) {
@@ -84,29 +79,6 @@ int count_actions(const SymbolicState& state) {
     for (const predicates::PushOption& push : state.pushes[o]) actions += push.offered ? 1 : 0;
   }
   return actions;
-}
-
-/// Why object o cannot be removed, given the other objects that cannot (`stuck`).
-std::string why_stuck(const SymbolicState& state, int o, const std::set<int>& stuck,
-                      const ReachabilityFacts& facts) {
-  std::vector<std::string> parts;
-  if (facts.grasp_unfeasible.count(o) != 0) parts.emplace_back("grasp unreachable");
-  std::set<int> blockers;
-  for (const int b : state.grasps[o].blockers) {
-    if (stuck.count(b) != 0) blockers.insert(b);
-  }
-  for (const auto& [a, b] : state.on) {
-    if (b == o && stuck.count(a) != 0) blockers.insert(a);
-  }
-  if (!blockers.empty()) {
-    std::vector<std::string> ids;
-    for (const int b : blockers) ids.push_back(state.objects[b].id);
-    parts.push_back("blocked by " + join_ids(ids));
-  }
-  if (parts.empty()) parts.emplace_back("no plan removes it");
-  std::string out;
-  for (const std::string& part : parts) out += (out.empty() ? "" : ", ") + part;
-  return out;
 }
 
 struct Decision {
@@ -217,30 +189,16 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
                                                                            : "out of memory");
       break;
     }
-    // No plan: keep the objects that can be removed on their own (removing one object never
-    // hinders removing another in this domain, so together they can be removed too).
+    // No plan: keep the objects that can be removed at all (removability.hpp: removing one
+    // object never hinders removing another in this domain, so together they can be too).
+    const Removability can = removability(state, facts);
     std::vector<int> removable;
-    std::set<int> stuck;
-    for (const int o : goal) {
-      const ScenePlan alone = this->plan(state, {o}, facts, start, record);
-      if (alone.status == planner::SearchStatus::Solved) {
-        removable.push_back(o);
-      } else if (alone.status == planner::SearchStatus::Unsolvable) {
-        stuck.insert(o);
-      } else {
-        decision.outcome = Decision::Outcome::PlanningFailed;
-        decision.failure = "the planner ran out of time deciding what can be removed";
-        break;
-      }
+    std::vector<int> stuck;
+    for (const int o : goal) (can.removable[o] ? removable : stuck).push_back(o);
+    if (stuck.empty()) {
+      throw std::logic_error("clearing loop: no plan, yet every goal object is removable");
     }
-    if (decision.outcome == Decision::Outcome::PlanningFailed) break;
-    if (stuck.empty()) throw std::logic_error("clearing loop: no plan, yet every object removable");
-    // Objects that are not in the goal any more (e.g. ungraspable) block like stuck ones.
-    std::set<int> obstacles = stuck;
-    for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
-      if (std::find(goal.begin(), goal.end(), o) == goal.end()) obstacles.insert(o);
-    }
-    for (const int o : stuck) dropped[o] = why_stuck(state, o, obstacles, facts);
+    for (const int o : stuck) dropped[o] = why_not_removable(state, o, can, facts);
     goal = std::move(removable);
     ++record.replans;
   }

@@ -1,0 +1,80 @@
+#include "tabula/clearing/removability.hpp"
+
+#include <set>
+
+namespace tabula::clearing {
+
+Removability removability(const predicates::SymbolicState& state,
+                          const ReachabilityFacts& facts) {
+  const int n = static_cast<int>(state.objects.size());
+  std::vector<std::vector<int>> loads(n);  // loads[b]: objects on b
+  std::vector<bool> rests(n, false);       // rests on another object
+  for (const auto& [a, b] : state.on) {
+    loads[b].push_back(a);
+    rests[a] = true;
+  }
+  Removability r{std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  const auto neutral = [&](int b) { return r.removable[b] || r.pushable[b]; };
+  const auto unloaded = [&](int o) {
+    for (const int a : loads[o]) {
+      if (!r.removable[a]) return false;
+    }
+    return true;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int o = 0; o < n; ++o) {
+      if (!r.pushable[o] && !rests[o] && unloaded(o)) {
+        for (int k = 0; k < predicates::kPushDirections; ++k) {
+          const predicates::PushOption& push = state.pushes[o][k];
+          if (!push.offered || facts.push_unfeasible.count({o, k}) != 0) continue;
+          bool clear = true;
+          for (const int b : push.blockers) clear = clear && neutral(b);
+          if (clear) {
+            r.pushable[o] = true;
+            changed = true;
+            break;
+          }
+        }
+      }
+      if (!r.removable[o] && state.grasps[o].graspable) {
+        bool can = r.pushable[o];
+        if (!can && facts.grasp_unfeasible.count(o) == 0 && unloaded(o)) {
+          can = true;
+          for (const int b : state.grasps[o].blockers) can = can && neutral(b);
+        }
+        if (can) {
+          r.removable[o] = true;
+          changed = true;
+        }
+      }
+    }
+  }
+  return r;
+}
+
+std::string why_not_removable(const predicates::SymbolicState& state, int o,
+                              const Removability& removability, const ReachabilityFacts& facts) {
+  const predicates::GraspOption& grasp = state.grasps[o];
+  if (!grasp.graspable) return "ungraspable: " + grasp.reason;
+  std::vector<std::string> parts;
+  if (facts.grasp_unfeasible.count(o) != 0) parts.emplace_back("grasp unreachable");
+  std::set<int> blockers;
+  for (const int b : grasp.blockers) {
+    if (!removability.removable[b] && !removability.pushable[b]) blockers.insert(b);
+  }
+  for (const auto& [a, b] : state.on) {
+    if (b == o && !removability.removable[a]) blockers.insert(a);
+  }
+  if (!blockers.empty()) {
+    std::string ids;
+    for (const int b : blockers) ids += (ids.empty() ? "" : ", ") + state.objects[b].id;
+    parts.push_back("blocked by " + ids);
+  }
+  if (parts.empty()) parts.emplace_back("no plan removes it");
+  std::string out;
+  for (const std::string& part : parts) out += (out.empty() ? "" : ", ") + part;
+  return out;
+}
+
+}  // namespace tabula::clearing
