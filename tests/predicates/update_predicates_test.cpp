@@ -171,6 +171,7 @@ bool placement_is_valid(const scene::Scene& scene, int i) {
 
 struct Change {
   scene::Scene scene;
+  std::string kind;  ///< "move", "push", "remove", "remove stacked", "add back"
   std::string description;
 };
 
@@ -178,6 +179,8 @@ struct Change {
 constexpr double kMaxShift = 0.03;
 constexpr double kMaxTurn = 0.3;
 constexpr int kTriesPerObject = 3;
+// Largest error in the distance of an executed push (metres).
+constexpr double kMaxPushError = 0.01;
 
 class SceneChanger {
  public:
@@ -185,14 +188,16 @@ class SceneChanger {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) rank_[scene.objects[i].id] = i;
   }
 
-  /// One random change of the scene, or nothing when no change is possible.
-  std::optional<Change> next(const scene::Scene& scene) {
+  /// One random change of the scene (whose facts are `state`), or nothing when none is possible.
+  std::optional<Change> next(const scene::Scene& scene, const SymbolicState& state) {
     const Layout layout = layout_of(scene);
-    std::vector<int> kinds = {kMove, kMove, kRemove, kRemoveStacked, kAddBack, kAddBack};
+    std::vector<int> kinds = {kMove,   kMove,          kPush,    kPush,
+                              kRemove, kRemoveStacked, kAddBack, kAddBack};
     std::shuffle(kinds.begin(), kinds.end(), random_);
     for (const int kind : kinds) {
       std::optional<Change> change;
       if (kind == kMove) change = move(scene, layout);
+      if (kind == kPush) change = push(scene, state, layout);
       if (kind == kRemove) change = remove(scene, layout, false);
       if (kind == kRemoveStacked) change = remove(scene, layout, true);
       if (kind == kAddBack) change = add_back(scene);
@@ -202,7 +207,7 @@ class SceneChanger {
   }
 
  private:
-  enum { kMove, kRemove, kRemoveStacked, kAddBack };
+  enum { kMove, kPush, kRemove, kRemoveStacked, kAddBack };
 
   std::vector<int> shuffled(std::vector<int> indices) {
     std::shuffle(indices.begin(), indices.end(), random_);
@@ -219,7 +224,7 @@ class SceneChanger {
     std::uniform_real_distribution<double> turn(-kMaxTurn, kMaxTurn);
     for (const int i : shuffled(candidates)) {
       for (int attempt = 0; attempt < kTriesPerObject; ++attempt) {
-        Change change{scene, ""};
+        Change change{scene, "move", ""};
         geometry::Pose& X_WO = change.scene.objects[i].X_WO;
         const double dx = shift(random_), dy = shift(random_), yaw = turn(random_);
         X_WO.linear() = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix() * X_WO.linear();
@@ -227,6 +232,34 @@ class SceneChanger {
         if (!placement_is_valid(change.scene, i)) continue;
         std::ostringstream text;
         text << "move " << scene.objects[i].id << " by (" << dx << ", " << dy << "), yaw " << yaw;
+        change.description = text.str();
+        return change;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // An offered push executed as planned (an object on the table with nothing on it, moved by
+  // the push length along its direction, with a small error in distance), when the object
+  // ends up on the table, clear of the others.
+  std::optional<Change> push(const scene::Scene& scene, const SymbolicState& state,
+                             const Layout& layout) {
+    std::vector<int> candidates;
+    for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+      if (!layout.loaded[i] && on_table_top(layout.models[i], scene)) candidates.push_back(i);
+    }
+    std::uniform_real_distribution<double> error(-kMaxPushError, kMaxPushError);
+    for (const int i : shuffled(candidates)) {
+      std::vector<int> directions = {0, 1, 2, 3};
+      for (const int k : shuffled(directions)) {
+        const PushOption& option = state.pushes[i][k];
+        if (!option.offered) continue;
+        Change change{scene, "push", ""};
+        const double distance = option.length + error(random_);
+        change.scene.objects[i].X_WO.translation() += distance * option.direction_W;
+        if (!placement_is_valid(change.scene, i)) continue;
+        std::ostringstream text;
+        text << "push " << scene.objects[i].id << " dir" << k + 1 << " by " << distance;
         change.description = text.str();
         return change;
       }
@@ -242,8 +275,8 @@ class SceneChanger {
     }
     if (candidates.empty()) return std::nullopt;
     const int i = shuffled(candidates).front();
-    Change change{scene, std::string(stacked ? "remove stacked " : "remove ") +
-                             scene.objects[i].id};
+    const std::string kind = stacked ? "remove stacked" : "remove";
+    Change change{scene, kind, kind + " " + scene.objects[i].id};
     removed_.push_back(scene.objects[i]);
     change.scene.objects.erase(change.scene.objects.begin() + i);
     return change;
@@ -256,7 +289,7 @@ class SceneChanger {
     for (std::size_t r = 0; r < removed_.size(); ++r) candidates[r] = static_cast<int>(r);
     for (const int r : shuffled(candidates)) {
       const scene::SceneObject object = removed_[r];
-      Change change{scene, "add back " + object.id};
+      Change change{scene, "add back", "add back " + object.id};
       const auto before = std::find_if(
           change.scene.objects.begin(), change.scene.objects.end(),
           [&](const scene::SceneObject& other) { return rank_[other.id] > rank_[object.id]; });
@@ -281,6 +314,7 @@ class SceneChanger {
 };
 
 struct Totals {
+  std::map<std::string, int> changes;  ///< by kind: the description's first word(s)
   int updates = 0;
   int pushes = 0;
   int pushes_recomputed = 0;
@@ -296,7 +330,7 @@ void check_random_changes(const scene::Scene& start, unsigned seed, int steps, T
   scene::Scene scene = start;
   SymbolicState state = compute_predicates(scene);
   for (int step = 0; step < steps; ++step) {
-    std::optional<Change> change = changer.next(scene);
+    std::optional<Change> change = changer.next(scene, state);
     if (!change) break;
     SCOPED_TRACE("step " + std::to_string(step) + ": " + change->description);
     UpdateStatistics statistics;
@@ -305,6 +339,7 @@ void check_random_changes(const scene::Scene& start, unsigned seed, int steps, T
     ASSERT_EQ(first_difference(expected, updated), "");
     const int n = static_cast<int>(change->scene.objects.size());
     ++totals.updates;
+    ++totals.changes[change->kind];
     totals.pushes += kPushDirections * n;
     totals.pushes_recomputed += statistics.pushes_recomputed;
     totals.clearances_recomputed += statistics.clearances_recomputed;
@@ -349,11 +384,28 @@ TEST(UpdatePredicates, EqualsComputePredicatesAfterRandomChangesOfGeneratedScene
   }
   EXPECT_EQ(totals.updates, 9 * kStepsPerScene);
   EXPECT_EQ(totals.from_scratch, 0);
+  for (const char* kind : {"move", "push", "remove", "remove stacked", "add back"}) {
+    EXPECT_GE(totals.changes[kind], 3) << kind;
+  }
   // Each way of reuse happened: pushes kept whole, kept but for d_min, and scanned again.
   EXPECT_GT(totals.pushes_recomputed, 0);
   EXPECT_GT(totals.clearances_recomputed, 0);
   EXPECT_LT(totals.pushes_recomputed + totals.clearances_recomputed, totals.pushes);
   EXPECT_LT(totals.grasps_recomputed, totals.grasps);
+}
+
+TEST(UpdatePredicates, EqualsComputePredicatesWithFixedLengthPushes) {
+  Totals totals;
+  for (const std::uint64_t seed : {4, 5}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    scene::GenerateOptions options;
+    options.objects = 15;
+    options.seed = seed;
+    scene::Scene scene = scene::generate_scene(options);
+    scene.planning.fixed_length_push = true;
+    check_random_changes(scene, static_cast<unsigned>(seed), kStepsPerScene, totals);
+  }
+  EXPECT_EQ(totals.updates, 2 * kStepsPerScene);
 }
 
 // ---- Reuse ----------------------------------------------------------------------------

@@ -67,23 +67,34 @@ World build_world(const scene::Scene& scene, const std::vector<const ObjectModel
   }
   for (int o = 0; o < n; ++o) {
     const ObjectModel& object = world.objects[o];
-    GripperShapes shapes;
-    for (int axis = 0; axis < 2; ++axis) {
-      const geometry::Pose X_WG = pointing_down_pose(
-          object.solid.centroid(), object.push_directions_W[kDirectionsPerAxis * axis]);
-      const GripperParts closed = gripper_parts(scene.gripper, X_WG, scene.gripper.closed_opening);
-      shapes.finger[axis] = ReferenceBox::of(closed[0]);
-      shapes.closed_palm[axis] = ReferenceBox::of(closed[2]);
-    }
+    GripperShapes shapes = gripper_shapes_of(object, scene.gripper);
     world.grasps.push_back(grasp_of(object, scene.gripper, scene.planning));
-    const geometry::Pose& X_WG = world.grasps.back().X_WG;
-    const GripperParts open = gripper_parts(scene.gripper, X_WG, scene.gripper.opening);
-    const ReferenceBox& finger = shapes.finger[closing_axis_index(object, X_WG)];
-    world.grasp_grippers.push_back(GripperBody::of(
-        {finger.at(open[0]), finger.at(open[1]), geometry::make_box(open[2].size, open[2].X_WP)}));
+    world.grasp_grippers.push_back(
+        open_gripper_of(object, world.grasps.back(), shapes, scene.gripper));
     world.gripper_shapes.push_back(std::move(shapes));
   }
   return world;
+}
+
+GripperShapes gripper_shapes_of(const ObjectModel& object,
+                                const scene::GripperParameters& gripper) {
+  GripperShapes shapes;
+  for (int axis = 0; axis < 2; ++axis) {
+    const geometry::Pose X_WG = pointing_down_pose(
+        object.solid.centroid(), object.push_directions_W[kDirectionsPerAxis * axis]);
+    const GripperParts closed = gripper_parts(gripper, X_WG, gripper.closed_opening);
+    shapes.finger[axis] = ReferenceBox::of(closed[0]);
+    shapes.closed_palm[axis] = ReferenceBox::of(closed[2]);
+  }
+  return shapes;
+}
+
+GripperBody open_gripper_of(const ObjectModel& object, const GraspOption& grasp,
+                            const GripperShapes& shapes, const scene::GripperParameters& gripper) {
+  const GripperParts open = gripper_parts(gripper, grasp.X_WG, gripper.opening);
+  const ReferenceBox& finger = shapes.finger[closing_axis_index(object, grasp.X_WG)];
+  return GripperBody::of(
+      {finger.at(open[0]), finger.at(open[1]), geometry::make_box(open[2].size, open[2].X_WP)});
 }
 
 bool meets(const SolidRef& a, const SolidRef& b, double tolerance) {
@@ -140,10 +151,6 @@ SymbolicState compute_predicates(const scene::Scene& scene) {
 namespace {
 
 using internal::Aabb;
-
-// Bounds computed in two ways (a box's corners, its hull's vertices) differ by rounding; this
-// much (metres) more than every clearance keeps the "too far to matter" tests conservative.
-constexpr double kBoundsSlack = 1e-6;
 
 bool same_bits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
@@ -207,52 +214,6 @@ std::optional<std::map<std::string, int>> index_by_id(const scene::Scene& scene)
   return index;
 }
 
-// Whether boxes a and b come within `pad` of each other along every axis (else some axis
-// separates them by more than pad, so they are farther apart than pad).
-bool within(const Aabb& a, const Aabb& b, double pad) {
-  return ((a.min_W.array() - pad <= b.max_W.array()) && (b.min_W.array() - pad <= a.max_W.array()))
-      .all();
-}
-
-// A changed object as the previous or the new world saw it: the bounds of its solid and of its
-// open gripper at its grasp pose (when graspable).
-struct ChangedBounds {
-  Aabb body;
-  std::optional<Aabb> grasp;
-};
-
-// The bounds of the open gripper at X_WG, from its parts' boxes.
-Aabb open_gripper_bounds(const scene::GripperParameters& gripper, const geometry::Pose& X_WG) {
-  const GripperParts parts = gripper_parts(gripper, X_WG, gripper.opening);
-  Aabb bounds = Aabb::of_box(parts[0].size, parts[0].X_WP);
-  for (const GripperPart& part : parts) bounds = bounds.merged(Aabb::of_box(part.size, part.X_WP));
-  return bounds;
-}
-
-// What a push does with the changed objects near its region (see internal::PushRegion).
-enum class PushReuse { Keep, MeasureClearance, Rescan };
-
-PushReuse push_reuse(const internal::PushRegion& region, bool offered,
-                     const std::vector<ChangedBounds>& changed,
-                     const scene::PlanningParameters& planning) {
-  const double contact_pad = std::max(0.0, -planning.contact_tolerance) + kBoundsSlack;
-  const double clearance_pad = std::max(0.0, planning.grasp_clearance) + contact_pad;
-  const double safe_pad = std::max(0.0, planning.safe_distance) + contact_pad;
-  PushReuse reuse = PushReuse::Keep;
-  for (const ChangedBounds& c : changed) {
-    if (within(c.body, region.object_sweep, contact_pad) ||
-        within(c.body, region.gripper_sweep, contact_pad) ||
-        (region.grasp_sweep && within(c.body, *region.grasp_sweep, clearance_pad)) ||
-        (c.grasp && within(*c.grasp, region.object_sweep, clearance_pad))) {
-      return PushReuse::Rescan;
-    }
-    if (offered && within(c.body, region.gripper_sweep, safe_pad)) {
-      reuse = PushReuse::MeasureClearance;
-    }
-  }
-  return reuse;
-}
-
 }  // namespace
 
 SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
@@ -301,6 +262,10 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     }
   }
   auto kept = [&](int old) { return new_of[old] >= 0 && unchanged[new_of[old]]; };
+  std::vector<int> kept_as(m, -1);  // the new index of each unchanged object
+  for (int j = 0; j < m; ++j) {
+    if (kept(j)) kept_as[j] = new_of[j];
+  }
 
   std::vector<const ObjectModel*> known_models(n, nullptr);
   for (int i = 0; i < n; ++i) {
@@ -309,12 +274,18 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   internal::World world = internal::build_world(scene, known_models);
 
   // Every changed object, as it was (gone or moved) and as it is (new or moved).
-  std::vector<ChangedBounds> changed;
+  std::vector<internal::GripperBody> old_grippers;
+  old_grippers.reserve(m);  // no reallocation: `changed` points into it
+  std::vector<internal::ChangedObject> changed;
   for (int j = 0; j < m; ++j) {
     if (kept(j)) continue;
-    ChangedBounds c{Aabb::of(previous.objects[j].solid), std::nullopt};
+    const ObjectModel& model = previous.objects[j];
+    internal::ChangedObject c{{&model.solid, Aabb::of(model.solid)}, nullptr, j, true};
     if (previous.grasps[j].graspable) {
-      c.grasp = open_gripper_bounds(scene.gripper, previous.grasps[j].X_WG);
+      old_grippers.push_back(internal::open_gripper_of(
+          model, previous.grasps[j], internal::gripper_shapes_of(model, scene.gripper),
+          scene.gripper));
+      c.grasp = &old_grippers.back();
     }
     changed.push_back(c);
   }
@@ -322,9 +293,8 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   for (int i = 0; i < n; ++i) {
     if (unchanged[i]) continue;
     changed_now.push_back(i);
-    ChangedBounds c{world.bounds[i], std::nullopt};
-    if (world.grasps[i].graspable) c.grasp = world.grasp_grippers[i].bounds;
-    changed.push_back(c);
+    changed.push_back(
+        {world.body(i), world.grasps[i].graspable ? &world.grasp_grippers[i] : nullptr, i, false});
   }
 
   // Grasp blockers: an unchanged pair keeps its answer; pairs with a changed object are tested.
@@ -369,33 +339,19 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
       rescan = partners_before != old_partners[old_of[o]];
     }
     for (int k = 0; k < kPushDirections; ++k) {
-      PushOption& push = pushes[o][k];
-      PushReuse reuse = PushReuse::Rescan;
+      using internal::PushReuse;
+      internal::ReusedPush reused{PushReuse::Rescan, {}};
       if (!rescan) {
-        const PushOption& before = previous.pushes[old_of[o]][k];
-        const std::optional<internal::PushRegion> region =
-            internal::push_region(world, o, k, before);
-        reuse = region ? push_reuse(*region, before.offered, changed, scene.planning)
-                       : PushReuse::Keep;
+        reused = internal::reuse_push(world, o, k, previous.pushes[old_of[o]][k], kept_as,
+                                      changed);
       }
-      if (reuse == PushReuse::Rescan) {
-        push = internal::compute_push(world, o, k);
+      if (reused.how == PushReuse::Rescan) {
+        pushes[o][k] = internal::compute_push(world, o, k);
         ++counts.pushes_recomputed;
         continue;
       }
-      // Every blocker was met, so it is near the region: none changed.
-      push = previous.pushes[old_of[o]][k];
-      if (!std::all_of(push.blockers.begin(), push.blockers.end(), kept)) {
-        push = internal::compute_push(world, o, k);  // not reached: a blocker is in the region
-        ++counts.pushes_recomputed;
-        continue;
-      }
-      for (int& b : push.blockers) b = new_of[b];
-      if (reuse == PushReuse::MeasureClearance) {
-        push.d_min = internal::push_clearance(world, o, k, push);
-        push.cost = push_cost(push.d_min, scene.planning);
-        ++counts.clearances_recomputed;
-      }
+      pushes[o][k] = std::move(reused.push);
+      counts.clearances_recomputed += reused.how == PushReuse::MeasureClearance;
     }
   }
   if (statistics) *statistics = counts;

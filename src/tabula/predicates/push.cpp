@@ -23,6 +23,9 @@ namespace {
 // Lengths closer than this (metres) are the same scan candidate; components of d below this do
 // not reach a table edge.
 constexpr double kLengthEpsilon = 1e-9;
+// Margin (metres) by which push_reuse wants a changed object clear of a sweep: far more than the
+// rounding of the queries, so that what is clear of the whole sweep is surely clear of any part.
+constexpr double kReuseSlack = 1e-6;
 
 Vec2 horizontal_unit(const Vec3& v_W) { return Vec2(v_W.x(), v_W.y()).normalized(); }
 
@@ -131,6 +134,36 @@ class PushScan {
     return result;
   }
 
+  /// o's sweep over candidate j (built once).
+  const Body& object_sweep(int j) {
+    if (!object_sweeps_[j]) {
+      const Vec3 v = lengths_[j] * d_;
+      object_sweeps_[j] = Body{world_.objects[o_].solid.swept(v), world_.bounds[o_].swept(v)};
+    }
+    return *object_sweeps_[j];
+  }
+  /// The bounds of object_sweep(j), without building it.
+  Aabb object_sweep_bounds(int j) const { return world_.bounds[o_].swept(lengths_[j] * d_); }
+
+  /// The sweep of gripper part p over candidate j (built once).
+  const Body& part_sweep(int j, int p) {
+    std::optional<Body>& sweep = part_sweeps_[j][p];
+    if (!sweep) {
+      if (!start_solids_) {
+        const GripperShapes& shapes = world_.gripper_shapes[o_];
+        const int axis = k_ / kDirectionsPerAxis;
+        start_solids_ = GripperSolids{shapes.finger[axis].at(gripper_start_[0]),
+                                      shapes.finger[axis].at(gripper_start_[1]),
+                                      shapes.closed_palm[axis].at(gripper_start_[2])};
+      }
+      const Vec3 v = travel(j) * d_;
+      sweep = Body{(*start_solids_)[p].swept(v), part_bounds_[p].swept(v)};
+    }
+    return *sweep;
+  }
+  /// The bounds of part_sweep(j, p), without building it.
+  Aabb part_sweep_bounds(int j, int p) const { return part_bounds_[p].swept(travel(j) * d_); }
+
   /// The first candidate in (j, k] at which b is met, given it is not met at j and is at k.
   int first_met(int b, int j, int k) {
     int low = std::max({j + 1, not_met_up_to_[b] + 1, reach_of(b).first()});
@@ -186,29 +219,6 @@ class PushScan {
         low = middle + 1;
     }
     return low;
-  }
-
-  const Body& object_sweep(int j) {
-    if (!object_sweeps_[j]) {
-      const Vec3 v = lengths_[j] * d_;
-      object_sweeps_[j] = Body{world_.objects[o_].solid.swept(v), world_.bounds[o_].swept(v)};
-    }
-    return *object_sweeps_[j];
-  }
-  const Body& part_sweep(int j, int p) {
-    std::optional<Body>& sweep = part_sweeps_[j][p];
-    if (!sweep) {
-      if (!start_solids_) {
-        const GripperShapes& shapes = world_.gripper_shapes[o_];
-        const int axis = k_ / kDirectionsPerAxis;
-        start_solids_ = GripperSolids{shapes.finger[axis].at(gripper_start_[0]),
-                                      shapes.finger[axis].at(gripper_start_[1]),
-                                      shapes.closed_palm[axis].at(gripper_start_[2])};
-      }
-      const Vec3 v = travel(j) * d_;
-      sweep = Body{(*start_solids_)[p].swept(v), part_bounds_[p].swept(v)};
-    }
-    return *sweep;
   }
 
   const World& world_;
@@ -479,30 +489,142 @@ PushOption compute_push(const World& world, int o, int k) {
   return push;
 }
 
-std::optional<PushRegion> push_region(const World& world, int o, int k, const PushOption& push) {
-  const PushSetup setup = push_setup(world, o, k);
-  if (setup.lengths.empty()) return std::nullopt;
-  // The scan looks no further than the length it found, or its last candidate.
-  const double reach = push.offered ? push.length : setup.lengths.back();
-  const Vec3 v = reach * setup.push.direction_W;
-  PushRegion region;
-  region.object_sweep = world.bounds[o].swept(v);
-  if (world.grasps[o].graspable) region.grasp_sweep = world.grasp_grippers[o].bounds.swept(v);
-  const Vec3 travel = push_travel(reach, world.planning()) * setup.push.direction_W;
-  for (int p = 0; p < kGripperParts; ++p) {
-    const GripperPart& part = setup.gripper_start[p];
-    const Aabb sweep = Aabb::of_box(part.size, part.X_WP).swept(travel);
-    region.gripper_sweep = p == 0 ? sweep : region.gripper_sweep.merged(sweep);
-  }
-  return region;
-}
+namespace {
 
-double push_clearance(const World& world, int o, int k, const PushOption& push) {
-  PushSetup setup = push_setup(world, o, k);
-  std::vector<char> ignored = std::move(setup.excluded);
+// o and its open gripper (at the grasp pose) translated by every candidate length in
+// [first, last]: the union of what the clear-test of those candidates consults (built lazily).
+class CandidateSweeps {
+ public:
+  CandidateSweeps(const World& world, int o, const Vec3& d, double first, double last)
+      : world_(world), o_(o), start_(first * d), v_((last - first) * d) {}
+
+  Aabb object_bounds() const { return world_.bounds[o_].translated(start_).swept(v_); }
+  const geometry::ConvexSolid& object() {
+    if (!object_) object_ = world_.objects[o_].solid.translated(start_).swept(v_);
+    return *object_;
+  }
+  Aabb grasp_bounds(int p) const {
+    return world_.grasp_grippers[o_].parts[p].bounds.translated(start_).swept(v_);
+  }
+  const geometry::ConvexSolid& grasp(int p) {
+    if (!grasp_[p]) {
+      grasp_[p] = world_.grasp_grippers[o_].parts[p].solid.translated(start_).swept(v_);
+    }
+    return *grasp_[p];
+  }
+
+ private:
+  const World& world_;
+  int o_;
+  Vec3 start_;
+  Vec3 v_;
+  std::optional<geometry::ConvexSolid> object_;
+  std::array<std::optional<geometry::ConvexSolid>, kGripperParts> grasp_;
+};
+
+}  // namespace
+
+ReusedPush reuse_push(const World& world, int o, int k, const PushOption& before,
+                      const std::vector<int>& new_index,
+                      const std::vector<ChangedObject>& changed) {
+  ReusedPush result{PushReuse::Keep, before};
+  PushOption& push = result.push;
+  push.blockers.clear();
+  for (const int b : before.blockers) {
+    if (new_index[b] >= 0) push.blockers.push_back(new_index[b]);
+  }
+  const PushSetup setup = push_setup(world, o, k);
+  if (setup.lengths.empty()) return result;  // decided by o alone
+  const scene::PlanningParameters& planning = world.planning();
+  const std::vector<double>& lengths = setup.lengths;
+  const int last = static_cast<int>(lengths.size()) - 1;
+  int found = last;
+  if (before.offered) {
+    found = static_cast<int>(std::lower_bound(lengths.begin(), lengths.end(), before.length) -
+                             lengths.begin());
+    if (found > last || lengths[found] != before.length) return {PushReuse::Rescan, before};
+  }
+
+  // The scan reaches a neighbour b only through (1) the clear-test of each candidate up to the
+  // one found (the last one when none was): b too close to o's grasp moved there, or o moved
+  // there too close to b's grasp — an obstruction; (2) whether b is met at the candidate found
+  // (a blocker); (3) d_min. If no changed object obstructs any of those candidates, the scan
+  // takes the same path: what it found before, it finds again. For an object as it was, the
+  // candidates before the one found suffice (at that one it obstructed only if it was met, so a
+  // blocker, and a removed blocker is simply no longer one); an object as it is must not
+  // obstruct that one either. With the fixed-length push there is no clear-test.
+  const double tolerance = planning.contact_tolerance - kReuseSlack;
+  const double clearance = planning.grasp_clearance + kReuseSlack;
+  auto may_be_too_close = [&](const SolidRef& a, const Aabb& b_bounds, auto&& b_solid) {
+    if (planning.grasp_clearance <= 0) {
+      return may_penetrate(a.bounds, b_bounds, tolerance) &&
+             geometry::penetrates(*a.solid, b_solid(), tolerance);
+    }
+    return lower_bound_distance(a.bounds, b_bounds) < clearance &&
+           geometry::distance(*a.solid, b_solid()) < clearance;
+  };
+  const Vec3 d = setup.push.direction_W;
+  const bool graspable = world.grasps[o].graspable;
+  const bool tests_clear = !planning.fixed_length_push;
+  const int removal_last = before.offered ? found - 1 : last;
+  std::optional<CandidateSweeps> removal_sweeps, addition_sweeps;
+  if (tests_clear && removal_last >= 0) {
+    removal_sweeps.emplace(world, o, d, lengths.front(), lengths[removal_last]);
+  }
+  if (tests_clear) addition_sweeps.emplace(world, o, d, lengths.front(), lengths[found]);
+  auto may_obstruct = [&](const ChangedObject& c, CandidateSweeps& sweeps) {
+    for (int p = 0; p < kGripperParts; ++p) {
+      if (graspable && may_be_too_close(c.body, sweeps.grasp_bounds(p), [&]() -> auto& {
+            return sweeps.grasp(p);
+          })) {
+        return true;
+      }
+      if (c.grasp && may_be_too_close(c.grasp->parts[p], sweeps.object_bounds(), [&]() -> auto& {
+            return sweeps.object();
+          })) {
+        return true;
+      }
+    }
+    return false;
+  };
+
+  // The candidate found, as compute_push sees it (the same solids, the same queries); built
+  // when first needed.
+  std::optional<PushScan> scan_storage;
+  auto scan = [&]() -> PushScan& {
+    if (!scan_storage) scan_storage.emplace(world, o, k, setup.gripper_start, lengths);
+    return *scan_storage;
+  };
+  std::vector<char> ignored = setup.excluded;
+  bool measure = false;
+  for (const ChangedObject& c : changed) {
+    std::optional<CandidateSweeps>& sweeps = c.as_it_was ? removal_sweeps : addition_sweeps;
+    if (sweeps && may_obstruct(c, *sweeps)) return {PushReuse::Rescan, before};
+    if (!before.offered) continue;
+    bool candidate = true;  // for d_min
+    if (c.as_it_was) {
+      candidate = !std::binary_search(before.blockers.begin(), before.blockers.end(), c.index);
+    } else if (scan().met(c.index, found)) {
+      push.blockers.push_back(c.index);
+      ignored[c.index] = 1;
+      candidate = false;
+    }
+    // Nearer than n, it may be the least clearance (or have been it): least_clearance's own
+    // query on the same solids decides.
+    for (int p = 0; p < kGripperParts && candidate && !measure; ++p) {
+      measure = lower_bound_distance(c.body.bounds, scan().part_sweep_bounds(found, p)) <
+                    planning.safe_distance &&
+                geometry::distance(*c.body.solid, scan().part_sweep(found, p).solid) <
+                    planning.safe_distance;
+    }
+  }
+  std::sort(push.blockers.begin(), push.blockers.end());
+  if (!measure) return result;
   for (const int b : push.blockers) ignored[b] = 1;
-  PushScan scan(world, o, k, setup.gripper_start, {push.length});
-  return least_clearance(world, scan, 0, ignored);
+  push.d_min = least_clearance(world, scan(), found, ignored);
+  push.cost = push_cost(push.d_min, planning);
+  result.how = PushReuse::MeasureClearance;
+  return result;
 }
 
 }  // namespace internal

@@ -3,7 +3,6 @@
 // grasp and push computations share.
 #pragma once
 
-#include <optional>
 #include <vector>
 
 #include "tabula/predicates/gripper.hpp"
@@ -109,26 +108,41 @@ bool blocks_grasp(const World& world, int o, int b);
 /// The push of object o along its direction index k (0..3).
 PushOption compute_push(const World& world, int o, int k);
 
-/// Where the push scan of o along k, whose result was `push`, consulted its neighbours: the
-/// bounds of o's sweep, of its open gripper's sweep (at the grasp pose, when o is graspable) and
-/// of the pushing gripper's sweep, each up to the length found (or the last candidate when none
-/// was). An object b enters the scan only through bounds tests against these, so b cannot
-/// change the push if
-///   - b's bounds stay farther than the contact tolerance from object_sweep and gripper_sweep
-///     (blockers), and farther than grasp_clearance from grasp_sweep (o's grasp at its new place);
-///   - b's open gripper at its grasp pose, when b is graspable, stays farther than
-///     grasp_clearance from object_sweep (o clear of b's grasp);
-/// nor d_min if b's bounds stay farther than safe_distance from gripper_sweep. Nothing (no
-/// region) when o alone decided the push, before any neighbour was consulted.
-struct PushRegion {
-  Aabb object_sweep;
-  std::optional<Aabb> grasp_sweep;
-  Aabb gripper_sweep;
+/// An object that changed, as one world sees it: as it was (in the previous world: gone, or
+/// before it moved) or as it is (in this one: new, or after it moved). Its index in that world,
+/// its solid, and the open gripper at its grasp pose (null when it is not graspable).
+struct ChangedObject {
+  SolidRef body;
+  const GripperBody* grasp = nullptr;
+  int index = -1;
+  bool as_it_was = false;
 };
-std::optional<PushRegion> push_region(const World& world, int o, int k, const PushOption& push);
 
-/// d_min of an offered push of o along k with the given length and blockers (as compute_push
-/// finds it).
-double push_clearance(const World& world, int o, int k, const PushOption& push);
+enum class PushReuse {
+  Keep,              ///< the push is the same (up to renumbered or removed blockers)
+  MeasureClearance,  ///< the same but for d_min and the cost, measured again
+  Rescan,            ///< to be computed again (compute_push)
+};
+struct ReusedPush {
+  PushReuse how = PushReuse::Keep;
+  PushOption push;  ///< when not Rescan: the push in this world
+};
+
+/// The push of o along k after some objects changed, from `before` (the push in the previous
+/// world, whose objects are this world's new_index[b], −1 for a changed or gone one), when it can
+/// be told without scanning again; o and its stack partners are unchanged. A neighbour enters
+/// the scan only as an obstruction of a candidate's clear-test, as a blocker at the length
+/// found, and through d_min. So when no changed object obstructs any candidate up to the one
+/// found (checked on the union of those candidates' solids, by bounds and then exactly), the
+/// scan takes the same path to the same length; a changed object met there enters or leaves the
+/// blockers, and one nearer than safe_distance to the gripper's sweep has d_min measured again.
+ReusedPush reuse_push(const World& world, int o, int k, const PushOption& before,
+                      const std::vector<int>& new_index, const std::vector<ChangedObject>& changed);
+
+/// An object's reference gripper boxes, and its open gripper at its grasp pose (the same solids
+/// for build_world and for update_predicates' objects as they were).
+GripperShapes gripper_shapes_of(const ObjectModel& object, const scene::GripperParameters& gripper);
+GripperBody open_gripper_of(const ObjectModel& object, const GraspOption& grasp,
+                            const GripperShapes& shapes, const scene::GripperParameters& gripper);
 
 }  // namespace tabula::predicates::internal
