@@ -6,8 +6,11 @@
 //                              attempts (mean LMA runs).
 //   IkNearbySeed/<robot>       the same poses seeded 0.05 rad (per joint) from a solution, as a
 //                              controller moving between close poses seeds them.
-//   IkGiveUpInsideReach/<robot> a pose 0.97 of the reach bound away with the tool pointing back
-//                              at the base: unreachable, so every attempt runs.
+//   IkGiveUpInsideReach/<robot> the tool pointing straight out with its wrist 0.99 of the wrist
+//                              bound away: past the true reach yet inside both bounds, so every
+//                              attempt runs (the worst case of giving up).
+//   IkGiveUpWrist/<robot>      0.97 of the reach bound away with the tool pointing back at the
+//                              base: the wrist check refuses it before any attempt.
 //   IkGiveUpBeyondReach/<robot> 2 m beyond the reach bound: refused before any attempt.
 #include <benchmark/benchmark.h>
 
@@ -20,6 +23,7 @@
 
 #include "tabula/kinematics/inverse_kinematics.hpp"
 #include "tabula/kinematics/robot_model.hpp"
+#include "tabula/kinematics/robot_model_impl.hpp"
 
 namespace {
 
@@ -34,6 +38,7 @@ constexpr int kPoseCount = 500;
 constexpr std::uint64_t kPoseSeed = 2024;
 constexpr double kNearbySeedOffset = 0.05;  // rad per joint
 constexpr double kInsideReachFraction = 0.97;
+constexpr double kInsideWristFraction = 0.99;
 constexpr double kBeyondReachMargin = 2.0;  // m
 
 JointVector random_within_limits(const RobotModel& robot, std::mt19937_64& random) {
@@ -116,7 +121,24 @@ Pose pose_at(const RobotModel& robot, double distance) {
   return X;
 }
 
+/// The tool pointing out along x, its wrist (the last joint's origin) at `distance`.
+Pose wrist_out_at(const RobotModel& robot, double distance) {
+  Pose X = Pose::Identity();
+  X.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitY()).toRotationMatrix();
+  X.translation() =
+      robot.p_B_first_joint() + Vec3(distance, 0, 0) - X.linear() * robot.impl().p_T_wrist;
+  return X;
+}
+
 void IkGiveUpInsideReach(benchmark::State& state, const std::string& model) {
+  const RobotModel robot = tabula::kinematics::load_robot(model);
+  const std::vector<Pose> poses = {
+      wrist_out_at(robot, kInsideWristFraction * robot.impl().wrist_bound)};
+  const JointVector home = robot.home();
+  run_solves(state, robot, poses, [&](std::size_t) { return home; });
+}
+
+void IkGiveUpWrist(benchmark::State& state, const std::string& model) {
   const RobotModel robot = tabula::kinematics::load_robot(model);
   const std::vector<Pose> poses = {pose_at(robot, kInsideReachFraction * robot.reach_bound())};
   const JointVector home = robot.home();
@@ -144,6 +166,8 @@ BENCHMARK_CAPTURE(IkNearbySeed, panda, std::string("panda"))
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(IkGiveUpInsideReach, wam, std::string("wam"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(IkGiveUpInsideReach, panda, std::string("panda"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(IkGiveUpWrist, wam, std::string("wam"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(IkGiveUpWrist, panda, std::string("panda"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(IkGiveUpBeyondReach, wam, std::string("wam"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(IkGiveUpBeyondReach, panda, std::string("panda"))->Unit(benchmark::kMicrosecond);
 

@@ -5,6 +5,7 @@
 // The time budget is raised to a minute in these tests: it is a wall-clock guard, and a loaded
 // machine (sanitizers, parallel tests) must not change which attempts run.
 #include "tabula/kinematics/inverse_kinematics.hpp"
+#include "tabula/kinematics/robot_model_impl.hpp"
 
 #include <gtest/gtest.h>
 
@@ -49,6 +50,17 @@ Pose pointing_back_at(const RobotModel& robot, double distance) {
   Pose X = Pose::Identity();
   X.translation() = robot.p_B_first_joint() + Vec3(distance, 0, 0);
   X.linear() = Eigen::AngleAxisd(-std::numbers::pi / 2, Vec3::UnitY()).toRotationMatrix();
+  return X;
+}
+
+/// The tool pointing straight out along x with the wrist (the last joint's origin) at
+/// `wrist_distance` from the first joint: past the arm's true reach yet inside both bounds when
+/// wrist_distance is just under the wrist bound.
+Pose wrist_out_at(const RobotModel& robot, double wrist_distance) {
+  Pose X = Pose::Identity();
+  X.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitY()).toRotationMatrix();
+  const Vec3 p_B_wrist = robot.p_B_first_joint() + Vec3(wrist_distance, 0, 0);
+  X.translation() = p_B_wrist - X.linear() * robot.impl().p_T_wrist;
   return X;
 }
 
@@ -132,11 +144,23 @@ TEST_P(IkOnBundledRobots, BeyondReachIsNotFoundWithoutAnAttempt) {
   }
 }
 
-TEST_P(IkOnBundledRobots, ImpossibleOrientationInsideTheReachBoundRunsEveryAttempt) {
-  // Almost stretched out, the tool cannot point back at the base.
+TEST_P(IkOnBundledRobots, ImpossibleOrientationInsideTheReachBoundIsCaughtByTheWrist) {
+  // Almost stretched out, the tool cannot point back at the base: its wrist would have to be
+  // farther out than the links reach, which IK sees without an attempt.
   const RobotModel robot = load_robot(GetParam());
   IkSolver solver(robot, test_options());
   const Pose target = pointing_back_at(robot, 0.97 * robot.reach_bound());
+  ASSERT_LT((target.translation() - robot.p_B_first_joint()).norm(), robot.reach_bound());
+  const IkResult result = solver.solve(target, robot.home());
+  EXPECT_FALSE(result.found());
+  EXPECT_EQ(result.attempts, 0);
+  EXPECT_GT(result.position_error, 0);
+}
+
+TEST_P(IkOnBundledRobots, UnreachablePoseInsideBothBoundsRunsEveryAttempt) {
+  const RobotModel robot = load_robot(GetParam());
+  IkSolver solver(robot, test_options());
+  const Pose target = wrist_out_at(robot, 0.99 * robot.impl().wrist_bound);
   const IkResult result = solver.solve(target, robot.home());
   EXPECT_FALSE(result.found());
   EXPECT_EQ(result.attempts, solver.options().max_attempts);
@@ -194,7 +218,7 @@ TEST(IkSolver, TimeBudgetEndsTheSearch) {
   IkOptions options;
   options.time_budget_s = 1e-9;
   IkSolver solver(wam, options);
-  const IkResult result = solver.solve(pointing_back_at(wam, 0.97 * wam.reach_bound()), wam.home());
+  const IkResult result = solver.solve(wrist_out_at(wam, 0.99 * wam.impl().wrist_bound), wam.home());
   EXPECT_FALSE(result.found());
   EXPECT_EQ(result.attempts, 1);
 }

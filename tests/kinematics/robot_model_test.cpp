@@ -1,11 +1,13 @@
 // RobotModel: the bundled URDFs against their DH tables (built directly as KDL frames), the
 // Jacobian against finite differences, the model's facts, and the errors for broken URDFs.
 #include "tabula/kinematics/robot_model.hpp"
+#include "tabula/kinematics/robot_model_impl.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/frames.hpp>
 #include <numbers>
 #include <random>
@@ -190,6 +192,35 @@ TEST(RobotModel, ReachBoundBoundsEveryConfiguration) {
     }
     EXPECT_LE(farthest, robot.reach_bound()) << model;
     EXPECT_GT(farthest, 0.8 * robot.reach_bound()) << model << ": the bound should not be loose";
+  }
+}
+
+TEST(RobotModel, WristIsFixedInTheToolFrameAndWithinItsBound) {
+  // The last turning joint's origin, found by FK of the chain up to that joint, is the same
+  // point of T in every configuration, and no farther from the first joint than wrist_bound:
+  // what IK's early give-up relies on.
+  for (const char* model : {"wam", "panda"}) {
+    const RobotModel robot = load_robot(model);
+    const RobotModel::Impl& impl = robot.impl();
+    unsigned int last_moving = 0;
+    for (unsigned int i = 0; i < impl.chain.getNrOfSegments(); ++i) {
+      if (impl.chain.getSegment(i).getJoint().getType() != KDL::Joint::Fixed) last_moving = i;
+    }
+    KDL::ChainFkSolverPos_recursive fk(impl.chain);
+    std::mt19937_64 random(5);
+    double farthest = 0;
+    for (int sample = 0; sample < 1000; ++sample) {
+      const JointVector q = random_within_limits(robot, random);
+      KDL::JntArray joints(static_cast<unsigned int>(q.size()));
+      joints.data = q;
+      KDL::Frame wrist;
+      ASSERT_GE(fk.JntToCart(joints, wrist, static_cast<int>(last_moving) + 1), 0);
+      const Vec3 p_B_wrist(wrist.p.x(), wrist.p.y(), wrist.p.z());
+      EXPECT_LT((forward_kinematics(robot, q) * impl.p_T_wrist - p_B_wrist).norm(), 1e-12);
+      farthest = std::max(farthest, (p_B_wrist - robot.p_B_first_joint()).norm());
+    }
+    EXPECT_LE(farthest, impl.wrist_bound) << model;
+    EXPECT_LT(impl.wrist_bound, robot.reach_bound()) << model;
   }
 }
 

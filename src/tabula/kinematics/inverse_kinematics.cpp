@@ -202,6 +202,12 @@ IkResult IkSolver::solve(const geometry::Pose& X_BT, const JointVector& seed) {
     result.position_error = distance - impl.reach_bound;  // a lower bound on any attempt's
     return result;
   }
+  // The wrist (the last joint's origin) is fixed in T, so the pose fixes where it must be.
+  const double wrist_distance = (X_BT * impl.p_T_wrist - impl.p_B_first_joint).norm();
+  if (wrist_distance > impl.wrist_bound + options_.position_tolerance) {
+    result.position_error = wrist_distance - impl.wrist_bound;
+    return result;
+  }
 
   const KDL::Frame target = detail::to_kdl(X_BT);
   ws.random.seed(options_.seed);

@@ -12,7 +12,9 @@
 // the attempt count, not the clock, ends a search normally; the time budget is a guard against
 // pathological cases, in CPU time of the calling thread (so a loaded machine does not end a
 // search early), set well above the normal give-up time.
-// Positions beyond RobotModel::reach_bound() are NotFound at once (no attempt).
+// Positions beyond RobotModel::reach_bound() are NotFound at once (no attempt), and so are poses
+// that put the wrist (the last turning joint's origin, fixed in the tool frame) farther from the
+// first joint than the links between them reach.
 #pragma once
 
 #include <cstdint>

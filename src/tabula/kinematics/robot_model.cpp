@@ -5,6 +5,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <limits>
 #include <cctype>
 #include <cmath>
 #include <exception>
@@ -174,6 +175,7 @@ void compute_reach(RobotModel::Impl& impl) {
   bool after_first_joint = false;
   int joint_index = 0;
   double reach = 0;
+  KDL::Frame after_last_joint = KDL::Frame::Identity();  // T in the last moving joint's child
   for (const KDL::Segment& segment : impl.chain.segments) {
     const bool moving = segment.getJoint().getType() != KDL::Joint::Fixed;
     if (!after_first_joint && moving) {
@@ -189,10 +191,20 @@ void compute_reach(RobotModel::Impl& impl) {
         reach += std::max(std::abs(limits.lower), std::abs(limits.upper));
       }
       ++joint_index;
+      // So far the bound on the last moving joint's origin; the fixed links after it follow.
+      impl.wrist_bound = reach;
+      after_last_joint = KDL::Frame::Identity();
+    } else {
+      after_last_joint = after_last_joint * segment.pose(0);
     }
     X_B_parent = X_B_parent * segment.pose(0);
   }
   impl.reach_bound = reach;
+  // A turning joint's axis passes through its child origin, so that origin is fixed in T.
+  const KDL::Vector p = after_last_joint.Inverse().p;
+  impl.p_T_wrist = geometry::Vec3(p.x(), p.y(), p.z());
+  const bool last_turns = !impl.revolute.empty() && impl.revolute.back();
+  if (!last_turns) impl.wrist_bound = std::numeric_limits<double>::infinity();  // no such point
 }
 
 std::string bundled_models() {

@@ -20,6 +20,10 @@ struct RobotModel::Impl {
   std::vector<JointLimits> limits;
   std::vector<bool> revolute;  ///< per moving joint: turns (so ±2π is the same angle) or slides
   double reach_bound = 0;
+  /// The last moving joint's axis origin (the "wrist"), fixed in T; and an upper bound on its
+  /// distance from the first joint's origin (reach_bound without the fixed links after it).
+  geometry::Vec3 p_T_wrist = geometry::Vec3::Zero();
+  double wrist_bound = 0;
   geometry::Vec3 p_B_first_joint = geometry::Vec3::Zero();
 };
 

@@ -20,7 +20,7 @@ using geometry::Vec3;
 // The table and robot of the bundled scenes (data/scenes/original).
 const Vec3 kTableCentre_W(0.8, 0.0, 0.74);
 const Vec2 kTableSize(0.9, 1.0);
-const Vec3 kRobotBase_W(0.06, 0.0, 1.071);
+const Vec3 kRobotBase_W(0.1, 0.0, 1.071);
 
 // Tabletop object sizes (metres). Every object fits the default gripper across its narrow side:
 // 0.08 ≤ opening − 2·width_margin = 0.10 − 2·0.005.
