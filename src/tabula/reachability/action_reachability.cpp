@@ -101,6 +101,9 @@ ActionReachability ReachabilityChecker::check_legs(const std::vector<Leg>& legs)
     }
     return true;
   };
+  // A later leg (the grasp after a push) that fails in both orientations is not tried again from
+  // the other orientation of the leg before it: with IK's restarts, the seed rarely decides.
+  bool later_leg_failed = false;
   const std::function<bool(std::size_t, const kinematics::JointVector&)> search =
       [&](std::size_t l, const kinematics::JointVector& seed) -> bool {
     if (l == legs.size()) return true;
@@ -112,8 +115,10 @@ ActionReachability ReachabilityChecker::check_legs(const std::vector<Leg>& legs)
         if (l == 0) result.flipped = flip;
         if (search(l + 1, path.back().q)) return true;
         path.resize(size);
+        if (later_leg_failed) return false;
       }
     }
+    if (l > 0) later_leg_failed = true;
     return false;
   };
   result.reachable = search(0, solver_.robot().home());
