@@ -1,7 +1,11 @@
 // Closed-loop benchmarks: `tabula clear` on the paper's 7-object demo (WAM and Panda) and on
-// generated 20-object scenes, with the kinematic executor, without and with push noise.
+// generated 20-object scenes, with the kinematic executor, without and with push noise. The
+// generated clutter spreads to 1.07 m from the WAM's base at x = 0.10, beyond its reach, so the
+// `/base0.3` variants put the base at the table's near edge (x = 0.30), where the arm reaches
+// nearly everything.
 // One iteration is the whole loop; counters (from the last iteration):
-//   decisions, decision_ms (mean per decision: predicates + planning + IK), first_decision_ms,
+//   decisions, decision_ms (mean per decision: predicates + planning + IK), median_decision_ms,
+//   first_decision_ms,
 //   max_decision_ms, predicates_ms / planning_ms / ik_ms (means per decision),
 //   ik_lazy / ik_eager (actions checked per decision: lazy vs an eager check of every action),
 //   cleared (1/0), left (objects left).
@@ -11,6 +15,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/common/data_path.hpp"
@@ -22,6 +27,8 @@ namespace {
 
 using tabula::clearing::ClearingResult;
 using tabula::clearing::StepRecord;
+
+constexpr double kNearBaseX = 0.30;  // m: the WAM's base over the table's near edge
 
 void clear_scene(benchmark::State& state, const tabula::scene::Scene& scene, double noise) {
   ClearingResult result;
@@ -35,7 +42,9 @@ void clear_scene(benchmark::State& state, const tabula::scene::Scene& scene, dou
   }
   const double n = std::max<double>(1, static_cast<double>(result.steps.size()));
   double decision = 0, predicates = 0, planning = 0, ik = 0, worst = 0;
+  std::vector<double> decisions;
   for (const StepRecord& s : result.steps) {
+    decisions.push_back(s.decision_ms);
     decision += s.decision_ms;
     predicates += s.predicates_ms;
     planning += s.planning_ms;
@@ -44,6 +53,8 @@ void clear_scene(benchmark::State& state, const tabula::scene::Scene& scene, dou
   }
   state.counters["decisions"] = static_cast<double>(result.steps.size());
   state.counters["decision_ms"] = decision / n;
+  std::sort(decisions.begin(), decisions.end());
+  state.counters["median_decision_ms"] = decisions.empty() ? 0 : decisions[decisions.size() / 2];
   state.counters["first_decision_ms"] = result.steps.empty() ? 0 : result.steps[0].decision_ms;
   state.counters["max_decision_ms"] = worst;
   state.counters["predicates_ms"] = predicates / n;
@@ -67,13 +78,16 @@ void register_all() {
     benchmark::RegisterBenchmark(("clear/paper_fig1_panda" + suffix).c_str(), clear_scene,
                                  fig1_panda, noise)
         ->Unit(benchmark::kMillisecond);
-    for (std::uint64_t seed : {1, 2}) {
+    for (std::uint64_t seed : {1, 2, 3}) {
       tabula::scene::GenerateOptions options;
       options.objects = 20;
       options.seed = seed;
-      benchmark::RegisterBenchmark(
-          ("clear/generated/n20-s" + std::to_string(seed) + suffix).c_str(), clear_scene,
-          tabula::scene::generate_scene(options), noise)
+      tabula::scene::Scene scene = tabula::scene::generate_scene(options);
+      const std::string name = "clear/generated/n20-s" + std::to_string(seed);
+      benchmark::RegisterBenchmark((name + suffix).c_str(), clear_scene, scene, noise)
+          ->Unit(benchmark::kMillisecond);
+      scene.robot.X_WB.translation().x() = kNearBaseX;
+      benchmark::RegisterBenchmark((name + "/base0.3" + suffix).c_str(), clear_scene, scene, noise)
           ->Unit(benchmark::kMillisecond);
     }
   }
