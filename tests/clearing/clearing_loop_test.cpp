@@ -194,6 +194,27 @@ TEST(ClearingLoop, GoalSubsetStopsWhenItIsOff) {
   EXPECT_EQ(r.final_scene.objects.size(), 6u);
 }
 
+/// A robot whose actions never change the world (say, the gripper closes on air).
+class IneffectiveExecutor : public sim::Executor {
+ public:
+  explicit IneffectiveExecutor(scene::Scene world) : world_(std::move(world)) {}
+  std::string name() const override { return "ineffective"; }
+  scene::Scene observe() override { return world_; }
+  sim::ExecutionOutcome execute(const sim::ActionCommand&) override { return {}; }
+
+ private:
+  scene::Scene world_;
+};
+
+TEST(ClearingLoop, AStepThatChangesNothingStopsTheLoop) {
+  IneffectiveExecutor executor(bundled("paper_fig1.json"));
+  const ClearingResult r = run_clearing(executor, {});
+  EXPECT_EQ(r.status, ClearingStatus::NoProgress);
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.stop_reason, "the grasp of obj4 changed nothing");
+  EXPECT_EQ(r.left.size(), 7u);
+}
+
 TEST(ClearingLoop, UnknownGoalIsAnError) {
   ClearingOptions options;
   options.goal = {"nope"};

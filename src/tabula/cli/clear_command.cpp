@@ -115,12 +115,13 @@ std::string step_line(const clearing::StepRecord& s) {
   std::string action = s.action + " " + s.object_id;
   if (s.action == "push") action += " dir" + std::to_string(s.direction + 1);
   std::snprintf(text, sizeof text,
-                "step %2d  %-24s cost %-4lld plan %-5lld%s IK %d checked, %d known  replans %d  "
+                "step %2d  %-24s cost %-4lld plan %-5lld IK %d checked, %d known  replans %d  "
                 "%.1f ms",
                 s.index, action.c_str(), static_cast<long long>(s.cost),
-                static_cast<long long>(s.plan_cost), s.optimal ? " " : "~", s.ik_checks,
-                s.ik_cache_hits, s.replans, s.decision_ms);
+                static_cast<long long>(s.plan_cost), s.ik_checks, s.ik_cache_hits, s.replans,
+                s.decision_ms);
   std::string line = text;
+  if (!s.optimal) line += "\n         plan found greedily past the time budget: it may not be optimal";
   for (const std::string& fact : s.facts_added) line += "\n         unreachable: " + fact;
   for (const clearing::LeftObject& d : s.dropped) line += "\n         left out: " + d.id + " (" + d.reason + ")";
   for (const std::string& e : s.events) line += "\n         " + e;
