@@ -432,11 +432,17 @@ TEST(UpdatePredicates, MovingAFarObjectRecomputesOnlyWhatIsNearIt) {
   EXPECT_EQ(first_difference(compute_predicates(after), updated), "");
   EXPECT_FALSE(statistics.from_scratch);
   EXPECT_EQ(statistics.grasps_recomputed, 1);
-  // Its own 4 pushes and those of its 2 grid neighbours towards it or away from it, whose
-  // gripper or sweep reaches within the safe distance of it; none of the 17 others.
-  EXPECT_GE(statistics.pushes_recomputed, kPushDirections);
-  EXPECT_LE(statistics.pushes_recomputed + statistics.clearances_recomputed,
-            3 * kPushDirections);
+  // Its own 4 pushes are scanned again. Its 2 grid neighbours, pushed away from it, have their
+  // gripper start 2 cm from it (within n = 5 cm): those 2 pushes keep their length and blockers
+  // and have d_min measured again. Nothing else is touched.
+  EXPECT_EQ(statistics.pushes_recomputed, kPushDirections);
+  EXPECT_EQ(statistics.clearances_recomputed, 2);
+  // One of them: the cube at (1.05, 0.2) pushed along −y, its gripper 2 cm from the corner
+  // cube, which moved 5 mm nearer.
+  constexpr int kNeighbour = 18, kMinusY = 3;
+  EXPECT_NEAR(state.pushes[kNeighbour][kMinusY].d_min, 0.02, 1e-9);
+  EXPECT_NEAR(updated.pushes[kNeighbour][kMinusY].d_min, 0.015, 1e-9);
+  EXPECT_EQ(updated.pushes[kNeighbour][kMinusY].cost, 34);  // ⌈e^3.5⌉
 }
 
 TEST(UpdatePredicates, RemovingAFarObjectRecomputesOnlyWhatIsNearIt) {
@@ -448,8 +454,9 @@ TEST(UpdatePredicates, RemovingAFarObjectRecomputesOnlyWhatIsNearIt) {
   const SymbolicState updated = update_predicates(after, before, state, &statistics);
   EXPECT_EQ(first_difference(compute_predicates(after), updated), "");
   EXPECT_EQ(statistics.grasps_recomputed, 0);
-  EXPECT_LE(statistics.pushes_recomputed + statistics.clearances_recomputed,
-            2 * kPushDirections);
+  // Nothing is scanned again; the 2 neighbours' pushes away from it have d_min measured again.
+  EXPECT_EQ(statistics.pushes_recomputed, 0);
+  EXPECT_EQ(statistics.clearances_recomputed, 2);
 }
 
 TEST(UpdatePredicates, SameSceneReusesEverything) {

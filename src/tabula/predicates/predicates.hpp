@@ -88,16 +88,17 @@ struct UpdateStatistics {
   bool from_scratch = false;      ///< nothing reused (parameters changed, order changed, ...)
 };
 
-/// The facts of `scene`, reusing `previous` = compute_predicates(previous_scene) (objects matched
-/// by id; an object whose pose or shape differs, or that is new or gone, is changed): only what a
-/// changed object can affect is recomputed. Equal to compute_predicates(scene), bit for bit.
-/// A grasp of an unchanged object keeps its answers for unchanged neighbours; a push of an
-/// unchanged object with unchanged stack partners is kept when no changed object, as it was or
-/// as it is, comes near what its scan consulted (and d_min is measured again when one comes
-/// within safe_distance of the gripper's path). Everything is computed again when the table,
-/// gripper or planning parameters differ, an id repeats, or the unchanged objects are not in the
-/// same relative order. Throws std::invalid_argument when `previous` does not have
-/// previous_scene's objects (by count and id, in order).
+/// The facts of `scene`, reusing `previous` = compute_predicates(previous_scene) (or an earlier
+/// update: the same) (objects matched by id; an object whose pose or shape differs, or that is
+/// new or gone, is changed): only what a changed object can affect is recomputed. Equal to
+/// compute_predicates(scene), bit for bit. A grasp of an unchanged object keeps its answers for
+/// unchanged neighbours. A push of an unchanged object with unchanged stack partners is kept
+/// when no changed object, as it was or as it is, obstructs one of the lengths its scan tested;
+/// a changed object met at its length joins or leaves its blockers, and d_min is measured again
+/// when a changed non-blocker comes within safe_distance of the gripper's path. Everything is
+/// computed again when the table, gripper or planning parameters differ, an id repeats, or the
+/// unchanged objects are not in the same relative order. Throws std::invalid_argument when
+/// `previous` does not have previous_scene's objects (by count and id, in order).
 SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
                                 const SymbolicState& previous,
                                 UpdateStatistics* statistics = nullptr);
