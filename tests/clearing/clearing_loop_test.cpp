@@ -10,6 +10,7 @@
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/predicates/predicates.hpp"
+#include "support/bundled_scenes.hpp"
 #include "tabula/scene/scene_io.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
 
@@ -22,8 +23,7 @@ using ::testing::IsEmpty;
 using ::testing::UnorderedElementsAre;
 
 scene::Scene bundled(const std::string& name) {
-  return scene::read_scene_file(std::filesystem::path(TABULA_TEST_DATA_DIR) / ".." / ".." /
-                                "data" / "scenes" / name);
+  return scene::read_scene_file(test::bundled_scene_path(name));
 }
 
 ClearingResult clear(const scene::Scene& scene, ClearingOptions options = {},

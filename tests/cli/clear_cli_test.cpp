@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/bundled_scenes.hpp"
 #include "support/cli_run.hpp"
 
 namespace {
@@ -15,9 +16,7 @@ namespace fs = std::filesystem;
 using tabula::test::CommandRun;
 using tabula::test::slurp;
 
-std::string scene_path(const std::string& name) {
-  return (fs::path(TABULA_TEST_DATA_DIR) / ".." / ".." / "data" / "scenes" / name).string();
-}
+std::string scene_path(const std::string& name) { return tabula::test::bundled_scene_path(name); }
 
 class ClearCli : public tabula::test::CliTest {};
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/bundled_scenes.hpp"
 #include "support/cli_run.hpp"
 
 namespace {
@@ -17,9 +18,7 @@ namespace fs = std::filesystem;
 using tabula::test::CommandRun;
 using tabula::test::slurp;
 
-std::string scene_path(const std::string& name) {
-  return (fs::path(TABULA_TEST_DATA_DIR) / ".." / ".." / "data" / "scenes" / name).string();
-}
+std::string scene_path(const std::string& name) { return tabula::test::bundled_scene_path(name); }
 
 class PlanCli : public tabula::test::CliTest {};
 

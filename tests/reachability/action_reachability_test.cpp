@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "tabula/reachability/action_reachability.hpp"
+#include "support/bundled_scenes.hpp"
 #include "tabula/scene/scene_io.hpp"
 
 namespace tabula::reachability {
@@ -18,8 +19,7 @@ using geometry::Vec3;
 constexpr double kPoseTolerance = 1e-6;
 
 scene::Scene bundled(const std::string& name) {
-  return scene::read_scene_file(std::filesystem::path(TABULA_TEST_DATA_DIR) / ".." / ".." /
-                                "data" / "scenes" / name);
+  return scene::read_scene_file(test::bundled_scene_path(name));
 }
 
 /// FK of every waypoint gives its pose, and every joint vector is within the limits.
