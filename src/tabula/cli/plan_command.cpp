@@ -1,5 +1,6 @@
 // `tabula plan SCENE`: facts and the cheapest push/grasp plan of a known scene.
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -88,7 +89,13 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
         out << "not offered (" << p.reason << ")\n";
         continue;
       }
-      out << "length " << p.length << " m, d_min " << p.d_min << " m, cost " << p.cost;
+      out << "length " << p.length << " m, d_min ";
+      if (std::isfinite(p.d_min)) {
+        out << p.d_min << " m";
+      } else {
+        out << "≥ " << scene.planning.safe_distance << " m";
+      }
+      out << ", cost " << p.cost;
       if (!p.blockers.empty()) {
         out << ", blocked by";
         for (int b : p.blockers) out << " " << object_name(b);

@@ -132,7 +132,13 @@ std::string scene_svg(const scene::Scene& scene, const predicates::SymbolicState
         const Vec2 to = canvas.map(centre[static_cast<std::size_t>(o)] + push.direction_W.head<2>() * push.length);
         std::ostringstream title;
         title << "push " << clearing::object_name(o) << " " << clearing::direction_name(d) << ": "
-              << std::setprecision(3) << push.length << " m, d_min " << push.d_min << " m, cost " << push.cost;
+              << std::setprecision(3) << push.length << " m, d_min ";
+        if (std::isfinite(push.d_min)) {
+          title << push.d_min << " m";
+        } else {
+          title << "≥ " << scene.planning.safe_distance << " m";
+        }
+        title << ", cost " << push.cost;
         arrow(out, from, to, kPushColour, "", title.str());
         out << "<text x=\"" << to.x() + 2 << "\" y=\"" << to.y() - 2 << "\" fill=\"" << kPushColour
             << "\" font-size=\"9\">" << push.cost << "</text>\n";
