@@ -32,6 +32,12 @@ endif()
 if(TABULA_WERROR)
   target_compile_options(tabula_warnings INTERFACE -Werror)
 endif()
+# Under ASan, Eigen stops assuming that malloc is aligned and pairs its own aligned allocation
+# with its own free; Debian's prebuilt KDL frees Eigen memory our code allocated (through inline
+# Eigen functions) with plain free. Telling our Eigen what glibc guarantees keeps them paired.
+if(TABULA_BUILD_FUZZERS OR TABULA_SANITIZE)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 if(TABULA_BUILD_FUZZERS)
   # Coverage instrumentation and sanitizers for the libraries too, not just the fuzz drivers.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)

@@ -73,9 +73,19 @@ TEST(ClearingLoop, ClearsPaperFig1WithTheWam) {
   EXPECT_EQ(r.steps[0].waypoints.size(), 3u);
   EXPECT_EQ(r.steps[0].waypoints[0].label, "approach");
   // Lazy checking: one check per executed action at most; an eager check of every action of
-  // every decision needs many more.
+  // every decision needs many more, even keeping results across steps as the lazy one does.
   EXPECT_LE(r.ik_checks, r.steps.size());
   EXPECT_GT(r.eager_checks, 4 * r.ik_checks);
+  EXPECT_GT(r.eager_checks_all, r.eager_checks);
+  // The first decision's eager count is every action of the scene.
+  EXPECT_EQ(r.steps[0].eager_checks, r.steps[0].eager_checks_all);
+  // A push's own waypoints end above its end; the grasp after it was checked, not executed.
+  for (const StepRecord& s : r.steps) {
+    if (s.action != "push") continue;
+    EXPECT_EQ(s.waypoints.back().label, "above end");
+    ASSERT_EQ(s.following_grasp.size(), 3u);
+    EXPECT_EQ(s.following_grasp[0].label, "following approach");
+  }
 }
 
 TEST(ClearingLoop, IsDeterministic) {

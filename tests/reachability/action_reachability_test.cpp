@@ -63,6 +63,7 @@ TEST_F(WamOnPaperFig1, GraspGoesThroughApproachGraspAndLift) {
   EXPECT_NEAR((r.waypoints[0].X_WG.translation() - grasp_p).z(), 0.10, 1e-12);
   EXPECT_NEAR((r.waypoints[2].X_WG.translation() - grasp_p).z(), 0.30, 1e-12);
   EXPECT_EQ(r.ik_solves, 3);
+  EXPECT_EQ(r.action_waypoints, 3u);
   expect_consistent(checker_, scene_, r);
 }
 
@@ -82,6 +83,7 @@ TEST_F(WamOnPaperFig1, PushGoesAlongTheLineThenGraspsAtTheNewPlace) {
   EXPECT_EQ(r.waypoints[2].label, "push 0.010");
   EXPECT_EQ(r.waypoints[2 + line_points].label, "push end");
   EXPECT_EQ(r.waypoints[r.waypoints.size() - 3].label, "following approach");
+  EXPECT_EQ(r.action_waypoints, static_cast<std::size_t>(2 + line_points + 2));
   const Vec3 moved = r.waypoints[2 + line_points].X_WG.translation() -
                      r.waypoints[1].X_WG.translation();
   EXPECT_LT((moved - push.direction_W * push.length).norm(), 1e-12);
@@ -139,6 +141,7 @@ TEST(Reachability, TheSameCheckTwiceIsBitIdentical) {
   const int o = scene::find_object(scene, "obj2");
   const ActionReachability& ra = a.push(state, o, 0);
   const ActionReachability& rb = b.push(state, o, 0);
+  ASSERT_TRUE(ra.reachable) << ra.reason;
   ASSERT_EQ(ra.waypoints.size(), rb.waypoints.size());
   for (std::size_t i = 0; i < ra.waypoints.size(); ++i) {
     EXPECT_EQ(ra.waypoints[i].q, rb.waypoints[i].q);

@@ -71,14 +71,22 @@ ReachabilityFacts known_facts(const SymbolicState& state,
   return facts;
 }
 
-/// Every action of the problem: what an eager reachability check would check.
-int count_actions(const SymbolicState& state) {
-  int actions = 0;
+/// What an eager reachability check would check at this step: every action of the state
+/// (`all`), and those whose geometry it has not seen at an earlier step (added to `seen`).
+void count_eager(const SymbolicState& state,
+                 std::set<reachability::ReachabilityChecker::ActionKey>& seen, int& all,
+                 int& unseen) {
+  using Checker = reachability::ReachabilityChecker;
+  const auto count = [&](Checker::ActionKey key) {
+    ++all;
+    if (seen.insert(std::move(key)).second) ++unseen;
+  };
   for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
-    actions += state.grasps[o].graspable ? 1 : 0;
-    for (const predicates::PushOption& push : state.pushes[o]) actions += push.offered ? 1 : 0;
+    if (state.grasps[o].graspable) count(Checker::grasp_key(state, o));
+    for (int k = 0; k < predicates::kPushDirections; ++k) {
+      if (state.pushes[o][k].offered) count(Checker::push_key(state, o, k));
+    }
   }
-  return actions;
 }
 
 struct Decision {
@@ -87,6 +95,7 @@ struct Decision {
   ScenePlan plan;
   const reachability::ActionReachability* reach = nullptr;
   std::string failure;
+  planner::SearchStatus planner_status = planner::SearchStatus::Solved;
 };
 
 class ClearingLoop {
@@ -100,24 +109,24 @@ class ClearingLoop {
  private:
   Decision decide(const SymbolicState& state, const std::vector<int>& goal, StepRecord& record);
   ScenePlan plan(const SymbolicState& state, const std::vector<int>& goal,
-                 const ReachabilityFacts& facts, Clock::time_point start, StepRecord& record) const;
+                 const ReachabilityFacts& facts, StepRecord& record) const;
 
   sim::Executor& executor_;
   const ClearingOptions& options_;
   const ClearingCallbacks& callbacks_;
   std::optional<reachability::ReachabilityChecker> checker_;
-  std::map<std::string, std::string> dropped_;  ///< id → why, as of the last decision
+  std::set<reachability::ReachabilityChecker::ActionKey> eager_seen_;  ///< for the eager count
 };
 
 ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>& goal,
-                             const ReachabilityFacts& facts, Clock::time_point start,
-                             StepRecord& record) const {
+                             const ReachabilityFacts& facts, StepRecord& record) const {
   ScenePlanOptions plan_options;
   plan_options.goal = goal;
   plan_options.planner = options_.planner;
   plan_options.reachability = facts;
+  // The budget is for planning: what this decision's plans took so far is spent.
   plan_options.time_budget_s =
-      std::max(0.0, options_.decision_budget_s - ms_since(start) / 1000.0);
+      std::max(0.0, options_.decision_budget_s - record.planning_ms / 1000.0);
   plan_options.fallback = greedy_fallback(
       std::max(kMinFallbackSeconds, kFallbackBudgetFactor * options_.decision_budget_s));
   ScenePlan result = plan_scene(state, plan_options);
@@ -127,12 +136,11 @@ ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>&
 
 Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>& goal_in,
                               StepRecord& record) {
-  const Clock::time_point start = Clock::now();
   reachability::ReachabilityChecker* checker = checker_ ? &*checker_ : nullptr;
   const reachability::ReachabilityChecker::Counters before =
       checker ? checker->counters() : reachability::ReachabilityChecker::Counters{};
   ReachabilityFacts facts = known_facts(state, checker, record.ik_cache_hits);
-  record.eager_checks = count_actions(state);
+  count_eager(state, eager_seen_, record.eager_checks_all, record.eager_checks);
 
   std::vector<int> goal = goal_in;
   std::map<int, std::string> dropped;
@@ -146,7 +154,7 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
       decision.outcome = Decision::Outcome::NothingLeft;
       break;
     }
-    ScenePlan plan = this->plan(state, goal, facts, start, record);
+    ScenePlan plan = this->plan(state, goal, facts, record);
     for (const auto& [o, why] : plan.dropped) {
       dropped[o] = why;
       goal.erase(std::remove(goal.begin(), goal.end(), o), goal.end());
@@ -184,6 +192,7 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
     }
     if (plan.status != planner::SearchStatus::Unsolvable) {
       decision.outcome = Decision::Outcome::PlanningFailed;
+      decision.planner_status = plan.status;
       decision.failure = std::string("the planner ran ") +
                          (plan.status == planner::SearchStatus::OutOfTime ? "out of time"
                                                                            : "out of memory");
@@ -206,7 +215,6 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
   if (checker != nullptr) {
     const auto& after = checker->counters();
     record.ik_checks = static_cast<int>(after.checks - before.checks);
-    record.ik_cache_hits += static_cast<int>(after.cache_hits - before.cache_hits);
     record.ik_solves = static_cast<int>(after.ik_solves - before.ik_solves);
     record.ik_ms = after.ik_ms - before.ik_ms;
   }
@@ -276,12 +284,21 @@ ClearingResult ClearingLoop::run() {
       record.decision_ms = ms_since(start);
       result.ik_checks += static_cast<std::uint64_t>(record.ik_checks);
       result.eager_checks += static_cast<std::uint64_t>(record.eager_checks);
+      result.eager_checks_all += static_cast<std::uint64_t>(record.eager_checks_all);
       result.replans += static_cast<std::uint64_t>(record.replans);
       result.final_decision = record;
       if (decision.outcome == Decision::Outcome::PlanningFailed) {
         result.status = ClearingStatus::PlanningFailed;
+        result.planner_status = decision.planner_status;
         result.stop_reason = decision.failure;
-        for (const int o : goal) result.left.push_back({state.objects[o].id, decision.failure});
+        result.left = record.dropped;
+        for (const int o : goal) {
+          const std::string& id = state.objects[o].id;
+          if (std::none_of(result.left.begin(), result.left.end(),
+                           [&](const LeftObject& left) { return left.id == id; })) {
+            result.left.push_back({id, decision.failure});
+          }
+        }
       } else {
         result.status = ClearingStatus::PartiallyCleared;
         result.stop_reason = "the objects left cannot be removed";
@@ -311,7 +328,11 @@ ClearingResult ClearingLoop::run() {
       record.push_length = push.length;
     }
     if (decision.reach != nullptr) {
-      record.waypoints = decision.reach->waypoints;
+      const auto& path = decision.reach->waypoints;
+      const auto action_end = path.begin() + static_cast<std::ptrdiff_t>(
+                                                 decision.reach->action_waypoints);
+      record.waypoints.assign(path.begin(), action_end);
+      record.following_grasp.assign(action_end, path.end());
       for (const reachability::Waypoint& w : record.waypoints) {
         command.joint_waypoints.push_back(w.q);
       }
@@ -331,6 +352,7 @@ ClearingResult ClearingLoop::run() {
     result.executed_cost += record.cost;
     result.ik_checks += static_cast<std::uint64_t>(record.ik_checks);
     result.eager_checks += static_cast<std::uint64_t>(record.eager_checks);
+    result.eager_checks_all += static_cast<std::uint64_t>(record.eager_checks_all);
     result.replans += static_cast<std::uint64_t>(record.replans);
     result.steps.push_back(record);
     if (callbacks_.after_step) callbacks_.after_step(result.steps.back());

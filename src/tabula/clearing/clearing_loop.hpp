@@ -35,7 +35,8 @@ struct ClearingOptions {
   std::vector<std::string> goal;
   /// Executed actions at most; 0: 4 × objects + 10.
   int max_steps = 0;
-  /// Planning time per decision (all replans together), seconds; past it, greedy search.
+  /// Planning time per decision (all replans together, IK not counted), seconds; past it,
+  /// greedy search.
   double decision_budget_s = 0.2;
   planner::PlannerOptions planner;
   /// Check the arm's reachability (IK) of first actions; false: every action is reachable.
@@ -68,14 +69,19 @@ struct StepRecord {
   std::vector<std::string> facts_added;  ///< "ik_unfeasible_grasp o3: no IK solution for ..."
   std::vector<LeftObject> dropped;       ///< objects dropped from the goal at this step
   int ik_checks = 0;              ///< actions checked with IK at this step (lazy)
-  int ik_cache_hits = 0;          ///< actions whose reachability was known
-  int eager_checks = 0;           ///< actions an eager check of every action would check
+  int ik_cache_hits = 0;          ///< actions whose reachability was known from earlier steps
+  /// An eager check of every action of this step, keeping earlier steps' results as the lazy
+  /// check does: the actions whose geometry it has not seen before.
+  int eager_checks = 0;
+  int eager_checks_all = 0;       ///< every action of this step (eager, from scratch)
   int ik_solves = 0;
   double predicates_ms = 0;
   double planning_ms = 0;
   double ik_ms = 0;
   double decision_ms = 0;         ///< everything but the execution
   std::vector<reachability::Waypoint> waypoints;  ///< the arm's path (with IK checks on)
+  /// For a push: the grasp at the object's new place, checked with it but not executed.
+  std::vector<reachability::Waypoint> following_grasp;
   std::vector<std::string> events;               ///< what the executor reported
 };
 
@@ -100,7 +106,10 @@ struct ClearingResult {
   std::vector<std::string> fell_off;     ///< objects that left the table other than by a grasp
   planner::Cost executed_cost = 0;       ///< sum of the executed actions' costs
   std::uint64_t ik_checks = 0;           ///< all steps (lazy)
-  std::uint64_t eager_checks = 0;        ///< all steps (eager)
+  std::uint64_t eager_checks = 0;        ///< all steps (eager, keeping results as lazy does)
+  std::uint64_t eager_checks_all = 0;    ///< all steps (eager, every action at every step)
+  /// The planner's outcome when status is PlanningFailed (out of time or out of memory).
+  planner::SearchStatus planner_status = planner::SearchStatus::Solved;
   std::uint64_t replans = 0;
   scene::Scene final_scene;
 };

@@ -50,12 +50,15 @@ nlohmann::json left_json(const std::vector<clearing::LeftObject>& objects) {
 }
 
 nlohmann::json step_json(const clearing::StepRecord& s) {
-  nlohmann::json waypoints = nlohmann::json::array();
-  for (const reachability::Waypoint& w : s.waypoints) {
-    waypoints.push_back({{"label", w.label},
-                         {"X_WG", pose_json(w.X_WG)},
-                         {"q", std::vector<double>(w.q.data(), w.q.data() + w.q.size())}});
-  }
+  const auto waypoints_json = [](const std::vector<reachability::Waypoint>& path) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const reachability::Waypoint& w : path) {
+      out.push_back({{"label", w.label},
+                     {"X_WG", pose_json(w.X_WG)},
+                     {"q", std::vector<double>(w.q.data(), w.q.data() + w.q.size())}});
+    }
+    return out;
+  };
   nlohmann::json j = {{"step", s.index},
                       {"action", s.action},
                       {"object", s.object_id},
@@ -71,12 +74,14 @@ nlohmann::json step_json(const clearing::StepRecord& s) {
                       {"ik", {{"checked", s.ik_checks},
                               {"known", s.ik_cache_hits},
                               {"eager", s.eager_checks},
+                              {"eager_all", s.eager_checks_all},
                               {"solves", s.ik_solves}}},
                       {"timings_ms", {{"predicates", s.predicates_ms},
                                       {"planning", s.planning_ms},
                                       {"ik", s.ik_ms},
                                       {"decision", s.decision_ms}}},
-                      {"waypoints", waypoints},
+                      {"waypoints", waypoints_json(s.waypoints)},
+                      {"following_grasp", waypoints_json(s.following_grasp)},
                       {"events", s.events}};
   if (s.action == "push") {
     j["direction"] = s.direction + 1;
@@ -103,7 +108,8 @@ nlohmann::json result_json(const ClearArguments& args, const scene::Scene& scene
           {"left", left_json(r.left)},
           {"fell_off", r.fell_off},
           {"executed_cost", r.executed_cost},
-          {"ik_checks", {{"lazy", r.ik_checks}, {"eager", r.eager_checks}}},
+          {"ik_checks",
+           {{"lazy", r.ik_checks}, {"eager", r.eager_checks}, {"eager_all", r.eager_checks_all}}},
           {"replans", r.replans},
           {"steps", steps},
           {"final_decision", r.final_decision.index == 0 ? nlohmann::json(nullptr)
@@ -128,8 +134,8 @@ std::string step_line(const clearing::StepRecord& s) {
   return line;
 }
 
-int exit_code_for(clearing::ClearingStatus status) {
-  switch (status) {
+int exit_code_for(const clearing::ClearingResult& result) {
+  switch (result.status) {
     case clearing::ClearingStatus::Cleared:
       return kCleared;
     case clearing::ClearingStatus::PartiallyCleared:
@@ -138,7 +144,8 @@ int exit_code_for(clearing::ClearingStatus status) {
     case clearing::ClearingStatus::StepLimit:
       return kNotCleared;
     case clearing::ClearingStatus::PlanningFailed:
-      return kOutOfTime;
+      return result.planner_status == planner::SearchStatus::OutOfMemory ? kOutOfMemory
+                                                                           : kOutOfTime;
   }
   return kNotCleared;
 }
@@ -198,6 +205,9 @@ int run_clear(const ClearArguments& args) {
   clearing::ClearingResult result;
   try {
     result = clearing::run_clearing(executor, options, callbacks);
+  } catch (const std::logic_error& e) {
+    std::cerr << "tabula clear: internal error (please report it): " << e.what() << "\n";
+    return kInternalError;
   } catch (const std::exception& e) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kInputError;
@@ -223,8 +233,9 @@ int run_clear(const ClearArguments& args) {
     std::cout << clearing::to_string(result.status) << ": " << removed << " of "
               << result.goal.size() << " objects removed in " << result.steps.size()
               << " actions, cost " << result.executed_cost << "; IK checks " << result.ik_checks
-              << " (an eager check of every action: " << result.eager_checks << "), replans "
-              << result.replans << "\n";
+              << " (an eager check of every action: " << result.eager_checks
+              << " keeping results as the lazy one does, " << result.eager_checks_all
+              << " from scratch at every step), replans " << result.replans << "\n";
     if (result.status != clearing::ClearingStatus::Cleared) {
       std::cout << "stopped: " << result.stop_reason << "\n";
     }
@@ -233,7 +244,7 @@ int run_clear(const ClearArguments& args) {
     }
     for (const std::string& id : result.fell_off) std::cout << "fell off the table: " << id << "\n";
   }
-  return exit_code_for(result.status);
+  return exit_code_for(result);
 }
 
 }  // namespace
@@ -248,7 +259,8 @@ void register_clear_command(CLI::App& app, int& exit_code) {
       "One line per step; --json for the whole record (joint waypoints included).\n"
       "Exit codes: 0 cleared; 12 partially cleared (the objects left cannot be removed, each\n"
       "with its reason); 13 stopped before clearing (step limit, or a step changed nothing);\n"
-      "23 the planner ran out of time; 30 bad command line; 31 bad scene; 33 cannot write.");
+      "22/23 the planner ran out of memory/time; 30 bad command line; 31 bad scene;\n"
+      "33 cannot write; 35 internal error.");
   sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")->required();
   sub->add_option("--sim", args->sim, "executor: kinematic (a grasp removes, a push slides)")
       ->check(CLI::IsMember({"kinematic"}))

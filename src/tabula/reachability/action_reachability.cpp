@@ -123,6 +123,7 @@ ActionReachability ReachabilityChecker::check_legs(const std::vector<Leg>& legs)
   };
   result.reachable = search(0, solver_.robot().home());
   if (result.reachable) {
+    result.action_waypoints = legs.front().poses.size();
     result.waypoints = std::move(path);
   } else {
     result.reason = deepest_reason + " (either gripper orientation)";
@@ -157,15 +158,25 @@ std::vector<double> push_geometry(const predicates::SymbolicState& state, int o,
 
 }  // namespace
 
+ReachabilityChecker::ActionKey ReachabilityChecker::grasp_key(
+    const predicates::SymbolicState& state, int o) {
+  return {state.objects[o].id, -1, grasp_geometry(state.grasps[o])};
+}
+
+ReachabilityChecker::ActionKey ReachabilityChecker::push_key(
+    const predicates::SymbolicState& state, int o, int k) {
+  return {state.objects[o].id, k, push_geometry(state, o, k)};
+}
+
 const ActionReachability* ReachabilityChecker::cached_grasp(const predicates::SymbolicState& state,
                                                             int o) const {
-  const auto it = cache_.find(Key{state.objects[o].id, -1, grasp_geometry(state.grasps[o])});
+  const auto it = cache_.find(grasp_key(state, o));
   return it == cache_.end() ? nullptr : &it->second;
 }
 
 const ActionReachability* ReachabilityChecker::cached_push(const predicates::SymbolicState& state,
                                                            int o, int k) const {
-  const auto it = cache_.find(Key{state.objects[o].id, k, push_geometry(state, o, k)});
+  const auto it = cache_.find(push_key(state, o, k));
   return it == cache_.end() ? nullptr : &it->second;
 }
 
@@ -191,8 +202,7 @@ const ActionReachability& ReachabilityChecker::grasp(const predicates::SymbolicS
     return *hit;
   }
   const predicates::GraspOption& option = state.grasps[o];
-  return remember(Key{state.objects[o].id, -1, grasp_geometry(option)},
-                  check_legs({grasp_leg<Leg>(option.X_WG, parameters_)}));
+  return remember(grasp_key(state, o), check_legs({grasp_leg<Leg>(option.X_WG, parameters_)}));
 }
 
 const ActionReachability& ReachabilityChecker::push(const predicates::SymbolicState& state, int o,
@@ -223,7 +233,7 @@ const ActionReachability& ReachabilityChecker::push(const predicates::SymbolicSt
     for (std::string& label : after.labels) label = "following " + label;
     legs.push_back(std::move(after));
   }
-  return remember(Key{state.objects[o].id, k, push_geometry(state, o, k)}, check_legs(legs));
+  return remember(push_key(state, o, k), check_legs(legs));
 }
 
 }  // namespace tabula::reachability

@@ -8,8 +8,11 @@
 // the pose push_above above the end, and then the grasp at the object's new place (its grasp
 // pose moved by the push; skipped for an object too wide to grasp) are. Along the push line
 // consecutive solutions may differ by at most max_joint_step per joint (a straight push is not
-// executed through a reconfiguration). Both orientations of the parallel gripper (the poses
-// turned by π about the gripper's z) are tried, the plan's own first.
+// executed through a reconfiguration; a line point whose IK lands in another configuration
+// fails the push in that orientation). Both orientations of the parallel gripper (the poses
+// turned by π about the gripper's z) are tried for each part, the plan's own first; when the
+// grasp after a push fails in both, the push's other orientation is not tried with it again
+// (IK's restarts make the seed rarely decisive).
 //
 // Poses of the gripper frame G in W (predicates/gripper.hpp); the arm's tool frame T is G, its
 // base B at X_WB (kinematics/robot_model.hpp). Joint vectors in the robot's chain order.
@@ -45,7 +48,10 @@ struct Waypoint {
 struct ActionReachability {
   bool reachable = false;
   std::string reason;               ///< the first pose without IK, when not reachable
-  std::vector<Waypoint> waypoints;  ///< the joint path, when reachable
+  /// The joint path, when reachable: the action's own waypoints first (action_waypoints of
+  /// them: what a controller executes), then, for a push, the grasp that follows (checked only).
+  std::vector<Waypoint> waypoints;
+  std::size_t action_waypoints = 0;
   bool flipped = false;             ///< reached with the gripper turned by π
   int ik_solves = 0;                ///< IK calls this check made
   double ik_ms = 0;                 ///< their time
@@ -67,6 +73,12 @@ class ReachabilityChecker {
   const ActionReachability* cached_push(const predicates::SymbolicState& state, int o,
                                         int k) const;
 
+  /// What the cache is keyed by: the object's id, −1 for its grasp or the push direction, and
+  /// the geometry the check depends on (exact doubles).
+  using ActionKey = std::tuple<std::string, int, std::vector<double>>;
+  static ActionKey grasp_key(const predicates::SymbolicState& state, int o);
+  static ActionKey push_key(const predicates::SymbolicState& state, int o, int k);
+
   struct Counters {
     std::uint64_t checks = 0;      ///< actions checked with IK (cache misses)
     std::uint64_t cache_hits = 0;  ///< actions answered from the cache
@@ -78,7 +90,7 @@ class ReachabilityChecker {
   const ReachabilityParameters& parameters() const { return parameters_; }
 
  private:
-  using Key = std::tuple<std::string, int, std::vector<double>>;  // id, −1 grasp / k, geometry
+  using Key = ActionKey;
   struct Leg;  // poses to pass through, in order
   /// Joint path through the legs, each leg tried in both gripper orientations.
   ActionReachability check_legs(const std::vector<Leg>& legs);
