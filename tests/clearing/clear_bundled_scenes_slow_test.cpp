@@ -71,13 +71,13 @@ TEST_P(ClearBundled, IsCleared) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ClearBundled, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<Case>& param_info) {
-                           std::string name = param_info.param.scene.substr(0, param_info.param.scene.size() - 5);
+                           const Case& c = param_info.param;
+                           std::string name = c.scene.substr(0, c.scene.size() - 5);
                            for (char& ch : name) {
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            }
-                           return name + (param_info.param.noise > 0
-                                              ? "_noise_seed" + std::to_string(param_info.param.seed)
-                                              : "_exact");
+                           return name + (c.noise > 0 ? "_noise_seed" + std::to_string(c.seed)
+                                                      : "_exact");
                          });
 
 }  // namespace

@@ -82,6 +82,20 @@ TEST_F(ClearCli, ReportWritesTheJsonAndOneSvgPerStep) {
     EXPECT_EQ(svg.rfind("<svg", 0) == 0 || svg.rfind("<?xml", 0) == 0, true) << name;
   }
   EXPECT_FALSE(fs::exists(dir_ / "rep" / "step-004.svg"));
+  // Nothing is left beside it.
+  int entries = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    entries += entry.path().filename() == "stderr.txt" ? 0 : 1;
+  }
+  EXPECT_EQ(entries, 1);
+}
+
+TEST_F(ClearCli, UnwritableReportLeavesNothing) {
+  write("blocker", "a file where the report's parent directory would go\n");
+  const CommandRun r = run("clear --report blocker/rep '" + scene_path("reach_replan.json") + "'");
+  EXPECT_EQ(r.exit_code, 33) << r.err;
+  EXPECT_EQ(r.err.rfind("tabula clear: ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "blocker" / "rep"));
 }
 
 TEST_F(ClearCli, GoalAndBadInput) {

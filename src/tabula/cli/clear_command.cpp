@@ -7,6 +7,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
+#include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -150,6 +153,29 @@ int exit_code_for(const clearing::ClearingResult& result) {
   return kNotCleared;
 }
 
+/// The report directory, all or nothing: a new one is filled beside its final name and renamed
+/// into place; into an existing one each file is written atomically, clear.json last.
+void write_report(const fs::path& dir,
+                  const std::vector<std::pair<std::string, std::string>>& svgs,
+                  const std::string& json) {
+  const bool fresh = !fs::exists(dir);
+  fs::path target = dir;
+  if (fresh) {
+    if (dir.has_parent_path()) fs::create_directories(dir.parent_path());
+    target = dir.string() + ".partial-" + std::to_string(::getpid());
+    fs::remove_all(target);
+  }
+  try {
+    fs::create_directories(target);
+    for (const auto& [name, svg] : svgs) write_file_atomically(target / name, svg);
+    write_file_atomically(target / "clear.json", json);
+    if (fresh) fs::rename(target, dir);
+  } catch (...) {
+    if (fresh) fs::remove_all(target);
+    throw;
+  }
+}
+
 int run_clear(const ClearArguments& args) {
   scene::Scene scene;
   try {
@@ -160,7 +186,8 @@ int run_clear(const ClearArguments& args) {
   }
   for (const std::string& id : args.goal_ids) {
     if (scene::find_object(scene, id) < 0) {
-      std::cerr << "tabula clear: --goal: no object \"" << id << "\" in " << args.scene_file << "\n";
+      std::cerr << "tabula clear: --goal: no object \"" << id << "\" in " << args.scene_file
+                << "\n";
       return kUsageError;
     }
   }
@@ -214,11 +241,7 @@ int run_clear(const ClearArguments& args) {
   }
   const nlohmann::json j = result_json(args, scene, result);
   try {
-    if (!args.report_dir.empty()) {
-      fs::create_directories(args.report_dir);
-      for (const auto& [name, svg] : svgs) write_file_atomically(fs::path(args.report_dir) / name, svg);
-      write_file_atomically(fs::path(args.report_dir) / "clear.json", j.dump(2) + "\n");
-    }
+    if (!args.report_dir.empty()) write_report(args.report_dir, svgs, j.dump(2) + "\n");
   } catch (const std::exception& e) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kOutputError;
@@ -261,7 +284,8 @@ void register_clear_command(CLI::App& app, int& exit_code) {
       "with its reason); 13 stopped before clearing (step limit, or a step changed nothing);\n"
       "22/23 the planner ran out of memory/time; 30 bad command line; 31 bad scene;\n"
       "33 cannot write; 35 internal error.");
-  sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")->required();
+  sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")
+      ->required();
   sub->add_option("--sim", args->sim, "executor: kinematic (a grasp removes, a push slides)")
       ->check(CLI::IsMember({"kinematic"}))
       ->capture_default_str();
@@ -270,7 +294,8 @@ void register_clear_command(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "seed of the push noise")->capture_default_str();
-  sub->add_option("--max-steps", args->max_steps, "stop after K actions (default 4 × objects + 10)")
+  sub->add_option("--max-steps", args->max_steps,
+                  "stop after K actions (default 4 × objects + 10)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--budget-ms", args->budget_ms,
                   "planning time per decision; past it, greedy search (plan may not be optimal)")
