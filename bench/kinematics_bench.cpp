@@ -41,15 +41,6 @@ constexpr double kInsideReachFraction = 0.97;
 constexpr double kInsideWristFraction = 0.99;
 constexpr double kBeyondReachMargin = 2.0;  // m
 
-JointVector random_within_limits(const RobotModel& robot, std::mt19937_64& random) {
-  JointVector q(robot.dof());
-  for (int i = 0; i < robot.dof(); ++i) {
-    const auto& limits = robot.limits()[static_cast<std::size_t>(i)];
-    q(i) = std::uniform_real_distribution<double>(limits.lower, limits.upper)(random);
-  }
-  return q;
-}
-
 struct Samples {
   std::vector<JointVector> q;
   std::vector<Pose> poses;
@@ -59,7 +50,7 @@ Samples sample_poses(const RobotModel& robot) {
   Samples samples;
   std::mt19937_64 random(kPoseSeed);
   for (int i = 0; i < kPoseCount; ++i) {
-    samples.q.push_back(random_within_limits(robot, random));
+    samples.q.push_back(tabula::kinematics::random_configuration(robot, random));
     samples.poses.push_back(tabula::kinematics::forward_kinematics(robot, samples.q.back()));
   }
   return samples;

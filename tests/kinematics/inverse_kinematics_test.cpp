@@ -32,15 +32,6 @@ IkOptions test_options() {
   return options;
 }
 
-JointVector random_within_limits(const RobotModel& robot, std::mt19937_64& random) {
-  JointVector q(robot.dof());
-  for (int i = 0; i < robot.dof(); ++i) {
-    const JointLimits& limits = robot.limits()[static_cast<std::size_t>(i)];
-    q(i) = std::uniform_real_distribution<double>(limits.lower, limits.upper)(random);
-  }
-  return q;
-}
-
 double rotation_angle(const Pose& A, const Pose& B) {
   return Eigen::AngleAxisd(A.linear().transpose() * B.linear()).angle();
 }
@@ -72,7 +63,7 @@ TEST_P(IkOnBundledRobots, RoundTripsSampledReachablePosesWithinLimits) {
   std::mt19937_64 random(2024);
   int found = 0;
   for (int sample = 0; sample < kSampledPoses; ++sample) {
-    const Pose target = forward_kinematics(robot, random_within_limits(robot, random));
+    const Pose target = forward_kinematics(robot, random_configuration(robot, random));
     const IkResult result = solver.solve(target, robot.home());
     ASSERT_GE(result.attempts, 1);
     ASSERT_LE(result.attempts, solver.options().max_attempts);
@@ -103,7 +94,7 @@ TEST_P(IkOnBundledRobots, SeedNearASolutionFindsOneNearIt) {
   IkSolver solver(robot, test_options());
   std::mt19937_64 random(99);
   for (int sample = 0; sample < 100; ++sample) {
-    const JointVector q = random_within_limits(robot, random);
+    const JointVector q = random_configuration(robot, random);
     const JointVector seed = (q.array() + 0.05).matrix();
     const IkResult result = solver.solve(forward_kinematics(robot, q), seed);
     ASSERT_TRUE(result.found()) << "sample " << sample;
@@ -173,7 +164,7 @@ TEST_P(IkOnBundledRobots, SameSolveTwiceGivesBitIdenticalJoints) {
   IkSolver other_solver(robot, test_options());
   std::mt19937_64 random(5);
   for (int sample = 0; sample < 20; ++sample) {
-    const Pose target = forward_kinematics(robot, random_within_limits(robot, random));
+    const Pose target = forward_kinematics(robot, random_configuration(robot, random));
     const IkResult first = solver.solve(target, robot.home());
     const IkResult second = solver.solve(target, robot.home());
     const IkResult third = other_solver.solve(target, robot.home());
@@ -198,7 +189,7 @@ TEST_P(IkOnBundledRobots, OtherSeedsGiveOtherRestarts) {
   std::mt19937_64 random(17);
   int differing = 0;
   for (int sample = 0; sample < 20; ++sample) {
-    const Pose target = forward_kinematics(robot, random_within_limits(robot, random));
+    const Pose target = forward_kinematics(robot, random_configuration(robot, random));
     const IkResult a = solver_1.solve(target, robot.home());
     const IkResult b = solver_2.solve(target, robot.home());
     if (a.attempts > 1 && b.attempts > 1 && a.found() && b.found() && a.q != b.q) ++differing;

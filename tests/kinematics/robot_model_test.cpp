@@ -66,15 +66,6 @@ KDL::Frame panda_dh_fk(const JointVector& q) {
   return X * KDL::Frame(KDL::Rotation::RotZ(kPi / 2));     // x = finger-closing axis
 }
 
-JointVector random_within_limits(const RobotModel& robot, std::mt19937_64& random) {
-  JointVector q(robot.dof());
-  for (int i = 0; i < robot.dof(); ++i) {
-    const JointLimits& limits = robot.limits()[static_cast<std::size_t>(i)];
-    q(i) = std::uniform_real_distribution<double>(limits.lower, limits.upper)(random);
-  }
-  return q;
-}
-
 double frame_difference(const Pose& X, const KDL::Frame& F) {
   double worst = 0;
   for (int row = 0; row < 3; ++row) {
@@ -89,7 +80,7 @@ TEST(RobotModel, WamUrdfEqualsItsStandardDhTable) {
   const RobotModel wam = load_robot("wam");
   std::mt19937_64 random(7);
   for (int sample = 0; sample < kRandomConfigurations; ++sample) {
-    const JointVector q = random_within_limits(wam, random);
+    const JointVector q = random_configuration(wam, random);
     ASSERT_LT(frame_difference(forward_kinematics(wam, q), wam_dh_fk(q)), kExact) << q.transpose();
   }
 }
@@ -98,7 +89,7 @@ TEST(RobotModel, PandaUrdfEqualsItsModifiedDhTable) {
   const RobotModel panda = load_robot("panda");
   std::mt19937_64 random(8);
   for (int sample = 0; sample < kRandomConfigurations; ++sample) {
-    const JointVector q = random_within_limits(panda, random);
+    const JointVector q = random_configuration(panda, random);
     ASSERT_LT(frame_difference(forward_kinematics(panda, q), panda_dh_fk(q)), kExact)
         << q.transpose();
   }
@@ -187,7 +178,7 @@ TEST(RobotModel, ReachBoundBoundsEveryConfiguration) {
     std::mt19937_64 random(11);
     double farthest = 0;
     for (int sample = 0; sample < 2000; ++sample) {
-      const Pose X = forward_kinematics(robot, random_within_limits(robot, random));
+      const Pose X = forward_kinematics(robot, random_configuration(robot, random));
       farthest = std::max(farthest, (X.translation() - robot.p_B_first_joint()).norm());
     }
     EXPECT_LE(farthest, robot.reach_bound()) << model;
@@ -210,7 +201,7 @@ TEST(RobotModel, WristIsFixedInTheToolFrameAndWithinItsBound) {
     std::mt19937_64 random(5);
     double farthest = 0;
     for (int sample = 0; sample < 1000; ++sample) {
-      const JointVector q = random_within_limits(robot, random);
+      const JointVector q = random_configuration(robot, random);
       KDL::JntArray joints(static_cast<unsigned int>(q.size()));
       joints.data = q;
       KDL::Frame wrist;
@@ -235,7 +226,7 @@ TEST(RobotModel, JacobianMatchesCentralDifferencesOfFk) {
     const RobotModel robot = load_robot(model);
     std::mt19937_64 random(13);
     for (int sample = 0; sample < 20; ++sample) {
-      const JointVector q = random_within_limits(robot, random);
+      const JointVector q = random_configuration(robot, random);
       const Jacobian J = jacobian(robot, q);
       ASSERT_EQ(J.cols(), robot.dof());
       for (int i = 0; i < robot.dof(); ++i) {

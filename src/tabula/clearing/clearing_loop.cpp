@@ -45,11 +45,6 @@ constexpr int kDefaultExtraSteps = 10;
 constexpr double kFallbackBudgetFactor = 5;
 constexpr double kMinFallbackSeconds = 1;
 
-std::string action_text(const PlannedStep& step) {
-  if (step.action == "grasp") return "(grasp " + object_name(step.object) + ")";
-  return "(push " + object_name(step.object) + " " + direction_name(step.direction) + ")";
-}
-
 /// The reachability facts already known for this geometry (cached IK results).
 ReachabilityFacts known_facts(const SymbolicState& state,
                               const reachability::ReachabilityChecker* checker, int& known) {
@@ -311,11 +306,11 @@ ClearingResult ClearingLoop::run() {
     const int o = chosen.object;
     record.action = chosen.action;
     record.object_id = state.objects[o].id;
-    record.pddl = action_text(chosen);
+    record.pddl = pddl_text(chosen);
     record.cost = chosen.cost;
     record.plan_cost = decision.plan.cost;
     record.optimal = decision.plan.optimal;
-    for (const PlannedStep& s : decision.plan.steps) record.plan.push_back(action_text(s));
+    for (const PlannedStep& s : decision.plan.steps) record.plan.push_back(pddl_text(s));
     sim::ActionCommand command;
     command.object_id = record.object_id;
     if (chosen.action == "push") {

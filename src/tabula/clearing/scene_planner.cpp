@@ -59,6 +59,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+std::string pddl_text(const PlannedStep& step) {
+  return step.action == "grasp"
+             ? "(grasp " + object_name(step.object) + ")"
+             : "(push " + object_name(step.object) + " " + direction_name(step.direction) + ")";
+}
+
 planner::SearchOptions greedy_fallback(double time_limit_s) {
   planner::SearchOptions search;
   search.algorithm = planner::SearchAlgorithm::GreedyBestFirst;

@@ -40,6 +40,9 @@ struct PlannedStep {
   planner::Cost cost = 0;
 };
 
+/// The step in PDDL, names as in pddl_problem.hpp: "(grasp o3)", "(push o3 dir2)".
+std::string pddl_text(const PlannedStep& step);
+
 struct ScenePlan {
   planner::SearchStatus status = planner::SearchStatus::Solved;
   std::vector<PlannedStep> steps;

@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "json_values.hpp"
 #include "output.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/kinematics/robot_model.hpp"
@@ -39,12 +40,6 @@ struct ClearArguments {
 };
 
 constexpr const char* kClearFormat = "tabula-clear/1";
-
-nlohmann::json vec(const geometry::Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-nlohmann::json pose_json(const geometry::Pose& X) {
-  return {{"xyz", vec(X.translation())}, {"rpy", vec(geometry::rpy_from_rotation(X.linear()))}};
-}
 
 nlohmann::json left_json(const std::vector<clearing::LeftObject>& objects) {
   nlohmann::json out = nlohmann::json::array();
@@ -137,7 +132,7 @@ std::string step_line(const clearing::StepRecord& s) {
   return line;
 }
 
-int exit_code_for(const clearing::ClearingResult& result) {
+int clear_exit_code(const clearing::ClearingResult& result) {
   switch (result.status) {
     case clearing::ClearingStatus::Cleared:
       return kCleared;
@@ -147,8 +142,7 @@ int exit_code_for(const clearing::ClearingResult& result) {
     case clearing::ClearingStatus::StepLimit:
       return kNotCleared;
     case clearing::ClearingStatus::PlanningFailed:
-      return result.planner_status == planner::SearchStatus::OutOfMemory ? kOutOfMemory
-                                                                           : kOutOfTime;
+      return exit_code_for(result.planner_status);
   }
   return kNotCleared;
 }
@@ -267,7 +261,7 @@ int run_clear(const ClearArguments& args) {
     }
     for (const std::string& id : result.fell_off) std::cout << "fell off the table: " << id << "\n";
   }
-  return exit_code_for(result);
+  return clear_exit_code(result);
 }
 
 }  // namespace

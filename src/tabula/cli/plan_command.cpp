@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "json_values.hpp"
 #include "output.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/clearing/scene_planner.hpp"
@@ -29,6 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using clearing::direction_name;
 using clearing::object_name;
+using clearing::pddl_text;
 
 struct PlanArguments {
   std::string scene_file;
@@ -44,8 +46,6 @@ double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-nlohmann::json vec(const geometry::Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
 nlohmann::json names(const std::vector<int>& objects) {
   nlohmann::json out = nlohmann::json::array();
   for (int o : objects) out.push_back(object_name(o));
@@ -57,11 +57,6 @@ std::vector<std::string> fact_lines(const pddl::Problem& problem) {
   std::vector<std::string> lines;
   for (const pddl::Atom& a : problem.init) lines.push_back(pddl::write_atom(a));
   return lines;
-}
-
-std::string step_text(const clearing::PlannedStep& s) {
-  return s.action == "grasp" ? "(grasp " + object_name(s.object) + ")"
-                             : "(push " + object_name(s.object) + " " + direction_name(s.direction) + ")";
 }
 
 std::string grounded_step_text(const clearing::PlannedStep& s) {
@@ -116,7 +111,7 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
         << (plan.optimal ? " (optimal)" : " (not proven optimal)") << "\n";
     for (std::size_t i = 0; i < plan.steps.size(); ++i) {
       const clearing::PlannedStep& s = plan.steps[i];
-      out << "  " << std::setw(2) << i + 1 << ". " << std::left << std::setw(18) << step_text(s)
+      out << "  " << std::setw(2) << i + 1 << ". " << std::left << std::setw(18) << pddl_text(s)
           << std::right << " cost " << s.cost << "   " << state.objects[static_cast<std::size_t>(s.object)].id
           << "\n";
     }
@@ -178,7 +173,7 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
                            {"object", object_name(s.object)},
                            {"id", state.objects[static_cast<std::size_t>(s.object)].id},
                            {"cost", s.cost},
-                           {"pddl", step_text(s)}};
+                           {"pddl", pddl_text(s)}};
     if (s.direction >= 0) step["direction"] = direction_name(s.direction);
     steps.push_back(step);
   }
@@ -245,7 +240,7 @@ int run_plan(const PlanArguments& args) {
       } else {
         domain_text = pddl::write_domain(domain);
         problem_text = pddl::write_problem(full_problem);
-        for (const clearing::PlannedStep& s : plan.steps) plan_text += step_text(s) + "\n";
+        for (const clearing::PlannedStep& s : plan.steps) plan_text += pddl_text(s) + "\n";
       }
       plan_text += "; cost = " + std::to_string(plan.cost) + " (general cost)\n";
       // The PDDL names stand for the scene's ids: say which, in a comment PDDL readers skip.

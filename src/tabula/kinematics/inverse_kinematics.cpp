@@ -217,14 +217,12 @@ IkResult IkSolver::solve(const geometry::Pose& X_BT, const JointVector& seed) {
 
   for (int attempt = 0; attempt < options_.max_attempts; ++attempt) {
     if (attempt > 0 && thread_cpu_seconds() - start > options_.time_budget_s) break;
-    for (unsigned int i = 0; i < ws.q_init.rows(); ++i) {
-      const JointLimits& limits = impl.limits[i];
-      if (attempt == 0) {
-        ws.q_init(i) = std::clamp(seed(i), limits.lower, limits.upper);
-      } else {
-        ws.q_init(i) =
-            std::uniform_real_distribution<double>(limits.lower, limits.upper)(ws.random);
+    if (attempt == 0) {
+      for (unsigned int i = 0; i < ws.q_init.rows(); ++i) {
+        ws.q_init(i) = std::clamp(seed(i), impl.limits[i].lower, impl.limits[i].upper);
       }
+    } else {
+      ws.q_init.data = random_configuration(robot_, ws.random);
     }
     ++result.attempts;
     // The return code is not trusted either way: the tolerances below decide.

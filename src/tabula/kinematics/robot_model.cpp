@@ -311,6 +311,15 @@ RobotModel load_robot(const std::string& model) {
   return RobotModel::from_urdf_file(path.string());
 }
 
+JointVector random_configuration(const RobotModel& robot, std::mt19937_64& random) {
+  JointVector q(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i) {
+    const JointLimits& limits = robot.limits()[static_cast<std::size_t>(i)];
+    q(i) = std::uniform_real_distribution<double>(limits.lower, limits.upper)(random);
+  }
+  return q;
+}
+
 geometry::Pose forward_kinematics(const RobotModel& robot, const JointVector& q) {
   detail::check_size(robot, q, "forward_kinematics");
   KDL::ChainFkSolverPos_recursive solver(robot.impl().chain);

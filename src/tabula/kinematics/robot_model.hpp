@@ -16,6 +16,7 @@
 #pragma once
 
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -76,6 +77,10 @@ class RobotModel {
 /// data/robots/<model>.urdf through common::data_file ("wam", "panda"); tool link "tool".
 /// Throws RobotModelError for an unknown model (naming the models bundled).
 RobotModel load_robot(const std::string& model);
+
+/// A configuration drawn uniformly within the limits, joint by joint in chain order (IK's
+/// restarts, and sampling reachable poses as FK of such configurations).
+JointVector random_configuration(const RobotModel& robot, std::mt19937_64& random);
 
 /// X_BT: the tool frame in the base frame at configuration q (q.size() == dof()).
 geometry::Pose forward_kinematics(const RobotModel& robot, const JointVector& q);

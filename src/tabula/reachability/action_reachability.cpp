@@ -180,20 +180,15 @@ const ActionReachability* ReachabilityChecker::cached_push(const predicates::Sym
   return it == cache_.end() ? nullptr : &it->second;
 }
 
-namespace {
-
-/// Approach, grasp and lift poses of a grasp at X_WG.
-template <typename LegT>
-LegT grasp_leg(const Pose& X_WG, const ReachabilityParameters& parameters) {
-  LegT leg;
+ReachabilityChecker::Leg ReachabilityChecker::grasp_leg(const Pose& X_WG,
+                                                        const ReachabilityParameters& parameters) {
+  Leg leg;
   Pose approach = X_WG;
   approach.translate(Vec3(0, 0, -parameters.grasp_approach));  // back along the gripper's z
   leg.labels = {"approach", "grasp", "lift"};
   leg.poses = {approach, X_WG, raised(X_WG, parameters.grasp_lift)};
   return leg;
 }
-
-}  // namespace
 
 const ActionReachability& ReachabilityChecker::grasp(const predicates::SymbolicState& state,
                                                      int o) {
@@ -202,7 +197,7 @@ const ActionReachability& ReachabilityChecker::grasp(const predicates::SymbolicS
     return *hit;
   }
   const predicates::GraspOption& option = state.grasps[o];
-  return remember(grasp_key(state, o), check_legs({grasp_leg<Leg>(option.X_WG, parameters_)}));
+  return remember(grasp_key(state, o), check_legs({grasp_leg(option.X_WG, parameters_)}));
 }
 
 const ActionReachability& ReachabilityChecker::push(const predicates::SymbolicState& state, int o,
@@ -229,7 +224,7 @@ const ActionReachability& ReachabilityChecker::push(const predicates::SymbolicSt
 
   std::vector<Leg> legs = {push};
   if (state.grasps[o].graspable) {
-    Leg after = grasp_leg<Leg>(moved(state.grasps[o].X_WG, d * option.length), parameters_);
+    Leg after = grasp_leg(moved(state.grasps[o].X_WG, d * option.length), parameters_);
     for (std::string& label : after.labels) label = "following " + label;
     legs.push_back(std::move(after));
   }

@@ -92,6 +92,8 @@ class ReachabilityChecker {
  private:
   using Key = ActionKey;
   struct Leg;  // poses to pass through, in order
+  /// Approach, grasp and lift poses of a grasp at X_WG.
+  static Leg grasp_leg(const geometry::Pose& X_WG, const ReachabilityParameters& parameters);
   /// Joint path through the legs, each leg tried in both gripper orientations.
   ActionReachability check_legs(const std::vector<Leg>& legs);
   const ActionReachability& remember(Key key, ActionReachability result);
