@@ -235,6 +235,7 @@ ClearingResult ClearingLoop::run() {
   if (options_.check_reachability) {
     checker_.emplace(kinematics::load_robot(scene.robot.model), scene.robot.X_WB,
                      options_.reachability, options_.ik);
+    result.joint_names = checker_->robot().joint_names();
   }
   const int max_steps = options_.max_steps > 0
                             ? options_.max_steps

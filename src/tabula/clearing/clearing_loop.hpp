@@ -102,6 +102,8 @@ struct ClearingResult {
   /// its facts added and objects dropped; index 0 when the loop ended otherwise.
   StepRecord final_decision;
   std::vector<std::string> goal;         ///< ids of the objects to clear
+  /// The arm's joints, the order of every waypoint's q (empty without reachability checks).
+  std::vector<std::string> joint_names;
   std::vector<LeftObject> left;          ///< goal objects still on the table, with reasons
   std::vector<std::string> fell_off;     ///< objects that left the table other than by a grasp
   planner::Cost executed_cost = 0;       ///< sum of the executed actions' costs

@@ -93,12 +93,10 @@ nlohmann::json result_json(const ClearArguments& args, const scene::Scene& scene
                            const clearing::ClearingResult& r) {
   nlohmann::json steps = nlohmann::json::array();
   for (const clearing::StepRecord& s : r.steps) steps.push_back(step_json(s));
-  std::vector<std::string> joints;
-  if (!args.no_ik) joints = kinematics::load_robot(scene.robot.model).joint_names();
   return {{"format", kClearFormat},
           {"scene", args.scene_file},
           {"robot", {{"model", scene.robot.model}, {"X_WB", pose_json(scene.robot.X_WB)},
-                     {"joints", joints}}},
+                     {"joints", r.joint_names}}},
           {"sim", {{"executor", args.sim}, {"push_noise", args.push_noise}, {"seed", args.seed}}},
           {"status", clearing::to_string(r.status)},
           {"stop_reason", r.stop_reason},
@@ -185,14 +183,6 @@ int run_clear(const ClearArguments& args) {
       return kUsageError;
     }
   }
-  if (!args.no_ik) {
-    try {
-      (void)kinematics::load_robot(scene.robot.model);
-    } catch (const kinematics::RobotModelError& e) {
-      std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
-      return kInputError;
-    }
-  }
 
   clearing::ClearingOptions options;
   options.goal = args.goal_ids;
@@ -226,6 +216,9 @@ int run_clear(const ClearArguments& args) {
   clearing::ClearingResult result;
   try {
     result = clearing::run_clearing(executor, options, callbacks);
+  } catch (const kinematics::RobotModelError& e) {
+    std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
+    return kInputError;
   } catch (const std::logic_error& e) {
     std::cerr << "tabula clear: internal error (please report it): " << e.what() << "\n";
     return kInternalError;
