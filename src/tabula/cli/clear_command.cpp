@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -14,6 +15,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
+#include "option_checks.hpp"
 #include "output.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/kinematics/robot_model.hpp"
@@ -40,6 +42,11 @@ struct ClearArguments {
 };
 
 constexpr const char* kClearFormat = "tabula-clear/1";
+/// Limits of the options: σ beyond 1 makes a third of the pushes go backwards; the others are
+/// far beyond any run (a million actions, 11.6 days per decision).
+constexpr double kMaxPushNoise = 1.0;
+constexpr std::uint64_t kMaxSteps = 1000000;
+constexpr double kMaxBudget_ms = 1e9;
 
 nlohmann::json left_json(const std::vector<clearing::LeftObject>& objects) {
   nlohmann::json out = nlohmann::json::array();
@@ -219,22 +226,16 @@ int run_clear(const ClearArguments& args) {
   } catch (const kinematics::RobotModelError& e) {
     std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
     return kInputError;
-  } catch (const std::logic_error& e) {
-    std::cerr << "tabula clear: internal error (please report it): " << e.what() << "\n";
-    return kInternalError;
-  } catch (const std::exception& e) {
-    std::cerr << "tabula clear: " << e.what() << "\n";
-    return kInputError;
-  }
+  }  // anything else is mapped to its exit code in one place (errors.hpp)
   const nlohmann::json j = result_json(args, scene, result);
   try {
-    if (!args.report_dir.empty()) write_report(args.report_dir, svgs, j.dump(2) + "\n");
+    if (!args.report_dir.empty()) write_report(args.report_dir, svgs, json_text(j) + "\n");
   } catch (const std::exception& e) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kOutputError;
   }
   if (args.json) {
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
   } else {
     for (const std::string& fact : result.final_decision.facts_added) {
       std::cout << "last decision: unreachable: " << fact << "\n";
@@ -259,7 +260,7 @@ int run_clear(const ClearArguments& args) {
 
 }  // namespace
 
-void register_clear_command(CLI::App& app, int& exit_code) {
+void register_clear_command(CLI::App& app, SelectedCommand& selected) {
   auto args = std::make_shared<ClearArguments>();
   CLI::App* sub = app.add_subcommand(
       "clear",
@@ -277,16 +278,21 @@ void register_clear_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"kinematic"}))
       ->capture_default_str();
   sub->add_option("--push-noise", args->push_noise,
-                  "relative push noise σ: distance L·(1+N(0,σ)), turn N(0,σ) rad")
-      ->check(CLI::NonNegativeNumber)
+                  "relative push noise σ in [0, " + readable(kMaxPushNoise) +
+                      "]: distance L·(1+N(0,σ)), turn N(0,σ) rad")
+      ->check(finite_in(0.0, kMaxPushNoise))
       ->capture_default_str();
-  sub->add_option("--seed", args->seed, "seed of the push noise")->capture_default_str();
+  sub->add_option("--seed", args->seed, "seed of the push noise, an integer in [0, 2^64 - 1]")
+      ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
   sub->add_option("--max-steps", args->max_steps,
-                  "stop after K actions (default 4 × objects + 10)")
-      ->check(CLI::NonNegativeNumber);
+                  "stop after K actions, K in [1, " + std::to_string(kMaxSteps) +
+                      "] (default: 4 × objects + 10)")
+      ->check(integer_in(1, kMaxSteps));
   sub->add_option("--budget-ms", args->budget_ms,
-                  "planning time per decision; past it, greedy search (plan may not be optimal)")
-      ->check(CLI::PositiveNumber)
+                  "planning time per decision in ms, at most " + readable(kMaxBudget_ms) +
+                      "; past it, greedy search (plan may not be optimal)")
+      ->check(finite_positive(kMaxBudget_ms, "ms"))
       ->capture_default_str();
   sub->add_flag("--no-ik", args->no_ik, "skip reachability checks (every action reachable)");
   sub->add_flag("--json", args->json, "print the whole run as JSON (format tabula-clear/1)");
@@ -294,7 +300,9 @@ void register_clear_command(CLI::App& app, int& exit_code) {
                   "write DIR/clear.json and DIR/step-NNN.svg (the scene before each step)");
   sub->add_option("--goal", args->goal_ids, "clear only these object ids (comma-separated)")
       ->delimiter(',');
-  sub->callback([args, &exit_code] { exit_code = run_clear(*args); });
+  sub->callback([args, &selected] {
+    selected = {"clear", [args] { return run_clear(*args); }};
+  });
 }
 
 }  // namespace tabula::cli

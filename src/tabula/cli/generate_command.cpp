@@ -1,17 +1,25 @@
 // `tabula generate`: random cluttered scenes (deterministic for a seed).
+#include <cstdint>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output.hpp"
 #include "tabula/scene/generate.hpp"
 #include "tabula/scene/scene_io.hpp"
 
 namespace tabula::cli {
 namespace {
+
+/// Beyond these a value is a typing mistake: placing objects is quadratic in their number, and
+/// a spread beyond a few metres leaves any table.
+constexpr std::uint64_t kMaxGeneratedObjects = 100000;
+constexpr double kMaxSpread_m = 10.0;
 
 struct GenerateArguments {
   scene::GenerateOptions options;
@@ -42,27 +50,32 @@ int run_generate(const GenerateArguments& args) {
 
 }  // namespace
 
-void register_generate_command(CLI::App& app, int& exit_code) {
+void register_generate_command(CLI::App& app, SelectedCommand& selected) {
   auto args = std::make_shared<GenerateArguments>();
   CLI::App* sub = app.add_subcommand(
       "generate",
       "Write a random cluttered tabletop scene (boxes and cylinders, each graspable by the\n"
       "default gripper, no interpenetration, stacked objects supported) as a scene file.\n"
       "The same options give the same scene.");
-  sub->add_option("--objects", args->options.objects, "number of objects")
-      ->check(CLI::PositiveNumber)
+  sub->add_option("--objects", args->options.objects,
+                  "number of objects, at most " + std::to_string(kMaxGeneratedObjects))
+      ->check(integer_in(1, kMaxGeneratedObjects))
       ->capture_default_str();
-  sub->add_option("--seed", args->options.seed, "random seed")->capture_default_str();
+  sub->add_option("--seed", args->options.seed, "random seed, an integer in [0, 2^64 - 1]")
+      ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
   sub->add_option("--spread", args->options.spread,
                   "half side of the square around the table centre where objects are placed, m "
                   "(default: 0.06 * sqrt(objects), at least 0.15)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive(kMaxSpread_m, "m"));
   sub->add_option("--stack-prob", args->options.stack_probability,
                   "probability that an object is placed on top of another")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finite_in(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("-o,--output", args->output, "scene file to write (default: stdout)");
-  sub->callback([args, &exit_code] { exit_code = run_generate(*args); });
+  sub->callback([args, &selected] {
+    selected = {"generate", [args] { return run_generate(*args); }};
+  });
 }
 
 }  // namespace tabula::cli

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_text.hpp"
+
 #include "tabula/geometry/pose.hpp"
 
 namespace tabula::cli {

@@ -15,6 +15,7 @@
 #include "output.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/clearing/scene_planner.hpp"
+#include "tabula/kinematics/robot_model.hpp"
 #include "tabula/pddl/instantiate.hpp"
 #include "tabula/pddl/parser.hpp"
 #include "tabula/pddl/writer.hpp"
@@ -194,6 +195,14 @@ int run_plan(const PlanArguments& args) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
   }
+  // The robot is not needed for the facts, but a scene that names an unknown robot is as bad
+  // here as it is for `tabula clear`.
+  try {
+    (void)kinematics::load_robot(scene.robot.model);
+  } catch (const kinematics::RobotModelError& e) {
+    std::cerr << "tabula plan: " << args.scene_file << ": robot.model: " << e.what() << "\n";
+    return kInputError;
+  }
   const double load_ms = ms_since(t);
 
   clearing::ScenePlanOptions options;
@@ -221,7 +230,7 @@ int run_plan(const PlanArguments& args) {
     std::vector<int> all(state.objects.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
     full_problem = clearing::make_problem(state, all, plan.goal, options.reachability);
-  } catch (const std::exception& e) {
+  } catch (const pddl::ParseError& e) {  // the bundled domain: an installation problem
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
   }
@@ -265,7 +274,7 @@ int run_plan(const PlanArguments& args) {
   }
 
   if (args.json) {
-    std::cout << to_json(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file).dump(2) << "\n";
+    std::cout << json_text(to_json(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file)) << "\n";
   } else {
     print_text(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file);
   }
@@ -274,7 +283,7 @@ int run_plan(const PlanArguments& args) {
 
 }  // namespace
 
-void register_plan_command(CLI::App& app, int& exit_code) {
+void register_plan_command(CLI::App& app, SelectedCommand& selected) {
   auto args = std::make_shared<PlanArguments>();
   CLI::App* sub = app.add_subcommand(
       "plan",
@@ -299,7 +308,9 @@ void register_plan_command(CLI::App& app, int& exit_code) {
   sub->add_option("--planner-cmd", args->planner_command,
                   "plan with an external planner: CMD DOMAIN PROBLEM PLANFILE (IPC convention), "
                   "e.g. \"tabula solve\"; its plan is validated");
-  sub->callback([args, &exit_code] { exit_code = run_plan(*args); });
+  sub->callback([args, &selected] {
+    selected = {"plan", [args] { return run_plan(*args); }};
+  });
 }
 
 }  // namespace tabula::cli

@@ -11,6 +11,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "json_text.hpp"
+#include "option_checks.hpp"
 #include "output.hpp"
 #include "tabula/pddl/parser.hpp"
 #include "tabula/planner/grounding.hpp"
@@ -24,6 +26,11 @@ namespace {
 
 /// Long searches report their progress at most this often (seconds).
 constexpr double kProgressInterval_s = 1.0;
+/// Limits of the options: beyond them a value is a typing mistake rather than a wish (the time
+/// limit also stays far inside what the clocks' integer durations can hold).
+constexpr std::uint64_t kMaxWeight = 1000;
+constexpr double kMaxTimeLimit_s = 1e6;          // 11.6 days
+constexpr std::uint64_t kMaxMemoryLimit_mb = std::uint64_t{1} << 20;  // 1 TiB
 
 using planner::SearchAlgorithm;
 using planner::SearchStatus;
@@ -149,7 +156,7 @@ int run_solve(const SolveArguments& args) {
       j["validated"] = validation->valid;
       if (!validation->valid) j["validation_error"] = validation->error;
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << json_text(j) << "\n";
   } else {
     std::cout << plan_text;
     print_summary(result, parse_ms, args);
@@ -164,7 +171,7 @@ int run_solve(const SolveArguments& args) {
 
 }  // namespace
 
-void register_solve_command(CLI::App& app, int& exit_code) {
+void register_solve_command(CLI::App& app, SelectedCommand& selected) {
   auto args = std::make_shared<SolveArguments>();
   CLI::App* sub = app.add_subcommand(
       "solve",
@@ -174,8 +181,9 @@ void register_solve_command(CLI::App& app, int& exit_code) {
       "30 bad command line, 31 bad input, 32 unsupported construct, 33 cannot write, 34 invalid plan.");
   sub->add_option("domain", args->domain_file, "PDDL domain file")->required();
   sub->add_option("problem", args->problem_file, "PDDL problem file")->required();
-  sub->add_option("plan", args->plan_file,
-                  "plan file, as the third argument of the IPC convention (same as --plan-file)");
+  CLI::Option* plan_argument = sub->add_option(
+      "plan", args->plan_file,
+      "plan file, as the third argument of the IPC convention (same as --plan-file)");
   sub->add_option("--search", args->search,
                   "astar (optimal with an admissible heuristic), wastar (weighted A*), gbfs (greedy)")
       ->check(CLI::IsMember({"astar", "gbfs", "wastar"}))
@@ -185,18 +193,23 @@ void register_solve_command(CLI::App& app, int& exit_code) {
                   "ff (inadmissible, for gbfs/wastar), blind")
       ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}))
       ->capture_default_str();
-  sub->add_option("--weight", args->weight, "weight W of wastar (f = g + W*h), an integer >= 1")
-      ->check(CLI::PositiveNumber)
+  sub->add_option("--weight", args->weight,
+                  "weight W of wastar (f = g + W*h), an integer in [1, " +
+                      std::to_string(kMaxWeight) + "]")
+      ->check(integer_in(1, kMaxWeight))
       ->capture_default_str();
-  sub->add_option("--time-limit", args->time_limit_s, "search time limit in seconds (default: none)")
-      ->check(CLI::PositiveNumber);
+  sub->add_option("--time-limit", args->time_limit_s,
+                  "time limit in seconds (default: none), at most " + readable(kMaxTimeLimit_s))
+      ->check(finite_positive(kMaxTimeLimit_s, "s"));
   sub->add_option("--memory-limit", args->memory_limit_mb,
-                  "search memory limit in MB, counted by the planner itself")
-      ->check(CLI::PositiveNumber)
+                  "memory limit in MB, counted by the planner itself, at most " +
+                      std::to_string(kMaxMemoryLimit_mb))
+      ->check(integer_in(1, kMaxMemoryLimit_mb))
       ->capture_default_str();
-  sub->add_option("--plan-file", args->plan_file,
-                  "where to write the plan (IPC form); empty string: do not write")
-      ->capture_default_str();
+  CLI::Option* plan_file_option =
+      sub->add_option("--plan-file", args->plan_file,
+                      "where to write the plan (IPC form); empty string: do not write")
+          ->capture_default_str();
   sub->add_flag("--validate", args->validate,
                 "check the plan with the independent lifted validator before writing it");
   sub->add_flag("--json", args->json,
@@ -204,7 +217,14 @@ void register_solve_command(CLI::App& app, int& exit_code) {
                 "as JSON on stdout instead of the plan");
   sub->add_flag("--no-pruning", args->no_pruning,
                 "disable the safe pruning (commitment, useless operators); for measurements");
-  sub->callback([args, &exit_code] { exit_code = run_solve(*args); });
+  sub->callback([args, &selected, plan_argument, plan_file_option] {
+    if (plan_argument->count() > 0 && plan_file_option->count() > 0) {
+      throw CLI::ValidationError(
+          "solve: the plan file is given twice (as the third argument and as --plan-file): "
+          "give one");
+    }
+    selected = {"solve", [args] { return run_solve(*args); }};
+  });
 }
 
 }  // namespace tabula::cli

@@ -1,2 +1,2 @@
 tabula_add_library(scene SOURCES scene.cpp parameters.cpp scene_io.cpp generate.cpp
-  DEPS tabula::geometry PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  DEPS tabula::geometry PRIVATE_DEPS tabula::common nlohmann_json::nlohmann_json)

@@ -1,5 +1,7 @@
 #include "tabula/scene/scene_io.hpp"
 
+#include "tabula/common/input_file.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -775,12 +777,13 @@ Scene parse_scene(std::string_view json_text, const std::string& file) {
 }
 
 Scene read_scene_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path.string() + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(path.string() + ": cannot read the file");
-  return parse_scene(text.str(), path.string());
+  std::string text;
+  try {
+    text = common::read_text_file(path);
+  } catch (const common::FileReadError& e) {
+    throw SceneError(e.what());
+  }
+  return parse_scene(text, path.string());
 }
 
 std::string write_scene(const Scene& scene) {

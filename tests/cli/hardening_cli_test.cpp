@@ -1,0 +1,194 @@
+// Hardening of the command line itself (issue 11): option values checked at parse time, one
+// mapping from exceptions to exit codes, unknown commands, unreadable inputs, JSON output of
+// non-UTF-8 paths, stdout write errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "errors.hpp"
+#include "exit_codes.hpp"
+#include "option_checks.hpp"
+#include "support/bundled_scenes.hpp"
+#include "support/cli_run.hpp"
+#include "tabula/scene/scene_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using tabula::test::CommandRun;
+
+std::string scene_path(const std::string& name) {
+  return "'" + tabula::test::bundled_scene_path(name) + "'";
+}
+std::string gripper_domain() { return "'" TABULA_TEST_DATA_DIR "/pddl/gripper/domain.pddl'"; }
+std::string gripper_problem() { return "'" TABULA_TEST_DATA_DIR "/pddl/gripper/prob01.pddl'"; }
+
+class HardeningCli : public tabula::test::CliTest {
+ protected:
+  /// Runs a command that must be refused as a bad command line, with `expected` in the message.
+  void expect_usage_error(const std::string& args, const std::string& expected) {
+    const CommandRun r = run(args);
+    EXPECT_EQ(r.exit_code, tabula::cli::kUsageError) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+};
+
+// Item 5: NaN passed CLI11's checks (NaN > 0 and NaN < 0 are both false) and then aborted.
+TEST_F(HardeningCli, NanIsRefusedWhereANumberIsExpected) {
+  expect_usage_error("clear " + scene_path("paper_fig1.json") + " --push-noise nan",
+                     "--push-noise: expected a number in [0, 1], got 'nan'");
+  expect_usage_error("solve " + gripper_domain() + " " + gripper_problem() + " --time-limit nan",
+                     "--time-limit: expected a number in (0, 1e+06] s, got 'nan'");
+  expect_usage_error("clear " + scene_path("paper_fig1.json") + " --budget-ms nan",
+                     "--budget-ms: expected a number in (0, 1e+09] ms, got 'nan'");
+  expect_usage_error("generate --stack-prob nan", "--stack-prob: expected a number in [0, 1]");
+  expect_usage_error("generate --spread inf", "--spread: expected a number in (0, 10] m");
+  EXPECT_FALSE(fs::exists(dir_ / "sas_plan"));
+}
+
+// Item 13: ranges in readable numbers, and a positive number's range is open at 0.
+TEST_F(HardeningCli, RangesAreReadable) {
+  const CommandRun r = run("clear " + scene_path("paper_fig1.json") + " --budget-ms 0");
+  EXPECT_EQ(r.exit_code, tabula::cli::kUsageError);
+  EXPECT_NE(r.err.find("expected a number in (0, 1e+09] ms, got 0"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("179769"), std::string::npos) << r.err;  // DBL_MAX in full
+  EXPECT_LT(r.err.size(), 200u) << r.err;
+}
+
+// Item 21: integers are decimal digits within their range; no silent wrap-around.
+TEST_F(HardeningCli, IntegersAreDigitsWithinTheirRange) {
+  expect_usage_error("clear " + scene_path("paper_fig1.json") + " --seed -1",
+                     "--seed: expected an integer in [0, 18446744073709551615], got '-1'");
+  expect_usage_error("clear " + scene_path("paper_fig1.json") + " --seed 1e23",
+                     "got '1e23'");
+  expect_usage_error("generate --seed 18446744073709551616", "--seed: expected an integer");
+  expect_usage_error("clear " + scene_path("paper_fig1.json") + " --max-steps 0",
+                     "--max-steps: expected an integer in [1, 1000000], got 0");
+  expect_usage_error("generate --objects 0", "--objects: expected an integer in [1, 100000]");
+  expect_usage_error("solve " + gripper_domain() + " " + gripper_problem() + " --weight 2.5",
+                     "--weight: expected an integer in [1, 1000], got '2.5'");
+  expect_usage_error("solve " + gripper_domain() + " " + gripper_problem() +
+                         " --memory-limit 99999999999",
+                     "--memory-limit: expected an integer in [1, 1048576]");
+  // The largest seed is accepted and used.
+  const CommandRun r = run("generate --objects 3 --seed 18446744073709551615");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("tabula-scene/1"), std::string::npos);
+}
+
+// Item 21: the positional plan file and --plan-file name the same thing: both is an error.
+TEST_F(HardeningCli, PlanFileGivenTwiceIsRefused) {
+  expect_usage_error("solve " + gripper_domain() + " " + gripper_problem() +
+                         " first.plan --plan-file second.plan",
+                     "solve: the plan file is given twice");
+  EXPECT_FALSE(fs::exists(dir_ / "first.plan"));
+  EXPECT_FALSE(fs::exists(dir_ / "second.plan"));
+}
+
+// Item 14: an unknown command is named as such.
+TEST_F(HardeningCli, UnknownCommandIsNamed) {
+  expect_usage_error("frobnicate", "unknown command 'frobnicate' (commands: clear, plan, generate, solve");
+  expect_usage_error("", "A subcommand is required");
+}
+
+// Item 14: a directory or a missing file, in the operating system's words.
+TEST_F(HardeningCli, UnreadableScenesSayWhy) {
+  fs::create_directories(dir_ / "scenes");
+  for (const char* command : {"plan", "clear"}) {
+    CommandRun r = run(std::string(command) + " scenes");
+    EXPECT_EQ(r.exit_code, tabula::cli::kInputError) << r.err;
+    EXPECT_EQ(r.err, "tabula " + std::string(command) + ": scenes: Is a directory\n");
+    r = run(std::string(command) + " missing.json");
+    EXPECT_EQ(r.exit_code, tabula::cli::kInputError) << r.err;
+    EXPECT_EQ(r.err, "tabula " + std::string(command) + ": missing.json: No such file or directory\n");
+  }
+}
+
+// Item 21: `plan` refuses an unknown robot model as `clear` does.
+TEST_F(HardeningCli, PlanRefusesAnUnknownRobot) {
+  std::string text = tabula::test::slurp(tabula::test::bundled_scene_path("paper_fig1.json"));
+  const std::size_t at = text.find("\"wam\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 5, "\"r2d2\"");
+  write("r2d2.json", text);
+  for (const char* command : {"plan", "clear"}) {
+    const CommandRun r = run(std::string(command) + " r2d2.json");
+    EXPECT_EQ(r.exit_code, tabula::cli::kInputError) << r.err;
+    EXPECT_NE(r.err.find("r2d2.json: robot.model: unknown robot model 'r2d2'"), std::string::npos)
+        << r.err;
+  }
+}
+
+// Item 6: a scene path that is not valid UTF-8 does not break --json.
+TEST_F(HardeningCli, JsonOutputOfANonUtf8Path) {
+  const std::string name = "scene-\xff\xfe.json";
+  fs::copy_file(tabula::test::bundled_scene_path("paper_fig1.json"), dir_ / name);
+  for (const char* command : {"plan", "clear"}) {
+    const CommandRun r = run(std::string(command) + " --json '" + name + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("scene").get<std::string>(), "scene-\xEF\xBF\xBD\xEF\xBF\xBD.json");
+  }
+}
+
+// Item 12: stdout that cannot be written is exit 33, for every command that prints.
+TEST_F(HardeningCli, StdoutWriteErrorsAreReported) {
+  for (const std::string& args : std::vector<std::string>{
+           "generate --objects 5 > /dev/full", "plan --json " + scene_path("paper_fig1.json") + " > /dev/full",
+        "clear --json " + scene_path("paper_fig1.json") + " > /dev/full",
+        "solve --plan-file '' " + gripper_domain() + " " + gripper_problem() + " > /dev/full"}) {
+    const CommandRun r = run(args);
+    EXPECT_EQ(r.exit_code, tabula::cli::kOutputError) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("stdout: cannot write"), std::string::npos) << args << "\n" << r.err;
+  }
+}
+
+// The one mapping of exceptions to exit codes.
+TEST(ReportException, MapsEachKindToItsExitCode) {
+  const auto code_of = [](auto error) {
+    return tabula::cli::report_exception("test", std::make_exception_ptr(error));
+  };
+  EXPECT_EQ(code_of(tabula::scene::SceneError("s.json: objects[0]: off the table")),
+            tabula::cli::kInputError);
+  EXPECT_EQ(code_of(std::bad_alloc()), tabula::cli::kOutOfMemory);
+  EXPECT_EQ(code_of(std::length_error("vector")), tabula::cli::kOutOfMemory);
+  EXPECT_EQ(code_of(std::invalid_argument("a bug")), tabula::cli::kInternalError);
+  EXPECT_EQ(code_of(std::runtime_error("a bug")), tabula::cli::kInternalError);
+  EXPECT_EQ(code_of(42), tabula::cli::kInternalError);
+}
+
+TEST(OneLine, EscapesControlCharacters) {
+  EXPECT_EQ(tabula::cli::one_line("a\nb\tc\x01"), "a\\nb\\tc\\x01");
+  EXPECT_EQ(tabula::cli::one_line("caf\xc3\xa9"), "caf\xc3\xa9");  // UTF-8 kept
+}
+
+TEST(OptionChecks, FiniteAndIntegerValues) {
+  auto positive = tabula::cli::finite_positive(10, "m");
+  std::string value = "0.5";
+  EXPECT_EQ(positive(value), "");
+  for (const char* bad : {"0", "-1", "nan", "inf", "1e999", "11", "", "1x"}) {
+    value = bad;
+    EXPECT_NE(positive(value), "") << bad;
+  }
+  auto integer = tabula::cli::integer_in(1, 5);
+  for (const char* good : {"1", "5", "+3", "0005"}) {
+    value = good;
+    EXPECT_EQ(integer(value), "") << good;
+  }
+  for (const char* bad : {"0", "6", "-1", "1e0", "0x3", "3.0", "", " 3"}) {
+    value = bad;
+    EXPECT_NE(integer(value), "") << bad;
+  }
+  EXPECT_EQ(tabula::cli::readable(1.7976931348623157e308), "1.79769e+308");
+}
+
+}  // namespace
