@@ -20,7 +20,15 @@ enum ExitCode : int {
   kOutputError = 33,       ///< an output file cannot be written
   kValidationFailed = 34,  ///< the plan failed validation (a planner bug: please report it)
   kInternalError = 35,     ///< an internal consistency check failed (a bug: please report it)
+  kExternalPlannerFailed = 36,  ///< the external planner (--planner-cmd) failed
 };
+
+/// Every exit code the program can return, each once (the README's table lists the same).
+inline constexpr int kAllExitCodes[] = {kSolved,          kUnsolvable,  kPartiallyCleared,
+                                        kNotCleared,      kOutOfMemory, kOutOfTime,
+                                        kUsageError,      kInputError,  kUnsupported,
+                                        kOutputError,     kValidationFailed, kInternalError,
+                                        kExternalPlannerFailed};
 
 /// The exit code of a search outcome.
 inline int exit_code_for(planner::SearchStatus status) {
