@@ -25,6 +25,7 @@ function(tabula_add_tests stage)
   endforeach()
 endfunction()
 
+tabula_add_tests(common LABEL unit DEPS tabula::common)
 tabula_add_tests(pddl LABEL unit DEPS tabula::pddl)
 tabula_add_tests(planner LABEL unit DEPS tabula::planner)
 tabula_add_tests(geometry LABEL unit DEPS tabula::geometry)

@@ -1,14 +1,18 @@
 #include "tabula/clearing/scene_planner.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
 
+#include "tabula/common/output_file.hpp"
 #include "tabula/pddl/writer.hpp"
 #include "tabula/planner/plan.hpp"
 #include "tabula/planner/validator.hpp"
@@ -18,8 +22,33 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The exit code with which Fast Downward (and tabula solve) say that no plan exists.
+/// The exit codes with which Fast Downward (and tabula solve: 11) say that no plan exists:
+/// proved by the search (11) or already by the translator (10).
 constexpr int kIpcUnsolvableExitCode = 11;
+constexpr int kIpcTranslateUnsolvableExitCode = 10;
+
+/// A fresh directory only this process uses (mkdtemp: mode 0700, unique name), removed with
+/// its contents when it goes out of scope, on every path.
+class PrivateDirectory {
+ public:
+  PrivateDirectory() {
+    std::string pattern = (fs::temp_directory_path() / "tabula-planner-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw std::runtime_error(pattern + ": cannot create: " + std::strerror(errno));
+    }
+    path_ = pattern;
+  }
+  PrivateDirectory(const PrivateDirectory&) = delete;
+  PrivateDirectory& operator=(const PrivateDirectory&) = delete;
+  ~PrivateDirectory() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
 
 /// The number in a PDDL name: 3 for "o3", 2 for "dir2".
 int parse_index(const std::string& name) {
@@ -75,48 +104,67 @@ planner::SearchOptions greedy_fallback(double time_limit_s) {
 planner::PlannerResult run_external_planner(const std::string& command, const pddl::Domain& domain,
                                             const pddl::Problem& problem) {
   const auto start = std::chrono::steady_clock::now();
-  const fs::path dir = fs::temp_directory_path() /
-                       ("tabula-planner-" + std::to_string(static_cast<long long>(
-                                                start.time_since_epoch().count())));
-  fs::create_directories(dir);
-  const fs::path domain_file = dir / "domain.pddl";
-  const fs::path problem_file = dir / "problem.pddl";
-  const fs::path plan_file = dir / "plan";
-  std::ofstream(domain_file) << pddl::write_domain(domain);
-  std::ofstream(problem_file) << pddl::write_problem(problem);
+  const std::string who = "external planner '" + command + "'";
+  std::unique_ptr<PrivateDirectory> dir;
+  try {
+    dir = std::make_unique<PrivateDirectory>();
+  } catch (const std::runtime_error& e) {
+    throw ExternalPlannerError(who + " failed: " + e.what());
+  }
+  const fs::path domain_file = dir->path() / "domain.pddl";
+  const fs::path problem_file = dir->path() / "problem.pddl";
+  const fs::path plan_file = dir->path() / "plan";
+  const fs::path output_file = dir->path() / "output.txt";
+  try {
+    common::write_file(domain_file, pddl::write_domain(domain));
+    common::write_file(problem_file, pddl::write_problem(problem));
+  } catch (const common::OutputError& e) {
+    throw ExternalPlannerError(who + " failed: " + e.what());
+  }
   const std::string cmd = command + " " + shell_quote(domain_file.string()) + " " +
                           shell_quote(problem_file.string()) + " " +
                           shell_quote(plan_file.string()) + " >" +
-                          shell_quote((dir / "output.txt").string()) + " 2>&1";
+                          shell_quote(output_file.string()) + " 2>&1";
   const int status = std::system(cmd.c_str());
   planner::PlannerResult result;
   if (!fs::exists(plan_file)) {
     // The convention gives no plan file when no plan exists; a failing command is reported with
     // the last line it printed.
     std::string last_line;
-    std::ifstream output(dir / "output.txt");
+    std::ifstream output(output_file);
     for (std::string line; std::getline(output, line);) {
       if (!line.empty()) last_line = line;
     }
-    fs::remove_all(dir);
-    if (status != 0 && WEXITSTATUS(status) != kIpcUnsolvableExitCode) {
-      throw std::runtime_error("external planner '" + command + "' failed (exit " +
-                               std::to_string(WEXITSTATUS(status)) + ")" +
-                               (last_line.empty() ? "" : ": " + last_line));
+    const bool unsolvable = status != -1 && WIFEXITED(status) &&
+                            (WEXITSTATUS(status) == kIpcUnsolvableExitCode ||
+                             WEXITSTATUS(status) == kIpcTranslateUnsolvableExitCode);
+    if (!unsolvable) {
+      std::string how;
+      if (status == -1) {
+        how = "could not be run: " + std::string(std::strerror(errno));
+      } else if (WIFSIGNALED(status)) {
+        how = "failed (killed by signal " + std::to_string(WTERMSIG(status)) + ")";
+      } else if (WEXITSTATUS(status) == 0) {
+        how = "failed (exit 0 without a plan file)";
+      } else {
+        how = "failed (exit " + std::to_string(WEXITSTATUS(status)) + ")";
+      }
+      throw ExternalPlannerError(who + " " + how + (last_line.empty() ? "" : ": " + last_line));
     }
     result.status = planner::SearchStatus::Unsolvable;
     return result;
   }
   std::stringstream text;
   text << std::ifstream(plan_file).rdbuf();
-  fs::remove_all(dir);
   std::optional<planner::Cost> stated;
-  result.plan = planner::parse_ipc_plan(text.str(), plan_file.string(), &stated);
-  const planner::ValidationResult v = planner::validate_plan(domain, problem, result.plan, stated);
-  if (!v.valid) {
-    throw std::runtime_error("external planner '" + command + "' returned an invalid plan: " +
-                             v.error);
+  planner::ValidationResult v;
+  try {
+    result.plan = planner::parse_ipc_plan(text.str(), plan_file.string(), &stated);
+    v = planner::validate_plan(domain, problem, result.plan, stated);
+  } catch (const std::exception& e) {
+    throw ExternalPlannerError(who + " returned an unreadable plan: " + e.what());
   }
+  if (!v.valid) throw ExternalPlannerError(who + " returned an invalid plan: " + v.error);
   result.status = planner::SearchStatus::Solved;
   result.cost = v.cost;
   result.optimal = false;  // unknown: the external planner does not tell

@@ -10,6 +10,7 @@
 
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,10 +61,21 @@ struct ScenePlan {
 /// a decision's budget.
 planner::SearchOptions greedy_fallback(double time_limit_s);
 
-/// Throws std::runtime_error when the external planner fails or returns an invalid plan.
+/// The external planner (`planner_command`) failed: it could not be run, exited with an error
+/// (other than the IPC "unsolvable" codes) or without a plan, was killed, or its plan is
+/// unreadable or invalid. what(): "external planner 'CMD' failed (exit N): ITS LAST LINE".
+class ExternalPlannerError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws ExternalPlannerError when the external planner fails or returns an invalid plan.
 ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options);
 
-/// The plan of one problem through an external IPC planner (for plan_scene and tests).
+/// The plan of one problem through an external IPC planner (for plan_scene and tests). Its
+/// files live in a fresh private directory (mkdtemp under the system's temporary directory),
+/// removed on every path. Exit 10 or 11 without a plan file (Fast Downward's "unsolvable") is
+/// SearchStatus::Unsolvable; every other failure is ExternalPlannerError.
 planner::PlannerResult run_external_planner(const std::string& command, const pddl::Domain& domain,
                                             const pddl::Problem& problem);
 

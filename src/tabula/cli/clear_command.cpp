@@ -1,5 +1,6 @@
 // `tabula clear SCENE`: the closed loop — plan, check the first action's reachability, execute
 // it in a simulation, observe, replan, until the table is clear.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,15 +8,16 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
-#include "output.hpp"
+#include "finish.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
+#include "tabula/common/output_file.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/scene/scene_io.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
@@ -145,30 +147,31 @@ int clear_exit_code(const clearing::ClearingResult& result) {
   return kNotCleared;
 }
 
-/// The report directory, all or nothing: a new one is filled beside its final name and renamed
-/// into place; into an existing one each file is written atomically, clear.json last.
-void write_report(const fs::path& dir,
-                  const std::vector<std::pair<std::string, std::string>>& svgs,
-                  const std::string& json) {
-  const bool fresh = !fs::exists(dir);
-  fs::path target = dir;
-  if (fresh) {
-    if (dir.has_parent_path()) fs::create_directories(dir.parent_path());
-    target = dir.string() + ".partial-" + std::to_string(::getpid());
-    fs::remove_all(target);
+/// The names of the report format: clear.json and step-NNN.svg (three digits or more). In an
+/// existing report directory, those of an earlier report are removed; other files are kept.
+bool is_report_name(std::string_view name) {
+  constexpr std::string_view kStep = "step-", kSvg = ".svg";
+  constexpr std::size_t kMinDigits = 3;  // "%03d"
+  if (name == "clear.json") return true;
+  if (name.size() < kStep.size() + kMinDigits + kSvg.size() || name.substr(0, kStep.size()) != kStep ||
+      name.substr(name.size() - kSvg.size()) != kSvg) {
+    return false;
   }
-  try {
-    fs::create_directories(target);
-    for (const auto& [name, svg] : svgs) write_file_atomically(target / name, svg);
-    write_file_atomically(target / "clear.json", json);
-    if (fresh) fs::rename(target, dir);
-  } catch (...) {
-    if (fresh) fs::remove_all(target);
-    throw;
-  }
+  const std::string_view digits = name.substr(kStep.size(), name.size() - kStep.size() - kSvg.size());
+  return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+/// The report directory, all or nothing, holding exactly this run's report (see StagedOutputs).
+void write_report(const fs::path& dir, std::vector<std::pair<std::string, std::string>> files,
+                  const std::string& json, const common::InputFiles& inputs) {
+  files.emplace_back("clear.json", json);
+  common::StagedOutputs outputs(inputs);
+  outputs.add_directory(dir, std::move(files), is_report_name);
+  outputs.commit();
 }
 
 int run_clear(const ClearArguments& args) {
+  const common::InputFiles inputs{args.scene_file};
   scene::Scene scene;
   try {
     scene = scene::read_scene_file(args.scene_file);
@@ -228,7 +231,7 @@ int run_clear(const ClearArguments& args) {
   }
   const nlohmann::json j = result_json(args, scene, result);
   try {
-    if (!args.report_dir.empty()) write_report(args.report_dir, svgs, j.dump(2) + "\n");
+    if (!args.report_dir.empty()) write_report(args.report_dir, std::move(svgs), j.dump(2) + "\n", inputs);
   } catch (const std::exception& e) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kOutputError;
@@ -254,7 +257,7 @@ int run_clear(const ClearArguments& args) {
     }
     for (const std::string& id : result.fell_off) std::cout << "fell off the table: " << id << "\n";
   }
-  return clear_exit_code(result);
+  return finish_command("clear", clear_exit_code(result));
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ enum ExitCode : int {
   kOutputError = 33,       ///< an output file cannot be written
   kValidationFailed = 34,  ///< the plan failed validation (a planner bug: please report it)
   kInternalError = 35,     ///< an internal consistency check failed (a bug: please report it)
+  kExternalPlannerFailed = 36,  ///< the external planner (--planner-cmd) failed
 };
 
 /// The exit code of a search outcome.

@@ -6,7 +6,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "output.hpp"
+#include "finish.hpp"
+#include "tabula/common/output_file.hpp"
 #include "tabula/scene/generate.hpp"
 #include "tabula/scene/scene_io.hpp"
 
@@ -29,15 +30,15 @@ int run_generate(const GenerateArguments& args) {
   const std::string text = scene::write_scene(scene);
   if (args.output.empty()) {
     std::cout << text;
-    return kSolved;
+    return finish_command("generate", kSolved);
   }
   try {
-    write_file_atomically(args.output, text);
-  } catch (const std::runtime_error& e) {
+    common::write_file(args.output, text);
+  } catch (const common::OutputError& e) {
     std::cerr << "tabula generate: " << e.what() << "\n";
     return kOutputError;
   }
-  return kSolved;
+  return finish_command("generate", kSolved);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success; 11 no plan exists; 12 partially cleared; 13 stopped before\n"
       "clearing; 22 out of memory; 23 out of time;\n"
       "30 bad command line; 31 bad input file; 32 unsupported input; 33 cannot write output;\n"
-      "34 plan failed validation; 35 internal error.",
+      "34 plan failed validation; 35 internal error; 36 the external planner failed.",
       "tabula"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tabula 0.1.0");

@@ -8,13 +8,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
-#include "output.hpp"
+#include "finish.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/clearing/scene_planner.hpp"
+#include "tabula/common/output_file.hpp"
 #include "tabula/pddl/instantiate.hpp"
 #include "tabula/pddl/parser.hpp"
 #include "tabula/pddl/writer.hpp"
@@ -185,7 +187,14 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
   return j;
 }
 
+/// The names of --pddl-out's format: in an existing directory, these (a stale sas_plan) are
+/// removed when this run does not write them; other files are left alone.
+bool is_pddl_out_name(std::string_view name) {
+  return name == "domain.pddl" || name == "problem.pddl" || name == "sas_plan";
+}
+
 int run_plan(const PlanArguments& args) {
+  const common::InputFiles inputs{args.scene_file};
   auto t = std::chrono::steady_clock::now();
   scene::Scene scene;
   try {
@@ -221,6 +230,9 @@ int run_plan(const PlanArguments& args) {
     std::vector<int> all(state.objects.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
     full_problem = clearing::make_problem(state, all, plan.goal, options.reachability);
+  } catch (const clearing::ExternalPlannerError& e) {
+    std::cerr << "tabula plan: " << e.what() << "\n";
+    return kExternalPlannerFailed;
   } catch (const std::exception& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
@@ -228,8 +240,9 @@ int run_plan(const PlanArguments& args) {
   const std::vector<std::string> facts = fact_lines(full_problem);
 
   try {
+    // Every output or none (--pddl-out and --svg together), never over the scene file.
+    common::StagedOutputs outputs(inputs);
     if (!args.pddl_out.empty()) {
-      fs::create_directories(args.pddl_out);
       std::string domain_text, problem_text;
       std::string plan_text;
       if (args.grounded) {
@@ -250,15 +263,13 @@ int run_plan(const PlanArguments& args) {
       }
       problem_text = mapping + problem_text;
       plan_text = mapping + plan_text;
-      write_file_atomically(fs::path(args.pddl_out) / "domain.pddl", domain_text);
-      write_file_atomically(fs::path(args.pddl_out) / "problem.pddl", problem_text);
-      if (plan.status == planner::SearchStatus::Solved) {
-        write_file_atomically(fs::path(args.pddl_out) / "sas_plan", plan_text);
-      }
+      std::vector<std::pair<std::string, std::string>> files = {{"domain.pddl", domain_text},
+                                                                 {"problem.pddl", problem_text}};
+      if (plan.status == planner::SearchStatus::Solved) files.emplace_back("sas_plan", plan_text);
+      outputs.add_directory(args.pddl_out, std::move(files), is_pddl_out_name);
     }
-    if (!args.svg_file.empty()) {
-      write_file_atomically(args.svg_file, viz::scene_svg(scene, state, &plan));
-    }
+    if (!args.svg_file.empty()) outputs.add_file(args.svg_file, viz::scene_svg(scene, state, &plan));
+    outputs.commit();
   } catch (const std::exception& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kOutputError;
@@ -269,7 +280,7 @@ int run_plan(const PlanArguments& args) {
   } else {
     print_text(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file);
   }
-  return exit_code_for(plan.status);
+  return finish_command("plan", exit_code_for(plan.status));
 }
 
 }  // namespace
@@ -281,7 +292,8 @@ void register_plan_command(CLI::App& app, int& exit_code) {
       "Compute the facts of a scene (on, block_grasp, block_push, push lengths and costs) and\n"
       "the cheapest plan of pushes and grasps that removes the objects. Text for people by\n"
       "default, --json for machines. Exit codes: 0 plan found, 11 no plan, 30 bad command line,\n"
-      "31 bad scene file (the message names the field), 33 cannot write an output file.");
+      "31 bad scene file (the message names the field), 33 cannot write an output file,\n"
+      "36 the external planner (--planner-cmd) failed.");
   sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")->required();
   sub->add_flag("--json", args->json,
                 "print objects (push directions, lengths, d_min, costs, blockers), facts, the plan "

@@ -11,7 +11,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "output.hpp"
+#include "finish.hpp"
+#include "tabula/common/output_file.hpp"
 #include "tabula/pddl/parser.hpp"
 #include "tabula/planner/grounding.hpp"
 #include "tabula/planner/heuristic.hpp"
@@ -65,7 +66,7 @@ void print_summary(const planner::PlannerResult& r, double parse_ms, const Solve
             << r.timings.search_ms << " ms [" << args.search << ", " << args.heuristic << "]\n";
 }
 
-int run_solve(const SolveArguments& args) {
+int solve(const SolveArguments& args, const common::InputFiles& inputs) {
   const auto start = std::chrono::steady_clock::now();
   pddl::Domain domain;
   pddl::Problem problem;
@@ -118,8 +119,8 @@ int run_solve(const SolveArguments& args) {
   if (result.status == SearchStatus::Solved && !args.plan_file.empty() &&
       (!validation || validation->valid)) {
     try {
-      write_file_atomically(args.plan_file, plan_text);
-    } catch (const std::runtime_error& e) {
+      common::write_file(args.plan_file, plan_text, inputs);
+    } catch (const common::OutputError& e) {
       std::cerr << "tabula solve: " << e.what() << "\n";
       return kOutputError;
     }
@@ -162,6 +163,26 @@ int run_solve(const SolveArguments& args) {
   return exit_code_for(result.status);
 }
 
+/// The plan file is never one of the inputs, and holds this run's plan or nothing: when no plan
+/// is written (no plan, bad input, invalid plan) an old regular file there is removed, as Fast
+/// Downward's driver removes old plan files before it searches.
+int run_solve(const SolveArguments& args) {
+  const common::InputFiles inputs{args.domain_file, args.problem_file};
+  int code = kSolved;
+  try {
+    if (!args.plan_file.empty()) inputs.check(args.plan_file);
+    code = solve(args, inputs);
+    if (code != kSolved && code != kOutputError && !args.plan_file.empty() &&
+        common::remove_stale_file(args.plan_file, inputs)) {
+      std::cerr << "tabula solve: removed the old plan file " << args.plan_file << "\n";
+    }
+  } catch (const common::OutputError& e) {
+    std::cerr << "tabula solve: " << e.what() << "\n";
+    code = kOutputError;
+  }
+  return finish_command("solve", code);
+}
+
 }  // namespace
 
 void register_solve_command(CLI::App& app, int& exit_code) {
@@ -171,7 +192,8 @@ void register_solve_command(CLI::App& app, int& exit_code) {
       "Solve a PDDL planning problem with the built-in planner (cost-optimal by default: A* with\n"
       "LM-cut). Prints the plan in IPC form on stdout and writes it to the plan file; a summary\n"
       "goes to stderr. Exit codes: 0 solved, 11 unsolvable, 22 out of memory, 23 out of time,\n"
-      "30 bad command line, 31 bad input, 32 unsupported construct, 33 cannot write, 34 invalid plan.");
+      "30 bad command line, 31 bad input, 32 unsupported construct, 33 cannot write, 34 invalid plan.\n"
+      "Without a plan (11, 22, 23, 31, 32, 34) an old plan file (a regular file) is removed.");
   sub->add_option("domain", args->domain_file, "PDDL domain file")->required();
   sub->add_option("problem", args->problem_file, "PDDL problem file")->required();
   sub->add_option("plan", args->plan_file,
