@@ -5,8 +5,10 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "tabula/common/output_file.hpp"
 
 int main(int argc, char** argv) {
+  tabula::common::watch_stdout();  // stdout's write errors are exit 33 (cli/finish.hpp)
   CLI::App app{
       "tabula: plan pushes and grasps that clear a cluttered table.\n"
       "Exit codes: 0 success; 11 no plan exists; 12 partially cleared; 13 stopped before\n"

@@ -245,6 +245,44 @@ void write_new_file(const fs::path& shown, const fs::path& path, std::string_vie
   if (error != 0) throw os_error(shown, error);
 }
 
+/// Bytes std::cout collects before a write(2) under watch_stdout() (the size of a pipe buffer).
+constexpr std::size_t kStdoutBufferBytes = 64 * 1024;
+
+/// std::cout's buffer under watch_stdout(): writes to fd 1 and keeps the first errno.
+class WatchedStdout : public std::streambuf {
+ public:
+  WatchedStdout() : buffer_(kStdoutBufferBytes) { reset(); }
+  int first_error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (drain() != 0) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain(); }
+
+ private:
+  void reset() { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+  /// Writes what is buffered; after an error the rest is dropped (the error is what counts).
+  int drain() {
+    const std::string_view pending(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+    reset();
+    if (error_ != 0) return -1;
+    error_ = write_all(STDOUT_FILENO, pending);
+    return error_ != 0 ? -1 : 0;
+  }
+  std::vector<char> buffer_;
+  int error_ = 0;
+};
+
+/// The watched buffer, once watch_stdout() ran. Never destroyed: std::cout is flushed at exit,
+/// after static objects are gone.
+WatchedStdout* watched_stdout = nullptr;
+
 void check_name(const fs::path& dir, const std::string& name) {
   if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) {
     throw OutputError((dir / name).string() + ": cannot write: not a plain file name");
@@ -380,7 +418,25 @@ void StagedOutputs::commit() {
   }
 }
 
+void watch_stdout() {
+  if (watched_stdout != nullptr) return;
+  std::cout.flush();
+  std::fflush(stdout);
+  watched_stdout = new WatchedStdout();  // NOLINT: intentionally never freed (see above)
+  std::cout.rdbuf(watched_stdout);
+  // On a terminal every line shows at once (progress lines), as C's line-buffered stdout does.
+  if (::isatty(STDOUT_FILENO) != 0) std::cout.setf(std::ios::unitbuf);
+}
+
 void flush_stdout() {
+  if (watched_stdout != nullptr) {
+    std::cout.flush();
+    const int error = watched_stdout->first_error();
+    if (error != 0 || !std::cout) {
+      throw OutputError(std::string("stdout: cannot write: ") + std::strerror(error != 0 ? error : EIO));
+    }
+    return;
+  }
   errno = 0;
   std::cout.flush();
   int error = errno;

@@ -110,9 +110,17 @@ class StagedOutputs {
   std::vector<Directory> directories_;
 };
 
+/// Routes std::cout through a buffer of its own that writes to file descriptor 1 and remembers
+/// the first write error, so that flush_stdout() can give the OS's reason even when the error
+/// happened long before (a full disk under a long listing). Call once, first thing in main();
+/// afterwards std::cout must not be mixed with C's stdout (printf). On a terminal each output
+/// is written at once; data still buffered at exit is written when the streams are flushed.
+void watch_stdout();
+
 /// Flushes std::cout (and C's stdout) and checks that everything written to it reached the
 /// file: throws OutputError("stdout: cannot write: REASON"), e.g. "No space left on device" for
-/// `> /dev/full`, "Bad file descriptor" for a closed stdout.
+/// `> /dev/full`, "Bad file descriptor" for a closed stdout. Without watch_stdout() an error
+/// that happened before this call has no known reason ("Input/output error").
 void flush_stdout();
 
 }  // namespace tabula::common
