@@ -100,9 +100,10 @@ int write_all(int fd, std::string_view text) {
 /// A file created under a fresh name, removed again unless released (after its rename).
 class TempFile {
  public:
-  /// Creates `.NAME.tabula-XXXXXX` beside `target` and writes `text` into it (fsync'ed and
-  /// closed); `mode`: the permission bits to give it, or none for 0666 & ~umask. Errors name
-  /// `shown` (the path the user gave).
+  /// Creates `.NAME.tabula-XXXXXX` beside `target` and writes `text` into it (closed);
+  /// `mode`: the permission bits of the file it replaces (then it is fsync'ed too, so that a
+  /// crash cannot leave an empty file where the old one was), or none for a new file
+  /// (0666 & ~umask). Errors name `shown` (the path the user gave).
   TempFile(const fs::path& target, const fs::path& shown, std::string_view text,
            std::optional<mode_t> mode)
       : shown_(shown) {
@@ -117,7 +118,7 @@ class TempFile {
                            });
     int error = write_all(fd, text);
     if (error == 0 && mode && ::fchmod(fd, *mode) != 0) error = errno;
-    if (error == 0 && ::fsync(fd) != 0) error = errno;
+    if (error == 0 && mode && ::fsync(fd) != 0) error = errno;
     if (::close(fd) != 0 && error == 0) error = errno;
     if (error != 0) {
       ::unlink(path_.c_str());
@@ -240,7 +241,6 @@ void write_new_file(const fs::path& shown, const fs::path& path, std::string_vie
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kNewFileMode);
   if (fd < 0) throw os_error(shown, errno);
   int error = write_all(fd, text);
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error != 0) throw os_error(shown, error);
 }

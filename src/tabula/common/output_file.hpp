@@ -2,9 +2,11 @@
 //
 // A regular file is never written in place: the text goes to a unique temporary file in the
 // target's directory (`.NAME.tabula-XXXXXX`, created with O_EXCL, so a user's own `NAME.tmp` or
-// any other file is never touched), is flushed, fsync'ed and closed (every step checked), and is
-// renamed over the target. A reader sees the old file or the new one, never half of it; on any
-// failure the temporary file is removed and the target is unchanged.
+// any other file is never touched), is written and closed (every step checked; fsync'ed too when
+// it replaces a file, so that a system crash cannot leave an empty file where the old one was),
+// and is renamed over the target. A reader sees the old file or the new one, never half of it;
+// on any failure the temporary file is removed and the target is unchanged. (fsync costs ~7 ms
+// a file on the development machine's ext4, so new files, e.g. a new report's SVGs, skip it.)
 //   - Permissions: an existing target's permission bits (0777) are kept; a new file gets
 //     0666 & ~umask, as a plain open() would give. Owner and group are the writer's.
 //   - Symlinks are followed to their final target, which is written (the links stay links).
