@@ -53,7 +53,9 @@ class HardeningOutputCli : public tabula::test::CliTest {
     fs::copy_file(tc("lifted/domain.pddl"), dir_ / "domain.pddl");
     fs::copy_file(tc("lifted/n7-s1.pddl"), dir_ / "problem.pddl");
   }
-  void copy_scene(const std::string& name, const fs::path& to) { fs::copy_file(scene_path(name), dir_ / to); }
+  void copy_scene(const std::string& name, const fs::path& to) {
+    fs::copy_file(scene_path(name), dir_ / to);
+  }
 };
 
 // ---- Item 1: symlinks, FIFOs, devices and a user's FILE.tmp ----
@@ -97,7 +99,8 @@ TEST_F(HardeningOutputCli, PlanFileDevFullIsExit33WithTheOsReason) {
   fs::create_symlink("/dev/full", dir_ / "full");
   const CommandRun r = run("solve domain.pddl problem.pddl --plan-file full");
   EXPECT_EQ(r.exit_code, 33);
-  EXPECT_NE(r.err.find("tabula solve: full: cannot write: No space left on device\n"), std::string::npos)
+  EXPECT_NE(r.err.find("tabula solve: full: cannot write: No space left on device\n"),
+            std::string::npos)
       << r.err;
   EXPECT_TRUE(fs::is_symlink(dir_ / "full"));
   EXPECT_TRUE(fs::is_character_file("/dev/full"));
@@ -110,7 +113,8 @@ TEST_F(HardeningOutputCli, AUsersTmpFileIsNeverTouched) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(dir_ / "sas_plan.tmp"), "my notes\n");
   EXPECT_EQ(slurp(dir_ / "sas_plan"), r.out);
-  EXPECT_EQ(listing(), (std::set<std::string>{"domain.pddl", "problem.pddl", "sas_plan", "sas_plan.tmp"}));
+  EXPECT_EQ(listing(),
+            (std::set<std::string>{"domain.pddl", "problem.pddl", "sas_plan", "sas_plan.tmp"}));
 }
 
 TEST_F(HardeningOutputCli, GenerateKeepsAnExistingFilesPermissions) {
@@ -214,7 +218,8 @@ TEST_F(HardeningOutputCli, SolveWithoutAPlanRemovesTheOldPlanFile) {
   write("sas_plan", "(make-a)\n; cost = 1 (unit cost)\n");
   CommandRun r = run("solve d.pddl p.pddl");
   EXPECT_EQ(r.exit_code, 11) << r.err;
-  EXPECT_NE(r.err.find("tabula solve: removed the old plan file sas_plan\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("tabula solve: removed the old plan file sas_plan\n"), std::string::npos)
+      << r.err;
   EXPECT_EQ(listing(), (std::set<std::string>{"d.pddl", "p.pddl"}));
   // Bad input (31): the same.
   write("sas_plan", "(make-a)\n");
@@ -243,15 +248,17 @@ TEST_F(HardeningOutputCli, SolveWithoutAPlanLeavesSpecialFilesAndSymlinksAlone) 
 
 TEST_F(HardeningOutputCli, ReportIntoAnExistingDirectoryHoldsExactlyThisRun) {
   fs::create_directories(dir_ / "rep");
-  for (int i = 1; i <= 9; ++i) write("rep/step-00" + std::to_string(i) + ".svg", "<svg>old</svg>\n");
+  for (int i = 1; i <= 9; ++i)
+    write("rep/step-00" + std::to_string(i) + ".svg", "<svg>old</svg>\n");
   write("rep/step-1234.svg", "<svg>old</svg>\n");
   write("rep/clear.json", "{}\n");
   write("rep/notes.txt", "mine\n");
   write("rep/step-old.svg", "not a report name\n");
   const CommandRun r = run("clear --report rep '" + scene_path("reach_replan.json") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(listing("rep"), (std::set<std::string>{"clear.json", "notes.txt", "step-001.svg", "step-002.svg",
-                                                   "step-003.svg", "step-old.svg"}));
+  EXPECT_EQ(listing("rep"),
+            (std::set<std::string>{"clear.json", "notes.txt", "step-001.svg", "step-002.svg",
+                                   "step-003.svg", "step-old.svg"}));
   EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "rep" / "clear.json")).at("steps").size(), 3u);
   EXPECT_NE(slurp(dir_ / "rep" / "step-001.svg"), "<svg>old</svg>\n");
   EXPECT_EQ(slurp(dir_ / "rep" / "notes.txt"), "mine\n");
@@ -261,7 +268,8 @@ TEST_F(HardeningOutputCli, ReportWithATrailingSlash) {
   const CommandRun r = run("clear --report rep/ '" + scene_path("reach_replan.json") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(listing(), std::set<std::string>{"rep"});
-  EXPECT_EQ(listing("rep"), (std::set<std::string>{"clear.json", "step-001.svg", "step-002.svg", "step-003.svg"}));
+  EXPECT_EQ(listing("rep"),
+            (std::set<std::string>{"clear.json", "step-001.svg", "step-002.svg", "step-003.svg"}));
 }
 
 TEST_F(HardeningOutputCli, ReportRefusesTheSceneInsideAndWritesNothing) {
@@ -270,8 +278,9 @@ TEST_F(HardeningOutputCli, ReportRefusesTheSceneInsideAndWritesNothing) {
   const std::string before = slurp(dir_ / "rep" / "clear.json");
   const CommandRun r = run("clear --report rep rep/clear.json");
   EXPECT_EQ(r.exit_code, 33);
-  EXPECT_NE(r.err.find("tabula clear: rep/clear.json: refusing to overwrite the input rep/clear.json\n"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("tabula clear: rep/clear.json: refusing to overwrite the input rep/clear.json\n"),
+      std::string::npos)
       << r.err;
   EXPECT_EQ(listing("rep"), std::set<std::string>{"clear.json"});
   EXPECT_EQ(slurp(dir_ / "rep" / "clear.json"), before);
@@ -299,13 +308,15 @@ TEST_F(HardeningOutputCli, PlanSolveAndClearToAFullStdoutAreExit33) {
   EXPECT_EQ(r.err, "tabula plan: stdout: cannot write: No space left on device\n");
   r = run("solve domain.pddl problem.pddl --plan-file '' > /dev/full");
   EXPECT_EQ(r.exit_code, 33);
-  EXPECT_NE(r.err.find("tabula solve: stdout: cannot write: No space left on device\n"), std::string::npos)
+  EXPECT_NE(r.err.find("tabula solve: stdout: cannot write: No space left on device\n"),
+            std::string::npos)
       << r.err;
   r = run("solve --json domain.pddl problem.pddl --plan-file '' > /dev/full");
   EXPECT_EQ(r.exit_code, 33);
   r = run("clear --json --no-ik '" + scene_path("reach_replan.json") + "' > /dev/full");
   EXPECT_EQ(r.exit_code, 33);
-  EXPECT_NE(r.err.find("tabula clear: stdout: cannot write: No space left on device\n"), std::string::npos)
+  EXPECT_NE(r.err.find("tabula clear: stdout: cannot write: No space left on device\n"),
+            std::string::npos)
       << r.err;
   // An error of the command itself is kept: unsolvable stays 11 only when stdout worked.
   write("d.pddl", kUnsolvableDomain);
@@ -337,7 +348,8 @@ class HardeningExternalPlanner : public HardeningOutputCli {
 };
 
 TEST_F(HardeningExternalPlanner, AFailingPlannerIsExit36AndLeavesNoFiles) {
-  const CommandRun r = run("plan --planner-cmd false --pddl-out out '" + scene_path("paper_fig1.json") + "'");
+  const CommandRun r =
+      run("plan --planner-cmd false --pddl-out out '" + scene_path("paper_fig1.json") + "'");
   EXPECT_EQ(r.exit_code, 36);
   EXPECT_EQ(r.err, "tabula plan: external planner 'false' failed (exit 1)\n");
   EXPECT_EQ(listing(), std::set<std::string>{"tmp"});  // no --pddl-out either
@@ -348,9 +360,11 @@ TEST_F(HardeningExternalPlanner, APlannerKilledOrSilentIsExit36WithItsLastLine) 
   CommandRun r = run("plan --planner-cmd \"sh -c 'echo out of ideas; exit 5' --\" '" +
                      scene_path("paper_fig1.json") + "'");
   EXPECT_EQ(r.exit_code, 36);
-  EXPECT_EQ(r.err, "tabula plan: external planner 'sh -c 'echo out of ideas; exit 5' --' failed (exit 5): "
-                   "out of ideas\n");
-  r = run("plan --planner-cmd \"sh -c 'kill -9 \\$\\$' --\" '" + scene_path("paper_fig1.json") + "'");
+  EXPECT_EQ(r.err,
+            "tabula plan: external planner 'sh -c 'echo out of ideas; exit 5' --' failed (exit 5): "
+            "out of ideas\n");
+  r = run("plan --planner-cmd \"sh -c 'kill -9 \\$\\$' --\" '" + scene_path("paper_fig1.json") +
+          "'");
   EXPECT_EQ(r.exit_code, 36);
   // The shell that runs the command reports the signal (exit 128 + 9), or it is seen directly.
   EXPECT_TRUE(r.err.find("failed (exit 137)") != std::string::npos ||
@@ -363,14 +377,16 @@ TEST_F(HardeningExternalPlanner, APlannerKilledOrSilentIsExit36WithItsLastLine) 
 }
 
 TEST_F(HardeningExternalPlanner, UnsolvableFromThePlannerIsStillNoPlan) {
-  const CommandRun r = run(std::string("plan ") + kUnsolvablePlanner + " '" + scene_path("paper_fig1.json") + "'");
+  const CommandRun r =
+      run(std::string("plan ") + kUnsolvablePlanner + " '" + scene_path("paper_fig1.json") + "'");
   EXPECT_EQ(r.exit_code, 11) << r.err;
   EXPECT_NE(r.out.find("no plan: unsolvable"), std::string::npos) << r.out;
   EXPECT_EQ(listing("tmp"), std::set<std::string>{});
 }
 
 TEST_F(HardeningExternalPlanner, AWorkingPlannerLeavesNoFilesEither) {
-  const CommandRun r = run("plan --planner-cmd \"'" TABULA_BIN "' solve\" '" + scene_path("paper_fig1.json") + "'");
+  const CommandRun r =
+      run("plan --planner-cmd \"'" TABULA_BIN "' solve\" '" + scene_path("paper_fig1.json") + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(listing("tmp"), std::set<std::string>{});
 }

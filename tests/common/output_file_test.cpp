@@ -24,7 +24,9 @@ std::string slurp(const fs::path& path) {
   return ss.str();
 }
 
-void put(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+void put(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
 
 mode_t mode_of(const fs::path& path) {
   struct stat st {};
@@ -35,7 +37,8 @@ mode_t mode_of(const fs::path& path) {
 /// The names in a directory (hidden ones included: a leftover temporary file shows).
 std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(dir))
+    names.insert(entry.path().filename().string());
   return names;
 }
 
@@ -54,8 +57,9 @@ class OutputFile : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("tabula_output_file_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
+           ("tabula_output_file_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -167,7 +171,8 @@ TEST_F(OutputFile, AFailingDeviceAfterStagingLeavesNoTemporaryFile) {
   outputs.add_file(dir_ / "plan", "new\n");
   outputs.add_file(dir_ / "new.svg", "svg");
   outputs.add_file("/dev/full", "x");
-  EXPECT_EQ(error_of([&] { outputs.commit(); }), "/dev/full: cannot write: No space left on device");
+  EXPECT_EQ(error_of([&] { outputs.commit(); }),
+            "/dev/full: cannot write: No space left on device");
   EXPECT_EQ(slurp(dir_ / "plan"), "old\n");
   EXPECT_EQ(listing(dir_), std::set<std::string>{"plan"});
 }
@@ -187,8 +192,9 @@ TEST_F(OutputFile, AnInputIsRefusedAlsoThroughASymlinkOrAHardLink) {
     EXPECT_EQ(error_of([&] { write_file(dir_ / name, "plan\n", inputs); }),
               (dir_ / name).string() + ": refusing to overwrite the input " +
                   (dir_ / "problem.pddl").string());
-    EXPECT_NE(error_of([&] { remove_stale_file(dir_ / name, inputs); }).find(": refusing to overwrite"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of([&] { remove_stale_file(dir_ / name, inputs); }).find(": refusing to overwrite"),
+        std::string::npos);
   }
   EXPECT_EQ(slurp(dir_ / "problem.pddl"), "(define)\n");
   EXPECT_TRUE(fs::is_symlink(dir_ / "sym"));
@@ -225,7 +231,8 @@ bool is_out_name(std::string_view name) { return name == "a" || name == "b" || n
 
 TEST_F(OutputFile, ANewDirectoryAppearsWholeWithItsParents) {
   StagedOutputs outputs;
-  outputs.add_directory(dir_ / "x" / "out/", {{"a", "A"}, {"b", "B"}}, is_out_name);  // trailing slash
+  outputs.add_directory(dir_ / "x" / "out/", {{"a", "A"}, {"b", "B"}},
+                        is_out_name);  // trailing slash
   outputs.commit();
   EXPECT_EQ(listing(dir_), std::set<std::string>{"x"});
   EXPECT_EQ(listing(dir_ / "x"), std::set<std::string>{"out"});
@@ -256,7 +263,8 @@ TEST_F(OutputFile, OneFailedFileWritesNone) {
   StagedOutputs outputs;
   outputs.add_file(dir_ / "single.svg", "svg");
   outputs.add_directory(dir_ / "out", {{"a", "A"}, {"b", "B"}}, is_out_name);
-  EXPECT_EQ(error_of([&] { outputs.commit(); }), (dir_ / "out" / "b").string() + ": cannot write: Is a directory");
+  EXPECT_EQ(error_of([&] { outputs.commit(); }),
+            (dir_ / "out" / "b").string() + ": cannot write: Is a directory");
   EXPECT_EQ(listing(dir_), std::set<std::string>{"out"});
   EXPECT_EQ(listing(dir_ / "out"), (std::set<std::string>{"a", "b", "c"}));
   EXPECT_EQ(slurp(dir_ / "out" / "a"), "old");
@@ -265,7 +273,8 @@ TEST_F(OutputFile, OneFailedFileWritesNone) {
   StagedOutputs failing;
   failing.add_directory(dir_ / "p" / "new", {{"a", "A"}}, is_out_name);
   failing.add_file("/dev/full", "x");
-  EXPECT_EQ(error_of([&] { failing.commit(); }), "/dev/full: cannot write: No space left on device");
+  EXPECT_EQ(error_of([&] { failing.commit(); }),
+            "/dev/full: cannot write: No space left on device");
   EXPECT_EQ(listing(dir_), std::set<std::string>{"out"});
 }
 
@@ -276,9 +285,9 @@ TEST_F(OutputFile, StagedInputsAreRefusedBeforeAnythingIsWritten) {
   StagedOutputs outputs(InputFiles{dir_ / "out" / "b"});
   outputs.add_file(dir_ / "single.svg", "svg");
   outputs.add_directory(dir_ / "out", {{"a", "A"}, {"b", "B"}}, is_out_name);
-  EXPECT_EQ(error_of([&] { outputs.commit(); }),
-            (dir_ / "out" / "b").string() + ": refusing to overwrite the input " +
-                (dir_ / "out" / "b").string());
+  EXPECT_EQ(error_of([&] { outputs.commit(); }), (dir_ / "out" / "b").string() +
+                                                     ": refusing to overwrite the input " +
+                                                     (dir_ / "out" / "b").string());
   EXPECT_EQ(listing(dir_), std::set<std::string>{"out"});
   EXPECT_EQ(listing(dir_ / "out"), (std::set<std::string>{"b", "c"}));
   EXPECT_EQ(slurp(dir_ / "out" / "b"), "the input");
@@ -288,7 +297,8 @@ TEST_F(OutputFile, AnOutputDirectoryThatIsAFileIsNotADirectory) {
   put(dir_ / "out", "a file");
   StagedOutputs outputs;
   outputs.add_directory(dir_ / "out/", {{"a", "A"}}, is_out_name);
-  EXPECT_EQ(error_of([&] { outputs.commit(); }), (dir_ / "out").string() + ": cannot write: Not a directory");
+  EXPECT_EQ(error_of([&] { outputs.commit(); }),
+            (dir_ / "out").string() + ": cannot write: Not a directory");
   EXPECT_EQ(slurp(dir_ / "out"), "a file");
 }
 

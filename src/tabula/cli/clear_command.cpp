@@ -153,11 +153,12 @@ bool is_report_name(std::string_view name) {
   constexpr std::string_view kStep = "step-", kSvg = ".svg";
   constexpr std::size_t kMinDigits = 3;  // "%03d"
   if (name == "clear.json") return true;
-  if (name.size() < kStep.size() + kMinDigits + kSvg.size() || name.substr(0, kStep.size()) != kStep ||
-      name.substr(name.size() - kSvg.size()) != kSvg) {
+  if (name.size() < kStep.size() + kMinDigits + kSvg.size() ||
+      name.substr(0, kStep.size()) != kStep || name.substr(name.size() - kSvg.size()) != kSvg) {
     return false;
   }
-  const std::string_view digits = name.substr(kStep.size(), name.size() - kStep.size() - kSvg.size());
+  const std::string_view digits =
+      name.substr(kStep.size(), name.size() - kStep.size() - kSvg.size());
   return std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
@@ -231,7 +232,9 @@ int run_clear(const ClearArguments& args) {
   }
   const nlohmann::json j = result_json(args, scene, result);
   try {
-    if (!args.report_dir.empty()) write_report(args.report_dir, std::move(svgs), j.dump(2) + "\n", inputs);
+    if (!args.report_dir.empty()) {
+      write_report(args.report_dir, std::move(svgs), j.dump(2) + "\n", inputs);
+    }
   } catch (const std::exception& e) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kOutputError;

@@ -268,7 +268,9 @@ int run_plan(const PlanArguments& args) {
       if (plan.status == planner::SearchStatus::Solved) files.emplace_back("sas_plan", plan_text);
       outputs.add_directory(args.pddl_out, std::move(files), is_pddl_out_name);
     }
-    if (!args.svg_file.empty()) outputs.add_file(args.svg_file, viz::scene_svg(scene, state, &plan));
+    if (!args.svg_file.empty()) {
+      outputs.add_file(args.svg_file, viz::scene_svg(scene, state, &plan));
+    }
     outputs.commit();
   } catch (const std::exception& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";

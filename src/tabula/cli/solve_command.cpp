@@ -193,7 +193,8 @@ void register_solve_command(CLI::App& app, int& exit_code) {
       "LM-cut). Prints the plan in IPC form on stdout and writes it to the plan file; a summary\n"
       "goes to stderr. Exit codes: 0 solved, 11 unsolvable, 22 out of memory, 23 out of time,\n"
       "30 bad command line, 31 bad input, 32 unsupported construct, 33 cannot write, 34 invalid plan.\n"
-      "Without a plan (11, 22, 23, 31, 32, 34) an old plan file (a regular file) is removed.");
+      "Without a plan (11, 22, 23, 31, 32, 34) an old plan file (a regular file) is removed.\n"
+      "The plan file is never one of the inputs (33).");
   sub->add_option("domain", args->domain_file, "PDDL domain file")->required();
   sub->add_option("problem", args->problem_file, "PDDL problem file")->required();
   sub->add_option("plan", args->plan_file,

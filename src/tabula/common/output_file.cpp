@@ -108,14 +108,13 @@ class TempFile {
            std::optional<mode_t> mode)
       : shown_(shown) {
     int fd = -1;
-    path_ = unique_sibling(directory_of(target), target.filename().string(), shown,
-                           [&](const fs::path& p) {
-                             fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC,
-                                         kNewFileMode);
-                             if (fd >= 0) return true;
-                             if (errno == EEXIST) return false;
-                             throw os_error(shown, errno);
-                           });
+    path_ = unique_sibling(
+        directory_of(target), target.filename().string(), shown, [&](const fs::path& p) {
+          fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kNewFileMode);
+          if (fd >= 0) return true;
+          if (errno == EEXIST) return false;
+          throw os_error(shown, errno);
+        });
     int error = write_all(fd, text);
     if (error == 0 && mode && ::fchmod(fd, *mode) != 0) error = errno;
     if (error == 0 && mode && ::fsync(fd) != 0) error = errno;
@@ -198,7 +197,9 @@ class CreatedDirectories {
       if (p == p.parent_path()) break;
     }
     for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-      if (::mkdir(it->c_str(), kNewDirectoryMode) != 0 && errno != EEXIST) throw os_error(*it, errno);
+      if (::mkdir(it->c_str(), kNewDirectoryMode) != 0 && errno != EEXIST) {
+        throw os_error(*it, errno);
+      }
       created_.push_back(*it);
     }
   }
@@ -337,9 +338,11 @@ void StagedOutputs::add_file(fs::path path, std::string text) {
   files_.push_back({std::move(path), std::move(text)});
 }
 
-void StagedOutputs::add_directory(fs::path dir, std::vector<std::pair<std::string, std::string>> files,
+void StagedOutputs::add_directory(fs::path dir,
+                                  std::vector<std::pair<std::string, std::string>> files,
                                   OwnedNames owned) {
-  directories_.push_back({without_trailing_slash(std::move(dir)), std::move(files), std::move(owned)});
+  directories_.push_back(
+      {without_trailing_slash(std::move(dir)), std::move(files), std::move(owned)});
 }
 
 void StagedOutputs::commit() {
@@ -401,7 +404,9 @@ void StagedOutputs::commit() {
     } else {
       parents.create(directory_of(t.path));
       auto temp = std::make_unique<TempDirectory>(t.path, d.path);
-      for (const auto& [name, text] : d.files) write_new_file(d.path / name, temp->path() / name, text);
+      for (const auto& [name, text] : d.files) {
+        write_new_file(d.path / name, temp->path() / name, text);
+      }
       new_directories.emplace_back(std::move(temp), t.path);
     }
   }
@@ -433,7 +438,8 @@ void flush_stdout() {
     std::cout.flush();
     const int error = watched_stdout->first_error();
     if (error != 0 || !std::cout) {
-      throw OutputError(std::string("stdout: cannot write: ") + std::strerror(error != 0 ? error : EIO));
+      throw OutputError(std::string("stdout: cannot write: ") +
+                        std::strerror(error != 0 ? error : EIO));
     }
     return;
   }
@@ -443,7 +449,8 @@ void flush_stdout() {
   const bool stream_failed = !std::cout;
   if (std::fflush(stdout) != 0) error = errno;
   if (stream_failed || std::ferror(stdout) != 0) {
-    throw OutputError(std::string("stdout: cannot write: ") + std::strerror(error != 0 ? error : EIO));
+    throw OutputError(std::string("stdout: cannot write: ") +
+                      std::strerror(error != 0 ? error : EIO));
   }
 }
 

@@ -74,7 +74,7 @@ bool remove_stale_file(const std::filesystem::path& path, const InputFiles& inpu
 /// directory as a temporary directory beside it), writes the special files (devices, FIFOs),
 /// then renames everything into place and removes the stale names. A failure before the renames
 /// leaves the file system as it was; the renames themselves (same directory, already prepared)
-/// only fail when the disk does (then the message says so).
+/// only fail when the disk does; then the files renamed before the failure stay.
 class StagedOutputs {
  public:
   /// Names an output directory's format owns: these, and only these, are removed from an
@@ -91,8 +91,8 @@ class StagedOutputs {
   /// into place, so it appears whole; into an existing one each file is staged as above and the
   /// owned names this run does not write are removed (files tabula did not write are kept).
   /// A trailing slash ("report/") names the same directory.
-  void add_directory(std::filesystem::path dir, std::vector<std::pair<std::string, std::string>> files,
-                     OwnedNames owned);
+  void add_directory(std::filesystem::path dir,
+                     std::vector<std::pair<std::string, std::string>> files, OwnedNames owned);
 
   /// Writes everything or nothing (see above). Throws OutputError. Call once.
   void commit();
