@@ -94,6 +94,16 @@ TEST_F(HardeningOutputCli, PlanFileDevNullIsWrittenAndStaysADevice) {
   EXPECT_EQ(listing(), (std::set<std::string>{"domain.pddl", "null", "problem.pddl"}));
 }
 
+TEST_F(HardeningOutputCli, PlanFileDevStdoutIntoAPipeIsWrittenDirectly) {
+  copy_pddl();
+  const CommandRun r = run("solve domain.pddl problem.pddl --plan-file /dev/stdout");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string plan = r.out.substr(0, r.out.size() / 2);
+  EXPECT_EQ(r.out, plan + plan);  // the plan file, then the plan printed
+  EXPECT_NE(plan.find("; cost = 7"), std::string::npos) << r.out;
+  EXPECT_EQ(listing(), (std::set<std::string>{"domain.pddl", "problem.pddl"}));
+}
+
 TEST_F(HardeningOutputCli, PlanFileDevFullIsExit33WithTheOsReason) {
   copy_pddl();
   fs::create_symlink("/dev/full", dir_ / "full");

@@ -219,6 +219,13 @@ struct Target {
 
 Target inspect(const fs::path& path) {
   Target t;
+  // A special file is opened by the name given: the kernel follows every link, /proc's
+  // /dev/stdout -> /proc/self/fd/1 -> "pipe:[123]" included, which readlink cannot.
+  if (::stat(path.c_str(), &t.st) == 0 && !S_ISREG(t.st.st_mode)) {
+    t.path = path;
+    t.exists = true;
+    return t;
+  }
   t.path = resolve_symlinks(path);
   if (::stat(t.path.c_str(), &t.st) == 0) {
     t.exists = true;
