@@ -7,6 +7,8 @@
 #include "commands.hpp"
 #include "errors.hpp"
 #include "exit_codes.hpp"
+#include "finish.hpp"
+#include "tabula/common/output_file.hpp"
 
 namespace tabula::cli {
 
@@ -48,6 +50,7 @@ std::string command_list() {
 }  // namespace
 
 int run_command_line(int argc, const char* const* argv) {
+  common::watch_stdout();  // stdout's write errors are exit 33 (finish.hpp)
   if (argc > 1 && is_unknown_command(argv[1])) {
     std::cerr << "tabula: unknown command " << one_line(std::string("'") + argv[1] + "'")
               << " (commands: " << command_list() << "; see tabula --help)\n";
@@ -78,12 +81,7 @@ int run_command_line(int argc, const char* const* argv) {
   } catch (...) {
     code = report_exception(selected.name, std::current_exception());
   }
-  std::cout.flush();
-  if (!std::cout) {
-    std::cerr << "tabula " << selected.name << ": stdout: cannot write\n";
-    return kOutputError;
-  }
-  return code;
+  return finish_command(selected.name, code);
 }
 
 }  // namespace tabula::cli

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "exit_codes.hpp"
+#include "tabula/clearing/scene_planner.hpp"
+#include "tabula/common/output_file.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/pddl/parser.hpp"
 #include "tabula/planner/grounding.hpp"
@@ -29,6 +31,10 @@ bool says_unsupported(const std::string& what) {
 Mapped map_exception(const std::exception_ptr& error) {
   try {
     std::rethrow_exception(error);
+  } catch (const common::OutputError& e) {
+    return {kOutputError, e.what()};
+  } catch (const clearing::ExternalPlannerError& e) {
+    return {kExternalPlannerFailed, e.what()};
   } catch (const scene::SceneError& e) {
     return {kInputError, e.what()};
   } catch (const pddl::ParseError& e) {

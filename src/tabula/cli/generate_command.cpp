@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
-#include "output.hpp"
+#include "tabula/common/output_file.hpp"
 #include "tabula/scene/generate.hpp"
 #include "tabula/scene/scene_io.hpp"
 
@@ -40,8 +40,8 @@ int run_generate(const GenerateArguments& args) {
     return kSolved;
   }
   try {
-    write_file_atomically(args.output, text);
-  } catch (const std::runtime_error& e) {
+    common::write_file(args.output, text);
+  } catch (const common::OutputError& e) {
     std::cerr << "tabula generate: " << e.what() << "\n";
     return kOutputError;
   }

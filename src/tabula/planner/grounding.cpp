@@ -907,7 +907,10 @@ class Grounder {
       }
     }
     bool has_effect = false;
-    for (auto& [cond, e] : by_condition) {
+    for (auto& entry : by_condition) {
+      // Named, not a structured binding: clang before 16 cannot capture bindings in lambdas.
+      const auto& cond = entry.first;
+      auto& e = entry.second;
       auto normalize = [](std::vector<FactId>& v) {
         std::sort(v.begin(), v.end());
         v.erase(std::unique(v.begin(), v.end()), v.end());
