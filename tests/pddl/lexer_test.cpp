@@ -77,7 +77,7 @@ TEST(Lexer, LongTokensAreAbbreviatedInMessages) {
     read_document("(" + long_name + ")", "f");
     FAIL() << "no error";
   } catch (const ParseError& e) {
-    EXPECT_EQ(e.message(), "invalid number '9" + std::string(39, 'x') + "...'");
+    EXPECT_EQ(e.message(), "invalid number '9" + std::string(39, 'x') + "\u2026'");
   }
 }
 

@@ -359,7 +359,8 @@ TEST(ParserErrors, NonIntegerCosts) {
   EXPECT_EQ(effect_error("(increase (total-cost) 1.5)"), "domain.pddl:9:30: " + cost_error);
   EXPECT_EQ(effect_error("(increase (total-cost) -1)"), "domain.pddl:9:30: " + cost_error);
   EXPECT_EQ(effect_error("(increase (total-cost) 99999999999999999999)"),
-            "domain.pddl:9:30: number too large");
+            "domain.pddl:9:30: cost 99999999999999999999 is beyond the 64-bit integer range "
+            "(9.2e18)");
   EXPECT_EQ(problem_part_error("(= (dist a b) 2.5)"), "problem.pddl:4:24: " + cost_error);
   EXPECT_EQ(problem_part_error("(clear a) (= (dist a b) -3)"), "problem.pddl:4:34: " + cost_error);
   EXPECT_EQ(problem_part_error("(= (dist a b) b)"), "problem.pddl:4:24: " + cost_error);
@@ -433,18 +434,19 @@ TEST(ParserErrors, UnreadableFile) {
     read_domain_file("/nonexistent/domain.pddl");
     FAIL() << "no error";
   } catch (const ParseError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/domain.pddl:0:0: cannot read file");
+    EXPECT_STREQ(e.what(), "/nonexistent/domain.pddl: cannot read file: No such file or directory");
     EXPECT_EQ(e.location().file, "/nonexistent/domain.pddl");
     EXPECT_EQ(e.location().line, 0);
     EXPECT_EQ(e.location().column, 0);
-    EXPECT_EQ(e.message(), "cannot read file");
+    EXPECT_EQ(e.message(), "cannot read file: No such file or directory");
+    EXPECT_FALSE(e.unsupported());
   }
   const Domain domain = parse_domain(kDomain);
   try {
     read_problem_file(TABULA_TEST_DATA_DIR, domain);  // a directory
     FAIL() << "no error";
   } catch (const ParseError& e) {
-    EXPECT_EQ(e.what(), std::string(TABULA_TEST_DATA_DIR) + ":0:0: cannot read file");
+    EXPECT_EQ(e.what(), std::string(TABULA_TEST_DATA_DIR) + ": cannot read file: Is a directory");
   }
 }
 
@@ -458,6 +460,7 @@ TEST(ParserErrors, ErrorsNameTheFileGiven) {
     EXPECT_EQ(e.location().column, 20);
     EXPECT_EQ(e.message(), "derived predicates are not supported");
     EXPECT_STREQ(e.what(), "dir/my-domain.pddl:1:20: derived predicates are not supported");
+    EXPECT_TRUE(e.unsupported());
   }
 }
 

@@ -90,7 +90,8 @@ TEST(ParseIpcPlan, ErrorsNameFileAndLine) {
   EXPECT_EQ(parse_error("; cost = 12x\n"),
             "sas_plan:1: expected a non-negative integer after '; cost ='");
   EXPECT_EQ(parse_error("; cost = 99999999999999999999999\n"),
-            "sas_plan:1: stated cost is out of range");
+            "sas_plan:1: stated cost 99999999999999999999999 is beyond the 64-bit integer range "
+            "(9.2e18)");
 }
 
 TEST(PlanSteps, SplitsOperatorNamesAndDropsArtificialOperators) {

@@ -74,7 +74,7 @@ int run_solve(const SolveArguments& args) {
     problem = pddl::read_problem_file(args.problem_file, domain);
   } catch (const pddl::ParseError& e) {
     std::cerr << "tabula solve: " << e.what() << "\n";
-    return e.message().find("not supported") != std::string::npos ? kUnsupported : kInputError;
+    return e.unsupported() ? kUnsupported : kInputError;
   }
   const double parse_ms = elapsed_ms(start);
 
@@ -99,11 +99,20 @@ int run_solve(const SolveArguments& args) {
     result = planner::plan(domain, problem, options);
   } catch (const planner::GroundingError& e) {
     std::cerr << "tabula solve: " << e.what() << "\n";
-    return std::string(e.what()).find("not supported") != std::string::npos ? kUnsupported
-                                                                             : kInputError;
+    return e.unsupported() ? kUnsupported : kInputError;
   } catch (const planner::UnsupportedTask& e) {
     std::cerr << "tabula solve: " << args.problem_file << ": " << e.what() << "\n";
     return kUnsupported;
+  }
+  if (result.stopped_in_grounding) {
+    // The stream's default format is %g-like: "5", "0.5", "1e+06".
+    std::cerr << "tabula solve: " << planner::to_string(result.status) << " while grounding (limit ";
+    if (result.status == SearchStatus::OutOfTime) {
+      std::cerr << args.time_limit_s << " s)\n";
+    } else {
+      std::cerr << args.memory_limit_mb << " MB)\n";
+    }
+    return exit_code_for(result.status);
   }
 
   std::optional<planner::ValidationResult> validation;

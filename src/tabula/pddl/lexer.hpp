@@ -39,7 +39,8 @@ struct Node {
 /// kMaxNestingDepth, an empty text or text after the list.
 Node read_document(std::string_view text, const std::string& file);
 
-/// `text` shortened for an error message.
+/// `text` shortened for an error message: at most 40 bytes (never splitting a UTF-8 character),
+/// then "…" when cut.
 std::string abbreviate(std::string_view text);
 
 }  // namespace tabula::pddl::detail

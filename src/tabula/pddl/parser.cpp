@@ -1,12 +1,14 @@
 #include "tabula/pddl/parser.hpp"
 
 #include <array>
-#include <fstream>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
 #include <limits>
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -17,13 +19,17 @@ namespace tabula::pddl {
 
 namespace {
 std::string format_error(const SourceLocation& loc, const std::string& message) {
+  if (loc.line <= 0) return loc.file + ": " + message;  // no position: the file as a whole
   return loc.file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": " +
          message;
 }
 }  // namespace
 
-ParseError::ParseError(SourceLocation loc, const std::string& message)
-    : std::runtime_error(format_error(loc, message)), loc_(std::move(loc)), message_(message) {}
+ParseError::ParseError(SourceLocation loc, const std::string& message, Kind kind)
+    : std::runtime_error(format_error(loc, message)),
+      loc_(std::move(loc)),
+      message_(message),
+      kind_(kind) {}
 
 namespace {
 
@@ -68,6 +74,9 @@ std::string describe(const Node& node) {
   return "'" + detail::abbreviate(node.text) + "'";
 }
 
+/// A name or token for an error message, cut to the quoted length (see detail::abbreviate).
+std::string q(const std::string& name) { return detail::abbreviate(name); }
+
 std::string plural(std::size_t count, const std::string& word) {
   return std::to_string(count) + " " + word + (count == 1 ? "" : "s");
 }
@@ -87,7 +96,7 @@ struct Symbols {
 
 class Parser {
  public:
-  explicit Parser(const std::string& file) : file_(file) {}
+  Parser(const std::string& file, const ParseOptions& options) : file_(file), options_(options) {}
 
  protected:
   SourceLocation loc(const Node& node) const {
@@ -96,6 +105,11 @@ class Parser {
 
   [[noreturn]] void fail(const Node& node, const std::string& message) const {
     throw ParseError(loc(node), message);
+  }
+
+  /// Valid PDDL that tabula cannot plan with (the CLI's exit 32).
+  [[noreturn]] void unsupported(const Node& node, const std::string& message) const {
+    throw ParseError(loc(node), message, ParseError::Kind::Unsupported);
   }
 
   const Node& expect_list(const Node& node, const std::string& what) const {
@@ -135,7 +149,7 @@ class Parser {
       if (!item.is_atom(AtomKind::Keyword)) {
         fail(item, "expected a requirement flag, got " + describe(item));
       }
-      if (!is_known_requirement(item.text)) fail(item, "unknown requirement " + item.text);
+      if (!is_known_requirement(item.text)) fail(item, "unknown requirement " + q(item.text));
       flags.push_back(item.text);
     }
     return flags;
@@ -160,11 +174,11 @@ class Parser {
         if (i + 1 >= items.size()) fail(item, "expected a type after '-'");
         const Node& type_node = items[++i];
         if (type_node.is_list && !type_node.items.empty() && type_node.items[0].is_name("either")) {
-          fail(type_node, "either types are not supported");
+          unsupported(type_node, "either types are not supported");
         }
         const std::string& type = expect_name(type_node, "a type");
         if (symbols != nullptr && symbols->types.count(type) == 0) {
-          fail(type_node, "undeclared type " + type);
+          fail(type_node, "undeclared type " + q(type));
         }
         for (std::size_t k = untyped_begin; k < entries.size(); ++k) {
           entries[k].name.type = type;
@@ -196,7 +210,7 @@ class Parser {
     std::unordered_set<std::string> seen;
     for (TypedEntry& entry : parse_typed_list(items, begin, NameKind::Variable, &symbols)) {
       if (!seen.insert(entry.name.name).second) {
-        throw ParseError(entry.name.loc, "duplicate variable " + entry.name.name);
+        throw ParseError(entry.name.loc, "duplicate variable " + q(entry.name.name));
       }
       variables.push_back(std::move(entry.name));
     }
@@ -205,12 +219,12 @@ class Parser {
 
   /// Parses a non-negative integer written as a number token ("5", "5.0").
   std::int64_t parse_cost_value(const Node& node) const {
-    if (!node.is_atom(AtomKind::Number)) fail(node, kCostValueError);
+    if (!node.is_atom(AtomKind::Number)) unsupported(node, kCostValueError);
     const std::string& text = node.text;
-    if (text[0] == '-') fail(node, kCostValueError);
+    if (text[0] == '-') unsupported(node, kCostValueError);
     const std::size_t dot = text.find('.');
     if (dot != std::string::npos && text.find_first_not_of('0', dot + 1) != std::string::npos) {
-      fail(node, kCostValueError);
+      unsupported(node, kCostValueError);
     }
     const std::size_t digits = dot == std::string::npos ? text.size() : dot;
     std::int64_t value = 0;
@@ -218,7 +232,9 @@ class Parser {
     constexpr int kBase = 10;
     for (std::size_t i = 0; i < digits; ++i) {
       const int digit = text[i] - '0';
-      if (value > (kMax - digit) / kBase) fail(node, "number too large");
+      if (value > (kMax - digit) / kBase) {
+        unsupported(node, "cost " + q(text) + " is beyond the 64-bit integer range (9.2e18)");
+      }
       value = value * kBase + digit;
     }
     return value;
@@ -239,12 +255,12 @@ class Parser {
   /// A term of an atom: a bound variable or a declared constant/object.
   std::string parse_term(const Node& node) const {
     if (node.is_atom(AtomKind::Variable)) {
-      if (bound_.count(node.text) == 0) fail(node, "unbound variable " + node.text);
+      if (bound_.count(node.text) == 0) fail(node, "unbound variable " + q(node.text));
       return node.text;
     }
     if (node.is_atom(AtomKind::Name)) {
       if (symbols_->objects.count(node.text) == 0) {
-        fail(node, std::string("undeclared ") + symbols_->object_word + " " + node.text);
+        fail(node, std::string("undeclared ") + symbols_->object_word + " " + q(node.text));
       }
       return node.text;
     }
@@ -264,10 +280,10 @@ class Parser {
     const Node& head = list.items[0];
     const std::string& name = expect_name(head, "a predicate");
     auto it = symbols_->predicate_arity.find(name);
-    if (it == symbols_->predicate_arity.end()) fail(head, "undeclared predicate " + name);
+    if (it == symbols_->predicate_arity.end()) fail(head, "undeclared predicate " + q(name));
     const std::size_t got = list.items.size() - 1;
     if (got != it->second) {
-      fail(list, "predicate " + name + " expects " + plural(it->second, "argument") + ", got " +
+      fail(list, "predicate " + q(name) + " expects " + plural(it->second, "argument") + ", got " +
                      std::to_string(got));
     }
     Atom atom;
@@ -282,10 +298,10 @@ class Parser {
     const Node& head = list.items[0];
     const std::string& name = expect_name(head, "a function");
     auto it = symbols_->function_arity.find(name);
-    if (it == symbols_->function_arity.end()) fail(head, "undeclared function " + name);
+    if (it == symbols_->function_arity.end()) fail(head, "undeclared function " + q(name));
     const std::size_t got = list.items.size() - 1;
     if (got != it->second) {
-      fail(list, "function " + name + " expects " + plural(it->second, "argument") + ", got " +
+      fail(list, "function " + q(name) + " expects " + plural(it->second, "argument") + ", got " +
                      std::to_string(got));
     }
     Atom term;
@@ -298,7 +314,7 @@ class Parser {
   void expect_arguments(const Node& list, std::size_t count) const {
     const std::size_t got = list.items.size() - 1;
     if (got != count) {
-      fail(list, list.items[0].text + " expects " + plural(count, "argument") + ", got " +
+      fail(list, q(list.items[0].text) + " expects " + plural(count, "argument") + ", got " +
                      std::to_string(got));
     }
   }
@@ -307,6 +323,7 @@ class Parser {
     if (!node.is_list) fail(node, "expected a condition, got " + describe(node));
     Condition condition;
     condition.loc = loc(node);
+    strict_no_empty(node, "condition");
     if (node.items.empty()) return condition;  // () is the empty conjunction: true
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
@@ -342,7 +359,7 @@ class Parser {
         unbind(condition.variables);
         return condition;
       }
-      if (word == "preference") fail(node, "preferences are not supported");
+      if (word == "preference") unsupported(node, "preferences are not supported");
       condition.kind = Condition::Kind::Atom;
       condition.atom = parse_predicate_atom(node);
       return condition;
@@ -350,7 +367,7 @@ class Parser {
     if (head.is_symbol("=")) {
       for (std::size_t i = 1; i < node.items.size(); ++i) {
         const Node& arg = node.items[i];
-        if (arg.is_list || arg.is_atom(AtomKind::Number)) fail(node, kNumericError);
+        if (arg.is_list || arg.is_atom(AtomKind::Number)) unsupported(node, kNumericError);
       }
       expect_arguments(node, 2);
       condition.kind = Condition::Kind::Atom;
@@ -361,7 +378,7 @@ class Parser {
     }
     if (head.is_symbol("<") || head.is_symbol(">") || head.is_symbol("<=") ||
         head.is_symbol(">=")) {
-      fail(node, kNumericError);
+      unsupported(node, kNumericError);
     }
     fail(head, "expected a condition, got " + describe(head));
   }
@@ -375,12 +392,15 @@ class Parser {
     if (!node.is_list) fail(node, "expected an effect, got " + describe(node));
     Effect effect;
     effect.loc = loc(node);
+    strict_no_empty(node, "effect");
     if (node.items.empty()) return effect;  // () is the empty conjunction
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
       const std::string& word = head.text;
       if (word == "and") {
         for (std::size_t i = 1; i < node.items.size(); ++i) {
+          strict_check(!has_head(node.items[i], "and"), node.items[i],
+                       "an effect conjunction (and ...) inside an effect conjunction");
           effect.children.push_back(parse_effect(node.items[i], context, conditional));
         }
         return effect;
@@ -413,6 +433,7 @@ class Parser {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::When;
         effect.condition = parse_condition(node.items[1]);
+        strict_cond_effect(node.items[2]);
         effect.children.push_back(parse_effect(node.items[2], context, true));
         return effect;
       }
@@ -422,7 +443,7 @@ class Parser {
         return effect;
       }
       if (word == "assign" || word == "decrease" || word == "scale-up" || word == "scale-down") {
-        fail(node, kNumericError);
+        unsupported(node, kNumericError);
       }
       effect.kind = Effect::Kind::Add;
       effect.atom = parse_predicate_atom(node);
@@ -430,6 +451,26 @@ class Parser {
     }
     if (head.is_symbol("=")) fail(node, "equality cannot be an effect");
     fail(head, "expected an effect, got " + describe(head));
+  }
+
+  static bool has_head(const Node& node, std::string_view word) {
+    return node.is_list && !node.items.empty() && node.items[0].is_name(word);
+  }
+
+  /// Strict mode: a when's inner effect is `(and p-effect*)` or one p-effect (a literal or a cost
+  /// increase): no forall, when or nested and.
+  void strict_cond_effect(const Node& node) const {
+    const auto check_primitive = [this](const Node& n) {
+      for (std::string_view word : {"and", "forall", "when"}) {
+        strict_check(!has_head(n, word), n,
+                     "(" + std::string(word) + " ...) inside the effect of a when");
+      }
+    };
+    if (has_head(node, "and")) {
+      for (std::size_t i = 1; i < node.items.size(); ++i) check_primitive(node.items[i]);
+    } else {
+      check_primitive(node);
+    }
   }
 
   static bool is_effect_keyword(const std::string& word) {
@@ -440,16 +481,16 @@ class Parser {
 
   /// `(increase (total-cost) N)` or `(increase (total-cost) (f args...))`.
   CostExpression parse_cost_effect(const Node& node, EffectContext& context, bool conditional) {
-    if (node.items.size() != 3) fail(node, kNumericError);
+    if (node.items.size() != 3) unsupported(node, kNumericError);
     const Node& target = node.items[1];
     if (!target.is_list || target.items.size() != 1 || !target.items[0].is_name(kTotalCost)) {
-      fail(node, kNumericError);
+      unsupported(node, kNumericError);
     }
     if (symbols_->function_arity.count(kTotalCost) == 0) {
       fail(target, "undeclared function total-cost");
     }
-    if (conditional) fail(node, "cost effects inside forall or when are not supported");
-    if (context.has_cost) fail(node, "an action can increase total-cost only once");
+    if (conditional) unsupported(node, "cost effects inside forall or when are not supported");
+    if (context.has_cost) unsupported(node, "an action can increase total-cost only once");
     context.has_cost = true;
     const Node& amount = node.items[2];
     CostExpression cost;
@@ -465,16 +506,28 @@ class Parser {
       cost.function = parse_function_term(amount);
       return cost;
     }
-    fail(amount, kNumericError);
+    unsupported(amount, kNumericError);
   }
 
   void reject_unsupported_section(const Node& section, const std::string& keyword) const {
-    if (keyword == ":constraints") fail(section, "constraints are not supported");
-    if (keyword == ":derived") fail(section, "derived predicates are not supported");
-    if (keyword == ":durative-action") fail(section, "durative actions are not supported");
+    if (keyword == ":constraints") unsupported(section, "constraints are not supported");
+    if (keyword == ":derived") unsupported(section, "derived predicates are not supported");
+    if (keyword == ":durative-action") unsupported(section, "durative actions are not supported");
+  }
+
+  /// Strict mode: rejects `node` for breaking the PDDL 3.1 grammar.
+  void strict_check(bool ok, const Node& node, const std::string& message) const {
+    if (options_.strict && !ok) fail(node, message + " (strict mode: not in the PDDL 3.1 grammar)");
+  }
+
+  /// Strict mode: `()` is allowed only as a whole :precondition or :effect, which the callers
+  /// accept before parsing.
+  void strict_no_empty(const Node& node, const char* what) const {
+    strict_check(!node.is_list || !node.items.empty(), node, std::string("empty ") + what + " ()");
   }
 
   const std::string& file_;
+  ParseOptions options_;
   const Symbols* symbols_ = nullptr;
   std::unordered_map<std::string, int> bound_;  ///< variable -> how many enclosing scopes bind it
 };
@@ -483,7 +536,9 @@ class Parser {
 
 class DomainParser : public Parser {
  public:
-  explicit DomainParser(const std::string& file) : Parser(file) { symbols_ = &symbols_storage_; }
+  DomainParser(const std::string& file, const ParseOptions& options) : Parser(file, options) {
+    symbols_ = &symbols_storage_;
+  }
 
   Domain parse(std::string_view text) {
     const Node root = detail::read_document(text, file_);
@@ -495,15 +550,19 @@ class DomainParser : public Parser {
     // order of the PDDL grammar so that every name is declared before it is used.
     std::map<int, const Node*> headers;
     std::vector<const Node*> actions;
+    int last_rank = -1;  // for strict mode's order check
     for (std::size_t i = 2; i < root.items.size(); ++i) {
       const Node& section = root.items[i];
       const std::string& keyword = section_keyword(section);
       reject_unsupported_section(section, keyword);
       const int rank = header_rank(keyword);
+      strict_check(keyword == ":action" || rank < 0 || (actions.empty() && rank > last_rank),
+                   section, "section " + q(keyword) + " out of order");
+      if (rank > last_rank) last_rank = rank;
       if (keyword == ":action") {
         actions.push_back(&section);
       } else if (rank < 0) {
-        fail(section, "unknown domain section " + keyword);
+        fail(section, "unknown domain section " + q(keyword));
       } else if (!headers.emplace(rank, &section).second) {
         fail(section, "duplicate " + keyword + " section");
       }
@@ -522,7 +581,7 @@ class DomainParser : public Parser {
     for (const Node* section : actions) {
       domain_.actions.push_back(parse_action(*section));
       if (!action_names.insert(domain_.actions.back().name).second) {
-        fail(section->items[1], "duplicate action " + domain_.actions.back().name);
+        fail(section->items[1], "duplicate action " + q(domain_.actions.back().name));
       }
     }
     return std::move(domain_);
@@ -552,7 +611,7 @@ class DomainParser : public Parser {
         continue;
       }
       if (!symbols_storage_.types.insert(entry.name.name).second) {
-        throw ParseError(entry.name.loc, "duplicate type " + entry.name.name);
+        throw ParseError(entry.name.loc, "duplicate type " + q(entry.name.name));
       }
       domain_.types.push_back(TypeDecl{entry.name.name, entry.name.type, entry.name.loc});
       parent_locs.push_back(entry.type_loc);
@@ -562,7 +621,7 @@ class DomainParser : public Parser {
     for (std::size_t i = 0; i < domain_.types.size(); ++i) {
       const std::string& parent = domain_.types[i].parent;
       if (symbols_storage_.types.count(parent) == 0) {
-        throw ParseError(parent_locs[i], "undeclared type " + parent);
+        throw ParseError(parent_locs[i], "undeclared type " + q(parent));
       }
     }
     // Cycle check: walk up from each type, marking the chain; meeting the current chain again is
@@ -577,7 +636,7 @@ class DomainParser : public Parser {
         if (marks[current] == Mark::Done) break;
         if (marks[current] == Mark::OnChain) {
           throw ParseError(domain_.types[current].loc,
-                           "cyclic type hierarchy at " + domain_.types[current].name);
+                           "cyclic type hierarchy at " + q(domain_.types[current].name));
         }
         marks[current] = Mark::OnChain;
         chain.push_back(current);
@@ -593,7 +652,7 @@ class DomainParser : public Parser {
     for (TypedEntry& entry :
          parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
       if (!symbols_storage_.objects.insert(entry.name.name).second) {
-        throw ParseError(entry.name.loc, "duplicate constant " + entry.name.name);
+        throw ParseError(entry.name.loc, "duplicate constant " + q(entry.name.name));
       }
       domain_.constants.push_back(std::move(entry.name));
     }
@@ -610,7 +669,7 @@ class DomainParser : public Parser {
       const bool is_new =
           symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size())
               .second;
-      if (!is_new) fail(item.items[0], "duplicate predicate " + predicate.name);
+      if (!is_new) fail(item.items[0], "duplicate predicate " + q(predicate.name));
       domain_.predicates.push_back(std::move(predicate));
     }
   }
@@ -625,9 +684,10 @@ class DomainParser : public Parser {
         if (i + 1 >= items.size()) fail(item, "expected a type after '-'");
         const Node& type = items[++i];
         if (!type.is_name(kNumberType)) {
-          fail(type, type.is_atom(AtomKind::Name) || type.is_list
-                         ? "object fluents are not supported"
-                         : "expected a type after '-'");
+          if (type.is_atom(AtomKind::Name) || type.is_list) {
+            unsupported(type, "object fluents are not supported");
+          }
+          fail(type, "expected a type after '-'");
         }
         continue;
       }
@@ -641,7 +701,7 @@ class DomainParser : public Parser {
       }
       const bool is_new =
           symbols_storage_.function_arity.emplace(function.name, function.parameters.size()).second;
-      if (!is_new) fail(item.items[0], "duplicate function " + function.name);
+      if (!is_new) fail(item.items[0], "duplicate function " + q(function.name));
       domain_.functions.push_back(std::move(function));
     }
   }
@@ -670,19 +730,27 @@ class DomainParser : public Parser {
       } else if (key.text == ":effect") {
         slot = &effect;
       } else {
-        fail(key, "unknown action field " + key.text);
+        fail(key, "unknown action field " + q(key.text));
       }
       if (*slot != nullptr) fail(key, "duplicate " + key.text);
       if (i + 1 >= section.items.size()) fail(key, "missing value for " + key.text);
       *slot = &section.items[i + 1];
+      strict_check((slot != &parameters || (precondition == nullptr && effect == nullptr)) &&
+                       (slot != &precondition || effect == nullptr),
+                   key, "action field " + key.text + " out of order");
     }
+    strict_check(parameters != nullptr, section,
+                 "action " + q(action.name) + " without :parameters");
     if (parameters != nullptr) {
       const Node& list = expect_list(*parameters, "a parameter list");
       action.parameters = parse_variables(list.items, 0, symbols_storage_);
     }
     bind(action.parameters);
-    if (precondition != nullptr) action.precondition = parse_condition(*precondition);
-    if (effect != nullptr) {
+    const auto is_empty_list = [](const Node* n) { return n->is_list && n->items.empty(); };
+    if (precondition != nullptr && !is_empty_list(precondition)) {
+      action.precondition = parse_condition(*precondition);
+    }
+    if (effect != nullptr && !is_empty_list(effect)) {
       EffectContext context;
       action.effect = parse_effect(*effect, context, false);
     }
@@ -698,7 +766,8 @@ class DomainParser : public Parser {
 
 class ProblemParser : public Parser {
  public:
-  ProblemParser(const std::string& file, const Domain& domain) : Parser(file), domain_(domain) {
+  ProblemParser(const std::string& file, const Domain& domain, const ParseOptions& options)
+      : Parser(file, options), domain_(domain) {
     symbols_ = &symbols_storage_;
     symbols_storage_.object_word = "object";
     symbols_storage_.types.insert(kObjectType);
@@ -723,7 +792,9 @@ class ProblemParser : public Parser {
       const std::string& keyword = section_keyword(section);
       reject_unsupported_section(section, keyword);
       const int rank = section_rank(keyword);
-      if (rank < 0) fail(section, "unknown problem section " + keyword);
+      if (rank < 0) fail(section, "unknown problem section " + q(keyword));
+      strict_check(sections.empty() || rank > sections.rbegin()->first, section,
+                   "section " + q(keyword) + " out of order");
       if (!sections.emplace(rank, &section).second) {
         fail(section, "duplicate " + keyword + " section");
       }
@@ -762,7 +833,7 @@ class ProblemParser : public Parser {
     problem_.domain_name = expect_name(section.items[1], "a domain name");
     if (problem_.domain_name != domain_.name) {
       fail(section.items[1],
-           "problem is for domain " + problem_.domain_name + ", not " + domain_.name);
+           "problem is for domain " + q(problem_.domain_name) + ", not " + q(domain_.name));
     }
   }
 
@@ -770,7 +841,7 @@ class ProblemParser : public Parser {
     for (TypedEntry& entry :
          parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
       if (!symbols_storage_.objects.insert(entry.name.name).second) {
-        throw ParseError(entry.name.loc, "duplicate object " + entry.name.name);
+        throw ParseError(entry.name.loc, "duplicate object " + q(entry.name.name));
       }
       problem_.objects.push_back(std::move(entry.name));
     }
@@ -793,15 +864,18 @@ class ProblemParser : public Parser {
         continue;
       }
       if (head.is_name("not")) fail(item, "negative literals are not allowed in :init");
+      if (head.is_name("at") && item.items.size() == 3 && item.items[1].is_atom(AtomKind::Number)) {
+        unsupported(item, "timed initial literals are not supported");
+      }
       if (!head.is_atom(AtomKind::Name)) fail(head, "expected a predicate, got " + describe(head));
       problem_.init.push_back(parse_predicate_atom(item));
     }
   }
 
   static std::string describe_term(const Atom& term) {
-    std::string text = "(" + term.predicate;
-    for (const std::string& arg : term.args) text += " " + arg;
-    return text + ")";
+    std::string text = "(" + q(term.predicate);
+    for (const std::string& arg : term.args) text += " " + q(arg);
+    return detail::abbreviate(text + ")");
   }
 
   /// `(= (f o1 ... on) N)`.
@@ -825,7 +899,7 @@ class ProblemParser : public Parser {
     const std::vector<Node>& items = section.items;
     if (items.size() != 3 || !items[1].is_name("minimize") || !items[2].is_list ||
         items[2].items.size() != 1 || !items[2].items[0].is_name(kTotalCost)) {
-      fail(section, kMetricError);
+      unsupported(section, kMetricError);
     }
     if (symbols_storage_.function_arity.count(kTotalCost) == 0) {
       fail(items[2], "undeclared function total-cost");
@@ -838,35 +912,49 @@ class ProblemParser : public Parser {
   Problem problem_;
 };
 
+/// The whole file, or ParseError "PATH: cannot read file: REASON" with the operating system's
+/// reason ("No such file or directory", "Is a directory", "Permission denied").
 std::string read_file(const std::filesystem::path& path) {
-  std::error_code error;
-  const bool is_directory = std::filesystem::is_directory(path, error);
-  std::ifstream in(path, std::ios::binary);
-  if (is_directory || !in) {
-    throw ParseError(SourceLocation{path.string(), 0, 0}, "cannot read file");
+  const auto cannot_read = [&path](int error) {
+    return ParseError(SourceLocation{path.string(), 0, 0},
+                      std::string("cannot read file: ") + std::strerror(error));
+  };
+  std::error_code status_error;
+  if (std::filesystem::is_directory(path, status_error)) throw cannot_read(EISDIR);
+  errno = 0;
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                               &std::fclose);
+  if (!file) throw cannot_read(errno != 0 ? errno : EIO);
+  std::string contents;
+  constexpr std::size_t kChunkSize = 1 << 16;  // bytes per read; any size works
+  std::vector<char> chunk(kChunkSize);
+  for (;;) {
+    const std::size_t got = std::fread(chunk.data(), 1, chunk.size(), file.get());
+    contents.append(chunk.data(), got);
+    if (got < chunk.size()) break;
   }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) throw ParseError(SourceLocation{path.string(), 0, 0}, "cannot read file");
-  return std::move(contents).str();
+  if (std::ferror(file.get()) != 0) throw cannot_read(errno != 0 ? errno : EIO);
+  return contents;
 }
 
 }  // namespace
 
-Domain parse_domain(std::string_view text, const std::string& file) {
-  return DomainParser(file).parse(text);
+Domain parse_domain(std::string_view text, const std::string& file, const ParseOptions& options) {
+  return DomainParser(file, options).parse(text);
 }
 
-Problem parse_problem(std::string_view text, const Domain& domain, const std::string& file) {
-  return ProblemParser(file, domain).parse(text);
+Problem parse_problem(std::string_view text, const Domain& domain, const std::string& file,
+                      const ParseOptions& options) {
+  return ProblemParser(file, domain, options).parse(text);
 }
 
-Domain read_domain_file(const std::filesystem::path& path) {
-  return parse_domain(read_file(path), path.string());
+Domain read_domain_file(const std::filesystem::path& path, const ParseOptions& options) {
+  return parse_domain(read_file(path), path.string(), options);
 }
 
-Problem read_problem_file(const std::filesystem::path& path, const Domain& domain) {
-  return parse_problem(read_file(path), domain, path.string());
+Problem read_problem_file(const std::filesystem::path& path, const Domain& domain,
+                          const ParseOptions& options) {
+  return parse_problem(read_file(path), domain, path.string(), options);
 }
 
 }  // namespace tabula::pddl

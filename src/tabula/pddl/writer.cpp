@@ -143,25 +143,46 @@ std::string cost_text(const CostExpression& cost) {
   return "(increase (total-cost) " + amount + ")";
 }
 
+Doc effect_doc(const Effect& e);
+
+/// Appends `e` to an effect conjunction, splicing in the children of a nested `and`: the grammar's
+/// effect conjunction holds c-effects (literals, forall, when, cost increases), not conjunctions.
+void append_flattened(const Effect& e, std::vector<Doc>& out) {
+  if (e.kind == Effect::Kind::And) {
+    for (const Effect& child : e.children) append_flattened(child, out);
+  } else {
+    out.push_back(effect_doc(e));
+  }
+}
+
+/// The body of a forall or when: the one effect, or the flattened conjunction of several.
+Doc effect_body(const std::vector<Effect>& children) {
+  std::vector<Doc> docs;
+  for (const Effect& child : children) append_flattened(child, docs);
+  if (docs.size() == 1) return std::move(docs.front());
+  if (docs.empty()) return Doc::leaf("(and)");
+  return Doc::list("and", std::move(docs));
+}
+
 Doc effect_doc(const Effect& e) {
   switch (e.kind) {
     case Effect::Kind::And: {
-      if (e.children.empty()) return Doc::leaf("(and)");
       std::vector<Doc> children;
-      for (const Effect& child : e.children) children.push_back(effect_doc(child));
+      append_flattened(e, children);
+      if (children.empty()) return Doc::leaf("(and)");
       return Doc::list("and", std::move(children));
     }
     case Effect::Kind::Add: return Doc::leaf(write_atom(e.atom));
     case Effect::Kind::Delete: return Doc::leaf("(not " + write_atom(e.atom) + ")");
     case Effect::Kind::Forall: {
       std::vector<Doc> children;
-      for (const Effect& child : e.children) children.push_back(effect_doc(child));
+      children.push_back(effect_body(e.children));
       return Doc::list("forall (" + typed_list(e.variables) + ")", std::move(children));
     }
     case Effect::Kind::When: {
       std::vector<Doc> children;
       children.push_back(condition_doc(e.condition));
-      for (const Effect& child : e.children) children.push_back(effect_doc(child));
+      children.push_back(effect_body(e.children));
       return Doc::list("when", std::move(children));
     }
     case Effect::Kind::IncreaseCost: return Doc::leaf(cost_text(e.cost));

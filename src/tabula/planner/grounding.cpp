@@ -17,8 +17,21 @@
 #include <utility>
 #include <vector>
 
+#include "tabula/pddl/lexer.hpp"
+
 namespace tabula::planner {
 namespace {
+
+using pddl::detail::abbreviate;
+
+/// The limits are checked every this many elementary steps (a binding tried, a quantifier or
+/// forall instance, a conjunction formed, an operator built): each takes well under ~10 µs, so
+/// a check every 256 steps keeps the overrun of the deadline in the milliseconds while the clock
+/// read stays negligible.
+constexpr std::uint32_t kLimitCheckInterval = 256;
+/// Estimated heap overhead of one node of a std::unordered_set/map (bucket pointer, next pointer,
+/// cached hash), added to the element itself when charging the memory budget.
+constexpr std::uint64_t kHashNodeOverhead = 3 * sizeof(void*);
 
 using pddl::Condition;
 using pddl::Effect;
@@ -137,6 +150,35 @@ class Grounder {
   Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options)
       : domain_(domain), problem_(problem), options_(options) {}
 
+  /// One elementary step: checks the deadline every kLimitCheckInterval steps.
+  void tick() {
+    if (++ticks_ % kLimitCheckInterval != 0) return;
+    if (std::chrono::steady_clock::now() >= options_.deadline) {
+      throw GroundingLimitExceeded(GroundingLimitExceeded::Limit::Time);
+    }
+  }
+
+  /// Counts `bytes` of grounder data against the memory limit.
+  void charge(std::uint64_t bytes) {
+    used_bytes_ += bytes;
+    if (used_bytes_ > options_.memory_limit_bytes) {
+      throw GroundingLimitExceeded(GroundingLimitExceeded::Limit::Memory);
+    }
+  }
+
+  static std::uint64_t key_bytes(const std::vector<std::int32_t>& key) {
+    return sizeof(key) + key.size() * sizeof(std::int32_t) + kHashNodeOverhead;
+  }
+
+  static std::uint64_t conjunction_bytes(const Conjunction& c) {
+    return sizeof(c) + c.size() * sizeof(Lit);
+  }
+
+  static std::uint64_t operator_bytes(const GroundOperator& op) {
+    // The effects were charged as they were grounded.
+    return sizeof(op) + op.binding.size() * sizeof(std::int32_t) + conjunction_bytes(op.pre);
+  }
+
   Task run() {
     index_objects_and_types();
     index_predicates();
@@ -244,11 +286,13 @@ class Grounder {
   Term compile_term(const std::string& term, const Scope& scope, const pddl::SourceLocation& loc) {
     if (pddl::is_variable(term)) {
       const int slot = scope.lookup(term);
-      if (slot < 0) throw GroundingError(where(loc) + "unbound variable " + term);
+      if (slot < 0) throw GroundingError(where(loc) + "unbound variable " + abbreviate(term));
       return -1 - slot;
     }
     auto it = object_index_.find(term);
-    if (it == object_index_.end()) throw GroundingError(where(loc) + "unknown object " + term);
+    if (it == object_index_.end()) {
+      throw GroundingError(where(loc) + "unknown object " + abbreviate(term));
+    }
     return it->second;
   }
 
@@ -259,7 +303,7 @@ class Grounder {
     } else {
       auto it = predicate_index_.find(atom.predicate);
       if (it == predicate_index_.end()) {
-        throw GroundingError(where(atom.loc) + "unknown predicate " + atom.predicate);
+        throw GroundingError(where(atom.loc) + "unknown predicate " + abbreviate(atom.predicate));
       }
       c.predicate = it->second;
     }
@@ -309,7 +353,8 @@ class Grounder {
         break;
       case Effect::Kind::IncreaseCost:
         if (conditional) {
-          throw GroundingError(where(eff.loc) + "costs inside conditional effects are not supported");
+          throw GroundingError(
+              where(eff.loc) + "costs inside conditional effects are not supported", true);
         }
         if (eff.cost.kind == pddl::CostExpression::Kind::Constant) {
           c.cost_constant = eff.cost.value;
@@ -424,6 +469,7 @@ class Grounder {
   std::int32_t intern_key() {
     auto [it, inserted] = atom_index_.try_emplace(key_, static_cast<std::int32_t>(atoms_.size()));
     if (inserted) {
+      charge(2 * key_bytes(key_));  // the index's key and atoms_'s copy
       atoms_.push_back(key_);
       in_init_.push_back(false);
       reached_.push_back(false);
@@ -471,12 +517,18 @@ class Grounder {
   // -- grounding conditions into DNF --
   void conjoin_into(Dnf& acc, const Dnf& other) {
     Dnf result;
+    std::uint64_t result_bytes = 0;
     for (const Conjunction& a : acc.disjuncts) {
       for (const Conjunction& b : other.disjuncts) {
-        if (auto c = conjoin(a, b)) result.disjuncts.push_back(std::move(*c));
+        tick();
+        if (auto c = conjoin(a, b)) {
+          result_bytes += conjunction_bytes(*c);
+          result.disjuncts.push_back(std::move(*c));
+          check_size(result);
+        }
       }
     }
-    check_size(result);
+    check_transient(result_bytes);
     acc = std::move(result);
   }
 
@@ -485,6 +537,13 @@ class Grounder {
       throw GroundingError(problem_.file + ": a condition has more than " +
                            std::to_string(options_.max_dnf_disjuncts) +
                            " disjuncts in disjunctive normal form");
+    }
+  }
+
+  /// A DNF lives only while its condition is grounded: it must fit beside what is charged.
+  void check_transient(std::uint64_t bytes) const {
+    if (bytes > options_.memory_limit_bytes - std::min(used_bytes_, options_.memory_limit_bytes)) {
+      throw GroundingLimitExceeded(GroundingLimitExceeded::Limit::Memory);
     }
   }
 
@@ -553,6 +612,7 @@ class Grounder {
   void expand_quantifier(const CompiledCondition& c, std::size_t i, bool negated, bool conjunctive,
                          std::vector<std::int32_t>& slots, Dnf& acc) {
     if (conjunctive && acc.is_false()) return;
+    tick();
     if (i == c.slots.size()) {
       Dnf body = ground_condition(c.children[0], negated, slots);
       if (conjunctive) {
@@ -580,6 +640,7 @@ class Grounder {
       case K::Add:
       case K::Delete:
         bind_key(e.atom, slots);
+        charge(sizeof(GroundEffect) + conjunction_bytes(condition));
         op.effects.push_back(GroundEffect{condition, intern_key(), e.kind == K::Add});
         break;
       case K::Forall:
@@ -596,13 +657,14 @@ class Grounder {
       }
       case K::IncreaseCost:
         // Without (:metric minimize (total-cost)) every action costs 1 and costs are not read.
-        if (problem_.metric_minimize_total_cost) op.cost += cost_value(e, slots, op);
+        if (problem_.metric_minimize_total_cost) add_cost(op, cost_value(e, slots, op), e.loc);
         break;
     }
   }
 
   void expand_effect(const CompiledEffect& e, std::size_t i, const Conjunction& condition,
                      std::vector<std::int32_t>& slots, GroundOperator& op) {
+    tick();
     if (i == e.slots.size()) {
       for (const CompiledEffect& child : e.children) ground_effect(child, condition, slots, op);
       return;
@@ -611,6 +673,20 @@ class Grounder {
       slots[e.slots[i]] = o;
       expand_effect(e, i + 1, condition, slots, op);
     }
+  }
+
+  /// Adds an action's cost, which must lie in the planner's range 0..kMaxActionCost (task.hpp):
+  /// beyond it, the task is unsupported.
+  void add_cost(GroundOperator& op, Cost amount, const pddl::SourceLocation& loc) const {
+    Cost total = 0;
+    if (amount < 0 || amount > kMaxActionCost || __builtin_add_overflow(op.cost, amount, &total) ||
+        total > kMaxActionCost) {
+      throw GroundingError(where(loc) + "action (" + abbreviate(operator_name(op)) + ") costs " +
+                               std::to_string(amount) + ", outside the planner's range 0.." +
+                               std::to_string(kMaxActionCost) + " (not supported)",
+                           true);
+    }
+    op.cost = total;
   }
 
   Cost cost_value(const CompiledEffect& e, const std::vector<std::int32_t>& slots,
@@ -626,8 +702,8 @@ class Grounder {
     }
     std::string term = "(" + name;
     for (std::int32_t a : args) term += " " + objects_[a];
-    throw GroundingError(problem_.file + ": no value for " + term + ") in :init, needed by (" +
-                         operator_name(op) + ")");
+    throw GroundingError(problem_.file + ": no value for " + abbreviate(term + ")") +
+                         " in :init, needed by (" + abbreviate(operator_name(op)) + ")");
   }
 
   std::string operator_name(const GroundOperator& op) const {
@@ -661,6 +737,7 @@ class Grounder {
   }
 
   void enumerate(int schema, int depth, std::vector<std::int32_t>& slots, bool& changed) {
+    tick();
     const CompiledSchema& s = schemas_[schema];
     if (!filters_pass(s, depth, slots)) return;
     if (depth == s.num_parameters) {
@@ -679,6 +756,7 @@ class Grounder {
     std::vector<std::int32_t> done_key = binding;
     done_key.push_back(schema);
     if (completed_bindings_.count(done_key) != 0) return;
+    tick();
     Dnf pre = ground_condition(s.precondition, false, slots);
     bool all_done = true;
     for (std::size_t d = 0; d < pre.disjuncts.size(); ++d) {
@@ -690,16 +768,21 @@ class Grounder {
         continue;
       }
       instantiated_.insert(op_key);
+      charge(key_bytes(op_key));
       GroundOperator op;
       op.schema = schema;
       op.binding = binding;
       op.pre = pre.disjuncts[d];
       ground_effect(s.effect, Conjunction{}, slots, op);
       if (!problem_.metric_minimize_total_cost) op.cost = 1;
+      charge(operator_bytes(op));
       operators_.push_back(std::move(op));
       changed = true;
     }
-    if (all_done) completed_bindings_.insert(done_key);
+    if (all_done) {
+      completed_bindings_.insert(done_key);
+      charge(key_bytes(done_key));
+    }
   }
 
   void explore() {
@@ -712,6 +795,7 @@ class Grounder {
         enumerate(i, 0, slots, changed);
       }
       for (const GroundOperator& op : operators_) {
+        tick();
         for (const GroundEffect& e : op.effects) {
           if (e.add && !reached_[e.atom] && relaxed_true(e.condition)) {
             reached_[e.atom] = true;
@@ -755,6 +839,7 @@ class Grounder {
       changed = false;
       std::vector<bool> added(num_atoms, false), deleted(num_atoms, false);
       for (std::size_t i = 0; i < operators_.size(); ++i) {
+        tick();
         if (!alive[i]) continue;
         for (const GroundEffect& e : operators_[i].effects) (e.add ? added : deleted)[e.atom] = true;
       }
@@ -820,6 +905,7 @@ class Grounder {
     };
 
     for (std::size_t i = 0; i < operators_.size(); ++i) {
+      tick();
       if (!alive[i]) continue;
       if (auto op = make_operator(operators_[i], value, positive_fact, negative_fact, to_facts)) {
         task.has_conditional_effects = task.has_conditional_effects || !op->conditional.empty();
@@ -860,10 +946,7 @@ class Grounder {
     Operator op;
     op.name = operator_name(g);
     op.pre = to_facts(g.pre);
-    op.cost = g.cost;
-    if (op.cost < 0) {
-      throw GroundingError(problem_.file + ": action (" + op.name + ") has a negative cost");
-    }
+    op.cost = g.cost;  // in 0..kMaxActionCost (add_cost)
     // Group effects by condition; an unconditional add of p beats any delete of p (add wins).
     std::set<std::int32_t> unconditional_add;
     for (const GroundEffect& e : g.effects) {
@@ -898,10 +981,11 @@ class Grounder {
       for (const Conjunction* a : adds) {
         for (const Conjunction* d : dels->second) {
           if (*a != *d && conjoin(*a, *d)) {
-            throw GroundingError(where(schemas_[g.schema].loc) + "action (" + op.name +
-                                 ") may both add and delete " + atom_name(atom) +
-                                 " under different conditions; tabula cannot compile its "
-                                 "negation (not supported)");
+            throw GroundingError(where(schemas_[g.schema].loc) + "action (" + abbreviate(op.name) +
+                                     ") may both add and delete " + abbreviate(atom_name(atom)) +
+                                     " under different conditions; tabula cannot compile its "
+                                     "negation (not supported)",
+                                 true);
           }
         }
       }
@@ -936,6 +1020,8 @@ class Grounder {
   const pddl::Domain& domain_;
   const pddl::Problem& problem_;
   GroundingOptions options_;
+  std::uint64_t ticks_ = 0;       ///< elementary steps so far (see tick())
+  std::uint64_t used_bytes_ = 0;  ///< grounder data charged so far (see charge())
 
   std::vector<std::string> objects_;
   std::vector<std::string> object_types_;

@@ -12,7 +12,11 @@
 // Operators keep the order schema order × bindings in object declaration order.
 #pragma once
 
+#include <chrono>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "tabula/pddl/ast.hpp"
 #include "tabula/planner/task.hpp"
@@ -20,15 +24,45 @@
 namespace tabula::planner {
 
 /// The problem cannot be grounded as written (e.g. a cost function without a value for a needed
-/// argument tuple, a negative or fractional cost). what() names file, line and column.
+/// argument tuple), or it is valid PDDL that tabula cannot plan with (unsupported(): an action
+/// cost beyond 0..kMaxActionCost, an effect it cannot compile). what() names the file (and line
+/// and column where known); names in it are cut to 40 characters.
 class GroundingError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit GroundingError(const std::string& message, bool unsupported = false)
+      : std::runtime_error(message), unsupported_(unsupported) {}
+  bool unsupported() const { return unsupported_; }
+
+ private:
+  bool unsupported_;
+};
+
+/// Grounding ran past GroundingOptions::deadline or memory_limit_bytes. what() is e.g.
+/// "out of time while grounding".
+class GroundingLimitExceeded : public std::runtime_error {
+ public:
+  enum class Limit { Time, Memory };
+  explicit GroundingLimitExceeded(Limit limit)
+      : std::runtime_error(limit == Limit::Time ? "out of time while grounding"
+                                                : "out of memory while grounding"),
+        limit_(limit) {}
+  Limit limit() const { return limit_; }
+
+ private:
+  Limit limit_;
 };
 
 struct GroundingOptions {
   /// Upper bound on the disjuncts of one condition in DNF before grounding gives up.
   std::size_t max_dnf_disjuncts = 4096;
+  /// Grounding (binding enumeration, DNF expansion, relaxed reachability, building the task)
+  /// stops with GroundingLimitExceeded once the steady clock passes this. The check runs every
+  /// few hundred elementary steps (each well under a microsecond to a few microseconds), so the
+  /// overrun is a few milliseconds at most.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// ... or once its own data (atoms, operators, DNFs, the sets of bindings done; estimated from
+  /// element counts and sizes, a lower bound of the heap it uses) passes this many bytes.
+  std::uint64_t memory_limit_bytes = std::numeric_limits<std::uint64_t>::max();
 };
 
 Task ground(const pddl::Domain& domain, const pddl::Problem& problem,

@@ -7,8 +7,12 @@
 #include <string_view>
 #include <system_error>
 
+#include "tabula/pddl/lexer.hpp"
+
 namespace tabula::planner {
 namespace {
+
+using pddl::detail::abbreviate;
 
 constexpr char kCommentStart = ';';
 constexpr std::string_view kCostKeyword = "cost";
@@ -62,7 +66,11 @@ void read_cost_comment(std::string_view comment, const std::string& file, int li
   const char* begin = rest.data();
   const char* end = rest.data() + rest.size();
   const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range) fail(file, line, "stated cost is out of range");
+  if (ec == std::errc::result_out_of_range) {
+    const std::string_view digits = rest.substr(0, static_cast<std::size_t>(ptr - begin));
+    fail(file, line,
+         "stated cost " + abbreviate(digits) + " is beyond the 64-bit integer range (9.2e18)");
+  }
   if (ec != std::errc() || ptr == begin || rest.front() == '-' || (ptr != end && !is_space(*ptr))) {
     fail(file, line, "expected a non-negative integer after '; cost ='");
   }

@@ -1,7 +1,11 @@
 #include "tabula/planner/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <limits>
 #include <memory>
+#include <optional>
 
 #include "tabula/planner/grounding.hpp"
 #include "tabula/planner/heuristic.hpp"
@@ -9,6 +13,16 @@
 
 namespace tabula::planner {
 namespace {
+
+constexpr double kMillisecondsPerSecond = 1000.0;
+constexpr int kMebibyteShift = 20;  // 1 MiB = 2^20 bytes
+
+/// Megabytes (MiB) as bytes, saturating (as the search counts its limit).
+std::uint64_t memory_limit_bytes(std::uint64_t megabytes) {
+  const std::uint64_t max_megabytes = std::numeric_limits<std::uint64_t>::max() >> kMebibyteShift;
+  return megabytes > max_megabytes ? std::numeric_limits<std::uint64_t>::max()
+                                   : megabytes << kMebibyteShift;
+}
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -40,9 +54,31 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
 PlannerResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
                    const PlannerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const Task task = ground(domain, problem);
+  GroundingOptions grounding;
+  grounding.memory_limit_bytes = memory_limit_bytes(options.search.memory_limit_mb);
+  const std::chrono::duration<double> time_limit(options.search.time_limit_s);
+  // A limit too large for the clock (or infinite) leaves the default: no deadline.
+  if (time_limit < std::chrono::steady_clock::time_point::max() - start) {
+    grounding.deadline =
+        start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(time_limit);
+  }
+  std::optional<Task> task;
+  try {
+    task.emplace(ground(domain, problem, grounding));
+  } catch (const GroundingLimitExceeded& e) {
+    PlannerResult result;
+    result.status = e.limit() == GroundingLimitExceeded::Limit::Time ? SearchStatus::OutOfTime
+                                                                     : SearchStatus::OutOfMemory;
+    result.stopped_in_grounding = true;
+    result.timings.ground_ms = milliseconds_since(start);
+    return result;
+  }
   const double ground_ms = milliseconds_since(start);
-  PlannerResult result = plan(task, options);
+  // The time limit covers grounding and search together.
+  PlannerOptions search_options = options;
+  search_options.search.time_limit_s =
+      std::max(0.0, options.search.time_limit_s - ground_ms / kMillisecondsPerSecond);
+  PlannerResult result = plan(*task, search_options);
   result.timings.ground_ms = ground_ms;
   return result;
 }

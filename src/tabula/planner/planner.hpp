@@ -1,8 +1,9 @@
 // tabula::planner — the one-call planner: PDDL text or AST in, plan and statistics out.
 //
 // This is what `tabula solve` and the clearing loop call. Expected outcomes (no plan, out of time
-// or memory) are values in PlannerResult::status; malformed input throws pddl::ParseError or
-// GroundingError, a heuristic that refuses the task throws UnsupportedTask.
+// or memory, in grounding or search) are values in PlannerResult::status; malformed or unsupported
+// input throws pddl::ParseError or GroundingError, a heuristic that refuses the task throws
+// UnsupportedTask.
 #pragma once
 
 #include <string>
@@ -39,9 +40,15 @@ struct PlannerResult {
   bool uses_action_costs = false;
   std::size_t num_facts = 0;
   std::size_t num_operators = 0;
+  /// The status OutOfTime or OutOfMemory was reached while grounding, before any search (the
+  /// plan, statistics and sizes are then empty).
+  bool stopped_in_grounding = false;
 };
 
-/// Grounds and searches. timings.parse_ms is left 0 (the caller parsed).
+/// Grounds and searches. The time and memory limits of options.search hold for grounding too:
+/// the time limit counts from this call (the search gets what grounding left), the memory limit
+/// applies to the grounder's data, then to the search's. timings.parse_ms is left 0 (the caller
+/// parsed).
 PlannerResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
                    const PlannerOptions& options = {});
 

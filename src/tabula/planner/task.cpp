@@ -40,6 +40,11 @@ void check_task(const Task& task) {
       check_fact_list(task, e.del, where + " conditional delete effects");
     }
     if (op.cost < 0) throw std::invalid_argument(where + ": negative cost");
+    if (op.cost > kMaxActionCost) {
+      throw std::invalid_argument(where + ": cost " + std::to_string(op.cost) +
+                                  " beyond the planner's range 0.." +
+                                  std::to_string(kMaxActionCost));
+    }
   }
 }
 

@@ -22,6 +22,22 @@ using FactId = std::int32_t;
 using OperatorId = std::int32_t;
 using Cost = std::int64_t;
 
+/// The planner's range of action costs: 0 ≤ cost ≤ kMaxActionCost = 2^31 − 1. The grounder
+/// rejects a task with a cost outside it (GroundingError, unsupported: the CLI's exit 32).
+///
+/// Why no sum of costs the planner forms can overflow Cost (int64, max 2^63 − 1) then:
+/// - g of a search node is a path in the search's registry, whose states have 32-bit ids
+///   (StateId, one value reserved), so a path has at most 2^32 − 2 operators and
+///   g ≤ (2^32 − 2)(2^31 − 1) < 2^63 − 2^32.
+/// - Every heuristic value is at most the sum of the costs of the distinct operators it counts:
+///   h^max, FF's relaxed plan and LM-cut (each cut makes at least one operator's remaining cost 0)
+///   are ≤ (number of operators) · kMaxActionCost ≤ (2^31 − 1)^2 < 2^62, as OperatorId is 32-bit.
+///   h^add (inside FF) can grow faster and saturates (heuristics/ff.cpp).
+/// - g + W·h and g + h are formed with saturating arithmetic in the search (search.cpp).
+/// - A plan's cost is a g value. A plan file read back is summed with checked arithmetic
+///   (validator.cpp, plan.cpp), since a file may list any number of steps.
+inline constexpr Cost kMaxActionCost = (Cost{1} << 31) - 1;
+
 struct Fact {
   std::string name;  ///< "(on o1 o2)" or "(not (on o1 o2))", for output and debugging
   bool complement = false;  ///< true for a compiled negative fact "(not (p ...))"
@@ -56,7 +72,7 @@ struct Task {
 };
 
 /// Consistency checks a hand-built task must pass (ids in range, lists sorted and unique,
-/// non-negative costs). Throws std::invalid_argument naming the first problem.
+/// costs in 0..kMaxActionCost). Throws std::invalid_argument naming the first problem.
 void check_task(const Task& task);
 
 }  // namespace tabula::planner

@@ -12,11 +12,14 @@
 #include <utility>
 #include <vector>
 
+#include "tabula/pddl/lexer.hpp"
+
 namespace tabula::planner {
 namespace {
 
 using pddl::Condition;
 using pddl::Effect;
+using pddl::detail::abbreviate;
 
 using Symbol = std::int32_t;
 /// A ground atom or function term: the predicate (function) symbol, then the argument symbols.
@@ -83,11 +86,14 @@ class Validator {
     for (std::size_t i = 0; i < plan.size(); ++i) {
       const PlanStep& step = plan[i];
       try {
-        result.cost += execute(step);
+        const Cost step_cost = execute(step);
+        if (__builtin_add_overflow(result.cost, step_cost, &result.cost)) {
+          throw StepFailure{"the plan's cost exceeds the 64-bit integer range (9.2e18)"};
+        }
       } catch (const StepFailure& failure) {
         result.failed_step = static_cast<int>(i);
-        result.error =
-            "step " + std::to_string(i + 1) + " " + format_step(step) + ": " + failure.message;
+        result.error = "step " + std::to_string(i + 1) + " " + format_step_cut(step) + ": " +
+                       failure.message;
         return result;
       }
     }
@@ -106,6 +112,12 @@ class Validator {
   }
 
  private:
+  static std::string format_step_cut(const PlanStep& step) {
+    std::string out = "(" + abbreviate(step.action);
+    for (const std::string& arg : step.args) out += " " + abbreviate(arg);
+    return out + ")";
+  }
+
   struct Changes {
     std::vector<GroundAtom> add;
     std::vector<GroundAtom> del;
@@ -161,7 +173,7 @@ class Validator {
         return it->value;
       }
     }
-    throw std::invalid_argument(location_prefix(loc) + "unbound variable " + term);
+    throw std::invalid_argument(location_prefix(loc) + "unbound variable " + abbreviate(term));
   }
 
   GroundAtom ground(const pddl::Atom& atom, const Bindings& bindings) {
@@ -261,18 +273,20 @@ class Validator {
 
   // ---- printing ground formulas ---------------------------------------------------------------
 
+  // Every name printed is cut to 40 characters (abbreviate), as all error messages quote them.
   std::string format_term(const std::string& term, const Bindings& bindings) const {
-    if (!pddl::is_variable(term)) return term;
+    if (!pddl::is_variable(term)) return abbreviate(term);
     for (auto it = bindings.rbegin(); it != bindings.rend(); ++it) {
       if (*it->variable == term) {
-        return it->value == kUnbound ? term : names_.at(static_cast<std::size_t>(it->value));
+        return abbreviate(it->value == kUnbound ? term
+                                                : names_.at(static_cast<std::size_t>(it->value)));
       }
     }
-    return term;
+    return abbreviate(term);
   }
 
   std::string format_atom(const pddl::Atom& atom, const Bindings& bindings) const {
-    std::string out = "(" + atom.predicate;
+    std::string out = "(" + abbreviate(atom.predicate);
     for (const std::string& arg : atom.args) out += " " + format_term(arg, bindings);
     return out + ")";
   }
@@ -281,7 +295,7 @@ class Validator {
     std::string out = "(";
     for (std::size_t i = 0; i < atom.size(); ++i) {
       if (i > 0) out += " ";
-      out += names_.at(static_cast<std::size_t>(atom[i]));
+      out += abbreviate(names_.at(static_cast<std::size_t>(atom[i])));
     }
     return out + ")";
   }
@@ -291,10 +305,12 @@ class Validator {
     std::string out;
     for (std::size_t i = 0; i < variables.size(); ++i) {
       if (i > 0) out += " ";
-      out += variables[i].name;
+      out += abbreviate(variables[i].name);
       const bool last_of_type =
           i + 1 == variables.size() || variables[i + 1].type != variables[i].type;
-      if (last_of_type && variables[i].type != kObjectType) out += " - " + variables[i].type;
+      if (last_of_type && variables[i].type != kObjectType) {
+        out += " - " + abbreviate(variables[i].type);
+      }
     }
     return out;
   }
@@ -360,7 +376,10 @@ class Validator {
         return;
       case Effect::Kind::IncreaseCost:
         // Without the metric the cost is the plan length: cost terms are not even looked up.
-        if (problem_.metric_minimize_total_cost) changes.cost += cost_amount(e.cost, bindings);
+        if (problem_.metric_minimize_total_cost &&
+            __builtin_add_overflow(changes.cost, cost_amount(e.cost, bindings), &changes.cost)) {
+          throw StepFailure{"the step's cost exceeds the 64-bit integer range (9.2e18)"};
+        }
         return;
     }
   }
@@ -378,10 +397,11 @@ class Validator {
   /// Checks and applies one step; returns its cost. Throws StepFailure.
   Cost execute(const PlanStep& step) {
     const auto found = actions_.find(step.action);
-    if (found == actions_.end()) throw StepFailure{"unknown action " + step.action};
+    if (found == actions_.end()) throw StepFailure{"unknown action " + abbreviate(step.action)};
     const pddl::Action& action = *found->second;
     if (step.args.size() != action.parameters.size()) {
-      throw StepFailure{action.name + " takes " + plural(action.parameters.size(), "argument") +
+      throw StepFailure{abbreviate(action.name) + " takes " +
+                        plural(action.parameters.size(), "argument") +
                         ", got " + std::to_string(step.args.size())};
     }
     Bindings bindings;
@@ -391,11 +411,12 @@ class Validator {
       const auto s = symbols_.find(arg);
       const auto type = s == symbols_.end() ? object_type_.end() : object_type_.find(s->second);
       if (type == object_type_.end()) {
-        throw StepFailure{"argument " + arg + " of " + action.name + " is not a declared object"};
+        throw StepFailure{"argument " + abbreviate(arg) + " of " + abbreviate(action.name) +
+                          " is not a declared object"};
       }
       if (!is_subtype(type->second, parameter.type)) {
-        throw StepFailure{"argument " + arg + " of " + action.name + " is not an object of type " +
-                          parameter.type};
+        throw StepFailure{"argument " + abbreviate(arg) + " of " + abbreviate(action.name) +
+                          " is not an object of type " + abbreviate(parameter.type)};
       }
       bindings.push_back({&parameter.name, s->second});
     }
