@@ -59,7 +59,7 @@ TEST_F(HardeningPddlCli, CostsBeyondThePlannersRangeAreUnsupported) {
       << huge.err;
   const CommandRun exponent = solve(kCostDomain, cost_problem("1e400"));
   EXPECT_EQ(exponent.exit_code, 31) << exponent.err;
-  EXPECT_NE(exponent.err.find("problem.pddl:2:19: invalid number '1e400'"), std::string::npos)
+  EXPECT_NE(exponent.err.find("problem.pddl:2:20: invalid number '1e400'"), std::string::npos)
       << exponent.err;
 }
 
@@ -133,7 +133,7 @@ TEST_F(HardeningPddlCli, GroundingHoldsTheTimeLimit) {
 TEST_F(HardeningPddlCli, GroundingHoldsTheMemoryLimit) {
   // 3 parameters over 200 objects, no precondition: 8e6 operators (over 1 GB) if grounded.
   const std::string domain =
-      "(define (domain d) (:predicates (p ?a ?b ?c) (goal))\n"
+      "(define (domain d) (:predicates (p ?a ?b ?c) (t) (goal))\n"
       "  (:action a :parameters (?a ?b ?c) :effect (and (p ?a ?b ?c) (goal))))\n";
   const CommandRun r = solve(domain, objects_problem(200), "--memory-limit 20");
   EXPECT_EQ(r.exit_code, 22) << r.err;
