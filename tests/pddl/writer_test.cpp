@@ -84,7 +84,12 @@ TEST(WriterRoundTrip, EveryConstruct) {
       (:action two :effect (increase (total-cost) 0))
       (:action three :parameters ()))
   )");
-  const Domain again = round_trip(domain);
+  // The writer splices the nested effect conjunctions (the `(and)` in the effect, the `(and ...)`
+  // in the when) into their parents, as the grammar wants: the first re-parse differs there,
+  // and from then on the round trip is exact.
+  const Domain flattened = parse_domain(write_domain(domain), "written-domain.pddl");
+  EXPECT_EQ(first_difference(domain, flattened), "actions[0].effect.children.size: 6 vs 5");
+  const Domain again = round_trip(flattened);
   EXPECT_EQ(again.actions.size(), 3u);
   const Problem problem = parse_problem(R"(
     (define (problem pr) (:domain all) (:requirements :typing)

@@ -32,6 +32,15 @@ constexpr std::uint32_t kLimitCheckInterval = 256;
 /// Estimated heap overhead of one node of a std::unordered_set/map (bucket pointer, next pointer,
 /// cached hash), added to the element itself when charging the memory budget.
 constexpr std::uint64_t kHashNodeOverhead = 3 * sizeof(void*);
+/// Heap blocks behind one charged item: a hash-set key is a node and its vector's buffer; an
+/// atom adds atoms_'s copy of the key; an operator has its binding, precondition and effect
+/// vectors.
+constexpr std::uint64_t kBlocksPerKey = 2;
+constexpr std::uint64_t kBlocksPerAtom = 3;
+constexpr std::uint64_t kBlocksPerOperator = 3;
+/// A generous time to free one small heap block (measured glibc free: ~10-20 ns, cache misses on
+/// scattered blocks add more). Millions of blocks take a noticeable part of a second to free.
+constexpr std::chrono::nanoseconds kFreeTimePerBlock{50};
 
 using pddl::Condition;
 using pddl::Effect;
@@ -150,16 +159,20 @@ class Grounder {
   Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options)
       : domain_(domain), problem_(problem), options_(options) {}
 
-  /// One elementary step: checks the deadline every kLimitCheckInterval steps.
+  /// One elementary step: checks the deadline every kLimitCheckInterval steps. The time freeing
+  /// what is allocated will take is kept in reserve, so that the caller, not the clean-up, sees
+  /// the deadline.
   void tick() {
     if (++ticks_ % kLimitCheckInterval != 0) return;
-    if (std::chrono::steady_clock::now() >= options_.deadline) {
+    const auto cleanup = static_cast<std::int64_t>(blocks_) * kFreeTimePerBlock;
+    if (std::chrono::steady_clock::now() + cleanup >= options_.deadline) {
       throw GroundingLimitExceeded(GroundingLimitExceeded::Limit::Time);
     }
   }
 
-  /// Counts `bytes` of grounder data against the memory limit.
-  void charge(std::uint64_t bytes) {
+  /// Counts `bytes` of grounder data in `blocks` heap blocks against the memory limit.
+  void charge(std::uint64_t bytes, std::uint64_t blocks) {
+    blocks_ += blocks;
     used_bytes_ += bytes;
     if (used_bytes_ > options_.memory_limit_bytes) {
       throw GroundingLimitExceeded(GroundingLimitExceeded::Limit::Memory);
@@ -469,7 +482,8 @@ class Grounder {
   std::int32_t intern_key() {
     auto [it, inserted] = atom_index_.try_emplace(key_, static_cast<std::int32_t>(atoms_.size()));
     if (inserted) {
-      charge(2 * key_bytes(key_));  // the index's key and atoms_'s copy
+      // The index's node and key, atoms_'s copy.
+      charge(2 * key_bytes(key_), kBlocksPerAtom);
       atoms_.push_back(key_);
       in_init_.push_back(false);
       reached_.push_back(false);
@@ -535,8 +549,9 @@ class Grounder {
   void check_size(const Dnf& d) const {
     if (d.disjuncts.size() > options_.max_dnf_disjuncts) {
       throw GroundingError(problem_.file + ": a condition has more than " +
-                           std::to_string(options_.max_dnf_disjuncts) +
-                           " disjuncts in disjunctive normal form");
+                               std::to_string(options_.max_dnf_disjuncts) +
+                               " disjuncts in disjunctive normal form (not supported)",
+                           true);
     }
   }
 
@@ -640,7 +655,7 @@ class Grounder {
       case K::Add:
       case K::Delete:
         bind_key(e.atom, slots);
-        charge(sizeof(GroundEffect) + conjunction_bytes(condition));
+        charge(sizeof(GroundEffect) + conjunction_bytes(condition), condition.empty() ? 0 : 1);
         op.effects.push_back(GroundEffect{condition, intern_key(), e.kind == K::Add});
         break;
       case K::Forall:
@@ -768,20 +783,20 @@ class Grounder {
         continue;
       }
       instantiated_.insert(op_key);
-      charge(key_bytes(op_key));
+      charge(key_bytes(op_key), kBlocksPerKey);
       GroundOperator op;
       op.schema = schema;
       op.binding = binding;
       op.pre = pre.disjuncts[d];
       ground_effect(s.effect, Conjunction{}, slots, op);
       if (!problem_.metric_minimize_total_cost) op.cost = 1;
-      charge(operator_bytes(op));
+      charge(operator_bytes(op), kBlocksPerOperator);
       operators_.push_back(std::move(op));
       changed = true;
     }
     if (all_done) {
       completed_bindings_.insert(done_key);
-      charge(key_bytes(done_key));
+      charge(key_bytes(done_key), kBlocksPerKey);
     }
   }
 
@@ -1022,6 +1037,7 @@ class Grounder {
   GroundingOptions options_;
   std::uint64_t ticks_ = 0;       ///< elementary steps so far (see tick())
   std::uint64_t used_bytes_ = 0;  ///< grounder data charged so far (see charge())
+  std::uint64_t blocks_ = 0;      ///< heap blocks charged so far (see charge())
 
   std::vector<std::string> objects_;
   std::vector<std::string> object_types_;
