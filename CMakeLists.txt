@@ -56,6 +56,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.6 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(Threads REQUIRED)  # the planner frees a stopped grounding on a detached thread
 
 # Two strands (see the README): symbolic (pddl → planner) and geometric (geometry → scene →
 # predicates, kinematics → reachability, sim); clearing and the cli join them.

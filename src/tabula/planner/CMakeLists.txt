@@ -5,4 +5,5 @@ tabula_add_library(planner
     heuristic.cpp heuristics/relaxed_task.cpp heuristics/blind.cpp heuristics/hmax.cpp
     heuristics/lmcut.cpp heuristics/ff.cpp
     pruning.cpp plan.cpp validator.cpp planner.cpp
-  DEPS tabula::pddl)
+  DEPS tabula::pddl
+  PRIVATE_DEPS Threads::Threads)

@@ -9,9 +9,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -32,15 +35,9 @@ constexpr std::uint32_t kLimitCheckInterval = 256;
 /// Estimated heap overhead of one node of a std::unordered_set/map (bucket pointer, next pointer,
 /// cached hash), added to the element itself when charging the memory budget.
 constexpr std::uint64_t kHashNodeOverhead = 3 * sizeof(void*);
-/// Heap blocks behind one charged item: a hash-set key is a node and its vector's buffer; an
-/// atom adds atoms_'s copy of the key; an operator has its binding, precondition and effect
-/// vectors.
-constexpr std::uint64_t kBlocksPerKey = 2;
-constexpr std::uint64_t kBlocksPerAtom = 3;
-constexpr std::uint64_t kBlocksPerOperator = 3;
-/// A generous time to free one small heap block (measured glibc free: ~10-20 ns, cache misses on
-/// scattered blocks add more). Millions of blocks take a noticeable part of a second to free.
-constexpr std::chrono::nanoseconds kFreeTimePerBlock{50};
+/// What the allocator adds to each heap block (glibc: an 8-byte header, sizes rounded up to 16).
+constexpr std::uint64_t kMallocOverhead = 16;
+
 
 using pddl::Condition;
 using pddl::Effect;
@@ -159,20 +156,16 @@ class Grounder {
   Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options)
       : domain_(domain), problem_(problem), options_(options) {}
 
-  /// One elementary step: checks the deadline every kLimitCheckInterval steps. The time freeing
-  /// what is allocated will take is kept in reserve, so that the caller, not the clean-up, sees
-  /// the deadline.
+  /// One elementary step: checks the deadline every kLimitCheckInterval steps.
   void tick() {
     if (++ticks_ % kLimitCheckInterval != 0) return;
-    const auto cleanup = static_cast<std::int64_t>(blocks_) * kFreeTimePerBlock;
-    if (std::chrono::steady_clock::now() + cleanup >= options_.deadline) {
+    if (std::chrono::steady_clock::now() >= options_.deadline) {
       throw GroundingLimitExceeded(GroundingLimitExceeded::Limit::Time);
     }
   }
 
-  /// Counts `bytes` of grounder data in `blocks` heap blocks against the memory limit.
-  void charge(std::uint64_t bytes, std::uint64_t blocks) {
-    blocks_ += blocks;
+  /// Counts `bytes` of grounder data against the memory limit.
+  void charge(std::uint64_t bytes) {
     used_bytes_ += bytes;
     if (used_bytes_ > options_.memory_limit_bytes) {
       throw GroundingLimitExceeded(GroundingLimitExceeded::Limit::Memory);
@@ -180,16 +173,20 @@ class Grounder {
   }
 
   static std::uint64_t key_bytes(const std::vector<std::int32_t>& key) {
-    return sizeof(key) + key.size() * sizeof(std::int32_t) + kHashNodeOverhead;
+    // Two heap blocks: the node (holding the vector) and the vector's buffer.
+    return sizeof(key) + key.size() * sizeof(std::int32_t) + kHashNodeOverhead +
+           2 * kMallocOverhead;
   }
 
   static std::uint64_t conjunction_bytes(const Conjunction& c) {
-    return sizeof(c) + c.size() * sizeof(Lit);
+    return sizeof(c) + c.size() * sizeof(Lit) + (c.empty() ? 0 : kMallocOverhead);
   }
 
   static std::uint64_t operator_bytes(const GroundOperator& op) {
-    // The effects were charged as they were grounded.
-    return sizeof(op) + op.binding.size() * sizeof(std::int32_t) + conjunction_bytes(op.pre);
+    // The effects were charged as they were grounded; the binding and the effect vector are two
+    // more heap blocks.
+    return sizeof(op) + op.binding.size() * sizeof(std::int32_t) + 2 * kMallocOverhead +
+           conjunction_bytes(op.pre);
   }
 
   Task run() {
@@ -483,7 +480,7 @@ class Grounder {
     auto [it, inserted] = atom_index_.try_emplace(key_, static_cast<std::int32_t>(atoms_.size()));
     if (inserted) {
       // The index's node and key, atoms_'s copy.
-      charge(2 * key_bytes(key_), kBlocksPerAtom);
+      charge(2 * key_bytes(key_));
       atoms_.push_back(key_);
       in_init_.push_back(false);
       reached_.push_back(false);
@@ -655,7 +652,7 @@ class Grounder {
       case K::Add:
       case K::Delete:
         bind_key(e.atom, slots);
-        charge(sizeof(GroundEffect) + conjunction_bytes(condition), condition.empty() ? 0 : 1);
+        charge(sizeof(GroundEffect) + conjunction_bytes(condition));
         op.effects.push_back(GroundEffect{condition, intern_key(), e.kind == K::Add});
         break;
       case K::Forall:
@@ -783,20 +780,20 @@ class Grounder {
         continue;
       }
       instantiated_.insert(op_key);
-      charge(key_bytes(op_key), kBlocksPerKey);
+      charge(key_bytes(op_key));
       GroundOperator op;
       op.schema = schema;
       op.binding = binding;
       op.pre = pre.disjuncts[d];
       ground_effect(s.effect, Conjunction{}, slots, op);
       if (!problem_.metric_minimize_total_cost) op.cost = 1;
-      charge(operator_bytes(op), kBlocksPerOperator);
+      charge(operator_bytes(op));
       operators_.push_back(std::move(op));
       changed = true;
     }
     if (all_done) {
       completed_bindings_.insert(done_key);
-      charge(key_bytes(done_key), kBlocksPerKey);
+      charge(key_bytes(done_key));
     }
   }
 
@@ -1037,7 +1034,6 @@ class Grounder {
   GroundingOptions options_;
   std::uint64_t ticks_ = 0;       ///< elementary steps so far (see tick())
   std::uint64_t used_bytes_ = 0;  ///< grounder data charged so far (see charge())
-  std::uint64_t blocks_ = 0;      ///< heap blocks charged so far (see charge())
 
   std::vector<std::string> objects_;
   std::vector<std::string> object_types_;
@@ -1070,7 +1066,20 @@ class Grounder {
 
 Task ground(const pddl::Domain& domain, const pddl::Problem& problem,
             const GroundingOptions& options) {
-  return Grounder(domain, problem, options).run();
+  auto grounder = std::make_unique<Grounder>(domain, problem, options);
+  try {
+    return grounder->run();
+  } catch (const GroundingLimitExceeded&) {
+    // A stopped grounding may hold millions of small heap blocks, whose freeing takes a good part
+    // of a second: more than the slack the limits promise. A detached thread frees them (it
+    // touches nothing but the grounder's own containers) while the caller reports the limit.
+    try {
+      std::thread([doomed = std::move(grounder)]() mutable { doomed.reset(); }).detach();
+    } catch (const std::system_error&) {
+      grounder.reset();  // no thread to be had: free them here
+    }
+    throw;
+  }
 }
 
 }  // namespace tabula::planner
