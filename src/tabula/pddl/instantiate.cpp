@@ -4,6 +4,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "tabula/pddl/lexer.hpp"
+
 namespace tabula::pddl {
 namespace {
 
@@ -52,7 +54,9 @@ using Binding = std::map<std::string, std::string>;
 std::string bind(const std::string& term, const Binding& binding) {
   if (!is_variable(term)) return term;
   auto it = binding.find(term);
-  if (it == binding.end()) throw std::invalid_argument("unbound variable " + term);
+  if (it == binding.end()) {
+    throw std::invalid_argument("unbound variable " + detail::abbreviate(term));
+  }
   return it->second;
 }
 
@@ -145,8 +149,8 @@ Effect instantiate(const Effect& e, Binding& binding, const TypedObjects& object
           }
         }
         if (!found) {
-          std::string name = "(" + term.predicate;
-          for (const std::string& a : term.args) name += " " + a;
+          std::string name = "(" + detail::abbreviate(term.predicate);
+          for (const std::string& a : term.args) name += " " + detail::abbreviate(a);
           throw std::invalid_argument(problem.file + ": no value for " + name + ")");
         }
       }
@@ -160,7 +164,7 @@ Effect instantiate(const Effect& e, Binding& binding, const TypedObjects& object
 Action instantiate_action(const Domain& domain, const Problem& problem, const Action& schema,
                           const std::vector<std::string>& args, const std::string& name) {
   if (args.size() != schema.parameters.size()) {
-    throw std::invalid_argument("action " + schema.name + " takes " +
+    throw std::invalid_argument("action " + detail::abbreviate(schema.name) + " takes " +
                                 std::to_string(schema.parameters.size()) + " arguments, got " +
                                 std::to_string(args.size()));
   }
