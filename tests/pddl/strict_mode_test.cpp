@@ -128,6 +128,18 @@ TEST(Writer, FlattensNestedEffectConjunctions) {
   EXPECT_EQ(write_effect(forall), "(forall (?x) (and (p) (q)))");
 }
 
+TEST(Writer, LiftsForallAndWhenOutOfWhen) {
+  const Domain domain = parse_domain(
+      "(define (domain d) (:predicates (p) (q) (r ?x))\n"
+      "  (:action a :parameters ()\n"
+      "   :effect (when (p) (and (q) (forall (?x) (r ?x)) (when (q) (and (not (p))))))))");
+  const std::string effect = write_effect(domain.actions[0].effect);
+  EXPECT_EQ(effect,
+            "(and (when (p) (q)) (forall (?x) (when (p) (r ?x))) (when (and (p) (q)) (not (p))))");
+  const Domain strict = parse_domain(write_domain(domain), "written", kStrict);
+  EXPECT_EQ(write_effect(strict.actions[0].effect), effect);
+}
+
 /// Every bundled file: parse (lenient), write, and parse the output in strict mode, which must
 /// give the same number of actions, objects and init atoms.
 TEST(Writer, OutputOfEveryBundledFileIsStrictPddl) {

@@ -144,24 +144,93 @@ std::string cost_text(const CostExpression& cost) {
 }
 
 Doc effect_doc(const Effect& e);
+void append_when(const Condition& condition, const std::vector<Effect>& body,
+                 std::vector<Doc>& out);
 
 /// Appends `e` to an effect conjunction, splicing in the children of a nested `and`: the grammar's
 /// effect conjunction holds c-effects (literals, forall, when, cost increases), not conjunctions.
 void append_flattened(const Effect& e, std::vector<Doc>& out) {
   if (e.kind == Effect::Kind::And) {
     for (const Effect& child : e.children) append_flattened(child, out);
+  } else if (e.kind == Effect::Kind::When) {
+    append_when(e.condition, e.children, out);
   } else {
     out.push_back(effect_doc(e));
   }
 }
 
-/// The body of a forall or when: the one effect, or the flattened conjunction of several.
-Doc effect_body(const std::vector<Effect>& children) {
-  std::vector<Doc> docs;
-  for (const Effect& child : children) append_flattened(child, docs);
+/// One effect, or the conjunction of several.
+Doc conjunction_of(std::vector<Doc> docs) {
   if (docs.size() == 1) return std::move(docs.front());
   if (docs.empty()) return Doc::leaf("(and)");
   return Doc::list("and", std::move(docs));
+}
+
+/// The body of a forall: the one effect, or the flattened conjunction of several.
+Doc effect_body(const std::vector<Effect>& children) {
+  std::vector<Doc> docs;
+  for (const Effect& child : children) append_flattened(child, docs);
+  return conjunction_of(std::move(docs));
+}
+
+bool mentions(const Condition& c, const std::string& variable) {
+  for (const std::string& arg : c.atom.args) {
+    if (arg == variable) return true;
+  }
+  for (const TypedName& v : c.variables) {
+    if (v.name == variable) return false;  // bound here: a different variable inside
+  }
+  for (const Condition& child : c.children) {
+    if (mentions(child, variable)) return true;
+  }
+  return false;
+}
+
+/// `(when CONDITION BODY...)` as grammatical effects: the grammar allows only literals and cost
+/// increases inside a when, so a nested `(when c2 e)` becomes `(when (and CONDITION c2) e)` and a
+/// nested `(forall (?x) e)` becomes `(forall (?x) (when CONDITION e))` (the same meaning, as
+/// CONDITION does not depend on ?x; when it mentions a variable of that name, the forall stays
+/// where it is).
+void append_when(const Condition& condition, const std::vector<Effect>& body,
+                 std::vector<Doc>& out) {
+  std::vector<const Effect*> items;
+  std::vector<const Effect*> pending{};
+  for (auto it = body.rbegin(); it != body.rend(); ++it) pending.push_back(&*it);
+  while (!pending.empty()) {  // depth-first, in order, through nested conjunctions
+    const Effect* e = pending.back();
+    pending.pop_back();
+    if (e->kind == Effect::Kind::And) {
+      for (auto it = e->children.rbegin(); it != e->children.rend(); ++it) pending.push_back(&*it);
+    } else {
+      items.push_back(e);
+    }
+  }
+  std::vector<Doc> primitives;
+  std::vector<Doc> lifted;
+  for (const Effect* e : items) {
+    if (e->kind == Effect::Kind::When) {
+      Condition both;
+      both.kind = Condition::Kind::And;
+      both.children = {condition, e->condition};
+      append_when(both, e->children, lifted);
+      continue;
+    }
+    if (e->kind == Effect::Kind::Forall &&
+        std::none_of(e->variables.begin(), e->variables.end(),
+                     [&](const TypedName& v) { return mentions(condition, v.name); })) {
+      std::vector<Doc> inner;
+      append_when(condition, e->children, inner);
+      lifted.push_back(Doc::list("forall (" + typed_list(e->variables) + ")",
+                                 {conjunction_of(std::move(inner))}));
+      continue;
+    }
+    primitives.push_back(effect_doc(*e));
+  }
+  if (!primitives.empty() || lifted.empty()) {
+    out.push_back(
+        Doc::list("when", {condition_doc(condition), conjunction_of(std::move(primitives))}));
+  }
+  for (Doc& d : lifted) out.push_back(std::move(d));
 }
 
 Doc effect_doc(const Effect& e) {
@@ -180,10 +249,9 @@ Doc effect_doc(const Effect& e) {
       return Doc::list("forall (" + typed_list(e.variables) + ")", std::move(children));
     }
     case Effect::Kind::When: {
-      std::vector<Doc> children;
-      children.push_back(condition_doc(e.condition));
-      children.push_back(effect_body(e.children));
-      return Doc::list("when", std::move(children));
+      std::vector<Doc> docs;
+      append_when(e.condition, e.children, docs);
+      return conjunction_of(std::move(docs));
     }
     case Effect::Kind::IncreaseCost: return Doc::leaf(cost_text(e.cost));
   }
