@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <string>
 
+#include "support/bundled_scenes.hpp"
 #include "support/cli_run.hpp"
+#include "tabula/pddl/parser.hpp"
 
 namespace {
 
@@ -139,6 +141,22 @@ TEST_F(HardeningPddlCli, GroundingHoldsTheMemoryLimit) {
   EXPECT_EQ(r.exit_code, 22) << r.err;
   EXPECT_EQ(r.err, "tabula solve: out of memory while grounding (limit 20 MB)\n");
   EXPECT_FALSE(plan_written());
+}
+
+TEST_F(HardeningPddlCli, GroundedPddlOutIsStrictPddl) {
+  // The grounded domain used to hold nested effect conjunctions, which VAL rejects ("Problem in
+  // domain definition!"); strict mode rejects them too. (Checked by hand with VAL: the plan below
+  // is valid at cost 130.)
+  const std::string scene = tabula::test::bundled_scene_path("paper_fig1.json");
+  const CommandRun plan = run("plan '" + scene + "' --pddl-out out --grounded");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const tabula::pddl::ParseOptions strict{.strict = true};
+  tabula::pddl::Domain domain;
+  ASSERT_NO_THROW(domain = tabula::pddl::read_domain_file(dir_ / "out/domain.pddl", strict));
+  EXPECT_NO_THROW(tabula::pddl::read_problem_file(dir_ / "out/problem.pddl", domain, strict));
+  const CommandRun solved = run("solve out/domain.pddl out/problem.pddl");
+  EXPECT_EQ(solved.exit_code, 0) << solved.err;
+  EXPECT_NE(solved.out.find("; cost = 130 (general cost)"), std::string::npos) << solved.out;
 }
 
 }  // namespace
