@@ -356,14 +356,19 @@ TEST(ParserErrors, UnknownRequirement) {
 
 TEST(ParserErrors, NonIntegerCosts) {
   const std::string cost_error = "action costs must be non-negative integers";
-  EXPECT_EQ(effect_error("(increase (total-cost) 1.5)"), "domain.pddl:9:30: " + cost_error);
-  EXPECT_EQ(effect_error("(increase (total-cost) -1)"), "domain.pddl:9:30: " + cost_error);
+  EXPECT_EQ(effect_error("(increase (total-cost) 1.5)"),
+            "domain.pddl:9:30: " + cost_error + ", got '1.5'");
+  EXPECT_EQ(effect_error("(increase (total-cost) -1)"),
+            "domain.pddl:9:30: " + cost_error + ", got '-1'");
   EXPECT_EQ(effect_error("(increase (total-cost) 99999999999999999999)"),
             "domain.pddl:9:30: cost 99999999999999999999 is beyond the 64-bit integer range "
             "(9.2e18)");
-  EXPECT_EQ(problem_part_error("(= (dist a b) 2.5)"), "problem.pddl:4:24: " + cost_error);
-  EXPECT_EQ(problem_part_error("(clear a) (= (dist a b) -3)"), "problem.pddl:4:34: " + cost_error);
-  EXPECT_EQ(problem_part_error("(= (dist a b) b)"), "problem.pddl:4:24: " + cost_error);
+  EXPECT_EQ(problem_part_error("(= (dist a b) 2.5)"),
+            "problem.pddl:4:24: " + cost_error + ", got '2.5'");
+  EXPECT_EQ(problem_part_error("(clear a) (= (dist a b) -3)"),
+            "problem.pddl:4:34: " + cost_error + ", got '-3'");
+  EXPECT_EQ(problem_part_error("(= (dist a b) b)"),
+            "problem.pddl:4:24: " + cost_error + ", got 'b'");
   EXPECT_EQ(problem_part_error("(= (dist a b) 2.0) (= (total-cost) 0)"), "no error");
 }
 

@@ -219,12 +219,13 @@ class Parser {
 
   /// Parses a non-negative integer written as a number token ("5", "5.0").
   std::int64_t parse_cost_value(const Node& node) const {
-    if (!node.is_atom(AtomKind::Number)) unsupported(node, kCostValueError);
+    const std::string refusal = kCostValueError + ", got " + describe(node);
+    if (!node.is_atom(AtomKind::Number)) unsupported(node, refusal);
     const std::string& text = node.text;
-    if (text[0] == '-') unsupported(node, kCostValueError);
+    if (text[0] == '-') unsupported(node, refusal);
     const std::size_t dot = text.find('.');
     if (dot != std::string::npos && text.find_first_not_of('0', dot + 1) != std::string::npos) {
-      unsupported(node, kCostValueError);
+      unsupported(node, refusal);
     }
     const std::size_t digits = dot == std::string::npos ? text.size() : dot;
     std::int64_t value = 0;
