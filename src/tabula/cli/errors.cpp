@@ -24,10 +24,6 @@ struct Mapped {
   std::string message;
 };
 
-bool says_unsupported(const std::string& what) {
-  return what.find("not supported") != std::string::npos;
-}
-
 Mapped map_exception(const std::exception_ptr& error) {
   try {
     std::rethrow_exception(error);
@@ -38,11 +34,14 @@ Mapped map_exception(const std::exception_ptr& error) {
   } catch (const scene::SceneError& e) {
     return {kInputError, e.what()};
   } catch (const pddl::ParseError& e) {
-    return {says_unsupported(e.message()) ? kUnsupported : kInputError, e.what()};
+    return {e.unsupported() ? kUnsupported : kInputError, e.what()};
   } catch (const planner::PlanParseError& e) {
     return {kInputError, e.what()};
   } catch (const planner::GroundingError& e) {
-    return {says_unsupported(e.what()) ? kUnsupported : kInputError, e.what()};
+    return {e.unsupported() ? kUnsupported : kInputError, e.what()};
+  } catch (const planner::GroundingLimitExceeded& e) {
+    return {e.limit() == planner::GroundingLimitExceeded::Limit::Time ? kOutOfTime : kOutOfMemory,
+            e.what()};
   } catch (const planner::UnsupportedTask& e) {
     return {kUnsupported, e.what()};
   } catch (const kinematics::RobotModelError& e) {

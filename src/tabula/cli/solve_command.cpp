@@ -81,7 +81,7 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     problem = pddl::read_problem_file(args.problem_file, domain);
   } catch (const pddl::ParseError& e) {
     std::cerr << "tabula solve: " << e.what() << "\n";
-    return e.message().find("not supported") != std::string::npos ? kUnsupported : kInputError;
+    return e.unsupported() ? kUnsupported : kInputError;
   }
   const double parse_ms = elapsed_ms(start);
 
@@ -106,11 +106,20 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     result = planner::plan(domain, problem, options);
   } catch (const planner::GroundingError& e) {
     std::cerr << "tabula solve: " << e.what() << "\n";
-    return std::string(e.what()).find("not supported") != std::string::npos ? kUnsupported
-                                                                             : kInputError;
+    return e.unsupported() ? kUnsupported : kInputError;
   } catch (const planner::UnsupportedTask& e) {
     std::cerr << "tabula solve: " << args.problem_file << ": " << e.what() << "\n";
     return kUnsupported;
+  }
+  if (result.stopped_in_grounding) {
+    // The stream's default format is %g-like: "5", "0.5", "1e+06".
+    std::cerr << "tabula solve: " << planner::to_string(result.status) << " while grounding (limit ";
+    if (result.status == SearchStatus::OutOfTime) {
+      std::cerr << args.time_limit_s << " s)\n";
+    } else {
+      std::cerr << args.memory_limit_mb << " MB)\n";
+    }
+    return exit_code_for(result.status);
   }
 
   std::optional<planner::ValidationResult> validation;
@@ -221,10 +230,10 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
       ->check(integer_in(1, kMaxWeight))
       ->capture_default_str();
   sub->add_option("--time-limit", args->time_limit_s,
-                  "time limit in seconds (default: none), at most " + readable(kMaxTimeLimit_s))
+                  "time limit of grounding and search together, seconds (default: none), at most " + readable(kMaxTimeLimit_s))
       ->check(finite_positive(kMaxTimeLimit_s, "s"));
   sub->add_option("--memory-limit", args->memory_limit_mb,
-                  "memory limit in MB, counted by the planner itself, at most " +
+                  "memory limit in MB of grounding and search, counted by the planner itself, at most " +
                       std::to_string(kMaxMemoryLimit_mb))
       ->check(integer_in(1, kMaxMemoryLimit_mb))
       ->capture_default_str();
