@@ -173,6 +173,15 @@ TEST(HullOf, RejectsDegenerateInput) {
                std::invalid_argument);
 }
 
+TEST(HullOf, SaysPointsWhoseExtentOverflowsAreTooFarApartNotCoplanar) {
+  try {
+    ConvexSolid::hull_of({{-1e300, 0, 0}, {1e300, 0, 0}, {0, 1e300, 0}, {0, 0, 1e300}});
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "convex hull: the points are too far apart (their extent overflows)");
+  }
+}
+
 TEST(MakeCylinder, IsAnInscribedPrismStartingOnTheLocalXAxis) {
   const Pose X_WC = at(Vec3(0.5, 0.1, 0.8), Vec3(0, 0, M_PI / 2));
   const ConvexSolid cylinder = make_cylinder(0.03, 0.05, X_WC);

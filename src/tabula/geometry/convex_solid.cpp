@@ -921,6 +921,9 @@ ConvexSolid ConvexSolid::hull_of(const std::vector<Vec3>& points) {
     hi = hi.cwiseMax(p);
   }
   const double tolerance = kHullRelativeTolerance * (hi - lo).norm();
+  if (!std::isfinite(tolerance)) {  // the extent's square overflows: coordinates beyond ~1e154
+    throw std::invalid_argument("convex hull: the points are too far apart (their extent overflows)");
+  }
   if (!(tolerance > 0.0)) throw std::invalid_argument(kDegenerateHullMessage);
 
   // Merge near-duplicates (the first in input order stays), keeping input order. Sorted by x, a

@@ -1,0 +1,67 @@
+// tabula::geometry — a uniform grid over axis-aligned rectangles in the plane (a spatial hash),
+// to find the rectangles that may overlap a given one without testing every pair: n rectangles
+// of about the cell's size cost O(n) to insert and O(1) per query on average, instead of O(n²)
+// for all pairs. Used for the x-y bounds of objects' footprints (scene loading, predicates).
+//
+// Boundary cases: rectangles are closed (touching ones overlap); a rectangle larger than a cell
+// is stored in every cell it covers; coordinates far from the origin are clamped into the grid's
+// index range, and a rectangle covering more than kMaxCellsPerRect cells is kept aside and
+// tested by every query, so any input works (only slower when cells are tiny against it).
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "tabula/geometry/pose.hpp"
+
+namespace tabula::geometry {
+
+/// An axis-aligned rectangle [min, max] in the plane.
+struct Rect2 {
+  Vec2 min = Vec2::Zero();
+  Vec2 max = Vec2::Zero();
+  bool overlaps(const Rect2& other) const {
+    return min.x() <= other.max.x() && other.min.x() <= max.x() && min.y() <= other.max.y() &&
+           other.min.y() <= max.y();
+  }
+};
+
+/// The x-y bounds of a set of points (an empty set gives the zero rectangle).
+Rect2 bounds_2d(const std::vector<Vec2>& points);
+
+class SpatialGrid {
+ public:
+  /// Cells of this side (> 0 and finite; std::invalid_argument otherwise).
+  explicit SpatialGrid(double cell_size);
+
+  /// A cell side for these rectangles: their mean larger side, but at least 1/kMaxCellsPerSide
+  /// of the largest one's (so no rectangle covers more than about kMaxCellsPerSide² cells), and
+  /// 1 for no rectangles or only points.
+  static double cell_size_for(const std::vector<Rect2>& rects);
+  static constexpr double kMaxCellsPerSide = 64;
+  /// Rectangles covering more cells than this are not stored in cells (see the header).
+  static constexpr std::int64_t kMaxCellsPerRect = 1 << 14;
+
+  /// Stores the rectangle under this id (ids need not be dense nor distinct).
+  void insert(int id, const Rect2& rect);
+
+  /// The ids of the stored rectangles that overlap rect, ascending, each once.
+  std::vector<int> query(const Rect2& rect) const;
+
+  double cell_size() const { return cell_size_; }
+
+ private:
+  struct Entry {
+    int id;
+    Rect2 rect;
+  };
+  std::int64_t cell_index(double coordinate) const;
+  static std::uint64_t key(std::int64_t ix, std::int64_t iy);
+
+  double cell_size_;
+  std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
+  std::vector<Entry> oversized_;
+};
+
+}  // namespace tabula::geometry
