@@ -176,7 +176,10 @@ TEST(GenerateScene, TooManyObjectsForTheSpread) {
     (void)generate_scene(options);
     FAIL() << "no error";
   } catch (const std::invalid_argument& error) {
-    EXPECT_STREQ(error.what(), "cannot place 200 objects within spread 0.05 m");
+    EXPECT_STREQ(error.what(),
+                 "200 objects do not fit within the spread 0.05 m on the 0.9 × 1 m table; placed "
+                 "3, no room found for the next in 20000 tries: use a larger --spread (0.5 m "
+                 "covers the whole table), fewer --objects or a higher --stack-prob");
   }
 }
 

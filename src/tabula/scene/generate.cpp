@@ -190,10 +190,31 @@ class Generator {
     const std::vector<Vec2> local_footprint = geometry::footprint(solid_of(object));
     if (random_.chance(options_.stack_probability) && try_stack(object, local_footprint)) return;
     if (try_on_table(object, local_footprint)) return;
-    char spread[32];
-    std::snprintf(spread, sizeof spread, "%g", options_.spread);
-    throw std::invalid_argument("cannot place " + std::to_string(options_.objects) +
-                                " objects within spread " + spread + " m");
+    throw std::invalid_argument(no_room_message(index));
+  }
+
+  /// Why object `placed` (0-based) found no room, and what to change: the table (fixed here)
+  /// or the spread square, whichever is smaller, limits where objects go.
+  std::string no_room_message(int placed) const {
+    const auto text = [](double x) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%g", x);
+      return std::string(buffer);
+    };
+    const double covering_spread = kTableSize.maxCoeff() / 2;  // the square then holds the table
+    const std::string table = text(kTableSize.x()) + " × " + text(kTableSize.y()) + " m table";
+    const std::string head = std::to_string(options_.objects) + " objects do not fit ";
+    const std::string tail =
+        "; placed " + std::to_string(placed) + ", no room found for the next in " +
+        std::to_string(kAttemptsPerObject) + " tries";
+    if (options_.spread >= covering_spread) {
+      return head + "on the " + table + " (the spread " + text(options_.spread) +
+             " m already covers the whole table" + tail +
+             "): use fewer --objects or a higher --stack-prob (the generator's table is fixed)";
+    }
+    return head + "within the spread " + text(options_.spread) + " m on the " + table + tail +
+           ": use a larger --spread (" + text(covering_spread) +
+           " m covers the whole table), fewer --objects or a higher --stack-prob";
   }
 
   /// On the table: centre uniform in the spread square, yaw uniform, footprint on the table.

@@ -24,6 +24,46 @@ struct GripperParameters {
 /// robot). Throws std::invalid_argument for another name.
 GripperParameters gripper_preset(const std::string& name);
 
+// ---- physical ranges --------------------------------------------------------------------------
+// Every length a scene file gives is checked against one of these ranges when the scene loads,
+// so that nothing downstream meets a size its tolerances cannot handle: the geometry merges
+// points and accepts contact to 1e-9 m (relative to a solid's extent for the hull), FCL's and
+// the predicates' tolerances are 1e-9 m, the contact tolerance is millimetres.
+
+/// The thinnest object, gripper part or push: 0.1 mm, thinner than anything a gripper handles
+/// and still 10^5 times the geometry's 1e-9 m tolerances.
+inline constexpr double kMinLength = 1e-4;
+/// The largest object dimension (box edge, cylinder height, a convex object's vertex coordinate,
+/// twice a cylinder's radius): 10 m, far beyond what a tabletop arm lifts, and where the hull's
+/// relative tolerance (1e-9 of the extent) is still 1e-8 m.
+inline constexpr double kMaxObjectDimension = 10.0;
+/// Largest absolute world coordinate of a pose (table, objects, robot base): 1 km. Rounding
+/// there (an ulp of 1000 is 1.1e-13 m) stays 10^4 times below the 1e-9 m tolerances.
+inline constexpr double kMaxCoordinate = 1000.0;
+/// Largest absolute roll, pitch or yaw (radians): more than a turn and a half either way, room
+/// for every way of writing an orientation; larger angles only lose precision.
+inline constexpr double kMaxAngle = 10.0;
+/// The table's sides: from 10 cm (a shelf board) to 100 m (tens of thousands of objects laid
+/// apart); the push scan (5 mm steps up to max_push) never depends on it.
+inline constexpr double kMinTableSide = 0.1;
+inline constexpr double kMaxTableSide = 100.0;
+/// Gripper dimensions (opening, fingers, palm): at most 1 m, a large industrial gripper.
+inline constexpr double kMaxGripperDimension = 1.0;
+/// Distances of the predicates (clearances, back-off, gaps, safe distance): at most 1 m, the
+/// reach of a tabletop arm.
+inline constexpr double kMaxPlanningDistance = 1.0;
+/// Overlap accepted as contact: at most 1 cm; beyond, real collisions would pass as contact.
+inline constexpr double kMaxContactTolerance = 0.01;
+/// The longest push: 10 m (2000 candidate lengths at the 5 mm scan step). A push is also at most
+/// the table's longer side (it could not stay on the table otherwise).
+inline constexpr double kMaxPushLength = 10.0;
+/// cost_gain k in 1/m: from 0.001 (every push about as dear) to 10^4 (1 mm of clearance counts).
+inline constexpr double kMinCostGain = 1e-3;
+inline constexpr double kMaxCostGain = 1e4;
+/// Largest k·n: the dearest push costs ⌈e^(k·n)⌉ ≤ e^34 ≈ 5.8e14, below the predicates' cap
+/// of 1e15 per push, so that no cost is clipped (costs would stop telling pushes apart).
+inline constexpr double kMaxCostExponent = 34.0;
+
 struct PlanningParameters {
   double contact_tolerance = 0.002;   ///< overlap accepted as contact (settled physics)
   double grasp_clearance = 0.02;      ///< block_grasp when closer than this to the open gripper

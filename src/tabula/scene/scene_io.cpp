@@ -11,8 +11,12 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
+
+#include "tabula/geometry/spatial_grid.hpp"
 
 namespace tabula::scene {
 namespace {
@@ -24,35 +28,60 @@ using geometry::Vec3;
 
 enum class Bound { Positive, NonNegative };
 
+/// A closed range of a number and its unit, for messages ("1e-12 is out of range [0.0001, 10] m").
+struct Range {
+  double lo;
+  double hi;
+  const char* unit;
+};
+
+constexpr const char* kMetres = "m";
+constexpr Range kObjectDimensionRange{kMinLength, kMaxObjectDimension, kMetres};
+constexpr Range kRadiusRange{kMinLength, kMaxObjectDimension / 2, kMetres};
+constexpr Range kVertexRange{-kMaxObjectDimension, kMaxObjectDimension, kMetres};
+constexpr Range kCoordinateRange{-kMaxCoordinate, kMaxCoordinate, kMetres};
+constexpr Range kAngleRange{-kMaxAngle, kMaxAngle, "rad"};
+constexpr Range kTableSideRange{kMinTableSide, kMaxTableSide, kMetres};
+constexpr Range kGripperRange{kMinLength, kMaxGripperDimension, kMetres};
+constexpr Range kGripperMarginRange{0, kMaxGripperDimension, kMetres};
+constexpr Range kDistanceRange{0, kMaxPlanningDistance, kMetres};
+constexpr Range kPositiveDistanceRange{kMinLength, kMaxPlanningDistance, kMetres};
+constexpr Range kContactToleranceRange{0, kMaxContactTolerance, kMetres};
+constexpr Range kPushRange{kMinLength, kMaxPushLength, kMetres};
+constexpr Range kCostGainRange{kMinCostGain, kMaxCostGain, "1/m"};
+
 template <typename Parameters>
 struct NumberField {
   const char* name;
   double Parameters::*member;
   Bound bound;
+  Range range;
 };
 
 constexpr NumberField<GripperParameters> kGripperFields[] = {
-    {"opening", &GripperParameters::opening, Bound::Positive},
-    {"closed_opening", &GripperParameters::closed_opening, Bound::Positive},
-    {"finger_width", &GripperParameters::finger_width, Bound::Positive},
-    {"finger_depth", &GripperParameters::finger_depth, Bound::Positive},
-    {"finger_length", &GripperParameters::finger_length, Bound::Positive},
-    {"palm_height", &GripperParameters::palm_height, Bound::Positive},
-    {"width_margin", &GripperParameters::width_margin, Bound::NonNegative},
+    {"opening", &GripperParameters::opening, Bound::Positive, kGripperRange},
+    {"closed_opening", &GripperParameters::closed_opening, Bound::Positive, kGripperRange},
+    {"finger_width", &GripperParameters::finger_width, Bound::Positive, kGripperRange},
+    {"finger_depth", &GripperParameters::finger_depth, Bound::Positive, kGripperRange},
+    {"finger_length", &GripperParameters::finger_length, Bound::Positive, kGripperRange},
+    {"palm_height", &GripperParameters::palm_height, Bound::Positive, kGripperRange},
+    {"width_margin", &GripperParameters::width_margin, Bound::NonNegative, kGripperMarginRange},
 };
 
 constexpr NumberField<PlanningParameters> kPlanningFields[] = {
-    {"contact_tolerance", &PlanningParameters::contact_tolerance, Bound::NonNegative},
-    {"grasp_clearance", &PlanningParameters::grasp_clearance, Bound::NonNegative},
-    {"grasp_depth", &PlanningParameters::grasp_depth, Bound::Positive},
-    {"push_backoff", &PlanningParameters::push_backoff, Bound::NonNegative},
-    {"push_gap", &PlanningParameters::push_gap, Bound::NonNegative},
-    {"push_tip_clearance", &PlanningParameters::push_tip_clearance, Bound::NonNegative},
-    {"push_below_top", &PlanningParameters::push_below_top, Bound::NonNegative},
-    {"min_push", &PlanningParameters::min_push, Bound::Positive},
-    {"max_push", &PlanningParameters::max_push, Bound::Positive},
-    {"cost_gain", &PlanningParameters::cost_gain, Bound::Positive},
-    {"safe_distance", &PlanningParameters::safe_distance, Bound::NonNegative},
+    {"contact_tolerance", &PlanningParameters::contact_tolerance, Bound::NonNegative,
+     kContactToleranceRange},
+    {"grasp_clearance", &PlanningParameters::grasp_clearance, Bound::NonNegative, kDistanceRange},
+    {"grasp_depth", &PlanningParameters::grasp_depth, Bound::Positive, kPositiveDistanceRange},
+    {"push_backoff", &PlanningParameters::push_backoff, Bound::NonNegative, kDistanceRange},
+    {"push_gap", &PlanningParameters::push_gap, Bound::NonNegative, kDistanceRange},
+    {"push_tip_clearance", &PlanningParameters::push_tip_clearance, Bound::NonNegative,
+     kDistanceRange},
+    {"push_below_top", &PlanningParameters::push_below_top, Bound::NonNegative, kDistanceRange},
+    {"min_push", &PlanningParameters::min_push, Bound::Positive, kPushRange},
+    {"max_push", &PlanningParameters::max_push, Bound::Positive, kPushRange},
+    {"cost_gain", &PlanningParameters::cost_gain, Bound::Positive, kCostGainRange},
+    {"safe_distance", &PlanningParameters::safe_distance, Bound::NonNegative, kDistanceRange},
 };
 constexpr const char* kFixedLengthPush = "fixed_length_push";
 constexpr const char* kPreset = "preset";
@@ -70,11 +99,96 @@ bool contains(const Range& names, const std::string& key) {
 
 std::string json_quoted(const std::string& s) { return Json(s).dump(); }
 
+/// Tokens from the file are cut to this many characters in messages ("…" follows).
+constexpr std::size_t kMaxTokenCharacters = 40;
+
+/// Length of the valid UTF-8 sequence at s[i] (1 to 4 bytes), or 0 when the bytes there are not one.
+std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned least = 0;  // the smallest code point of this length (no overlong forms)
+  if ((lead & 0xE0) == 0xC0) {
+    length = 2;
+    least = 0x80;
+  } else if ((lead & 0xF0) == 0xE0) {
+    length = 3;
+    least = 0x800;
+  } else if ((lead & 0xF8) == 0xF0) {
+    length = 4;
+    least = 0x10000;
+  } else {
+    return 0;
+  }
+  if (i + length > s.size()) return 0;
+  unsigned code = lead & (0x7Fu >> length);
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    code = (code << 6) | (byte(i + k) & 0x3Fu);
+  }
+  const bool surrogate = code >= 0xD800 && code <= 0xDFFF;
+  return code < least || code > 0x10FFFF || surrogate ? 0 : length;
+}
+
+/// Text from the file fit for a one-line message: at most max_characters characters then "…",
+/// control characters and bytes that are not UTF-8 written as \xNN.
+std::string printable(std::string_view s, std::size_t max_characters = kMaxTokenCharacters) {
+  std::string out;
+  std::size_t characters = 0;
+  for (std::size_t i = 0; i < s.size();) {
+    if (characters == max_characters) return out + "…";
+    const std::size_t length = utf8_sequence_length(s, i);
+    const unsigned char lead = static_cast<unsigned char>(s[i]);
+    if (length == 0 || lead < 0x20 || lead == 0x7F) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", static_cast<unsigned>(lead));
+      out += escaped;
+      ++i;
+    } else {
+      out.append(s.substr(i, length));
+      i += length;
+    }
+    ++characters;
+  }
+  return out;
+}
+
+/// A message that quotes the file (nlohmann's): whole, but printable.
+std::string printable_message(std::string_view s) {
+  return printable(s, std::numeric_limits<std::size_t>::max());
+}
+
+/// A string from the file (an id, a key) as a JSON string for a message, cut to
+/// kMaxTokenCharacters characters then "…" (bytes that are not UTF-8 become U+FFFD).
+std::string quoted_token(const std::string& s) {
+  std::size_t characters = 0;
+  std::size_t end = 0;
+  for (; end < s.size(); ++end) {
+    const bool continuation = (static_cast<unsigned char>(s[end]) & 0xC0) == 0x80;
+    if (!continuation && characters++ == kMaxTokenCharacters) break;
+  }
+  const std::string cut = end < s.size() ? s.substr(0, end) + "…" : s;
+  return Json(cut).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 std::string index_path(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 std::string member_path(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
+  const std::string shown = printable(key);
+  return path.empty() ? shown : path + "." + shown;
+}
+
+/// A number as %g writes it ("0.0001", "1e-12", "1e+308"): never hundreds of digits.
+std::string readable(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  return buffer;
+}
+
+std::string range_text(const Range& range) {
+  return "[" + readable(range.lo) + ", " + readable(range.hi) + "] " + range.unit;
 }
 
 /// Reads the JSON tree into a Scene, failing with "FILE: PATH: problem" at the first problem.
@@ -95,13 +209,15 @@ class SceneReader {
       } else if (key == "robot") {
         scene.robot = read_robot(value, key);
       } else if (key != "gripper" && key != "planning") {
-        fail(key, "unknown field");
+        fail(member_path("", key), "unknown field");
       }
     }
     require(root, "", {"table", "objects", "robot"});
     // The gripper's preset must be applied before its overrides, whatever the key order.
     if (root.contains("gripper")) scene.gripper = read_gripper(root.at("gripper"), "gripper");
-    if (root.contains("planning")) scene.planning = read_planning(root.at("planning"), "planning");
+    if (root.contains("planning")) {
+      scene.planning = read_planning(root.at("planning"), "planning", scene.table);
+    }
     return scene;
   }
 
@@ -136,14 +252,27 @@ class SceneReader {
     return value.is_number() && std::isfinite(value.get<double>());
   }
 
-  double read_number(const Json& value, const std::string& path, Bound bound) const {
+  double read_number(const Json& value, const std::string& path, Bound bound,
+                     const Range& range) const {
     const bool ok = is_finite_number(value) &&
                     (bound == Bound::Positive ? value.get<double>() > 0 : value.get<double>() >= 0);
     if (!ok) {
       fail(path, bound == Bound::Positive ? "expected a positive number"
                                           : "expected a non-negative number");
     }
+    check_range(value.get<double>(), path, range);
     return value.get<double>();
+  }
+
+  void check_range(double x, const std::string& path, const Range& range) const {
+    if (!(x >= range.lo && x <= range.hi)) {
+      fail(path, readable(x) + " is out of range " + range_text(range));
+    }
+  }
+
+  template <typename Vector>
+  void check_ranges(const Vector& v, const std::string& path, const Range& range) const {
+    for (Eigen::Index i = 0; i < v.size(); ++i) check_range(v[i], path, range);
   }
 
   /// An array of exactly n finite numbers (all > 0 when positive).
@@ -168,6 +297,7 @@ class SceneReader {
   }
 
   std::string read_id_string(const Json& value, const std::string& path) const {
+    // (ids are valid UTF-8: the JSON parser rejects anything else with a line and column)
     if (!value.is_string() || value.get<std::string>().empty()) {
       fail(path, "expected a non-empty string");
     }
@@ -180,8 +310,11 @@ class SceneReader {
       if (key != "xyz" && key != "rpy") fail(member_path(path, key), "unknown field");
     }
     require(value, path, {"xyz", "rpy"});
-    return geometry::pose_from_xyz_rpy(read_vec3(value.at("xyz"), path + ".xyz", false),
-                                       read_vec3(value.at("rpy"), path + ".rpy", false));
+    const Vec3 xyz = read_vec3(value.at("xyz"), path + ".xyz", false);
+    check_ranges(xyz, path + ".xyz", kCoordinateRange);
+    const Vec3 rpy = read_vec3(value.at("rpy"), path + ".rpy", false);
+    check_ranges(rpy, path + ".rpy", kAngleRange);
+    return geometry::pose_from_xyz_rpy(xyz, rpy);
   }
 
   Table read_table(const Json& value, const std::string& path) const {
@@ -197,6 +330,7 @@ class SceneReader {
       } else if (key == "size") {
         const std::vector<double> size = read_numbers(element, field, 2, true);
         table.size = Vec2(size[0], size[1]);
+        check_ranges(table.size, field, kTableSideRange);
       } else {
         fail(field, "unknown field");
       }
@@ -208,12 +342,14 @@ class SceneReader {
   std::vector<SceneObject> read_objects(const Json& value, const std::string& path) const {
     if (!value.is_array()) fail(path, "expected an array");
     std::vector<SceneObject> objects;
+    objects.reserve(value.size());
+    std::unordered_set<std::string> ids;
+    ids.reserve(value.size());
     for (std::size_t i = 0; i < value.size(); ++i) {
       const std::string object_path = index_path(path, i);
       SceneObject object = read_object(value[i], object_path);
-      for (const SceneObject& earlier : objects) {
-        if (earlier.id == object.id)
-          fail(object_path + ".id", "duplicate id " + json_quoted(object.id));
+      if (!ids.insert(object.id).second) {
+        fail(object_path + ".id", "duplicate id " + quoted_token(object.id));
       }
       objects.push_back(std::move(object));
     }
@@ -244,15 +380,16 @@ class SceneReader {
         object.X_WO = read_pose(element, field);
       } else if (key == "size" && shape_name == "box") {
         object.shape.size = read_vec3(element, field, true);
+        check_ranges(object.shape.size, field, kObjectDimensionRange);
       } else if (key == "radius" && shape_name == "cylinder") {
-        object.shape.radius = read_number(element, field, Bound::Positive);
+        object.shape.radius = read_number(element, field, Bound::Positive, kRadiusRange);
       } else if (key == "height" && shape_name == "cylinder") {
-        object.shape.height = read_number(element, field, Bound::Positive);
+        object.shape.height = read_number(element, field, Bound::Positive, kObjectDimensionRange);
       } else if (key == "vertices" && shape_name == "convex") {
         object.shape.vertices_O = read_vertices(element, field);
       } else if (contains(kBoxFields, key) || contains(kCylinderFields, key) ||
                  contains(kConvexFields, key)) {
-        fail(field, "not a field of a " + json_quoted(shape_name));
+        fail(field, "not a field of a " + quoted_token(shape_name));
       } else {
         fail(field, "unknown field");
       }
@@ -277,11 +414,20 @@ class SceneReader {
     std::vector<Vec3> vertices;
     for (std::size_t i = 0; i < value.size(); ++i) {
       vertices.push_back(read_vec3(value[i], index_path(path, i), false));
+      check_ranges(vertices.back(), index_path(path, i), kVertexRange);
     }
+    geometry::ConvexSolid hull;
     try {
-      (void)geometry::ConvexSolid::hull_of(vertices);
-    } catch (const std::invalid_argument&) {
+      hull = geometry::ConvexSolid::hull_of(vertices);
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception&) {  // degenerate, or a numerical failure of the hull
       fail(path, "the points do not span a solid (all coplanar)");
+    }
+    const double thickness = thinnest_width(hull);
+    if (thickness < kObjectDimensionRange.lo) {
+      fail(path, "the solid is " + readable(thickness) + " m thin, out of range " +
+                     range_text(kObjectDimensionRange));
     }
     return vertices;
   }
@@ -303,6 +449,27 @@ class SceneReader {
     return robot;
   }
 
+  /// The least width of a convex solid across its faces' planes (how thin it is).
+  static double thinnest_width(const geometry::ConvexSolid& solid) {
+    const std::vector<Vec3>& vertices = solid.vertices();
+    double thinnest = std::numeric_limits<double>::infinity();
+    for (const auto& triangle : solid.triangles()) {
+      const Vec3& a = vertices[static_cast<std::size_t>(triangle[0])];
+      const Vec3 normal = (vertices[static_cast<std::size_t>(triangle[1])] - a)
+                              .cross(vertices[static_cast<std::size_t>(triangle[2])] - a);
+      if (!(normal.norm() > 0)) continue;
+      const Vec3 unit = normal.normalized();
+      double lo = std::numeric_limits<double>::infinity();
+      double hi = -lo;
+      for (const Vec3& p : vertices) {
+        lo = std::min(lo, unit.dot(p));
+        hi = std::max(hi, unit.dot(p));
+      }
+      thinnest = std::min(thinnest, hi - lo);
+    }
+    return thinnest;
+  }
+
   GripperParameters read_gripper(const Json& value, const std::string& path) const {
     expect_object(value, path);
     GripperParameters gripper;
@@ -321,7 +488,8 @@ class SceneReader {
       const auto* field = std::find_if(std::begin(kGripperFields), std::end(kGripperFields),
                                        [&](const auto& f) { return key == f.name; });
       if (field == std::end(kGripperFields)) fail(member_path(path, key), "unknown parameter");
-      gripper.*(field->member) = read_number(element, member_path(path, key), field->bound);
+      gripper.*(field->member) =
+          read_number(element, member_path(path, key), field->bound, field->range);
     }
     if (gripper.closed_opening >= gripper.opening) {
       fail(member_path(path, "closed_opening"), "expected less than the opening");
@@ -332,7 +500,8 @@ class SceneReader {
     return gripper;
   }
 
-  PlanningParameters read_planning(const Json& value, const std::string& path) const {
+  PlanningParameters read_planning(const Json& value, const std::string& path,
+                                   const Table& table) const {
     expect_object(value, path);
     PlanningParameters planning;
     for (const auto& [key, element] : value.items()) {
@@ -345,10 +514,25 @@ class SceneReader {
       const auto* field = std::find_if(std::begin(kPlanningFields), std::end(kPlanningFields),
                                        [&](const auto& f) { return key == f.name; });
       if (field == std::end(kPlanningFields)) fail(field_path, "unknown parameter");
-      planning.*(field->member) = read_number(element, field_path, field->bound);
+      planning.*(field->member) = read_number(element, field_path, field->bound, field->range);
     }
     if (planning.min_push > planning.max_push) {
       fail(member_path(path, "max_push"), "expected at least min_push");
+    }
+    // A push the file asks for that is longer than the table's diagonal cannot keep the object
+    // on the table (the default, 0.6 m, is not held against small tables).
+    const double diagonal = table.size.norm();
+    if (value.contains("max_push") && planning.max_push > diagonal) {
+      fail(member_path(path, "max_push"), readable(planning.max_push) +
+                                              " m is longer than the table's diagonal (" +
+                                              readable(diagonal) + " m)");
+    }
+    const double exponent = planning.cost_gain * planning.safe_distance;
+    if (exponent > kMaxCostExponent) {
+      fail(member_path(path, "cost_gain"),
+           "cost_gain × safe_distance = " + readable(exponent) + " is out of range [0, " +
+               readable(kMaxCostExponent) + "] (the dearest push would cost e^" +
+               readable(exponent) + ")");
     }
     return planning;
   }
@@ -368,16 +552,128 @@ std::string line_and_column(std::string_view text, std::size_t bytes_read) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
-/// nlohmann's message without its "[json.exception...] parse error at line L, column C: " prefix.
+/// nlohmann's message without its "[json.exception...] parse error at line L, column C: " prefix,
+/// and with the token it quotes ("last read: '…'") made printable (it can be megabytes long,
+/// and hold the bytes that are not UTF-8).
 std::string parse_problem(const std::string& what) {
   const std::size_t column = what.find("column ");
   const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
-  return colon == std::string::npos ? what : what.substr(colon + 2);
+  const std::string problem = colon == std::string::npos ? what : what.substr(colon + 2);
+  constexpr std::string_view kLastRead = "last read: '";
+  const std::size_t token = problem.find(kLastRead);
+  if (token == std::string::npos || problem.back() != '\'') return printable_message(problem);
+  const std::size_t start = token + kLastRead.size();
+  return printable_message(problem.substr(0, start)) +
+         printable(std::string_view(problem).substr(start, problem.size() - 1 - start)) + "'";
 }
+
+/// Objects of the format have at most a dozen fields; more means unknown ones. Past this many,
+/// parsing stops (ordered_json finds a key by a linear search, so a file with 10^5 keys in one
+/// object would take quadratic time to parse).
+constexpr std::size_t kMaxFieldsPerObject = 64;
+/// Up to this many keys an object's duplicate check is a linear search, then a hash set.
+constexpr std::size_t kLinearKeySearch = 16;
+
+/// Raised by KeyChecker inside nlohmann's parser (which lets it through).
+struct KeyProblem {
+  std::string path;
+  std::string problem;
+};
+
+/// A parser callback that follows the parser's position in the tree, to reject duplicate keys
+/// (nlohmann keeps the last one silently) and objects with too many fields, naming the path.
+class KeyChecker {
+ public:
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+        open(false);
+        break;
+      case Json::parse_event_t::array_start:
+        open(true);
+        break;
+      case Json::parse_event_t::key:
+        add_key(parsed.get_ref<const std::string&>());
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        --depth_;
+        element_done();
+        break;
+      case Json::parse_event_t::value:
+        element_done();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;              ///< array: the current element's
+    std::string key;                    ///< object: the current member's
+    std::size_t fields = 0;             ///< object: keys so far
+    std::vector<std::string> keys;      ///< object: the keys while few
+    std::unordered_set<std::string> key_set;  ///< object: the keys once there are more
+  };
+
+  void open(bool array) {
+    if (depth_ == frames_.size()) frames_.emplace_back();
+    Frame& frame = frames_[depth_++];
+    frame.array = array;
+    frame.index = 0;
+    frame.key.clear();
+    frame.fields = 0;
+    frame.keys.clear();
+    frame.key_set.clear();
+  }
+
+  void element_done() {
+    if (depth_ > 0 && frames_[depth_ - 1].array) ++frames_[depth_ - 1].index;
+  }
+
+  void add_key(const std::string& key) {
+    Frame& frame = frames_[depth_ - 1];
+    bool duplicate = false;
+    if (frame.key_set.empty()) {
+      duplicate = std::find(frame.keys.begin(), frame.keys.end(), key) != frame.keys.end();
+      frame.keys.push_back(key);
+      if (frame.keys.size() > kLinearKeySearch) {
+        frame.key_set.insert(frame.keys.begin(), frame.keys.end());
+      }
+    } else {
+      duplicate = !frame.key_set.insert(key).second;
+    }
+    if (duplicate) throw KeyProblem{path(), "duplicate key " + quoted_token(key)};
+    if (++frame.fields > kMaxFieldsPerObject) {
+      throw KeyProblem{path(), "more than " + std::to_string(kMaxFieldsPerObject) + " fields"};
+    }
+    frame.key = key;
+  }
+
+  /// The path of the innermost open object or array ("objects[1].pose"; "" at the root).
+  std::string path() const {
+    std::string path;
+    for (std::size_t i = 0; i + 1 < depth_; ++i) {
+      path = frames_[i].array ? index_path(path, frames_[i].index)
+                              : member_path(path, frames_[i].key);
+    }
+    return path;
+  }
+
+  std::vector<Frame> frames_;  ///< frames_[0, depth_) are open; the rest are kept for reuse
+  std::size_t depth_ = 0;
+};
 
 Json parse_json(std::string_view text, const std::string& file) {
   try {
-    return Json::parse(text);
+    KeyChecker checker;
+    return Json::parse(text, [&checker](int depth, Json::parse_event_t event, Json& parsed) {
+      return checker(depth, event, parsed);
+    });
+  } catch (const KeyProblem& problem) {
+    throw SceneError(file + ": " + (problem.path.empty() ? "" : problem.path + ": ") +
+                     problem.problem);
   } catch (const Json::parse_error& error) {
     throw SceneError(file + ": " + line_and_column(text, error.byte) + ": invalid JSON (" +
                      parse_problem(error.what()) + ")");
@@ -385,7 +681,8 @@ Json parse_json(std::string_view text, const std::string& file) {
     const std::string what = error.what();
     const std::size_t bracket = what.find("] ");
     throw SceneError(file + ": invalid JSON (" +
-                     (bracket == std::string::npos ? what : what.substr(bracket + 2)) + ")");
+                     printable_message(bracket == std::string::npos ? what : what.substr(bracket + 2)) +
+                     ")");
   }
 }
 
@@ -413,9 +710,21 @@ std::string snap_amount(double metres) {
 struct Body {
   geometry::ConvexSolid solid;
   std::vector<Vec2> footprint;
+  geometry::Rect2 footprint_bounds;  ///< x-y bounds of the footprint (unchanged by snapping)
   double bottom = 0;
   double top = 0;
 };
+
+/// A grid holding every body's footprint bounds: the bodies whose footprints may overlap one's
+/// are found without looking at all of them (loading stays O(n log n) for n objects).
+geometry::SpatialGrid footprint_grid(const std::vector<Body>& bodies) {
+  std::vector<geometry::Rect2> rects;
+  rects.reserve(bodies.size());
+  for (const Body& body : bodies) rects.push_back(body.footprint_bounds);
+  geometry::SpatialGrid grid(geometry::SpatialGrid::cell_size_for(rects));
+  for (std::size_t i = 0; i < bodies.size(); ++i) grid.insert(static_cast<int>(i), rects[i]);
+  return grid;
+}
 
 /// Area centroid of a convex polygon (the vertex mean when it has no area).
 Vec2 polygon_centroid(const std::vector<Vec2>& polygon) {
@@ -437,7 +746,7 @@ Vec2 polygon_centroid(const std::vector<Vec2>& polygon) {
 }
 
 std::string object_label(const Scene& scene, std::size_t i) {
-  return index_path("objects", i) + " (" + json_quoted(scene.objects[i].id) + ")";
+  return index_path("objects", i) + " (" + quoted_token(scene.objects[i].id) + ")";
 }
 
 bool footprints_overlap(const Body& a, const Body& b) {
@@ -458,7 +767,8 @@ void check_on_table(const Scene& scene, const std::vector<Body>& bodies,
 }
 
 /// Finds each object's support, lowest object first, and snaps it onto it (see the header).
-void snap_onto_supports(Scene& scene, std::vector<Body>& bodies, const SceneReader& reader) {
+void snap_onto_supports(Scene& scene, std::vector<Body>& bodies,
+                        const geometry::SpatialGrid& grid, const SceneReader& reader) {
   const double tolerance = scene.planning.contact_tolerance;
   const double table_top = scene.table.top_z();
   std::vector<std::size_t> order(bodies.size());
@@ -466,13 +776,25 @@ void snap_onto_supports(Scene& scene, std::vector<Body>& bodies, const SceneRead
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return bodies[a].bottom < bodies[b].bottom;
   });
-  std::vector<std::size_t> settled;
+  constexpr std::size_t kNotSettled = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> settled_rank(bodies.size(), kNotSettled);  // place in settling order
+  std::size_t settled_count = 0;
   std::vector<std::string> notes(bodies.size());  // in the objects' order
   for (const std::size_t i : order) {
     Body& body = bodies[i];
     double support_top = table_top;
     std::string support_name = "the table";
     if (std::abs(body.bottom - table_top) > tolerance) {
+      // The settled objects whose footprint bounds meet this one's (the others' footprints
+      // cannot overlap it), in settling order, as if all settled ones were searched.
+      std::vector<std::size_t> settled;
+      for (const int j : grid.query(body.footprint_bounds)) {
+        if (settled_rank[static_cast<std::size_t>(j)] != kNotSettled) {
+          settled.push_back(static_cast<std::size_t>(j));
+        }
+      }
+      std::sort(settled.begin(), settled.end(),
+                [&](std::size_t a, std::size_t b) { return settled_rank[a] < settled_rank[b]; });
       // Objects below whose top face meets this bottom: the highest one carries it.
       std::optional<std::size_t> supporter;
       for (const std::size_t j : settled) {
@@ -516,7 +838,7 @@ void snap_onto_supports(Scene& scene, std::vector<Body>& bodies, const SceneRead
       notes[i] = scene.objects[i].id + ": snapped " + snap_amount(std::abs(lift)) +
                  (lift > 0 ? " mm up onto " : " mm down onto ") + support_name;
     }
-    settled.push_back(i);
+    settled_rank[i] = settled_count++;
   }
   for (std::string& note : notes) {
     if (!note.empty()) scene.notes.push_back(std::move(note));
@@ -541,17 +863,29 @@ Bounds bounds_of(const Body& body) {
 }
 
 void check_interpenetration(const Scene& scene, const std::vector<Body>& bodies,
-                            const SceneReader& reader) {
+                            const geometry::SpatialGrid& grid, const SceneReader& reader) {
   const double tolerance = scene.planning.contact_tolerance;
   std::vector<Bounds> bounds;
+  bounds.reserve(bodies.size());
   for (const Body& body : bodies) bounds.push_back(bounds_of(body));
+  // The pairs (i, j > i) in the order of all pairs, but only those whose footprint bounds meet.
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    for (std::size_t j = i + 1; j < bodies.size(); ++j) {
+    for (const int neighbour : grid.query(bodies[i].footprint_bounds)) {
+      const auto j = static_cast<std::size_t>(neighbour);
+      if (j <= i) continue;
       // Solids whose bounds overlap by at most the tolerance along an axis cannot overlap deeper.
       const Vec3 overlap =
           bounds[i].max.cwiseMin(bounds[j].max) - bounds[i].min.cwiseMax(bounds[j].min);
       if (overlap.minCoeff() <= tolerance) continue;
-      const double depth = geometry::penetration_depth(bodies[i].solid, bodies[j].solid);
+      double depth = 0;
+      try {
+        depth = geometry::penetration_depth(bodies[i].solid, bodies[j].solid);
+      } catch (const std::bad_alloc&) {
+        throw;
+      } catch (const std::exception& error) {
+        reader.fail_at_root(object_label(scene, i) + " and " + object_label(scene, j) +
+                            ": cannot compute their overlap (" + error.what() + ")");
+      }
       if (depth > tolerance) {
         reader.fail_at_root(object_label(scene, i) + " and " + object_label(scene, j) +
                             " interpenetrate by " + millimetres(depth) + " mm");
@@ -562,16 +896,26 @@ void check_interpenetration(const Scene& scene, const std::vector<Body>& bodies,
 
 void settle(Scene& scene, const SceneReader& reader) {
   std::vector<Body> bodies;
-  for (const SceneObject& object : scene.objects) {
-    Body body{solid_of(object), {}, 0, 0};
-    body.footprint = geometry::footprint(body.solid);
+  bodies.reserve(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    Body body;
+    try {  // the reader's ranges make this succeed; a geometry failure still names the object
+      body.solid = solid_of(scene.objects[i]);
+      body.footprint = geometry::footprint(body.solid);
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& error) {
+      reader.fail(object_label(scene, i), std::string("cannot build its solid (") + error.what() + ")");
+    }
+    body.footprint_bounds = geometry::bounds_2d(body.footprint);
     body.bottom = body.solid.min_z();
     body.top = body.solid.max_z();
     bodies.push_back(std::move(body));
   }
   check_on_table(scene, bodies, reader);
-  snap_onto_supports(scene, bodies, reader);
-  check_interpenetration(scene, bodies, reader);
+  const geometry::SpatialGrid grid = footprint_grid(bodies);
+  snap_onto_supports(scene, bodies, grid, reader);
+  check_interpenetration(scene, bodies, grid, reader);
 }
 
 // ---- writing -------------------------------------------------------------------------------
