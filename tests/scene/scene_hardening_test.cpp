@@ -147,6 +147,12 @@ TEST(SceneJson, ObjectsWithHundredsOfKeysStopAtTheLimit) {
             "scene.json: table: more than 64 fields");
 }
 
+TEST(SceneJson, NestingIsCapped) {
+  EXPECT_EQ(error_of(R"({"format": "tabula-scene/1", "x": )" + std::string(1000000, '[')),
+            "scene.json: x[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]"
+            "[0][0][0][0][0][0][0]: nested deeper than 32 levels");
+}
+
 // ---- bytes that are not UTF-8, long tokens ----------------------------------------------------
 
 TEST(SceneJson, BytesThatAreNotUtf8AreAJsonErrorWithLineAndColumn) {

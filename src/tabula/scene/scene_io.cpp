@@ -571,41 +571,46 @@ std::string parse_problem(const std::string& what) {
 /// parsing stops (ordered_json finds a key by a linear search, so a file with 10^5 keys in one
 /// object would take quadratic time to parse).
 constexpr std::size_t kMaxFieldsPerObject = 64;
+/// The format nests 5 deep (root, objects, an object, its pose, xyz); past this depth, parsing
+/// stops (a file of a million '[' would otherwise build a million nested arrays).
+constexpr std::size_t kMaxNesting = 32;
 /// Up to this many keys an object's duplicate check is a linear search, then a hash set.
 constexpr std::size_t kLinearKeySearch = 16;
 
-/// Raised by KeyChecker inside nlohmann's parser (which lets it through).
+/// A problem KeyChecker found.
 struct KeyProblem {
   std::string path;
   std::string problem;
 };
 
-/// A parser callback that follows the parser's position in the tree, to reject duplicate keys
-/// (nlohmann keeps the last one silently) and objects with too many fields, naming the path.
-class KeyChecker {
+/// A SAX pass over the text before the tree is built: it follows the parser's position, to
+/// reject duplicate keys (nlohmann's tree keeps the last one silently) and objects with too many
+/// fields, naming the path. (Not a parser callback: nlohmann's callback parser scans the parent
+/// array after every element, quadratic in the number of objects.) It stops at a syntax error,
+/// which the tree's parse then reports with its position.
+class KeyChecker final : public nlohmann::json_sax<Json> {
  public:
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-        open(false);
-        break;
-      case Json::parse_event_t::array_start:
-        open(true);
-        break;
-      case Json::parse_event_t::key:
-        add_key(parsed.get_ref<const std::string&>());
-        break;
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        --depth_;
-        element_done();
-        break;
-      case Json::parse_event_t::value:
-        element_done();
-        break;
-    }
-    return true;
+  bool null() override { return element_done(); }
+  bool boolean(bool /*value*/) override { return element_done(); }
+  bool number_integer(number_integer_t /*value*/) override { return element_done(); }
+  bool number_unsigned(number_unsigned_t /*value*/) override { return element_done(); }
+  bool number_float(number_float_t /*value*/, const string_t& /*text*/) override {
+    return element_done();
   }
+  bool string(string_t& /*value*/) override { return element_done(); }
+  bool binary(binary_t& /*value*/) override { return element_done(); }
+  bool start_object(std::size_t /*elements*/) override { return open(false); }
+  bool key(string_t& key) override { return add_key(key); }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t /*elements*/) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t /*position*/, const std::string& /*last_token*/,
+                   const nlohmann::detail::exception& /*error*/) override {
+    return false;
+  }
+
+  /// The first problem found, if any.
+  const std::optional<KeyProblem>& problem() const { return problem_; }
 
  private:
   struct Frame {
@@ -617,7 +622,13 @@ class KeyChecker {
     std::unordered_set<std::string> key_set;  ///< object: the keys once there are more
   };
 
-  void open(bool array) {
+  /// False (stop) when nested too deep.
+  bool open(bool array) {
+    if (depth_ == kMaxNesting) {
+      problem_ = KeyProblem{path_of(depth_ + 1),
+                            "nested deeper than " + std::to_string(kMaxNesting) + " levels"};
+      return false;
+    }
     if (depth_ == frames_.size()) frames_.emplace_back();
     Frame& frame = frames_[depth_++];
     frame.array = array;
@@ -626,13 +637,21 @@ class KeyChecker {
     frame.fields = 0;
     frame.keys.clear();
     frame.key_set.clear();
+    return true;
   }
 
-  void element_done() {
+  bool close() {
+    --depth_;
+    return element_done();
+  }
+
+  bool element_done() {
     if (depth_ > 0 && frames_[depth_ - 1].array) ++frames_[depth_ - 1].index;
+    return true;
   }
 
-  void add_key(const std::string& key) {
+  /// False (stop) at a duplicate key or one too many.
+  bool add_key(const std::string& key) {
     Frame& frame = frames_[depth_ - 1];
     bool duplicate = false;
     if (frame.key_set.empty()) {
@@ -644,17 +663,25 @@ class KeyChecker {
     } else {
       duplicate = !frame.key_set.insert(key).second;
     }
-    if (duplicate) throw KeyProblem{path(), "duplicate key " + quoted_token(key)};
+    if (duplicate) {
+      problem_ = KeyProblem{path(), "duplicate key " + quoted_token(key)};
+      return false;
+    }
     if (++frame.fields > kMaxFieldsPerObject) {
-      throw KeyProblem{path(), "more than " + std::to_string(kMaxFieldsPerObject) + " fields"};
+      problem_ = KeyProblem{path(), "more than " + std::to_string(kMaxFieldsPerObject) + " fields"};
+      return false;
     }
     frame.key = key;
+    return true;
   }
 
   /// The path of the innermost open object or array ("objects[1].pose"; "" at the root).
-  std::string path() const {
+  std::string path() const { return path_of(depth_); }
+
+  /// The path of the open object or array at this depth (1: the root).
+  std::string path_of(std::size_t depth) const {
     std::string path;
-    for (std::size_t i = 0; i + 1 < depth_; ++i) {
+    for (std::size_t i = 0; i + 1 < depth; ++i) {
       path = frames_[i].array ? index_path(path, frames_[i].index)
                               : member_path(path, frames_[i].key);
     }
@@ -663,17 +690,18 @@ class KeyChecker {
 
   std::vector<Frame> frames_;  ///< frames_[0, depth_) are open; the rest are kept for reuse
   std::size_t depth_ = 0;
+  std::optional<KeyProblem> problem_;
 };
 
 Json parse_json(std::string_view text, const std::string& file) {
   try {
     KeyChecker checker;
-    return Json::parse(text, [&checker](int depth, Json::parse_event_t event, Json& parsed) {
-      return checker(depth, event, parsed);
-    });
-  } catch (const KeyProblem& problem) {
-    throw SceneError(file + ": " + (problem.path.empty() ? "" : problem.path + ": ") +
-                     problem.problem);
+    (void)Json::sax_parse(text, &checker);
+    if (const auto& problem = checker.problem()) {
+      throw SceneError(file + ": " + (problem->path.empty() ? "" : problem->path + ": ") +
+                       problem->problem);
+    }
+    return Json::parse(text);  // (a syntax error stopped the check: this reports it)
   } catch (const Json::parse_error& error) {
     throw SceneError(file + ": " + line_and_column(text, error.byte) + ": invalid JSON (" +
                      parse_problem(error.what()) + ")");
