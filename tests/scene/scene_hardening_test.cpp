@@ -136,7 +136,8 @@ TEST(SceneJson, DuplicateKeysAnywhereAreErrorsNamingThePath) {
             R"(scene.json: duplicate key "format")");
   EXPECT_EQ(error_of(scene_text("", R"(, "planning": {"max_push": 0.5, "max_push": 0.4})")),
             R"(scene.json: planning: duplicate key "max_push")");
-  EXPECT_EQ(error_of(R"({"format": "tabula-scene/1", "x": [[1, {"a": 1}], [2, {"a": 1, "a": 2}]]})"),
+  EXPECT_EQ(error_of(R"({"format": "tabula-scene/1",
+                          "x": [[1, {"a": 1}], [2, {"a": 1, "a": 2}]]})"),
             R"(scene.json: x[1][1]: duplicate key "a")");
 }
 

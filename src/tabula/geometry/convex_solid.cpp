@@ -922,7 +922,8 @@ ConvexSolid ConvexSolid::hull_of(const std::vector<Vec3>& points) {
   }
   const double tolerance = kHullRelativeTolerance * (hi - lo).norm();
   if (!std::isfinite(tolerance)) {  // the extent's square overflows: coordinates beyond ~1e154
-    throw std::invalid_argument("convex hull: the points are too far apart (their extent overflows)");
+    throw std::invalid_argument(
+        "convex hull: the points are too far apart (their extent overflows)");
   }
   if (!(tolerance > 0.0)) throw std::invalid_argument(kDegenerateHullMessage);
 

@@ -102,7 +102,7 @@ std::string json_quoted(const std::string& s) { return Json(s).dump(); }
 /// Tokens from the file are cut to this many characters in messages ("…" follows).
 constexpr std::size_t kMaxTokenCharacters = 40;
 
-/// Length of the valid UTF-8 sequence at s[i] (1 to 4 bytes), or 0 when the bytes there are not one.
+/// Length of the valid UTF-8 sequence at s[i] (1 to 4 bytes), or 0 when there is none.
 std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
   const unsigned char lead = byte(i);
@@ -708,9 +708,8 @@ Json parse_json(std::string_view text, const std::string& file) {
   } catch (const Json::exception& error) {  // e.g. a number too large for a double
     const std::string what = error.what();
     const std::size_t bracket = what.find("] ");
-    throw SceneError(file + ": invalid JSON (" +
-                     printable_message(bracket == std::string::npos ? what : what.substr(bracket + 2)) +
-                     ")");
+    const std::string problem = bracket == std::string::npos ? what : what.substr(bracket + 2);
+    throw SceneError(file + ": invalid JSON (" + printable_message(problem) + ")");
   }
 }
 
@@ -933,7 +932,8 @@ void settle(Scene& scene, const SceneReader& reader) {
     } catch (const std::bad_alloc&) {
       throw;
     } catch (const std::exception& error) {
-      reader.fail(object_label(scene, i), std::string("cannot build its solid (") + error.what() + ")");
+      reader.fail(object_label(scene, i),
+                  std::string("cannot build its solid (") + error.what() + ")");
     }
     body.footprint_bounds = geometry::bounds_2d(body.footprint);
     body.bottom = body.solid.min_z();

@@ -10,6 +10,13 @@
 //
 // Validation errors are one line naming the file and the field:
 //   scene.json: objects[2].size: expected 3 positive numbers
+//   scene.json: objects[2].size: 1e-12 is out of range [0.0001, 10] m
+// Every length is checked against its physical range (parameters.hpp), so that the geometry
+// never meets a size its tolerances cannot handle; a geometry failure while loading is still a
+// SceneError naming the object. A key twice in one JSON object is an error
+// ("objects[1].pose: duplicate key \"xyz\""); syntax errors and bytes that are not UTF-8 give
+// the line and column. Tokens from the file are cut to 40 characters in messages.
+// Loading takes O(n log n) for n objects (a spatial grid over the footprints).
 // Loading snaps resting objects onto their support (table or object below) when they float or
 // sink by up to planning.contact_tolerance, and records a note; deeper interpenetration between
 // objects or with the table, and objects whose footprint centre is off the table, are errors.
