@@ -80,7 +80,12 @@ bool blocks_grasp(const World& world, int o, int b) {
 std::vector<int> grasp_blockers(const World& world, int o) {
   std::vector<int> blockers;
   if (!world.grasps[o].graspable) return blockers;
-  for (int b = 0; b < static_cast<int>(world.objects.size()); ++b) {
+  // Only objects whose bounds come within the clearance (or, when it is ≤ 0, a negative
+  // tolerance) of the open gripper's can block it (see blocks_part): the grid's, ascending.
+  const scene::PlanningParameters& planning = world.planning();
+  const double margin =
+      std::max(planning.grasp_clearance, 0.0) + std::max(-planning.contact_tolerance, 0.0);
+  for (const int b : world.grid.near(world.grasp_grippers[o].bounds, margin)) {
     if (b != o && blocks_grasp(world, o, b)) blockers.push_back(b);
   }
   return blockers;

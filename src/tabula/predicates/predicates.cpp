@@ -27,7 +27,8 @@ Cost push_cost(double d_min, const scene::PlanningParameters& parameters) {
   const double clearance = std::max(d_min, 0.0);
   const double cost =
       std::ceil(std::exp(parameters.cost_gain * (parameters.safe_distance - clearance)));
-  return static_cast<Cost>(std::min(cost, kMaxPushCost));
+  if (!(cost < kMaxPushCost)) return static_cast<Cost>(kMaxPushCost);  // also NaN
+  return static_cast<Cost>(cost);  // ≥ 0: a ceiling of an exponential
 }
 
 namespace internal {
@@ -55,16 +56,6 @@ World build_world(const scene::Scene& scene, const std::vector<const ObjectModel
     world.objects.push_back(known ? *known_models[i] : make_object_model(scene.objects[i]));
     world.bounds.push_back(Aabb::of(world.objects.back().solid));
   }
-  world.supports.resize(n);
-  world.loads.resize(n);
-  for (int a = 0; a < n; ++a) {
-    for (int b = 0; b < n; ++b) {
-      if (a != b && rests_on(world.objects[a], world.objects[b], scene.planning)) {
-        world.supports[a].push_back(b);
-        world.loads[b].push_back(a);
-      }
-    }
-  }
   for (int o = 0; o < n; ++o) {
     const ObjectModel& object = world.objects[o];
     GripperShapes shapes = gripper_shapes_of(object, scene.gripper);
@@ -72,6 +63,21 @@ World build_world(const scene::Scene& scene, const std::vector<const ObjectModel
     world.grasp_grippers.push_back(
         open_gripper_of(object, world.grasps.back(), shapes, scene.gripper));
     world.gripper_shapes.push_back(std::move(shapes));
+    world.reach_bounds.push_back(world.grasps.back().graspable
+                                     ? world.bounds[o].merged(world.grasp_grippers.back().bounds)
+                                     : world.bounds[o]);
+  }
+  world.grid = SpatialGrid(world.reach_bounds);
+  // on(a, b) needs footprints that overlap (an area > 0): b's bounds overlap a's in x-y.
+  world.supports.resize(n);
+  world.loads.resize(n);
+  for (int a = 0; a < n; ++a) {
+    for (const int b : world.grid.near(world.bounds[a], 0)) {
+      if (a != b && rests_on(world.objects[a], world.objects[b], scene.planning)) {
+        world.supports[a].push_back(b);
+        world.loads[b].push_back(a);
+      }
+    }
   }
   return world;
 }

@@ -6,7 +6,9 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <stdexcept>
 #include <tuple>
+#include <unordered_map>
 
 #include "tabula/predicates/gripper.hpp"
 #include "tabula/predicates/internal/world.hpp"
@@ -28,6 +30,15 @@ constexpr double kLengthEpsilon = 1e-9;
 constexpr double kReuseSlack = 1e-6;
 
 Vec2 horizontal_unit(const Vec3& v_W) { return Vec2(v_W.x(), v_W.y()).normalized(); }
+
+// Ids in messages are cut to this many characters (then "…"), as everywhere in tabula.
+constexpr std::size_t kMaxIdInMessage = 40;
+std::string cut_id(const std::string& id) {
+  if (id.size() <= kMaxIdInMessage) return id;
+  std::size_t cut = kMaxIdInMessage;
+  while (cut > 0 && (static_cast<unsigned char>(id[cut]) & 0xC0) == 0x80) --cut;  // UTF-8 tail
+  return id.substr(0, cut) + "…";
+}
 
 std::string format(const char* pattern, double a, double b = 0) {
   char text[200];
@@ -79,6 +90,17 @@ double table_edge_limit(const std::vector<Vec2>& footprint, const Vec3& directio
 namespace internal {
 namespace {
 
+// A small set of object indices (a push's excluded and ignored objects), sorted: a push never
+// allocates anything as large as the scene.
+struct IndexSet {
+  std::vector<int> items;  ///< ascending, no repeats
+  bool contains(int i) const { return std::binary_search(items.begin(), items.end(), i); }
+  void insert(int i) {
+    const auto at = std::lower_bound(items.begin(), items.end(), i);
+    if (at == items.end() || *at != i) items.insert(at, i);
+  }
+};
+
 // One push being computed: the scan grid, the swept solids at each candidate (built lazily,
 // shared by every neighbour's query), and what is known so far about when each neighbour b is
 // first met. met(b, j) is monotone in j (the sweep over [0, s] grows with s), so every answer
@@ -94,11 +116,7 @@ class PushScan {
         d_(world.objects[o].push_directions_W[k]),
         gripper_start_(gripper_start),
         lengths_(std::move(lengths)),
-        object_sweeps_(lengths_.size()),
-        part_sweeps_(lengths_.size()),
-        met_from_(world.objects.size(), size()),
-        not_met_up_to_(world.objects.size(), -1),
-        reach_(world.objects.size()) {
+        met_from_(size()) {
     for (int p = 0; p < kGripperParts; ++p) {
       part_bounds_[p] = Aabb::of_box(gripper_start_[p].size, gripper_start_[p].X_WP);
     }
@@ -119,8 +137,9 @@ class PushScan {
 
   /// Whether b is met by o's or the gripper's sweep over candidate j.
   bool met(int b, int j) {
-    if (j >= met_from_[b]) return true;
-    if (j <= not_met_up_to_[b]) return false;
+    Known& known = known_of(b);
+    if (j >= known.met_from) return true;
+    if (j <= known.not_met_up_to) return false;
     const Reach& reach = reach_of(b);
     const double tolerance = world_.planning().contact_tolerance;
     bool result = j >= reach.object_from && meets(world_.body(b), object_sweep(j), tolerance);
@@ -128,19 +147,20 @@ class PushScan {
       result = j >= reach.part_from[p] && meets(world_.body(b), part_sweep(j, p), tolerance);
     }
     if (result)
-      met_from_[b] = j;
+      known.met_from = j;
     else
-      not_met_up_to_[b] = j;
+      known.not_met_up_to = j;
     return result;
   }
 
   /// o's sweep over candidate j (built once).
   const Body& object_sweep(int j) {
-    if (!object_sweeps_[j]) {
+    std::optional<Body>& sweep = object_sweeps_[j];
+    if (!sweep) {
       const Vec3 v = lengths_[j] * d_;
-      object_sweeps_[j] = Body{world_.objects[o_].solid.swept(v), world_.bounds[o_].swept(v)};
+      sweep = Body{world_.objects[o_].solid.swept(v), world_.bounds[o_].swept(v)};
     }
-    return *object_sweeps_[j];
+    return *sweep;
   }
   /// The bounds of object_sweep(j), without building it.
   Aabb object_sweep_bounds(int j) const { return world_.bounds[o_].swept(lengths_[j] * d_); }
@@ -166,8 +186,9 @@ class PushScan {
 
   /// The first candidate in (j, k] at which b is met, given it is not met at j and is at k.
   int first_met(int b, int j, int k) {
-    int low = std::max({j + 1, not_met_up_to_[b] + 1, reach_of(b).first()});
-    int high = std::min(k, met_from_[b]);
+    const Known& known = known_of(b);
+    int low = std::max({j + 1, known.not_met_up_to + 1, reach_of(b).first()});
+    int high = std::min(k, known.met_from);
     while (low < high) {
       const int middle = (low + high) / 2;
       if (met(b, middle))
@@ -189,8 +210,17 @@ class PushScan {
     }
   };
 
+  // What is known about b so far (nothing, when first asked).
+  struct Known {
+    int met_from;            ///< met at and after this candidate (size(): not known)
+    int not_met_up_to = -1;  ///< not met up to this candidate (−1: not known)
+    std::optional<Reach> reach;
+  };
+  Known& known_of(int b) { return known_.try_emplace(b, Known{met_from_, -1, std::nullopt}).first->second; }
+
   const Reach& reach_of(int b) {
-    if (!reach_[b]) {
+    std::optional<Reach>& known_reach = known_of(b).reach;
+    if (!known_reach) {
       const double tolerance = world_.planning().contact_tolerance;
       const Aabb& bounds = world_.bounds[b];
       Reach reach;
@@ -202,9 +232,9 @@ class PushScan {
           return may_penetrate(bounds, part_bounds_[p].swept(travel(k) * d_), tolerance);
         });
       }
-      reach_[b] = reach;
+      known_reach = reach;
     }
-    return *reach_[b];
+    return *known_reach;
   }
 
   // The least candidate satisfying a predicate monotone in the candidate (size() if none).
@@ -229,11 +259,13 @@ class PushScan {
   std::array<Aabb, kGripperParts> part_bounds_;
   std::optional<GripperSolids> start_solids_;  ///< the gripper at the push start
   std::vector<double> lengths_;
-  std::vector<std::optional<Body>> object_sweeps_;
-  std::vector<std::array<std::optional<Body>, kGripperParts>> part_sweeps_;
-  std::vector<int> met_from_;       ///< met at and after this candidate (size(): not known)
-  std::vector<int> not_met_up_to_;  ///< not met up to this candidate (−1: not known)
-  std::vector<std::optional<Reach>> reach_;
+  // Built on demand, by candidate, and known facts by neighbour: a push consults few of either,
+  // so nothing here grows with the number of candidates or of objects (node-based maps: the
+  // references handed out stay valid).
+  std::unordered_map<int, std::optional<Body>> object_sweeps_;
+  std::unordered_map<int, std::array<std::optional<Body>, kGripperParts>> part_sweeps_;
+  int met_from_;  ///< size(): the initial Known::met_from
+  std::unordered_map<int, Known> known_;
 };
 
 bool may_block(const Aabb& a, const Aabb& gripper, double clearance, double tolerance) {
@@ -266,25 +298,22 @@ bool obstructs(const World& world, int o, const Obstruction& obstruction, const 
 }
 
 // Something that keeps o, translated by v (candidate j), from being graspable there or clear of
-// every other grasp, ignoring the excluded objects and blockers(s_j); nothing if o is clear. A
+// every other grasp, among the neighbours (push_neighbours) less blockers(s_j); nothing if o is
+// clear. A
 // neighbour in the way is asked whether it is a blocker only then, so most neighbours never
 // need a swept solid.
 std::optional<Obstruction> find_obstruction(const World& world, int o, int j, const Vec3& v,
-                                            const std::vector<char>& excluded, PushScan& scan) {
+                                            const std::vector<int>& neighbours, PushScan& scan) {
   const scene::PlanningParameters& planning = world.planning();
   const double clearance = planning.grasp_clearance;
   const double tolerance = planning.contact_tolerance;
-  const int n = static_cast<int>(world.objects.size());
   auto in_the_way = [&](int b) { return !scan.met(b, j); };
 
   if (world.grasps[o].graspable) {
     const GripperBody& grasp = world.grasp_grippers[o];
     std::array<std::optional<Body>, kGripperParts> moved_parts;
-    for (int b = 0; b < n; ++b) {
-      if (excluded[b] ||
-          !may_block(world.bounds[b], grasp.bounds.translated(v), clearance, tolerance)) {
-        continue;
-      }
+    for (const int b : neighbours) {
+      if (!may_block(world.bounds[b], grasp.bounds.translated(v), clearance, tolerance)) continue;
       for (int p = 0; p < kGripperParts; ++p) {
         const Aabb part_bounds = grasp.parts[p].bounds.translated(v);
         if (!may_block(world.bounds[b], part_bounds, clearance, tolerance)) continue;
@@ -298,8 +327,8 @@ std::optional<Obstruction> find_obstruction(const World& world, int o, int j, co
   }
   const Aabb moved_bounds = world.bounds[o].translated(v);
   std::optional<Body> moved;
-  for (int b = 0; b < n; ++b) {
-    if (excluded[b] || !world.grasps[b].graspable) continue;
+  for (const int b : neighbours) {
+    if (!world.grasps[b].graspable) continue;
     const GripperBody& grasp = world.grasp_grippers[b];
     if (!may_block(moved_bounds, grasp.bounds, clearance, tolerance)) continue;
     for (int p = 0; p < kGripperParts; ++p) {
@@ -341,7 +370,7 @@ int obstruction_end(const World& world, int o, const Obstruction& obstruction, i
 // clearance below n changes a cost, and so a far object never changes d_min). Exact distances
 // in order of their lower bounds, until no bound can beat the best.
 double least_clearance(const World& world, PushScan& scan, int j,
-                       const std::vector<char>& ignored) {
+                       const std::vector<int>& neighbours, const IndexSet& ignored) {
   const double safe_distance = world.planning().safe_distance;
   const GripperBody gripper_sweep = scan.gripper_sweep(j);
   struct Candidate {
@@ -350,8 +379,8 @@ double least_clearance(const World& world, PushScan& scan, int j,
     int part;
   };
   std::vector<Candidate> candidates;
-  for (int b = 0; b < static_cast<int>(world.objects.size()); ++b) {
-    if (ignored[b]) continue;
+  for (const int b : neighbours) {
+    if (ignored.contains(b)) continue;
     for (int part = 0; part < kGripperParts; ++part) {
       const double lower_bound =
           lower_bound_distance(world.bounds[b], gripper_sweep.parts[part].bounds);
@@ -370,10 +399,26 @@ double least_clearance(const World& world, PushScan& scan, int j,
   return best < safe_distance ? std::max(best, 0.0) : std::numeric_limits<double>::infinity();
 }
 
-std::vector<double> scan_lengths(double first, double last) {
+// The candidates {first, first + kPushScanStep, …, last}: never empty (first alone when
+// last ≤ first). The count is computed in double and checked against kMaxPushScanCandidates
+// before anything is allocated; beyond it, std::invalid_argument naming the object and limit.
+std::vector<double> scan_lengths(double first, double last, const ObjectModel& object, int k) {
+  const double steps = std::floor((last - first) / kPushScanStep + kLengthEpsilon);
+  // +1 for the end itself, when it is off the grid.
+  if (!(steps + 2 <= static_cast<double>(kMaxPushScanCandidates))) {
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "planning.max_push: object \"%s\" dir%d: a push scan from %g m to %g m in "
+                  "%g m steps has %g candidates, more than the %g supported (lower max_push or "
+                  "the table size)",
+                  cut_id(object.id).c_str(), k + 1, first, last, kPushScanStep, steps + 1,
+                  static_cast<double>(kMaxPushScanCandidates));
+    throw std::invalid_argument(text);
+  }
+  const int count = steps > 0 ? static_cast<int>(steps) + 1 : 1;
   std::vector<double> lengths;
-  const int steps = static_cast<int>(std::floor((last - first) / kPushScanStep + kLengthEpsilon));
-  for (int j = 0; j <= steps; ++j) lengths.push_back(first + j * kPushScanStep);
+  lengths.reserve(static_cast<std::size_t>(count) + 1);
+  for (int j = 0; j < count; ++j) lengths.push_back(first + j * kPushScanStep);
   if (last - lengths.back() > kLengthEpsilon) lengths.push_back(last);
   return lengths;
 }
@@ -384,8 +429,8 @@ std::vector<double> scan_lengths(double first, double last) {
 struct PushSetup {
   PushOption push;
   GripperParts gripper_start;
-  std::vector<char> excluded;  ///< o and its stack partners
-  double edge = 0;             ///< table_edge_limit
+  IndexSet excluded;  ///< o and its stack partners
+  double edge = 0;    ///< table_edge_limit
   std::vector<double> lengths;
 };
 
@@ -394,7 +439,6 @@ PushSetup push_setup(const World& world, int o, int k) {
   const scene::PlanningParameters& planning = scene.planning;
   const ObjectModel& object = world.objects[o];
   const Vec3 d = object.push_directions_W[k];
-  const int n = static_cast<int>(world.objects.size());
 
   PushSetup setup;
   PushOption& push = setup.push;
@@ -403,9 +447,8 @@ PushSetup push_setup(const World& world, int o, int k) {
   setup.gripper_start = gripper_parts(scene.gripper, push.X_WG_start, scene.gripper.closed_opening);
 
   // o itself and its stack partners are never blockers, obstacles or grasps to keep clear of.
-  setup.excluded.assign(n, 0);
-  setup.excluded[o] = 1;
-  for (const int partner : world.stack_partners(o)) setup.excluded[partner] = 1;
+  setup.excluded.items = world.stack_partners(o);
+  setup.excluded.insert(o);
 
   setup.edge = table_edge_limit(object.footprint, d, scene.table);
   const double edge = setup.edge;
@@ -430,8 +473,39 @@ PushSetup push_setup(const World& world, int o, int k) {
                   format(" (the table edge is %.3f m away)", std::max(edge, 0.0));
     return setup;
   }
-  setup.lengths = scan_lengths(planning.min_push, std::max(end, planning.min_push));
+  setup.lengths = scan_lengths(planning.min_push, std::max(end, planning.min_push), object, k);
   return setup;
+}
+
+// The objects, ascending, that a push with candidates (setup.lengths not empty) can consult at
+// all: not excluded, and whose bounds or open gripper's bounds (World::reach_bounds) come within
+// the farthest distance any of its tests looks (grasp_clearance, safe_distance; the contact
+// tolerance when negative) of what the push moves over its whole scan — o, o's open gripper at
+// the grasp pose and the closed gripper's parts, each swept from the first candidate to the
+// last. Every other object is one whose bounds alone already answer each test "no".
+std::vector<int> push_neighbours(const World& world, int o, const PushSetup& setup) {
+  const scene::PlanningParameters& planning = world.planning();
+  const Vec3 d = setup.push.direction_W;
+  const double first = setup.lengths.front(), last = setup.lengths.back();
+  auto swept_both_ways = [&](const Aabb& box, double from, double to) {
+    return box.swept(from * d).merged(box.swept(to * d));
+  };
+  Aabb region = swept_both_ways(world.bounds[o], first, last);
+  if (world.grasps[o].graspable) {
+    region = region.merged(swept_both_ways(world.grasp_grippers[o].bounds, first, last));
+  }
+  for (const GripperPart& part : setup.gripper_start) {
+    region = region.merged(swept_both_ways(Aabb::of_box(part.size, part.X_WP),
+                                           push_travel(first, planning),
+                                           push_travel(last, planning)));
+  }
+  const double margin = std::max({planning.grasp_clearance, planning.safe_distance, 0.0}) +
+                        std::max(-planning.contact_tolerance, 0.0);
+  std::vector<int> neighbours = world.grid.near(region, margin);
+  neighbours.erase(std::remove_if(neighbours.begin(), neighbours.end(),
+                                  [&](int b) { return setup.excluded.contains(b); }),
+                   neighbours.end());
+  return neighbours;
 }
 
 }  // namespace
@@ -442,8 +516,7 @@ PushOption compute_push(const World& world, int o, int k) {
   PushOption& push = setup.push;
   if (setup.lengths.empty()) return push;
   const Vec3 d = push.direction_W;
-  const int n = static_cast<int>(world.objects.size());
-  const std::vector<char>& excluded = setup.excluded;
+  const std::vector<int> neighbours = push_neighbours(world, o, setup);
 
   PushScan scan(world, o, k, setup.gripper_start, std::move(setup.lengths));
   int found = -1;
@@ -454,7 +527,7 @@ PushOption compute_push(const World& world, int o, int k) {
     // becomes a blocker (then ignored), whichever comes first.
     for (int j = 0; j < scan.size();) {
       const std::optional<Obstruction> obstruction =
-          find_obstruction(world, o, j, scan.length(j) * d, excluded, scan);
+          find_obstruction(world, o, j, scan.length(j) * d, neighbours, scan);
       if (!obstruction) {
         found = j;
         break;
@@ -477,14 +550,14 @@ PushOption compute_push(const World& world, int o, int k) {
 
   push.offered = true;
   push.length = scan.length(found);
-  std::vector<char> ignored = excluded;  // excluded ∪ blockers(L)
-  for (int b = 0; b < n; ++b) {
-    if (!excluded[b] && scan.met(b, found)) {
+  IndexSet ignored = setup.excluded;  // excluded ∪ blockers(L)
+  for (const int b : neighbours) {
+    if (scan.met(b, found)) {
       push.blockers.push_back(b);
-      ignored[b] = 1;
+      ignored.insert(b);
     }
   }
-  push.d_min = least_clearance(world, scan, found, ignored);
+  push.d_min = least_clearance(world, scan, found, neighbours, ignored);
   push.cost = push_cost(push.d_min, planning);
   return push;
 }
@@ -595,7 +668,7 @@ ReusedPush reuse_push(const World& world, int o, int k, const PushOption& before
     if (!scan_storage) scan_storage.emplace(world, o, k, setup.gripper_start, lengths);
     return *scan_storage;
   };
-  std::vector<char> ignored = setup.excluded;
+  IndexSet ignored = setup.excluded;
   bool measure = false;
   for (const ChangedObject& c : changed) {
     std::optional<CandidateSweeps>& sweeps = c.as_it_was ? removal_sweeps : addition_sweeps;
@@ -606,7 +679,7 @@ ReusedPush reuse_push(const World& world, int o, int k, const PushOption& before
       candidate = !std::binary_search(before.blockers.begin(), before.blockers.end(), c.index);
     } else if (scan().met(c.index, found)) {
       push.blockers.push_back(c.index);
-      ignored[c.index] = 1;
+      ignored.insert(c.index);
       candidate = false;
     }
     // Nearer than n, it may be the least clearance (or have been it): least_clearance's own
@@ -620,8 +693,8 @@ ReusedPush reuse_push(const World& world, int o, int k, const PushOption& before
   }
   std::sort(push.blockers.begin(), push.blockers.end());
   if (!measure) return result;
-  for (const int b : push.blockers) ignored[b] = 1;
-  push.d_min = least_clearance(world, scan(), found, ignored);
+  for (const int b : push.blockers) ignored.insert(b);
+  push.d_min = least_clearance(world, scan(), found, push_neighbours(world, o, setup), ignored);
   push.cost = push_cost(push.d_min, planning);
   result.how = PushReuse::MeasureClearance;
   return result;

@@ -24,6 +24,11 @@ namespace tabula::predicates {
 
 /// Spacing of the candidate push lengths (metres); the last candidate is the scan's end itself.
 inline constexpr double kPushScanStep = 0.005;
+/// Most candidates one push scan may have (2^20: a scan of about 5 km at kPushScanStep, far
+/// beyond any table, while its list stays at 8 MB). A scan that would need more is an error
+/// (std::invalid_argument, "planning.max_push: object ID dirK: …"), not a coarser grid: the
+/// lengths stay the documented multiples of kPushScanStep, so a fact never depends on the size.
+inline constexpr int kMaxPushScanCandidates = 1 << 20;
 
 /// Distance from the footprint's area centroid back to o's back face, along d (support function
 /// of the footprint in direction −d, relative to the centroid).

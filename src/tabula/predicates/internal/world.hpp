@@ -7,6 +7,7 @@
 
 #include "tabula/predicates/gripper.hpp"
 #include "tabula/predicates/internal/bounds.hpp"
+#include "tabula/predicates/internal/spatial_grid.hpp"
 #include "tabula/predicates/predicates.hpp"
 #include "tabula/scene/scene.hpp"
 
@@ -74,6 +75,10 @@ struct World {
   std::vector<GraspOption> grasps;          ///< without blockers until grasp_blockers() ran
   std::vector<GripperBody> grasp_grippers;  ///< the open gripper at each grasp pose
   std::vector<GripperShapes> gripper_shapes;
+  /// bounds[i], merged with grasp_grippers[i].bounds when i is graspable: everything of i that
+  /// another object's grasp or push tests against.
+  std::vector<Aabb> reach_bounds;
+  SpatialGrid grid;  ///< over reach_bounds: the broadphase of every query
 
   const scene::PlanningParameters& planning() const { return scene->planning; }
   SolidRef body(int i) const { return {&objects[i].solid, bounds[i]}; }
