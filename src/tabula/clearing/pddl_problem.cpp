@@ -1,10 +1,12 @@
 #include "tabula/clearing/pddl_problem.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <numeric>
 
 #include "tabula/common/data_path.hpp"
+#include "tabula/common/utf8.hpp"
 #include "tabula/pddl/parser.hpp"
 
 namespace tabula::clearing {
@@ -27,6 +29,40 @@ pddl::Atom atom(const std::string& predicate, std::vector<std::string> args) {
 
 std::string object_name(int object) { return "o" + std::to_string(object); }
 std::string direction_name(int direction) { return "dir" + std::to_string(direction + 1); }
+
+std::string id_for_comment(std::string_view text) {
+  // C0 controls, DEL, C1 controls, and the two characters some readers take for line breaks.
+  auto is_control = [](char32_t cp) {
+    return cp < 0x20 || (cp >= 0x7F && cp < 0xA0) || cp == 0x2028 || cp == 0x2029;
+  };
+  bool plain = !text.empty() && text.front() != ' ' && text.back() != ' ';
+  common::for_each_code_point(text, [&](char32_t cp, std::string_view) {
+    plain = plain && cp != common::kInvalidCodePoint && !is_control(cp) && cp != '"' && cp != '\\';
+  });
+  if (plain) return std::string(text);
+  std::string out = "\"";
+  common::for_each_code_point(text, [&](char32_t cp, std::string_view bytes) {
+    if (cp == common::kInvalidCodePoint) {
+      out += common::kReplacementCharacter;
+    } else if (cp == '"' || cp == '\\') {
+      out += '\\';
+      out += static_cast<char>(cp);
+    } else if (cp == '\n') {
+      out += "\\n";
+    } else if (cp == '\t') {
+      out += "\\t";
+    } else if (cp == '\r') {
+      out += "\\r";
+    } else if (is_control(cp)) {
+      char escape[16];
+      std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(cp));
+      out += escape;
+    } else {
+      out += bytes;
+    }
+  });
+  return out + "\"";
+}
 
 pddl::Domain load_domain() { return pddl::read_domain_file(common::data_file(kDomainFile)); }
 

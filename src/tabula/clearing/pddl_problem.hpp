@@ -1,12 +1,16 @@
 // tabula::clearing — the symbolic state of a scene as a PDDL problem of the table-clearing
 // domain (data/pddl/table-clearing.pddl).
 //
-// Names: object i of the scene is "o<i>", push direction k (0-based) is "dir<k+1>"; every output
-// that shows PDDL names also shows the mapping to scene ids.
+// Names: object i of the scene is "o<i>", push direction k (0-based) is "dir<k+1>". Scene ids are
+// never PDDL names: an id may hold any text (spaces, parentheses, newlines, bytes that are not
+// UTF-8), while "o<i>" is always a valid PDDL name, and the mapping is reversible by the index
+// (o<i> ↔ scene.objects[i], parsed back by the number). Every output that shows PDDL names also
+// shows the mapping to scene ids, each id written with id_for_comment.
 #pragma once
 
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -23,6 +27,13 @@ struct ReachabilityFacts {
 
 std::string object_name(int object);      ///< "o3"
 std::string direction_name(int direction);  ///< "dir1" for 0
+
+/// An id (or any text) as one line that no text can break, for the comments "; o3 = ID": as it
+/// is when it is plain (not empty; printable characters only, none of " and \; no space at
+/// either end), else as a JSON string literal ("…", with \" \\ and every control character,
+/// DEL, U+2028 and U+2029 escaped; each invalid UTF-8 byte becomes U+FFFD). A plain id never
+/// starts with ", so a reader can tell the two apart.
+std::string id_for_comment(std::string_view text);
 
 /// The domain file, parsed (found through common::data_file).
 pddl::Domain load_domain();

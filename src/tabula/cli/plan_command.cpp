@@ -244,9 +244,11 @@ int run_plan(const PlanArguments& args) {
       }
       plan_text += "; cost = " + std::to_string(plan.cost) + " (general cost)\n";
       // The PDDL names stand for the scene's ids: say which, in a comment PDDL readers skip.
-      std::string mapping = "; " + args.scene_file + "\n";
+      // Each id (and the path) as one line that no text can break (id_for_comment).
+      std::string mapping = "; " + clearing::id_for_comment(args.scene_file) + "\n";
       for (std::size_t o = 0; o < state.objects.size(); ++o) {
-        mapping += "; " + object_name(static_cast<int>(o)) + " = " + state.objects[o].id + "\n";
+        mapping += "; " + object_name(static_cast<int>(o)) + " = " +
+                   clearing::id_for_comment(state.objects[o].id) + "\n";
       }
       problem_text = mapping + problem_text;
       plan_text = mapping + plan_text;

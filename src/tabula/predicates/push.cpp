@@ -126,15 +126,6 @@ class PushScan {
   double length(int j) const { return lengths_[j]; }
   double travel(int j) const { return push_travel(lengths_[j], world_.planning()); }
 
-  /// The whole gripper's sweep over candidate j.
-  GripperBody gripper_sweep(int j) {
-    GripperBody body;
-    for (int p = 0; p < kGripperParts; ++p) body.parts[p] = part_sweep(j, p);
-    body.bounds = body.parts[0].bounds;
-    for (const Body& part : body.parts) body.bounds = body.bounds.merged(part.bounds);
-    return body;
-  }
-
   /// Whether b is met by o's or the gripper's sweep over candidate j.
   bool met(int b, int j) {
     Known& known = known_of(b);
@@ -372,7 +363,10 @@ int obstruction_end(const World& world, int o, const Obstruction& obstruction, i
 double least_clearance(const World& world, PushScan& scan, int j,
                        const std::vector<int>& neighbours, const IndexSet& ignored) {
   const double safe_distance = world.planning().safe_distance;
-  const GripperBody gripper_sweep = scan.gripper_sweep(j);
+  // The sweeps' bounds first: a part's swept solid is built only for a candidate that needs an
+  // exact distance (the same solid, so the same distance, as building them all up front).
+  std::array<Aabb, kGripperParts> sweep_bounds;
+  for (int part = 0; part < kGripperParts; ++part) sweep_bounds[part] = scan.part_sweep_bounds(j, part);
   struct Candidate {
     double lower_bound;
     int object;
@@ -383,7 +377,7 @@ double least_clearance(const World& world, PushScan& scan, int j,
     if (ignored.contains(b)) continue;
     for (int part = 0; part < kGripperParts; ++part) {
       const double lower_bound =
-          lower_bound_distance(world.bounds[b], gripper_sweep.parts[part].bounds);
+          lower_bound_distance(world.bounds[b], sweep_bounds[part]);
       if (lower_bound < safe_distance) candidates.push_back({lower_bound, b, part});
     }
   }
@@ -394,7 +388,7 @@ double least_clearance(const World& world, PushScan& scan, int j,
   for (const Candidate& c : candidates) {
     if (c.lower_bound >= best) break;
     best = std::min(
-        best, geometry::distance(world.objects[c.object].solid, gripper_sweep.parts[c.part].solid));
+        best, geometry::distance(world.objects[c.object].solid, scan.part_sweep(j, c.part).solid));
   }
   return best < safe_distance ? std::max(best, 0.0) : std::numeric_limits<double>::infinity();
 }

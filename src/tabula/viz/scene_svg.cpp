@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tabula/clearing/pddl_problem.hpp"
+#include "tabula/common/utf8.hpp"
 
 namespace tabula::viz {
 namespace {
@@ -77,7 +78,7 @@ void arrow(std::ostringstream& out, const Vec2& from, const Vec2& to, const char
   const Vec2 n(-d.y(), d.x());
   const Vec2 a = to - d * kArrowHeadPixels + n * kArrowHeadPixels / 2;
   const Vec2 b = to - d * kArrowHeadPixels - n * kArrowHeadPixels / 2;
-  out << "<g><title>" << title << "</title><line x1=\"" << from.x() << "\" y1=\"" << from.y()
+  out << "<g><title>" << xml_escape(title) << "</title><line x1=\"" << from.x() << "\" y1=\"" << from.y()
       << "\" x2=\"" << to.x() << "\" y2=\"" << to.y() << "\" stroke=\"" << colour
       << "\" stroke-width=\"1.5\"" << (dash[0] != '\0' ? std::string(" stroke-dasharray=\"") + dash + "\"" : "")
       << "/><polygon points=\"" << to.x() << "," << to.y() << " " << a.x() << "," << a.y() << " "
@@ -85,6 +86,30 @@ void arrow(std::ostringstream& out, const Vec2& from, const Vec2& to, const char
 }
 
 }  // namespace
+
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  common::for_each_code_point(text, [&out](char32_t cp, std::string_view bytes) {
+    switch (cp) {
+      case '&': out += "&amp;"; return;
+      case '<': out += "&lt;"; return;
+      case '>': out += "&gt;"; return;
+      case '"': out += "&quot;"; return;
+      case '\'': out += "&apos;"; return;
+      default: break;
+    }
+    const bool allowed = cp == '\t' || cp == '\n' || cp == '\r' ||
+                         (cp >= 0x20 && cp <= 0xD7FF) || (cp >= 0xE000 && cp <= 0xFFFD) ||
+                         (cp >= 0x10000 && cp <= 0x10FFFF);
+    if (allowed) {
+      out += bytes;
+    } else {
+      out += common::kReplacementCharacter;
+    }
+  });
+  return out;
+}
 
 std::string scene_svg(const scene::Scene& scene, const predicates::SymbolicState& state,
                       const clearing::ScenePlan* plan, const SvgOptions& options) {
@@ -114,14 +139,15 @@ std::string scene_svg(const scene::Scene& scene, const predicates::SymbolicState
     const char* fill = !graspable ? "#bdbdbd" : (blocked ? "#ffd59e" : "#c7e9c0");
     out << "<polygon points=\"" << points(canvas, m.footprint) << "\" fill=\"" << fill
         << "\" fill-opacity=\"0.85\" stroke=\"#333\" stroke-width=\"1\"><title>"
-        << clearing::object_name(o) << " = " << m.id << ", top " << std::setprecision(3) << m.top_z
+        << clearing::object_name(o) << " = " << xml_escape(m.id) << ", top " << std::setprecision(3) << m.top_z
         << " m" << std::setprecision(1) << "</title></polygon>\n";
   }
   for (const auto& [a, b] : state.on) {
     const Vec2 p = canvas.map(centre[static_cast<std::size_t>(a)]);
     out << "<circle cx=\"" << p.x() << "\" cy=\"" << p.y()
-        << "\" r=\"4\" fill=\"none\" stroke=\"#333\"><title>" << clearing::object_name(a) << " on "
-        << clearing::object_name(b) << "</title></circle>\n";
+        << "\" r=\"4\" fill=\"none\" stroke=\"#333\"><title>"
+        << xml_escape(clearing::object_name(a) + " on " + clearing::object_name(b))
+        << "</title></circle>\n";
   }
   if (options.show_pushes) {
     for (int o = 0; o < n; ++o) {
@@ -168,9 +194,10 @@ std::string scene_svg(const scene::Scene& scene, const predicates::SymbolicState
   for (int o = 0; o < n; ++o) {
     const Vec2 p = canvas.map(centre[static_cast<std::size_t>(o)]);
     out << "<text x=\"" << p.x() << "\" y=\"" << p.y() + 4
-        << "\" text-anchor=\"middle\" font-weight=\"bold\">" << clearing::object_name(o) << "</text>\n";
+        << "\" text-anchor=\"middle\" font-weight=\"bold\">" << xml_escape(clearing::object_name(o))
+        << "</text>\n";
     out << "<text x=\"" << p.x() << "\" y=\"" << p.y() + 15 << "\" text-anchor=\"middle\" font-size=\"8\">"
-        << state.objects[static_cast<std::size_t>(o)].id << "</text>\n";
+        << xml_escape(state.objects[static_cast<std::size_t>(o)].id) << "</text>\n";
     auto it = steps_of.find(o);
     if (it != steps_of.end()) {
       std::string label;

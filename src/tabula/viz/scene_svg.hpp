@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "tabula/clearing/scene_planner.hpp"
 #include "tabula/predicates/predicates.hpp"
@@ -18,6 +19,12 @@ struct SvgOptions {
   bool show_pushes = true;
   bool show_blocks = true;
 };
+
+/// text as XML character data or an attribute value (either quote): & < > " ' as entities;
+/// invalid UTF-8 bytes and the characters XML 1.0 forbids (controls other than tab, newline,
+/// carriage return; U+FFFE, U+FFFF) each become U+FFFD. Every text and attribute value of
+/// scene_svg goes through it, so no id can break the file or inject markup.
+std::string xml_escape(std::string_view text);
 
 /// `plan` may be null (no order drawn).
 std::string scene_svg(const scene::Scene& scene, const predicates::SymbolicState& state,
