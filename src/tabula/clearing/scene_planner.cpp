@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
@@ -55,6 +56,25 @@ std::string shell_quote(const std::string& s) {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A group of one object is planned under this name (object_name(0)), whatever its index.
+const std::string kSingletonName = object_name(0);
+
+// The problem of a single object with that object renamed to kSingletonName.
+pddl::Problem canonical_singleton(pddl::Problem problem, const std::string& name) {
+  auto rename = [&](std::vector<std::string>& args) {
+    for (std::string& arg : args) {
+      if (arg == name) arg = kSingletonName;
+    }
+  };
+  for (pddl::TypedName& object : problem.objects) {
+    if (object.name == name) object.name = kSingletonName;
+  }
+  for (pddl::Atom& atom : problem.init) rename(atom.args);
+  for (pddl::FunctionValue& value : problem.function_values) rename(value.term.args);
+  for (pddl::Condition& goal : problem.goal.children) rename(goal.atom.args);
+  return problem;
 }
 
 }  // namespace
@@ -141,6 +161,12 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
     }
   }
   const pddl::Domain domain = load_domain();
+  // Groups of one object, planned once per distinct problem: grounding numbers objects in
+  // declaration order and neither it nor the search reads a name, so two singleton problems
+  // that differ only by the object's name have the same plan, cost and statistics up to that
+  // name. They are planned under one name (kSingletonName) and keyed by the problem's text, so
+  // many objects apart (each its own group) cost one search per kind of object, not per object.
+  std::map<std::string, planner::PlannerResult> singleton_results;
   for (const std::vector<int>& group : independent_groups(state)) {
     std::vector<int> goal;
     for (int o : group) {
@@ -154,7 +180,25 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
       const double remaining = options.time_budget_s - seconds_since(start);
       planner_options.search.time_limit_s =
           std::min(planner_options.search.time_limit_s, std::max(remaining, 0.0));
-      r = planner::plan(domain, problem, planner_options);
+      std::string singleton_key;
+      if (group.size() == 1 && remaining > 0) {
+        const pddl::Problem canonical = canonical_singleton(problem, object_name(group[0]));
+        singleton_key = pddl::write_problem(canonical);
+        const auto known = singleton_results.find(singleton_key);
+        if (known != singleton_results.end()) {
+          r = known->second;
+        } else {
+          r = planner::plan(domain, canonical, planner_options);
+          if (r.status == planner::SearchStatus::Solved) singleton_results.emplace(singleton_key, r);
+        }
+        for (planner::PlanStep& step : r.plan) {
+          if (!step.args.empty() && step.args[0] == kSingletonName) {
+            step.args[0] = object_name(group[0]);
+          }
+        }
+      } else {
+        r = planner::plan(domain, problem, planner_options);
+      }
       if (r.status == planner::SearchStatus::OutOfTime && options.fallback) {
         out.expanded += r.statistics.expanded;
         planner_options.search = *options.fallback;
