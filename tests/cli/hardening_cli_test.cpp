@@ -128,6 +128,21 @@ TEST_F(HardeningCli, PlanRefusesAnUnknownRobot) {
   }
 }
 
+// Item 10, text output: an id with a line break is shown quoted, so one object stays one line.
+TEST_F(HardeningCli, TextOutputShowsOddIdsOnOneLine) {
+  std::string text = tabula::test::slurp(tabula::test::bundled_scene_path("paper_fig1.json"));
+  const std::size_t at = text.find("\"obj0\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 6, R"("ob\nj0")");
+  write("odd.json", text);
+  for (const char* command : {"plan", "clear"}) {
+    const CommandRun r = run(std::string(command) + " odd.json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(R"("ob\nj0")"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("\nj0"), std::string::npos) << "a line starts inside the id:\n" << r.out;
+  }
+}
+
 // Item 6: a scene path that is not valid UTF-8 does not break --json.
 TEST_F(HardeningCli, JsonOutputOfANonUtf8Path) {
   const std::string name = "scene-\xff\xfe.json";

@@ -14,10 +14,12 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "errors.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
 #include "option_checks.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
+#include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/common/output_file.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/scene/scene_io.hpp"
@@ -122,7 +124,7 @@ nlohmann::json result_json(const ClearArguments& args, const scene::Scene& scene
 
 std::string step_line(const clearing::StepRecord& s) {
   char text[256];
-  std::string action = s.action + " " + s.object_id;
+  std::string action = s.action + " " + clearing::id_for_comment(s.object_id);
   if (s.action == "push") action += " dir" + std::to_string(s.direction + 1);
   std::snprintf(text, sizeof text,
                 "step %2d  %-24s cost %-4lld plan %-5lld IK %d checked, %d known  replans %d  "
@@ -132,9 +134,11 @@ std::string step_line(const clearing::StepRecord& s) {
                 s.decision_ms);
   std::string line = text;
   if (!s.optimal) line += "\n         plan found greedily past the time budget: it may not be optimal";
-  for (const std::string& fact : s.facts_added) line += "\n         unreachable: " + fact;
-  for (const clearing::LeftObject& d : s.dropped) line += "\n         left out: " + d.id + " (" + d.reason + ")";
-  for (const std::string& e : s.events) line += "\n         " + e;
+  for (const std::string& fact : s.facts_added) line += "\n         unreachable: " + one_line(fact);
+  for (const clearing::LeftObject& d : s.dropped) {
+    line += "\n         left out: " + clearing::id_for_comment(d.id) + " (" + one_line(d.reason) + ")";
+  }
+  for (const std::string& e : s.events) line += "\n         " + one_line(e);
   return line;
 }
 
@@ -243,7 +247,7 @@ int run_clear(const ClearArguments& args) {
     std::cout << json_text(j) << "\n";
   } else {
     for (const std::string& fact : result.final_decision.facts_added) {
-      std::cout << "last decision: unreachable: " << fact << "\n";
+      std::cout << "last decision: unreachable: " << one_line(fact) << "\n";
     }
     const std::size_t removed = result.goal.size() - result.left.size();
     std::cout << clearing::to_string(result.status) << ": " << removed << " of "
@@ -253,12 +257,14 @@ int run_clear(const ClearArguments& args) {
               << " keeping results as the lazy one does, " << result.eager_checks_all
               << " from scratch at every step), replans " << result.replans << "\n";
     if (result.status != clearing::ClearingStatus::Cleared) {
-      std::cout << "stopped: " << result.stop_reason << "\n";
+      std::cout << "stopped: " << one_line(result.stop_reason) << "\n";
     }
     for (const clearing::LeftObject& o : result.left) {
-      std::cout << "left: " << o.id << " (" << o.reason << ")\n";
+      std::cout << "left: " << clearing::id_for_comment(o.id) << " (" << one_line(o.reason) << ")\n";
     }
-    for (const std::string& id : result.fell_off) std::cout << "fell off the table: " << id << "\n";
+    for (const std::string& id : result.fell_off) {
+      std::cout << "fell off the table: " << clearing::id_for_comment(id) << "\n";
+    }
   }
   return clear_exit_code(result);
 }

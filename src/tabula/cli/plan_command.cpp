@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "commands.hpp"
+#include "errors.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
@@ -72,18 +73,18 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
   std::ostream& out = std::cout;
   out << std::fixed << std::setprecision(3);
   out << "scene " << file << ": " << scene.objects.size() << " objects\n";
-  for (const std::string& note : scene.notes) out << "  note: " << note << "\n";
+  for (const std::string& note : scene.notes) out << "  note: " << one_line(note) << "\n";
   for (std::size_t o = 0; o < state.objects.size(); ++o) {
     const int i = static_cast<int>(o);
     const predicates::GraspOption& g = state.grasps[o];
-    out << "  " << object_name(i) << " = " << state.objects[o].id;
-    if (!g.graspable) out << "  (ungraspable: " << g.reason << ")";
+    out << "  " << object_name(i) << " = " << clearing::id_for_comment(state.objects[o].id);
+    if (!g.graspable) out << "  (ungraspable: " << one_line(g.reason) << ")";
     out << "\n";
     for (int d = 0; d < predicates::kPushDirections; ++d) {
       const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
       out << "      push " << direction_name(d) << ": ";
       if (!p.offered) {
-        out << "not offered (" << p.reason << ")\n";
+        out << "not offered (" << one_line(p.reason) << ")\n";
         continue;
       }
       out << "length " << p.length << " m, d_min ";
@@ -103,8 +104,9 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
   out << "facts (" << facts.size() << "):\n";
   for (const std::string& f : facts) out << "  " << f << "\n";
   for (const auto& [o, why] : plan.dropped) {
-    out << "dropped from the goal: " << object_name(o) << " (" << state.objects[static_cast<std::size_t>(o)].id
-        << "): " << why << "\n";
+    out << "dropped from the goal: " << object_name(o) << " ("
+        << clearing::id_for_comment(state.objects[static_cast<std::size_t>(o)].id)
+        << "): " << one_line(why) << "\n";
   }
   if (plan.status != planner::SearchStatus::Solved) {
     out << "no plan: " << planner::to_string(plan.status) << "\n";
@@ -114,7 +116,8 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
     for (std::size_t i = 0; i < plan.steps.size(); ++i) {
       const clearing::PlannedStep& s = plan.steps[i];
       out << "  " << std::setw(2) << i + 1 << ". " << std::left << std::setw(18) << pddl_text(s)
-          << std::right << " cost " << s.cost << "   " << state.objects[static_cast<std::size_t>(s.object)].id
+          << std::right << " cost " << s.cost << "   "
+          << clearing::id_for_comment(state.objects[static_cast<std::size_t>(s.object)].id)
           << "\n";
     }
   }
