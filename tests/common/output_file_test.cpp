@@ -2,7 +2,9 @@
 #include "tabula/common/output_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <csignal>
 #include <unistd.h>
 
 #include <filesystem>
@@ -161,6 +163,25 @@ TEST_F(OutputFile, AFailureLeavesNoTemporaryFileAndTheTargetUnchanged) {
   const std::string e = error_of([&] { write_file(dir_ / "plan", "new\n"); });
   fs::permissions(dir_, fs::perms(0700));
   EXPECT_EQ(e, (dir_ / "plan").string() + ": cannot write: Permission denied");
+  EXPECT_EQ(slurp(dir_ / "plan"), "old\n");
+  EXPECT_EQ(listing(dir_), std::set<std::string>{"plan"});
+}
+
+// A write that fails after the temporary file exists (the file size limit, which holds for root
+// too): the temporary file goes, the target keeps its text.
+TEST_F(OutputFile, AWriteFailingMidwayLeavesNoTemporaryFileAndTheTargetUnchanged) {
+  put(dir_ / "plan", "old\n");
+  constexpr rlim_t kLimitBytes = 4;
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto previous_handler = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of a signal
+  rlimit small = saved;
+  small.rlim_cur = kLimitBytes;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string e = error_of([&] { write_file(dir_ / "plan", "a longer new text\n"); });
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous_handler);
+  EXPECT_EQ(e, (dir_ / "plan").string() + ": cannot write: File too large");
   EXPECT_EQ(slurp(dir_ / "plan"), "old\n");
   EXPECT_EQ(listing(dir_), std::set<std::string>{"plan"});
 }
