@@ -1,7 +1,7 @@
 // libFuzzer target for the command line's option parsing (see fuzz/README.md).
 //
 // The input is a command line: words separated by NUL bytes or newlines (argv[0] is "tabula").
-// It is parsed exactly as `tabula` parses it (cli::build_command_line, then CLI11), but the
+// It is parsed as `tabula` parses it (cli::build_command_line, then CLI11), but the
 // chosen command is never run, so no file is read or written. Parsing may reject the words
 // (a CLI::Error, exit 30 in the program) or choose a command; anything else — a crash, another
 // exception, a sanitizer report, or a successful parse that chose no command — is a bug.
@@ -30,9 +30,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<const char*> argv;
   for (const std::string& w : words) argv.push_back(w.c_str());
 
-  CLI::App app{"", "tabula"};
-  tabula::cli::SelectedCommand selected;
-  tabula::cli::build_command_line(app, selected);
+  // Built once: constructing the application (about 50 options with their checks) costs more
+  // than parsing under the sanitizers. clear() resets every count and result of the previous
+  // parse; what remains are the bound argument values, which no check of the parse reads, so
+  // each input is parsed as a fresh application would parse it.
+  static tabula::cli::SelectedCommand selected;
+  static CLI::App& app = [] () -> CLI::App& {
+    static CLI::App built{"", "tabula"};
+    tabula::cli::build_command_line(built, selected);
+    return built;
+  }();
+  selected = {};
+  app.clear();
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::Error&) {

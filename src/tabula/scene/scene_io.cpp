@@ -488,7 +488,7 @@ class SceneReader {
     for (const auto& [key, element] : value.items()) {
       if (key == kPreset) continue;
       const auto* field = std::find_if(std::begin(kGripperFields), std::end(kGripperFields),
-                                       [&](const auto& f) { return key == f.name; });
+                                       [&key = key](const auto& f) { return key == f.name; });
       if (field == std::end(kGripperFields)) fail(member_path(path, key), "unknown parameter");
       gripper.*(field->member) =
           read_number(element, member_path(path, key), field->bound, field->range);
@@ -514,7 +514,7 @@ class SceneReader {
         continue;
       }
       const auto* field = std::find_if(std::begin(kPlanningFields), std::end(kPlanningFields),
-                                       [&](const auto& f) { return key == f.name; });
+                                       [&key = key](const auto& f) { return key == f.name; });
       if (field == std::end(kPlanningFields)) fail(field_path, "unknown parameter");
       planning.*(field->member) = read_number(element, field_path, field->bound, field->range);
     }
