@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -215,7 +216,22 @@ struct Target {
   fs::path path;
   bool exists = false;
   struct stat st {};
+  /// STDOUT_FILENO or STDERR_FILENO when the target is the file one of them is open on.
+  int standard_stream = -1;
 };
+
+bool same_file(const struct stat& a, const struct stat& b) {
+  return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+/// The standard stream (1 or 2) open on the file `st` describes, or -1.
+int standard_stream_on(const struct stat& st) {
+  for (const int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+    struct stat stream {};
+    if (::fstat(fd, &stream) == 0 && same_file(stream, st)) return fd;
+  }
+  return -1;
+}
 
 Target inspect(const fs::path& path) {
   Target t;
@@ -226,6 +242,17 @@ Target inspect(const fs::path& path) {
     t.exists = true;
     return t;
   }
+  // The regular file stdout or stderr is redirected to (`--svg /dev/stdout > out.txt`): written
+  // through that descriptor, at its position, never replaced (which would cut the shell's
+  // descriptor off the file and lose what it holds and what comes after).
+  if (::stat(path.c_str(), &t.st) == 0) {
+    t.standard_stream = standard_stream_on(t.st);
+    if (t.standard_stream >= 0) {
+      t.path = path;
+      t.exists = true;
+      return t;
+    }
+  }
   t.path = resolve_symlinks(path);
   if (::stat(t.path.c_str(), &t.st) == 0) {
     t.exists = true;
@@ -233,6 +260,13 @@ Target inspect(const fs::path& path) {
     throw os_error(path, errno);
   }
   return t;
+}
+
+/// Writes `text` to a standard stream's descriptor, after what std::cout holds for it.
+void write_to_stream(const fs::path& shown, int fd, std::string_view text) {
+  std::cout.flush();
+  const int error = write_all(fd, text);
+  if (error != 0) throw os_error(shown, error);
 }
 
 /// Writes `text` into an existing non-regular file (device, FIFO) as a redirection would.
@@ -353,6 +387,21 @@ void StagedOutputs::add_directory(fs::path dir,
 }
 
 void StagedOutputs::commit() {
+  // 0. A file inside one of the output directories (`--pddl-out D --svg D/scene.svg`) is
+  // written with it, so that it also works when the directory is new.
+  for (auto file = files_.begin(); file != files_.end();) {
+    const fs::path parent = fs::absolute(file->path).lexically_normal().parent_path();
+    const auto owner = std::find_if(directories_.begin(), directories_.end(), [&](const Directory& d) {
+      return fs::absolute(d.path).lexically_normal() == parent;
+    });
+    if (owner == directories_.end() || !file->path.has_filename()) {
+      ++file;
+      continue;
+    }
+    owner->files.emplace_back(file->path.filename().string(), std::move(file->text));
+    file = files_.erase(file);
+  }
+
   // 1. Nothing is written when any output is an input.
   for (const File& f : files_) inputs_.check(f.path);
   for (const Directory& d : directories_) {
@@ -371,15 +420,27 @@ void StagedOutputs::commit() {
   struct Special {
     fs::path shown, path;
     const std::string* text;
+    int standard_stream;
   };
   std::vector<Special> specials;
   std::vector<fs::path> stale;
+  // Each target once: two outputs naming one file would leave only one of them.
+  std::set<std::string> targets;
+  const auto claim = [&](const fs::path& shown, const Target& t) {
+    const std::string key = t.exists ? "inode " + std::to_string(t.st.st_dev) + ":" +
+                                           std::to_string(t.st.st_ino)
+                                     : "path " + fs::absolute(t.path).lexically_normal().string();
+    if (!targets.insert(key).second) {
+      throw OutputError(shown.string() + ": cannot write: named by two outputs of this command");
+    }
+  };
 
   const auto stage = [&](const fs::path& shown, const std::string& text) {
     const Target t = inspect(shown);
     if (t.exists && S_ISDIR(t.st.st_mode)) throw os_error(shown, EISDIR);
-    if (t.exists && !S_ISREG(t.st.st_mode)) {
-      specials.push_back({shown, t.path, &text});
+    claim(shown, t);
+    if (t.exists && (!S_ISREG(t.st.st_mode) || t.standard_stream >= 0)) {
+      specials.push_back({shown, t.path, &text, t.standard_stream});
       return;
     }
     std::optional<mode_t> mode;
@@ -412,6 +473,7 @@ void StagedOutputs::commit() {
       parents.create(directory_of(t.path));
       auto temp = std::make_unique<TempDirectory>(t.path, d.path);
       for (const auto& [name, text] : d.files) {
+        claim(d.path / name, inspect(t.path / name));
         write_new_file(d.path / name, temp->path() / name, text);
       }
       new_directories.emplace_back(std::move(temp), t.path);
@@ -419,7 +481,13 @@ void StagedOutputs::commit() {
   }
 
   // 3. Special files (their write errors, /dev/full's ENOSPC, come before any rename).
-  for (const Special& s : specials) write_directly(s.shown, s.path, *s.text);
+  for (const Special& s : specials) {
+    if (s.standard_stream >= 0) {
+      write_to_stream(s.shown, s.standard_stream, *s.text);
+    } else {
+      write_directly(s.shown, s.path, *s.text);
+    }
+  }
 
   // 4. Into place, then the stale names go.
   for (auto& [temp, target] : replacements) temp->rename_to(target);
