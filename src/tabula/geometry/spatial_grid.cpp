@@ -12,6 +12,8 @@ namespace {
 /// arithmetic cannot overflow.
 constexpr double kMaxCellIndex = 1073741824.0;
 
+bool has_nan(const Rect2& rect) { return rect.min.hasNaN() || rect.max.hasNaN(); }
+
 }  // namespace
 
 Rect2 bounds_2d(const std::vector<Vec2>& points) {
@@ -29,6 +31,10 @@ SpatialGrid::SpatialGrid(double cell_size) : cell_size_(cell_size) {
     throw std::invalid_argument("spatial grid: the cell size must be a positive number, got " +
                                 std::to_string(cell_size));
   }
+}
+
+SpatialGrid::SpatialGrid(const std::vector<Rect2>& rects) : SpatialGrid(cell_size_for(rects)) {
+  for (std::size_t i = 0; i < rects.size(); ++i) insert(static_cast<int>(i), rects[i]);
 }
 
 double SpatialGrid::cell_size_for(const std::vector<Rect2>& rects) {
@@ -64,8 +70,8 @@ void SpatialGrid::insert(int id, const Rect2& rect) {
   const std::int64_t x1 = cell_index(rect.max.x());
   const std::int64_t y0 = cell_index(rect.min.y());
   const std::int64_t y1 = cell_index(rect.max.y());
-  if ((x1 - x0 + 1) * (y1 - y0 + 1) > kMaxCellsPerRect) {
-    oversized_.push_back({id, rect});
+  if (has_nan(rect) || (x1 - x0 + 1) * (y1 - y0 + 1) > kMaxCellsPerRect) {
+    aside_.push_back({id, rect});
     return;
   }
   for (std::int64_t ix = x0; ix <= x1; ++ix) {
@@ -80,13 +86,13 @@ std::vector<int> SpatialGrid::query(const Rect2& rect) const {
       if (entry.rect.overlaps(rect)) ids.push_back(entry.id);
     }
   };
-  collect(oversized_);
+  collect(aside_);
   const std::int64_t x0 = cell_index(rect.min.x());
   const std::int64_t x1 = cell_index(rect.max.x());
   const std::int64_t y0 = cell_index(rect.min.y());
   const std::int64_t y1 = cell_index(rect.max.y());
-  if ((x1 - x0 + 1) * (y1 - y0 + 1) > static_cast<std::int64_t>(cells_.size())) {
-    for (const auto& cell : cells_) collect(cell.second);  // fewer cells stored than covered
+  if (has_nan(rect) || (x1 - x0 + 1) * (y1 - y0 + 1) > static_cast<std::int64_t>(cells_.size())) {
+    for (const auto& cell : cells_) collect(cell.second);  // fewer cells stored, or a NaN
   } else {
     for (std::int64_t ix = x0; ix <= x1; ++ix) {
       for (std::int64_t iy = y0; iy <= y1; ++iy) {

@@ -1,12 +1,16 @@
 // tabula::geometry — a uniform grid over axis-aligned rectangles in the plane (a spatial hash),
 // to find the rectangles that may overlap a given one without testing every pair: n rectangles
 // of about the cell's size cost O(n) to insert and O(1) per query on average, instead of O(n²)
-// for all pairs. Used for the x-y bounds of objects' footprints (scene loading, predicates).
+// for all pairs. Used for the x-y bounds of objects' footprints (scene loading) and of what each
+// object reaches (the predicates' broadphase).
 //
 // Boundary cases: rectangles are closed (touching ones overlap); a rectangle larger than a cell
-// is stored in every cell it covers; coordinates far from the origin are clamped into the grid's
-// index range, and a rectangle covering more than kMaxCellsPerRect cells is kept aside and
-// tested by every query, so any input works (only slower when cells are tiny against it).
+// is stored in every cell it covers; coordinates far from the origin (±1e308, ±inf) are clamped
+// into the grid's index range, and a rectangle covering more than kMaxCellsPerRect cells is kept
+// aside and tested by every query, so any input works (only slower when cells are tiny against
+// it). A NaN coordinate cannot be compared, so it counts as overlapping everything (a broadphase
+// errs on the inclusive side): a stored rectangle with a NaN is kept aside and returned by every
+// query, a query with a NaN returns every stored rectangle.
 #pragma once
 
 #include <cstdint>
@@ -21,9 +25,10 @@ namespace tabula::geometry {
 struct Rect2 {
   Vec2 min = Vec2::Zero();
   Vec2 max = Vec2::Zero();
+  /// Closed overlap; true when a NaN coordinate makes it undecidable (written as "not apart").
   bool overlaps(const Rect2& other) const {
-    return min.x() <= other.max.x() && other.min.x() <= max.x() && min.y() <= other.max.y() &&
-           other.min.y() <= max.y();
+    return !(max.x() < other.min.x() || other.max.x() < min.x() || max.y() < other.min.y() ||
+             other.max.y() < min.y());
   }
 };
 
@@ -34,13 +39,15 @@ class SpatialGrid {
  public:
   /// Cells of this side (> 0 and finite; std::invalid_argument otherwise).
   explicit SpatialGrid(double cell_size);
+  /// A grid of cell_size_for(rects) holding rects[i] under id i (none: an empty grid).
+  explicit SpatialGrid(const std::vector<Rect2>& rects = {});
 
   /// A cell side for these rectangles: their mean larger side, but at least 1/kMaxCellsPerSide
   /// of the largest one's (so no rectangle covers more than about kMaxCellsPerSide² cells), and
   /// 1 for no rectangles or only points.
   static double cell_size_for(const std::vector<Rect2>& rects);
   static constexpr double kMaxCellsPerSide = 64;
-  /// Rectangles covering more cells than this are not stored in cells (see the header).
+  /// Rectangles covering more cells than this are kept aside, not in cells (see the header).
   static constexpr std::int64_t kMaxCellsPerRect = 1 << 14;
 
   /// Stores the rectangle under this id (ids need not be dense nor distinct).
@@ -61,7 +68,7 @@ class SpatialGrid {
 
   double cell_size_;
   std::unordered_map<std::uint64_t, std::vector<Entry>> cells_;
-  std::vector<Entry> oversized_;
+  std::vector<Entry> aside_;  ///< tested by every query: too many cells, or a NaN
 };
 
 }  // namespace tabula::geometry

@@ -85,7 +85,7 @@ std::vector<int> grasp_blockers(const World& world, int o) {
   const scene::PlanningParameters& planning = world.planning();
   const double margin =
       std::max(planning.grasp_clearance, 0.0) + std::max(-planning.contact_tolerance, 0.0);
-  for (const int b : world.grid.near(world.grasp_grippers[o].bounds, margin)) {
+  for (const int b : world.near(world.grasp_grippers[o].bounds, margin)) {
     if (b != o && blocks_grasp(world, o, b)) blockers.push_back(b);
   }
   return blockers;

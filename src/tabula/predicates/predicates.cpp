@@ -38,6 +38,26 @@ int closing_axis_index(const ObjectModel& object, const geometry::Pose& X_WG) {
   return along_d1 > std::sqrt(0.5) ? 0 : 1;
 }
 
+namespace {
+/// Slack of a near() query, relative to its coordinates' magnitude (rounding is ~1e-16 of them).
+constexpr double kRelativeSlack = 1e-9;
+
+/// The x-y extent of a box.
+geometry::Rect2 xy_rect(const Aabb& box) {
+  return {box.min_W.head<2>(), box.max_W.head<2>()};
+}
+}  // namespace
+
+std::vector<int> World::near(const Aabb& box, double margin) const {
+  const double slack =
+      kRelativeSlack * (1 + std::max({std::abs(box.min_W.x()), std::abs(box.max_W.x()),
+                                      std::abs(box.min_W.y()), std::abs(box.max_W.y())}));
+  const double reach = std::max(margin, 0.0) + slack;
+  const geometry::Vec2 pad(reach, reach);
+  const geometry::Rect2 rect = xy_rect(box);
+  return grid.query({rect.min - pad, rect.max + pad});
+}
+
 std::vector<int> World::stack_partners(int o) const {
   std::vector<int> partners = supports[o];
   partners.insert(partners.end(), loads[o].begin(), loads[o].end());
@@ -67,12 +87,15 @@ World build_world(const scene::Scene& scene, const std::vector<const ObjectModel
                                      ? world.bounds[o].merged(world.grasp_grippers.back().bounds)
                                      : world.bounds[o]);
   }
-  world.grid = SpatialGrid(world.reach_bounds);
+  std::vector<geometry::Rect2> reach_rects;
+  reach_rects.reserve(world.reach_bounds.size());
+  for (const Aabb& box : world.reach_bounds) reach_rects.push_back(xy_rect(box));
+  world.grid = geometry::SpatialGrid(reach_rects);
   // on(a, b) needs footprints that overlap (an area > 0): b's bounds overlap a's in x-y.
   world.supports.resize(n);
   world.loads.resize(n);
   for (int a = 0; a < n; ++a) {
-    for (const int b : world.grid.near(world.bounds[a], 0)) {
+    for (const int b : world.near(world.bounds[a], 0)) {
       if (a != b && rests_on(world.objects[a], world.objects[b], scene.planning)) {
         world.supports[a].push_back(b);
         world.loads[b].push_back(a);

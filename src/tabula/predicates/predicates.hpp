@@ -24,7 +24,7 @@
 //   or 1 when d_min ≥ n.
 // "Meets" is penetration deeper than planning.contact_tolerance (so sliding contact is free).
 // Cost: every query (on, a grasp's blockers, a push's neighbours) visits only the objects whose
-// bounds come within its reach, through a grid over x-y (internal/spatial_grid.hpp), so objects
+// bounds come within its reach, through a grid over x-y (geometry/spatial_grid.hpp), so objects
 // apart cost O(n) in all. A push scan has at most kMaxPushScanCandidates lengths (push.hpp):
 // beyond, compute_predicates throws std::invalid_argument ("planning.max_push: …").
 #pragma once

@@ -495,7 +495,7 @@ std::vector<int> push_neighbours(const World& world, int o, const PushSetup& set
   }
   const double margin = std::max({planning.grasp_clearance, planning.safe_distance, 0.0}) +
                         std::max(-planning.contact_tolerance, 0.0);
-  std::vector<int> neighbours = world.grid.near(region, margin);
+  std::vector<int> neighbours = world.near(region, margin);
   neighbours.erase(std::remove_if(neighbours.begin(), neighbours.end(),
                                   [&](int b) { return setup.excluded.contains(b); }),
                    neighbours.end());

@@ -750,9 +750,7 @@ geometry::SpatialGrid footprint_grid(const std::vector<Body>& bodies) {
   std::vector<geometry::Rect2> rects;
   rects.reserve(bodies.size());
   for (const Body& body : bodies) rects.push_back(body.footprint_bounds);
-  geometry::SpatialGrid grid(geometry::SpatialGrid::cell_size_for(rects));
-  for (std::size_t i = 0; i < bodies.size(); ++i) grid.insert(static_cast<int>(i), rects[i]);
-  return grid;
+  return geometry::SpatialGrid(rects);
 }
 
 /// Area centroid of a convex polygon (the vertex mean when it has no area).

@@ -5,9 +5,9 @@
 
 #include <vector>
 
+#include "tabula/geometry/spatial_grid.hpp"
 #include "tabula/predicates/gripper.hpp"
 #include "tabula/predicates/internal/bounds.hpp"
-#include "tabula/predicates/internal/spatial_grid.hpp"
 #include "tabula/predicates/predicates.hpp"
 #include "tabula/scene/scene.hpp"
 
@@ -78,10 +78,18 @@ struct World {
   /// bounds[i], merged with grasp_grippers[i].bounds when i is graspable: everything of i that
   /// another object's grasp or push tests against.
   std::vector<Aabb> reach_bounds;
-  SpatialGrid grid;  ///< over reach_bounds: the broadphase of every query
+  /// reach_bounds[i] in x-y under id i: the broadphase of every query (through near()).
+  geometry::SpatialGrid grid;
 
   const scene::PlanningParameters& planning() const { return scene->planning; }
   SolidRef body(int i) const { return {&objects[i].solid, bounds[i]}; }
+  /// Every object whose reach_bounds come within `margin` (≥ 0, metres) of `box` in x and in y,
+  /// ascending: it includes every object whose reach_bounds are nearer than `margin` to `box` in
+  /// 3D (the grid is queried with a slack far above rounding, so the set errs only on the
+  /// inclusive side; a NaN bound counts as near). It only ever narrows a loop over all objects:
+  /// every object it leaves out is one the bounds tests (bounds.hpp) already answer "no" for,
+  /// so loops over it compute the same facts, in the same order, as loops over all indices.
+  std::vector<int> near(const Aabb& box, double margin) const;
   /// Objects stacked directly with o (on o, or under o), ascending.
   std::vector<int> stack_partners(int o) const;
 };
