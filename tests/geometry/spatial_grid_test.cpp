@@ -1,11 +1,14 @@
 // The spatial grid: queries give exactly the overlapping rectangles (checked against all pairs),
-// ascending and once each, whatever the cell size, for huge and far-away rectangles too.
+// ascending and once each, whatever the cell size, for huge and far-away rectangles too; NaN,
+// infinite and ±1e308 bounds do not crash, and such rectangles are still found by every query
+// that may overlap them (a NaN by every query) — the predicates' broadphase relies on it.
 #include "tabula/geometry/spatial_grid.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -59,6 +62,64 @@ TEST(SpatialGrid, HandlesHugeAndFarAwayRectangles) {
   EXPECT_THAT(grid.query(rect(0, 0, 0, 0)), ElementsAre(0, 2));
   EXPECT_THAT(grid.query(rect(1e20, 1e20, 1e20, 1e20)), ElementsAre(0, 1));
   EXPECT_THAT(grid.query(rect(-1e300, -1e300, 1e300, 1e300)), ElementsAre(0, 1, 2));
+}
+
+// A grid built from a vector (the predicates' way) equals one filled by insert; huge rectangles
+// among small ones (kept aside when cells are tiny) and a point are found exactly.
+TEST(SpatialGrid, MatchesAllPairsWithHugeRectanglesAndPoints) {
+  std::mt19937_64 engine(7);
+  std::uniform_real_distribution<double> position(-5, 5), side(0.002, 0.4), big(1, 8);
+  std::vector<Rect2> rects;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 lo(position(engine), position(engine));
+    const bool huge = i % 50 == 0;
+    rects.push_back({lo, lo + (huge ? Vec2(big(engine), big(engine))
+                                    : Vec2(side(engine), side(engine)))});
+  }
+  rects.push_back(rect(0, 0, 0, 0));
+  SpatialGrid tiny_cells(0.02);  // a big rectangle covers up to 400² cells: kept aside
+  for (int i = 0; i < static_cast<int>(rects.size()); ++i) tiny_cells.insert(i, rects[i]);
+  const SpatialGrid built(rects);
+  EXPECT_EQ(built.cell_size(), SpatialGrid::cell_size_for(rects));
+  for (int q = 0; q < 300; ++q) {
+    const Vec2 lo(position(engine), position(engine));
+    const Rect2 query{lo, lo + Vec2(side(engine), side(engine))};
+    std::vector<int> expected;
+    for (int j = 0; j < static_cast<int>(rects.size()); ++j) {
+      if (rects[j].overlaps(query)) expected.push_back(j);
+    }
+    EXPECT_EQ(built.query(query), expected);
+    EXPECT_EQ(tiny_cells.query(query), expected);
+  }
+  EXPECT_THAT(built.query(rect(0, 0, 0, 0)), ::testing::Contains(2000));
+}
+
+TEST(SpatialGrid, NonFiniteAndExtremeBoundsAreStillFound) {
+  EXPECT_THAT(SpatialGrid(std::vector<Rect2>{}).query(rect(0, 0, 1, 1)), IsEmpty());
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // Spread over ±1e308 (the extent overflows), an infinite strip, a point at +∞ and two NaNs.
+  const std::vector<Rect2> rects = {rect(-1e308, -1, -1e308, 1), rect(1e308, -1, 1e308, 1),
+                                    rect(-inf, -1, inf, 1),      rect(inf, inf, inf, inf),
+                                    rect(nan, nan, nan, nan),    rect(0, 0, nan, 1)};
+  const SpatialGrid grid(rects);
+  EXPECT_TRUE(std::isfinite(grid.cell_size()));
+  EXPECT_THAT(grid.query(rect(1e308, 0, 1e308, 0)), ElementsAre(1, 2, 4, 5));
+  // A NaN never separates, a comparable bound still does (5 lies at x ≥ 0, y in [0, 1]).
+  EXPECT_THAT(grid.query(rect(-1e308, 0, -1e308, 0)), ElementsAre(0, 2, 4));
+  EXPECT_THAT(grid.query(rect(1e308, 1e308, inf, inf)), ElementsAre(3, 4));
+  EXPECT_THAT(grid.query(rect(0, 5, 1, 6)), ElementsAre(4));
+  EXPECT_THAT(grid.query(rect(-inf, -inf, inf, inf)), ElementsAre(0, 1, 2, 3, 4, 5));
+  // A query with NaNs tests every rectangle: all NaN, it returns everything.
+  EXPECT_THAT(grid.query(rect(nan, nan, nan, nan)), ElementsAre(0, 1, 2, 3, 4, 5));
+  EXPECT_THAT(grid.query(rect(nan, 0, 1, 1)), ElementsAre(0, 2, 4, 5));
+  // Inserted one by one into tiny cells, the same answers.
+  SpatialGrid tiny_cells(1e-3);
+  for (int i = 0; i < static_cast<int>(rects.size()); ++i) tiny_cells.insert(i, rects[i]);
+  EXPECT_THAT(tiny_cells.query(rect(1e308, 0, 1e308, 0)), ElementsAre(1, 2, 4, 5));
+  EXPECT_THAT(tiny_cells.query(rect(1e308, 1e308, inf, inf)), ElementsAre(3, 4));
+  EXPECT_THAT(tiny_cells.query(rect(0, 0, nan, nan)), ElementsAre(1, 2, 3, 4, 5));
+  EXPECT_THAT(tiny_cells.query(rect(nan, nan, nan, nan)), ElementsAre(0, 1, 2, 3, 4, 5));
 }
 
 TEST(SpatialGrid, ChoosesACellSizeFromTheRectangles) {

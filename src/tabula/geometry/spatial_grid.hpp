@@ -8,9 +8,10 @@
 // is stored in every cell it covers; coordinates far from the origin (±1e308, ±inf) are clamped
 // into the grid's index range, and a rectangle covering more than kMaxCellsPerRect cells is kept
 // aside and tested by every query, so any input works (only slower when cells are tiny against
-// it). A NaN coordinate cannot be compared, so it counts as overlapping everything (a broadphase
-// errs on the inclusive side): a stored rectangle with a NaN is kept aside and returned by every
-// query, a query with a NaN returns every stored rectangle.
+// it). A NaN coordinate cannot be compared, so it never separates two rectangles (a broadphase
+// errs on the inclusive side; see Rect2::overlaps): a stored rectangle with a NaN is kept aside
+// and tested by every query, and a query with a NaN tests every stored rectangle (all NaN, it
+// returns them all).
 #pragma once
 
 #include <cstdint>
