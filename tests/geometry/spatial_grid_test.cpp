@@ -81,6 +81,8 @@ TEST(SpatialGrid, MatchesAllPairsWithHugeRectanglesAndPoints) {
   for (int i = 0; i < static_cast<int>(rects.size()); ++i) tiny_cells.insert(i, rects[i]);
   const SpatialGrid built(rects);
   EXPECT_EQ(built.cell_size(), SpatialGrid::cell_size_for(rects));
+  const SpatialGrid coarse(rects, 2);
+  EXPECT_EQ(coarse.cell_size(), 2 * SpatialGrid::cell_size_for(rects));
   for (int q = 0; q < 300; ++q) {
     const Vec2 lo(position(engine), position(engine));
     const Rect2 query{lo, lo + Vec2(side(engine), side(engine))};
@@ -90,11 +92,13 @@ TEST(SpatialGrid, MatchesAllPairsWithHugeRectanglesAndPoints) {
     }
     EXPECT_EQ(built.query(query), expected);
     EXPECT_EQ(tiny_cells.query(query), expected);
+    EXPECT_EQ(coarse.query(query), expected);
   }
   EXPECT_THAT(built.query(rect(0, 0, 0, 0)), ::testing::Contains(2000));
 }
 
 TEST(SpatialGrid, NonFiniteAndExtremeBoundsAreStillFound) {
+  EXPECT_THAT(SpatialGrid().query(rect(0, 0, 1, 1)), IsEmpty());
   EXPECT_THAT(SpatialGrid(std::vector<Rect2>{}).query(rect(0, 0, 1, 1)), IsEmpty());
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -137,6 +141,7 @@ TEST(SpatialGrid, RejectsABadCellSize) {
   EXPECT_THROW(SpatialGrid(0.0), std::invalid_argument);
   EXPECT_THROW(SpatialGrid(-1.0), std::invalid_argument);
   EXPECT_THROW(SpatialGrid(std::nan("")), std::invalid_argument);
+  EXPECT_THROW(SpatialGrid(std::vector<Rect2>{}, 0.0), std::invalid_argument);
 }
 
 TEST(SpatialGrid, BoundsOfPoints) {

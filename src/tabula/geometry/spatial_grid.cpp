@@ -33,7 +33,8 @@ SpatialGrid::SpatialGrid(double cell_size) : cell_size_(cell_size) {
   }
 }
 
-SpatialGrid::SpatialGrid(const std::vector<Rect2>& rects) : SpatialGrid(cell_size_for(rects)) {
+SpatialGrid::SpatialGrid(const std::vector<Rect2>& rects, double cell_scale)
+    : SpatialGrid(cell_scale * cell_size_for(rects)) {
   for (std::size_t i = 0; i < rects.size(); ++i) insert(static_cast<int>(i), rects[i]);
 }
 

@@ -40,8 +40,11 @@ class SpatialGrid {
  public:
   /// Cells of this side (> 0 and finite; std::invalid_argument otherwise).
   explicit SpatialGrid(double cell_size);
-  /// A grid of cell_size_for(rects) holding rects[i] under id i (none: an empty grid).
-  explicit SpatialGrid(const std::vector<Rect2>& rects = {});
+  /// An empty grid of 1 m cells (to be assigned).
+  SpatialGrid() : SpatialGrid(1.0) {}
+  /// A grid holding rects[i] under id i, in cells of cell_scale · cell_size_for(rects) (a scale
+  /// > 1 suits queries much larger than the rectangles: they visit fewer cells).
+  explicit SpatialGrid(const std::vector<Rect2>& rects, double cell_scale = 1);
 
   /// A cell side for these rectangles: their mean larger side, but at least 1/kMaxCellsPerSide
   /// of the largest one's (so no rectangle covers more than about kMaxCellsPerSide² cells), and
