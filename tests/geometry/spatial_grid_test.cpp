@@ -117,6 +117,10 @@ TEST(SpatialGrid, NonFiniteAndExtremeBoundsAreStillFound) {
   // A query with NaNs tests every rectangle: all NaN, it returns everything.
   EXPECT_THAT(grid.query(rect(nan, nan, nan, nan)), ElementsAre(0, 1, 2, 3, 4, 5));
   EXPECT_THAT(grid.query(rect(nan, 0, 1, 1)), ElementsAre(0, 2, 4, 5));
+  // A side of 1.5e308 scaled by 2 overflows: the cell is capped, the rectangle still found.
+  const SpatialGrid scaled({rect(-0.75e308, 0, 0.75e308, 1)}, 2);
+  EXPECT_TRUE(std::isfinite(scaled.cell_size()));
+  EXPECT_THAT(scaled.query(rect(1e307, 0.5, 1e307, 0.5)), ElementsAre(0));
   // Inserted one by one into tiny cells, the same answers.
   SpatialGrid tiny_cells(1e-3);
   for (int i = 0; i < static_cast<int>(rects.size()); ++i) tiny_cells.insert(i, rects[i]);

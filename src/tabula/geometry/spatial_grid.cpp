@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -34,7 +35,8 @@ SpatialGrid::SpatialGrid(double cell_size) : cell_size_(cell_size) {
 }
 
 SpatialGrid::SpatialGrid(const std::vector<Rect2>& rects, double cell_scale)
-    : SpatialGrid(cell_scale * cell_size_for(rects)) {
+    // Capped: a scaled side of ~1e308 would overflow to +inf (a bad scale still throws).
+    : SpatialGrid(std::min(cell_scale * cell_size_for(rects), std::numeric_limits<double>::max())) {
   for (std::size_t i = 0; i < rects.size(); ++i) insert(static_cast<int>(i), rects[i]);
 }
 

@@ -42,7 +42,7 @@ class SpatialGrid {
   explicit SpatialGrid(double cell_size);
   /// An empty grid of 1 m cells (to be assigned).
   SpatialGrid() : SpatialGrid(1.0) {}
-  /// A grid holding rects[i] under id i, in cells of cell_scale · cell_size_for(rects) (a scale
+  /// A grid holding rects[i] under id i, in cells of cell_scale · cell_size_for(rects) (scale > 0;
   /// > 1 suits queries much larger than the rectangles: they visit fewer cells).
   explicit SpatialGrid(const std::vector<Rect2>& rects, double cell_scale = 1);
 
