@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <cstdlib>
+
 #include "errors.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
@@ -85,6 +87,16 @@ TEST_F(HardeningCli, IntegersAreDigitsWithinTheirRange) {
   EXPECT_NE(r.out.find("tabula-scene/1"), std::string::npos);
 }
 
+// Item 21: options that do nothing without another one are refused without it.
+TEST_F(HardeningCli, OptionsThatNeedAnotherOne) {
+  expect_usage_error("plan " + scene_path("paper_fig1.json") + " --grounded",
+                     "--grounded requires --pddl-out");
+  expect_usage_error("clear " + scene_path("paper_fig1.json") + " --seed 5",
+                     "--seed requires --push-noise");
+  const CommandRun r = run("clear " + scene_path("paper_fig1.json") + " --seed 5 --push-noise 0.05");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 // Item 21: the positional plan file and --plan-file name the same thing: both is an error.
 TEST_F(HardeningCli, PlanFileGivenTwiceIsRefused) {
   expect_usage_error("solve " + gripper_domain() + " " + gripper_problem() +
@@ -106,10 +118,10 @@ TEST_F(HardeningCli, UnreadableScenesSayWhy) {
   for (const char* command : {"plan", "clear"}) {
     CommandRun r = run(std::string(command) + " scenes");
     EXPECT_EQ(r.exit_code, tabula::cli::kInputError) << r.err;
-    EXPECT_EQ(r.err, "tabula " + std::string(command) + ": scenes: Is a directory\n");
+    EXPECT_EQ(r.err, "tabula " + std::string(command) + ": scenes: cannot read: Is a directory\n");
     r = run(std::string(command) + " missing.json");
     EXPECT_EQ(r.exit_code, tabula::cli::kInputError) << r.err;
-    EXPECT_EQ(r.err, "tabula " + std::string(command) + ": missing.json: No such file or directory\n");
+    EXPECT_EQ(r.err, "tabula " + std::string(command) + ": missing.json: cannot read: No such file or directory\n");
   }
 }
 
@@ -143,6 +155,27 @@ TEST_F(HardeningCli, TextOutputShowsOddIdsOnOneLine) {
   }
 }
 
+// Every scene that loads can be planned: the dearest push the scene ranges allow (cost_gain ×
+// safe_distance = 21) is within the planner's action costs, so plan does not exit 32.
+TEST_F(HardeningCli, TheDearestPushALoadableSceneAllowsCanBePlanned) {
+  std::string text = tabula::test::slurp(tabula::test::bundled_scene_path("paper_fig1.json"));
+  const std::size_t end = text.rfind('}');
+  ASSERT_NE(end, std::string::npos);
+  text.insert(end, R"(, "planning": {"cost_gain": 420, "safe_distance": 0.05})");
+  write("dear.json", text);
+  const CommandRun r = run("plan --json dear.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  long dearest = 0;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& object : j.at("objects")) {
+    for (const auto& push : object.at("pushes")) {
+      if (push.at("offered").get<bool>()) dearest = std::max(dearest, push.at("cost").get<long>());
+    }
+  }
+  EXPECT_GT(dearest, 1000000) << "the test scene must have a close push";
+  EXPECT_LE(dearest, 2147483647L);
+}
+
 // Item 6: a scene path that is not valid UTF-8 does not break --json.
 TEST_F(HardeningCli, JsonOutputOfANonUtf8Path) {
   const std::string name = "scene-\xff\xfe.json";
@@ -164,6 +197,65 @@ TEST_F(HardeningCli, StdoutWriteErrorsAreReported) {
     const CommandRun r = run(args);
     EXPECT_EQ(r.exit_code, tabula::cli::kOutputError) << args << "\n" << r.err;
     EXPECT_NE(r.err.find("stdout: cannot write"), std::string::npos) << args << "\n" << r.err;
+  }
+}
+
+// An output that names the file stdout is redirected to is written through stdout, after what
+// was printed before, and nothing is lost (replacing the file would cut the shell off it).
+TEST_F(HardeningCli, AnOutputOnRedirectedStdoutKeepsEverything) {
+  const CommandRun r = run("plan " + scene_path("paper_fig1.json") + " --svg /dev/stdout > out.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string out = tabula::test::slurp(dir_ / "out.txt");
+  EXPECT_NE(out.find("<svg"), std::string::npos);
+  EXPECT_NE(out.find("plan: 10 steps"), std::string::npos) << out;
+  const CommandRun appended =
+      run("generate --objects 2 -o /dev/stdout >> out.txt && echo after >> out.txt");
+  ASSERT_EQ(appended.exit_code, 0) << appended.err;
+  const std::string all = tabula::test::slurp(dir_ / "out.txt");
+  EXPECT_EQ(all.rfind(out, 0), 0u) << "what was there before is kept";
+  EXPECT_NE(all.find("tabula-scene/1"), std::string::npos);
+  EXPECT_EQ(all.substr(all.size() - 6), "after\n");
+}
+
+// Two outputs of one command naming one file: refused, nothing written.
+TEST_F(HardeningCli, TwoOutputsNamingOneFileAreRefused) {
+  const CommandRun r = run("plan " + scene_path("paper_fig1.json") + " --pddl-out q --svg q/problem.pddl");
+  EXPECT_EQ(r.exit_code, tabula::cli::kOutputError) << r.err;
+  EXPECT_NE(r.err.find("q/problem.pddl: cannot write: named by two outputs of this command"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "q"));
+}
+
+// An output inside a new output directory is written with it.
+TEST_F(HardeningCli, AnSvgInsideANewPddlOutDirectory) {
+  const CommandRun r = run("plan " + scene_path("paper_fig1.json") + " --pddl-out new --svg new/scene.svg");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"domain.pddl", "problem.pddl", "sas_plan", "scene.svg"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "new" / name)) << name;
+  }
+}
+
+// The bundled files a command reads are inputs too.
+TEST_F(HardeningCli, TheBundledDomainAndRobotAreNotOverwritten) {
+  const fs::path data = fs::path(TABULA_TEST_DATA_DIR) / ".." / ".." / "data";
+  fs::copy(data, dir_ / "data", fs::copy_options::recursive);
+  const std::string domain_before = tabula::test::slurp(dir_ / "data/pddl/table-clearing.pddl");
+  ::setenv("TABULA_DATA_DIR", (dir_ / "data").c_str(), 1);  // the commands read this copy
+  for (const char* output : {"data/pddl/table-clearing.pddl", "data/robots/wam.urdf"}) {
+    const CommandRun r = run("plan " + scene_path("paper_fig1.json") + " --svg " + output);
+    EXPECT_EQ(r.exit_code, tabula::cli::kOutputError) << output << "\n" << r.err;
+    EXPECT_NE(r.err.find("refusing to overwrite the input"), std::string::npos) << r.err;
+  }
+  ::unsetenv("TABULA_DATA_DIR");
+  EXPECT_EQ(tabula::test::slurp(dir_ / "data/pddl/table-clearing.pddl"), domain_before);
+}
+
+// Help and version go to stdout too: a write error there is 33.
+TEST_F(HardeningCli, HelpOnAFullDiskIsAnOutputError) {
+  for (const char* args : {"--help > /dev/full", "solve --help > /dev/full", "--version > /dev/full"}) {
+    const CommandRun r = run(args);
+    EXPECT_EQ(r.exit_code, tabula::cli::kOutputError) << args << "\n" << r.err;
   }
 }
 

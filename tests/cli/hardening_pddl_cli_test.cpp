@@ -86,10 +86,10 @@ TEST_F(HardeningPddlCli, UnreadableFilesSayWhy) {
   write("problem.pddl", cost_problem("1"));
   const CommandRun directory = run("solve dir problem.pddl");
   EXPECT_EQ(directory.exit_code, 31);
-  EXPECT_EQ(directory.err, "tabula solve: dir: cannot read file: Is a directory\n");
+  EXPECT_EQ(directory.err, "tabula solve: dir: cannot read: Is a directory\n");
   const CommandRun missing = run("solve nowhere.pddl problem.pddl");
   EXPECT_EQ(missing.exit_code, 31);
-  EXPECT_EQ(missing.err, "tabula solve: nowhere.pddl: cannot read file: No such file or directory\n");
+  EXPECT_EQ(missing.err, "tabula solve: nowhere.pddl: cannot read: No such file or directory\n");
   EXPECT_FALSE(plan_written());
 }
 

@@ -439,11 +439,11 @@ TEST(ParserErrors, UnreadableFile) {
     read_domain_file("/nonexistent/domain.pddl");
     FAIL() << "no error";
   } catch (const ParseError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/domain.pddl: cannot read file: No such file or directory");
+    EXPECT_STREQ(e.what(), "/nonexistent/domain.pddl: cannot read: No such file or directory");
     EXPECT_EQ(e.location().file, "/nonexistent/domain.pddl");
     EXPECT_EQ(e.location().line, 0);
     EXPECT_EQ(e.location().column, 0);
-    EXPECT_EQ(e.message(), "cannot read file: No such file or directory");
+    EXPECT_EQ(e.message(), "cannot read: No such file or directory");
     EXPECT_FALSE(e.unsupported());
   }
   const Domain domain = parse_domain(kDomain);
@@ -451,7 +451,7 @@ TEST(ParserErrors, UnreadableFile) {
     read_problem_file(TABULA_TEST_DATA_DIR, domain);  // a directory
     FAIL() << "no error";
   } catch (const ParseError& e) {
-    EXPECT_EQ(e.what(), std::string(TABULA_TEST_DATA_DIR) + ": cannot read file: Is a directory");
+    EXPECT_EQ(e.what(), std::string(TABULA_TEST_DATA_DIR) + ": cannot read: Is a directory");
   }
 }
 

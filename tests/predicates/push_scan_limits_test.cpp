@@ -76,9 +76,9 @@ TEST(PushScanLimits, NonFiniteScanIsAnErrorNotACrash) {
 TEST(PushScanLimits, ExtremeCostGainsStayInRange) {
   scene::PlanningParameters planning;
   planning.cost_gain = 1e308;
-  EXPECT_EQ(predicates::push_cost(0.0, planning), predicates::Cost{1'000'000'000'000'000});
+  EXPECT_EQ(predicates::push_cost(0.0, planning), predicates::kMaxPushCost);
   planning.cost_gain = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(predicates::push_cost(0.0, planning), predicates::Cost{1'000'000'000'000'000});
+  EXPECT_EQ(predicates::push_cost(0.0, planning), predicates::kMaxPushCost);
   planning.cost_gain = -1e308;  // e^(−∞) = 0: the ceiling stays 0, as before
   EXPECT_EQ(predicates::push_cost(0.0, planning), predicates::Cost{0});
   EXPECT_EQ(predicates::push_cost(planning.safe_distance, planning), predicates::Cost{1});

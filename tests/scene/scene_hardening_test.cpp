@@ -109,7 +109,10 @@ TEST(SceneRanges, GripperAndPlanningParameters) {
             "scene.json: planning.cost_gain: 1e+09 is out of range [0.001, 10000] 1/m");
   EXPECT_EQ(error_of(scene_text("", R"(, "planning": {"cost_gain": 1000})")),
             "scene.json: planning.cost_gain: cost_gain × safe_distance = 50 is out of range "
-            "[0, 34] (the dearest push would cost e^50)");
+            "[0, 21] (the dearest push would cost e^50)");
+  EXPECT_EQ(error_of(scene_text("", R"(, "planning": {"cost_gain": 300, "safe_distance": 0.1})")),
+            "scene.json: planning.cost_gain: cost_gain × safe_distance = 30 is out of range "
+            "[0, 21] (the dearest push would cost e^30)");
   // Existing messages for the sign come first.
   EXPECT_EQ(error_of(scene_text("", R"(, "planning": {"max_push": -1})")),
             "scene.json: planning.max_push: expected a positive number");

@@ -64,7 +64,9 @@ std::string id_for_comment(std::string_view text) {
   return out + "\"";
 }
 
-pddl::Domain load_domain() { return pddl::read_domain_file(common::data_file(kDomainFile)); }
+std::filesystem::path domain_path() { return common::data_file(kDomainFile); }
+
+pddl::Domain load_domain() { return pddl::read_domain_file(domain_path()); }
 
 pddl::Problem make_problem(const predicates::SymbolicState& state, const std::vector<int>& objects,
                            const std::vector<int>& goal, const ReachabilityFacts& reachability) {

@@ -8,6 +8,7 @@
 // shows the mapping to scene ids, each id written with id_for_comment.
 #pragma once
 
+#include <filesystem>
 #include <set>
 #include <string>
 #include <string_view>
@@ -34,6 +35,10 @@ std::string direction_name(int direction);  ///< "dir1" for 0
 /// DEL, U+2028 and U+2029 escaped; each invalid UTF-8 byte becomes U+FFFD). A plain id never
 /// starts with ", so a reader can tell the two apart.
 std::string id_for_comment(std::string_view text);
+
+/// The domain file's path (found through common::data_file; throws std::runtime_error when it
+/// is not installed).
+std::filesystem::path domain_path();
 
 /// The domain file, parsed (found through common::data_file).
 pddl::Domain load_domain();

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "bundled_inputs.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
 #include "exit_codes.hpp"
@@ -182,7 +183,7 @@ void write_report(const fs::path& dir, std::vector<std::pair<std::string, std::s
 }
 
 int run_clear(const ClearArguments& args) {
-  const common::InputFiles inputs{args.scene_file};
+  common::InputFiles inputs{args.scene_file};
   scene::Scene scene;
   try {
     scene = scene::read_scene_file(args.scene_file);
@@ -190,6 +191,7 @@ int run_clear(const ClearArguments& args) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kInputError;
   }
+  add_bundled_inputs(inputs, scene);
   for (const std::string& id : args.goal_ids) {
     if (scene::find_object(scene, id) < 0) {
       std::cerr << "tabula clear: --goal: no object \"" << id << "\" in " << args.scene_file
@@ -239,7 +241,7 @@ int run_clear(const ClearArguments& args) {
     if (!args.report_dir.empty()) {
       write_report(args.report_dir, std::move(svgs), json_text(j) + "\n", inputs);
     }
-  } catch (const std::exception& e) {
+  } catch (const common::OutputError& e) {  // anything else (bad_alloc: 22) goes to errors.hpp
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kOutputError;
   }
@@ -288,14 +290,17 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("--sim", args->sim, "executor: kinematic (a grasp removes, a push slides)")
       ->check(CLI::IsMember({"kinematic"}))
       ->capture_default_str();
-  sub->add_option("--push-noise", args->push_noise,
-                  "relative push noise σ in [0, " + readable(kMaxPushNoise) +
-                      "]: distance L·(1+N(0,σ)), turn N(0,σ) rad")
-      ->check(finite_in(0.0, kMaxPushNoise))
-      ->capture_default_str();
-  sub->add_option("--seed", args->seed, "seed of the push noise, an integer in [0, 2^64 - 1]")
+  CLI::Option* push_noise =
+      sub->add_option("--push-noise", args->push_noise,
+                      "relative push noise σ in [0, " + readable(kMaxPushNoise) +
+                          "]: distance L·(1+N(0,σ)), turn N(0,σ) rad")
+          ->check(finite_in(0.0, kMaxPushNoise))
+          ->capture_default_str();
+  sub->add_option("--seed", args->seed,
+                  "seed of the push noise (with --push-noise), an integer in [0, 2^64 - 1]")
       ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs(push_noise);
   sub->add_option("--max-steps", args->max_steps,
                   "stop after K actions, K in [1, " + std::to_string(kMaxSteps) +
                       "] (default: 4 × objects + 10)")

@@ -62,11 +62,11 @@ int run_command_line(int argc, const char* const* argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return finish_command("--help", app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return finish_command("--help-all", app.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return finish_command("--version", app.exit(e));
   } catch (const CLI::ParseError& e) {
     std::cerr << "tabula: " << one_line(e.what()) << " (see tabula --help)\n";
     return kUsageError;

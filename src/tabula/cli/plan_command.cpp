@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "bundled_inputs.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
 #include "exit_codes.hpp"
@@ -197,7 +198,7 @@ bool is_pddl_out_name(std::string_view name) {
 }
 
 int run_plan(const PlanArguments& args) {
-  const common::InputFiles inputs{args.scene_file};
+  common::InputFiles inputs{args.scene_file};
   auto t = std::chrono::steady_clock::now();
   scene::Scene scene;
   try {
@@ -206,6 +207,7 @@ int run_plan(const PlanArguments& args) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
   }
+  add_bundled_inputs(inputs, scene);
   // The robot is not needed for the facts, but a scene that names an unknown robot is as bad
   // here as it is for `tabula clear`.
   try {
@@ -282,7 +284,7 @@ int run_plan(const PlanArguments& args) {
       outputs.add_file(args.svg_file, viz::scene_svg(scene, state, &plan));
     }
     outputs.commit();
-  } catch (const std::exception& e) {
+  } catch (const common::OutputError& e) {  // anything else (bad_alloc: 22) goes to errors.hpp
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kOutputError;
   }
@@ -310,11 +312,13 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_flag("--json", args->json,
                 "print objects (push directions, lengths, d_min, costs, blockers), facts, the plan "
                 "and timings as JSON (format tabula-plan/1)");
-  sub->add_option("--pddl-out", args->pddl_out,
-                  "write domain.pddl, problem.pddl and the plan (sas_plan) into this directory");
+  CLI::Option* pddl_out = sub->add_option(
+      "--pddl-out", args->pddl_out,
+      "write domain.pddl, problem.pddl and the plan (sas_plan) into this directory");
   sub->add_flag("--grounded", args->grounded,
                 "with --pddl-out: write the parameter-less per-object form (grasp-o1, push-o1-dir2) "
-                "that Fast Downward's LM-cut accepts");
+                "that Fast Downward's LM-cut accepts")
+      ->needs(pddl_out);
   sub->add_option("--svg", args->svg_file,
                   "draw the top view: footprints, pushes, block relations, the planned order");
   sub->add_option("--goal", args->goal_ids,

@@ -183,14 +183,23 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
 /// Downward's driver removes old plan files before it searches.
 int run_solve(const SolveArguments& args) {
   const common::InputFiles inputs{args.domain_file, args.problem_file};
+  const auto remove_stale_plan = [&] {
+    if (!args.plan_file.empty() && common::remove_stale_file(args.plan_file, inputs)) {
+      std::cerr << "tabula solve: removed the old plan file " << args.plan_file << "\n";
+    }
+  };
   int code = kSolved;
   try {
     if (!args.plan_file.empty()) inputs.check(args.plan_file);
-    code = solve(args, inputs);
-    if (code != kSolved && code != kOutputError && !args.plan_file.empty() &&
-        common::remove_stale_file(args.plan_file, inputs)) {
-      std::cerr << "tabula solve: removed the old plan file " << args.plan_file << "\n";
+    try {
+      code = solve(args, inputs);
+    } catch (const common::OutputError&) {
+      throw;
+    } catch (...) {  // out of memory, a bug: no plan was written, so none may be left over
+      remove_stale_plan();
+      throw;  // mapped in errors.hpp
     }
+    if (code != kSolved && code != kOutputError) remove_stale_plan();
   } catch (const common::OutputError& e) {
     std::cerr << "tabula solve: " << e.what() << "\n";
     code = kOutputError;

@@ -10,7 +10,7 @@ namespace tabula::common {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, int error) {
-  throw FileReadError(path.string() + ": " + std::strerror(error));
+  throw FileReadError(path, std::strerror(error));
 }
 
 /// Closes the descriptor on every path out.

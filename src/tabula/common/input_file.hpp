@@ -7,11 +7,16 @@
 
 namespace tabula::common {
 
-/// An input file that cannot be read. what() is "PATH: REASON", the reason in the OS's words
-/// ("No such file or directory", "Permission denied", "Is a directory").
+/// An input file that cannot be read. what() is "PATH: cannot read: REASON", the reason in the
+/// OS's words ("No such file or directory", "Permission denied", "Is a directory").
 class FileReadError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  FileReadError(const std::filesystem::path& path, const std::string& reason)
+      : std::runtime_error(path.string() + ": cannot read: " + reason), reason_(reason) {}
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string reason_;
 };
 
 /// The bytes of the file at `path` (a regular file, a FIFO or a device such as /dev/stdin).

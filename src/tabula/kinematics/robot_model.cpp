@@ -299,16 +299,18 @@ bool RobotModel::within_limits(const JointVector& q, double tolerance) const {
   return true;
 }
 
-RobotModel load_robot(const std::string& model) {
-  std::filesystem::path path;
+std::filesystem::path robot_file(const std::string& model) {
   try {
     if (!is_model_name(model)) throw std::runtime_error("not a model name");
-    path = common::data_file(std::string(kRobotsDirectory) + "/" + model + kUrdfExtension);
+    return common::data_file(std::string(kRobotsDirectory) + "/" + model + kUrdfExtension);
   } catch (const std::runtime_error&) {
     throw RobotModelError("unknown robot model '" + model + "' (bundled: " + bundled_models() +
                           ")");
   }
-  return RobotModel::from_urdf_file(path.string());
+}
+
+RobotModel load_robot(const std::string& model) {
+  return RobotModel::from_urdf_file(robot_file(model).string());
 }
 
 JointVector random_configuration(const RobotModel& robot, std::mt19937_64& random) {

@@ -15,6 +15,7 @@
 // lives in IkSolver (Pinocchio's Model / Data split).
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -74,7 +75,11 @@ class RobotModel {
   std::shared_ptr<const Impl> impl_;
 };
 
-/// data/robots/<model>.urdf through common::data_file ("wam", "panda"); tool link "tool".
+/// The URDF file of a bundled model: data/robots/<model>.urdf through common::data_file.
+/// Throws RobotModelError for an unknown model (naming the models bundled).
+std::filesystem::path robot_file(const std::string& model);
+
+/// The bundled model ("wam", "panda") read from robot_file(model); tool link "tool".
 /// Throws RobotModelError for an unknown model (naming the models bundled).
 RobotModel load_robot(const std::string& model);
 

@@ -1,5 +1,7 @@
 #include "tabula/pddl/parser.hpp"
 
+#include "tabula/common/input_file.hpp"
+
 #include <array>
 #include <cerrno>
 #include <cstdio>
@@ -913,29 +915,14 @@ class ProblemParser : public Parser {
   Problem problem_;
 };
 
-/// The whole file, or ParseError "PATH: cannot read file: REASON" with the operating system's
+/// The whole file, or ParseError "PATH: cannot read: REASON" with the operating system's
 /// reason ("No such file or directory", "Is a directory", "Permission denied").
 std::string read_file(const std::filesystem::path& path) {
-  const auto cannot_read = [&path](int error) {
-    return ParseError(SourceLocation{path.string(), 0, 0},
-                      std::string("cannot read file: ") + std::strerror(error));
-  };
-  std::error_code status_error;
-  if (std::filesystem::is_directory(path, status_error)) throw cannot_read(EISDIR);
-  errno = 0;
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                               &std::fclose);
-  if (!file) throw cannot_read(errno != 0 ? errno : EIO);
-  std::string contents;
-  constexpr std::size_t kChunkSize = 1 << 16;  // bytes per read; any size works
-  std::vector<char> chunk(kChunkSize);
-  for (;;) {
-    const std::size_t got = std::fread(chunk.data(), 1, chunk.size(), file.get());
-    contents.append(chunk.data(), got);
-    if (got < chunk.size()) break;
+  try {
+    return common::read_text_file(path);
+  } catch (const common::FileReadError& e) {
+    throw ParseError(SourceLocation{path.string(), 0, 0}, "cannot read: " + e.reason());
   }
-  if (std::ferror(file.get()) != 0) throw cannot_read(errno != 0 ? errno : EIO);
-  return contents;
 }
 
 }  // namespace

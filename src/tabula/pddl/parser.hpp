@@ -71,7 +71,7 @@ Problem parse_problem(std::string_view text, const Domain& domain,
                       const std::string& file = "problem.pddl", const ParseOptions& options = {});
 
 /// Reads and parses a file. A file that cannot be read throws ParseError at line 0 with the
-/// operating system's reason ("DIR: cannot read file: Is a directory").
+/// operating system's reason ("DIR: cannot read: Is a directory").
 Domain read_domain_file(const std::filesystem::path& path, const ParseOptions& options = {});
 Problem read_problem_file(const std::filesystem::path& path, const Domain& domain,
                           const ParseOptions& options = {});

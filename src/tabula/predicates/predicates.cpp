@@ -17,17 +17,12 @@
 
 namespace tabula::predicates {
 
-namespace {
-// Costs are capped here so that an extreme cost gain cannot overflow.
-constexpr double kMaxPushCost = 1e15;
-}  // namespace
-
 Cost push_cost(double d_min, const scene::PlanningParameters& parameters) {
   if (!(d_min < parameters.safe_distance)) return 1;  // also +∞ (nothing near)
   const double clearance = std::max(d_min, 0.0);
   const double cost =
       std::ceil(std::exp(parameters.cost_gain * (parameters.safe_distance - clearance)));
-  if (!(cost < kMaxPushCost)) return static_cast<Cost>(kMaxPushCost);  // also NaN
+  if (!(cost < static_cast<double>(kMaxPushCost))) return kMaxPushCost;  // also NaN
   return static_cast<Cost>(cost);  // ≥ 0: a ceiling of an exponential
 }
 

@@ -81,6 +81,11 @@ struct SymbolicState {
 /// ⌈e^(k(n − d_min))⌉, or 1 when d_min ≥ n (the paper's push cost).
 Cost push_cost(double d_min, const scene::PlanningParameters& parameters);
 
+/// The dearest push: 2^31 − 1, the planner's largest action cost (planner/task.hpp), so that
+/// every push cost the predicates give can be planned with. Scene loading keeps
+/// cost_gain · safe_distance ≤ scene::kMaxCostExponent, so that no cost is clipped.
+inline constexpr Cost kMaxPushCost = (Cost{1} << 31) - 1;
+
 /// All facts of a scene. Deterministic.
 SymbolicState compute_predicates(const scene::Scene& scene);
 

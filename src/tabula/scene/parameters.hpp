@@ -60,9 +60,10 @@ inline constexpr double kMaxPushLength = 10.0;
 /// cost_gain k in 1/m: from 0.001 (every push about as dear) to 10^4 (1 mm of clearance counts).
 inline constexpr double kMinCostGain = 1e-3;
 inline constexpr double kMaxCostGain = 1e4;
-/// Largest k·n: the dearest push costs ⌈e^(k·n)⌉ ≤ e^34 ≈ 5.8e14, below the predicates' cap
-/// of 1e15 per push, so that no cost is clipped (costs would stop telling pushes apart).
-inline constexpr double kMaxCostExponent = 34.0;
+/// Largest k·n: the dearest push costs ⌈e^(k·n)⌉ ≤ e^21 ≈ 1.3e9, within the planner's action
+/// costs (at most 2^31 − 1 ≈ e^21.49, planner/task.hpp), so that no cost is clipped (costs would
+/// stop telling pushes apart) and every scene that loads can be planned. The paper's k·n is 5.
+inline constexpr double kMaxCostExponent = 21.0;
 
 struct PlanningParameters {
   double contact_tolerance = 0.002;   ///< overlap accepted as contact (settled physics)
