@@ -1,5 +1,7 @@
 #include "option_checks.hpp"
 
+#include "tabula/common/text.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -10,19 +12,10 @@
 
 namespace tabula::cli {
 
-std::string readable(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
 namespace {
 
 /// The value as given, cut for the message (a value can be any length).
-std::string quoted_value(const std::string& value) {
-  constexpr std::size_t kMaxQuoted = 40;
-  return "'" + (value.size() > kMaxQuoted ? value.substr(0, kMaxQuoted) + "…" : value) + "'";
-}
+std::string quoted_value(const std::string& value) { return "'" + common::cut_token(value) + "'"; }
 
 bool parse_finite(const std::string& text, double& value) {
   if (text.empty()) return false;

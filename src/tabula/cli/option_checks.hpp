@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <string>
 
+#include "tabula/common/text.hpp"
+
 namespace tabula::cli {
 
 /// A finite decimal number in [low, high] ("nan", "inf", "1e999" rejected). `unit` is named in
@@ -22,7 +24,6 @@ CLI::Validator finite_positive(double high, const std::string& unit = "");
 /// "-1", "1e3", "0x10" and "3.0" are rejected.
 CLI::Validator integer_in(std::uint64_t low, std::uint64_t high);
 
-/// A number as people read it: 6 significant digits, "1e+06" style beyond that.
-std::string readable(double value);
+using common::readable;  ///< numbers in messages and help, as people read them
 
 }  // namespace tabula::cli

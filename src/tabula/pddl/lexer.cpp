@@ -1,5 +1,7 @@
 #include "tabula/pddl/lexer.hpp"
 
+#include "tabula/common/text.hpp"
+
 #include <array>
 #include <cstdio>
 #include <utility>
@@ -10,9 +12,7 @@ namespace tabula::pddl::detail {
 namespace {
 
 /// Longest token text quoted in an error message.
-constexpr std::size_t kMaxQuotedLength = 40;
 /// What replaces the rest of a cut token: U+2026 HORIZONTAL ELLIPSIS in UTF-8.
-constexpr const char* kEllipsis = "\u2026";
 
 bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -196,18 +196,7 @@ class Reader {
 
 }  // namespace
 
-std::string abbreviate(std::string_view text) {
-  if (text.size() <= kMaxQuotedLength) return std::string(text);
-  // Cut before a UTF-8 continuation byte (10xxxxxx) so that no character is split.
-  constexpr unsigned char kContinuationMask = 0xc0;
-  constexpr unsigned char kContinuationBits = 0x80;
-  std::size_t cut = kMaxQuotedLength;
-  const auto is_continuation = [&text](std::size_t i) {
-    return (static_cast<unsigned char>(text[i]) & kContinuationMask) == kContinuationBits;
-  };
-  while (cut > 0 && is_continuation(cut)) --cut;
-  return std::string(text.substr(0, cut)) + kEllipsis;
-}
+std::string abbreviate(std::string_view text) { return common::cut_token(text); }
 
 Node read_document(std::string_view text, const std::string& file) {
   return Reader(text, file).read();

@@ -1,5 +1,7 @@
 #include "tabula/predicates/push.hpp"
 
+#include "tabula/common/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,13 +34,6 @@ constexpr double kReuseSlack = 1e-6;
 Vec2 horizontal_unit(const Vec3& v_W) { return Vec2(v_W.x(), v_W.y()).normalized(); }
 
 // Ids in messages are cut to this many characters (then "…"), as everywhere in tabula.
-constexpr std::size_t kMaxIdInMessage = 40;
-std::string cut_id(const std::string& id) {
-  if (id.size() <= kMaxIdInMessage) return id;
-  std::size_t cut = kMaxIdInMessage;
-  while (cut > 0 && (static_cast<unsigned char>(id[cut]) & 0xC0) == 0x80) --cut;  // UTF-8 tail
-  return id.substr(0, cut) + "…";
-}
 
 std::string format(const char* pattern, double a, double b = 0) {
   char text[200];
@@ -405,7 +400,7 @@ std::vector<double> scan_lengths(double first, double last, const ObjectModel& o
                   "planning.max_push: object \"%s\" dir%d: a push scan from %g m to %g m in "
                   "%g m steps has %g candidates, more than the %g supported (lower max_push or "
                   "the table size)",
-                  cut_id(object.id).c_str(), k + 1, first, last, kPushScanStep, steps + 1,
+                  common::cut_token(object.id).c_str(), k + 1, first, last, kPushScanStep, steps + 1,
                   static_cast<double>(kMaxPushScanCandidates));
     throw std::invalid_argument(text);
   }

@@ -1,6 +1,7 @@
 #include "tabula/scene/scene_io.hpp"
 
 #include "tabula/common/input_file.hpp"
+#include "tabula/common/text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -102,7 +103,7 @@ bool contains(const Range& names, const std::string& key) {
 std::string json_quoted(const std::string& s) { return Json(s).dump(); }
 
 /// Tokens from the file are cut to this many characters in messages ("…" follows).
-constexpr std::size_t kMaxTokenCharacters = 40;
+constexpr std::size_t kMaxTokenCharacters = common::kMaxQuotedBytes;
 
 /// Length of the valid UTF-8 sequence at s[i] (1 to 4 bytes), or 0 when there is none.
 std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
@@ -183,11 +184,7 @@ std::string member_path(const std::string& path, const std::string& key) {
 }
 
 /// A number as %g writes it ("0.0001", "1e-12", "1e+308"): never hundreds of digits.
-std::string readable(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return buffer;
-}
+using common::readable;
 
 std::string range_text(const Range& range) {
   return "[" + readable(range.lo) + ", " + readable(range.hi) + "] " + range.unit;
