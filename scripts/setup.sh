@@ -15,6 +15,8 @@ PACKAGES=(
   g++ cmake ninja-build make pkg-config
   # tests, benchmarks, fuzzing (libFuzzer comes with clang's runtime)
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  # tests: xmllint checks the SVGs (a test skips that check without it)
+  libxml2-utils
   # file formats and command line
   nlohmann-json3-dev libcli11-dev
   # geometry: linear algebra, collision and distance queries
