@@ -26,7 +26,7 @@
 // Cost: every query (on, a grasp's blockers, a push's neighbours) visits only the objects whose
 // bounds come within its reach, through a grid over x-y (geometry/spatial_grid.hpp), instead of
 // all n: measured on boxes 0.5 m apart, 20,000 objects take 1.5 s and 400,000 take 45 s (not
-// yet linear at that size; the bounds of every query are still allocated per call). A push scan has at most kMaxPushScanCandidates lengths (push.hpp):
+// yet linear at that size; the cause is not known). A push scan has at most kMaxPushScanCandidates lengths (push.hpp):
 // beyond, compute_predicates throws std::invalid_argument ("planning.max_push: …").
 #pragma once
 
