@@ -226,8 +226,9 @@ TEST(ParserErrors, CyclicTypes) {
 }
 
 TEST(ParserErrors, Duplicates) {
-  EXPECT_EQ(domain_error("(define (domain d) (:types a b a))"),
-            "domain.pddl:1:32: duplicate type a");
+  EXPECT_EQ(domain_error("(define (domain d) (:types b c a - b a - c))"),
+            "domain.pddl:1:42: type a declared with two parents, b and c (multiple inheritance is "
+            "not supported)");
   EXPECT_EQ(domain_error("(define (domain d) (:constants k j k))"),
             "domain.pddl:1:36: duplicate constant k");
   EXPECT_EQ(domain_error("(define (domain d) (:predicates (p) (q ?x) (p ?y)))"),
@@ -237,8 +238,9 @@ TEST(ParserErrors, Duplicates) {
   EXPECT_EQ(domain_error("(define (domain d) (:predicates (p))\n"
                          "  (:action a :effect (p))\n  (:action a :effect (p)))"),
             "domain.pddl:3:12: duplicate action a");
-  EXPECT_EQ(domain_error("(define (domain d) (:predicates (p ?x ?x)))"),
-            "domain.pddl:1:39: duplicate variable ?x");
+  EXPECT_EQ(domain_error("(define (domain d) (:predicates (p ?x))\n"
+                         "  (:action a :parameters (?x ?x) :effect (p ?x)))"),
+            "domain.pddl:2:30: duplicate variable ?x");
   EXPECT_EQ(domain_error("(define (domain d) (:predicates (p))\n"
                          "  (:action a :effect (p) :effect (p)))"),
             "domain.pddl:2:26: duplicate :effect");

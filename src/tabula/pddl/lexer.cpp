@@ -159,7 +159,12 @@ class Reader {
     node.line = line_;
     node.column = column_;
     const std::size_t start = pos_;
-    while (pos_ < text_.size() && is_word_char(text_[pos_])) advance();
+    // A '?' inside a word starts the next one: "(aircraft?a)" is "aircraft" and "?a", as Fast
+    // Downward reads it (IPC's zenotravel writes it so); no name can hold a '?'.
+    while (pos_ < text_.size() && is_word_char(text_[pos_]) &&
+           (pos_ == start || text_[pos_] != '?')) {
+      advance();
+    }
     std::string word(text_.substr(start, pos_ - start));
     for (char& c : word) c = to_lower(c);
     const std::string_view view(word);

@@ -2,6 +2,7 @@
 
 #include "tabula/common/input_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstdio>
@@ -206,12 +207,18 @@ class Parser {
     return entries;
   }
 
+  /// Whether a variable may be named twice in one list: in a predicate's or function's
+  /// declaration the names are placeholders (`(in ?obj ?obj)` as in IPC's logistics00, which
+  /// Fast Downward reads); where they bind (parameters, quantifiers) a repeat is an error.
+  enum class Repeats { Allowed, Refused };
+
   std::vector<TypedName> parse_variables(const std::vector<Node>& items, std::size_t begin,
-                                         const Symbols& symbols) const {
+                                         const Symbols& symbols,
+                                         Repeats repeats = Repeats::Refused) const {
     std::vector<TypedName> variables;
     std::unordered_set<std::string> seen;
     for (TypedEntry& entry : parse_typed_list(items, begin, NameKind::Variable, &symbols)) {
-      if (!seen.insert(entry.name.name).second) {
+      if (!seen.insert(entry.name.name).second && repeats == Repeats::Refused) {
         throw ParseError(entry.name.loc, "duplicate variable " + q(entry.name.name));
       }
       variables.push_back(std::move(entry.name));
@@ -614,7 +621,22 @@ class DomainParser : public Parser {
         continue;
       }
       if (!symbols_storage_.types.insert(entry.name.name).second) {
-        throw ParseError(entry.name.loc, "duplicate type " + q(entry.name.name));
+        // Declared again (IPC's storage: `area - object` then `area crate - surface`), as Fast
+        // Downward reads it: the same parent or `object` adds nothing, a more specific parent
+        // replaces `object`; two different parents would be multiple inheritance.
+        const auto earlier = std::find_if(domain_.types.begin(), domain_.types.end(),
+                                          [&](const TypeDecl& t) { return t.name == entry.name.name; });
+        const std::size_t i = static_cast<std::size_t>(earlier - domain_.types.begin());
+        if (entry.name.type == kObjectType || entry.name.type == earlier->parent) continue;
+        if (earlier->parent != kObjectType) {
+          throw ParseError(entry.type_loc, "type " + q(entry.name.name) + " declared with two parents, " +
+                                             q(earlier->parent) + " and " + q(entry.name.type) +
+                                             " (multiple inheritance is not supported)",
+                           ParseError::Kind::Unsupported);
+        }
+        earlier->parent = entry.name.type;
+        parent_locs[i] = entry.type_loc;
+        continue;
       }
       domain_.types.push_back(TypeDecl{entry.name.name, entry.name.type, entry.name.loc});
       parent_locs.push_back(entry.type_loc);
@@ -667,7 +689,7 @@ class DomainParser : public Parser {
       if (!item.is_list || item.items.empty()) fail(item, "expected a predicate (name ?x ...)");
       PredicateDecl predicate;
       predicate.name = expect_name(item.items[0], "a predicate name");
-      predicate.parameters = parse_variables(item.items, 1, symbols_storage_);
+      predicate.parameters = parse_variables(item.items, 1, symbols_storage_, Repeats::Allowed);
       predicate.loc = loc(item);
       const bool is_new =
           symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size())
@@ -697,7 +719,7 @@ class DomainParser : public Parser {
       if (!item.is_list || item.items.empty()) fail(item, "expected a function (name ?x ...)");
       FunctionDecl function;
       function.name = expect_name(item.items[0], "a function name");
-      function.parameters = parse_variables(item.items, 1, symbols_storage_);
+      function.parameters = parse_variables(item.items, 1, symbols_storage_, Repeats::Allowed);
       function.loc = loc(item);
       if (function.name == kTotalCost && !function.parameters.empty()) {
         fail(item, "total-cost takes no arguments");
