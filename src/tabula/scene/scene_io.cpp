@@ -2,6 +2,7 @@
 
 #include "tabula/common/input_file.hpp"
 #include "tabula/common/text.hpp"
+#include "tabula/common/utf8.hpp"
 
 #include <algorithm>
 #include <array>
@@ -105,56 +106,29 @@ std::string json_quoted(const std::string& s) { return Json(s).dump(); }
 /// Tokens from the file are cut to this many characters in messages ("…" follows).
 constexpr std::size_t kMaxTokenCharacters = common::kMaxQuotedBytes;
 
-/// Length of the valid UTF-8 sequence at s[i] (1 to 4 bytes), or 0 when there is none.
-std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char lead = byte(i);
-  if (lead < 0x80) return 1;
-  std::size_t length = 0;
-  unsigned least = 0;  // the smallest code point of this length (no overlong forms)
-  if ((lead & 0xE0) == 0xC0) {
-    length = 2;
-    least = 0x80;
-  } else if ((lead & 0xF0) == 0xE0) {
-    length = 3;
-    least = 0x800;
-  } else if ((lead & 0xF8) == 0xF0) {
-    length = 4;
-    least = 0x10000;
-  } else {
-    return 0;
-  }
-  if (i + length > s.size()) return 0;
-  unsigned code = lead & (0x7Fu >> length);
-  for (std::size_t k = 1; k < length; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-    code = (code << 6) | (byte(i + k) & 0x3Fu);
-  }
-  const bool surrogate = code >= 0xD800 && code <= 0xDFFF;
-  return code < least || code > 0x10FFFF || surrogate ? 0 : length;
-}
-
 /// Text from the file fit for a one-line message: at most max_characters characters then "…",
 /// control characters and bytes that are not UTF-8 written as \xNN.
 std::string printable(std::string_view s, std::size_t max_characters = kMaxTokenCharacters) {
   std::string out;
   std::size_t characters = 0;
-  for (std::size_t i = 0; i < s.size();) {
-    if (characters == max_characters) return out + "…";
-    const std::size_t length = utf8_sequence_length(s, i);
-    const unsigned char lead = static_cast<unsigned char>(s[i]);
-    if (length == 0 || lead < 0x20 || lead == 0x7F) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02X", static_cast<unsigned>(lead));
-      out += escaped;
-      ++i;
-    } else {
-      out.append(s.substr(i, length));
-      i += length;
+  bool cut = false;
+  common::for_each_code_point(s, [&](char32_t code_point, std::string_view bytes) {
+    if (cut) return;
+    if (characters == max_characters) {
+      cut = true;
+      return;
     }
     ++characters;
-  }
-  return out;
+    if (code_point == common::kInvalidCodePoint || code_point < 0x20 || code_point == 0x7F) {
+      char escaped[8];  // an invalid byte or a control character: one byte
+      std::snprintf(escaped, sizeof escaped, "\\x%02X",
+                    static_cast<unsigned>(static_cast<unsigned char>(bytes[0])));
+      out += escaped;
+    } else {
+      out.append(bytes);
+    }
+  });
+  return cut ? out + "…" : out;
 }
 
 /// A message that quotes the file (nlohmann's): whole, but printable.
