@@ -98,8 +98,29 @@ int write_all(int fd, std::string_view text) {
   return 0;
 }
 
+/// A directory entry created under a fresh name beside its target, renamed into place by
+/// rename_to; until then the owner's destructor removes it.
+class TempEntry {
+ public:
+  TempEntry(const TempEntry&) = delete;
+  TempEntry& operator=(const TempEntry&) = delete;
+  const fs::path& path() const { return path_; }
+  /// Renames it over `target`; throws OutputError (the owner then removes it) on failure.
+  void rename_to(const fs::path& target) {
+    if (::rename(path_.c_str(), target.c_str()) != 0) throw os_error(shown_, errno);
+    released_ = true;
+  }
+
+ protected:
+  explicit TempEntry(const fs::path& shown) : shown_(shown) {}
+  ~TempEntry() = default;
+  fs::path shown_;
+  fs::path path_;
+  bool released_ = false;
+};
+
 /// A file created under a fresh name, removed again unless released (after its rename).
-class TempFile {
+class TempFile : public TempEntry {
  public:
   /// Creates `.NAME.tabula-XXXXXX` beside `target` and writes `text` into it (closed);
   /// `mode`: the permission bits of the file it replaces (then it is fsync'ed too, so that a
@@ -107,7 +128,7 @@ class TempFile {
   /// (0666 & ~umask). Errors name `shown` (the path the user gave).
   TempFile(const fs::path& target, const fs::path& shown, std::string_view text,
            std::optional<mode_t> mode)
-      : shown_(shown) {
+      : TempEntry(shown) {
     int fd = -1;
     path_ = unique_sibling(
         directory_of(target), target.filename().string(), shown, [&](const fs::path& p) {
@@ -125,28 +146,16 @@ class TempFile {
       throw os_error(shown, error);
     }
   }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
   ~TempFile() {
     if (!released_) ::unlink(path_.c_str());
   }
-  /// Renames it over `target`; throws OutputError (and removes it) on failure.
-  void rename_to(const fs::path& target) {
-    if (::rename(path_.c_str(), target.c_str()) != 0) throw os_error(shown_, errno);
-    released_ = true;
-  }
-
- private:
-  fs::path shown_;
-  fs::path path_;
-  bool released_ = false;
 };
 
 /// A directory created under a fresh name beside its target, removed with its contents unless
 /// released (after its rename).
-class TempDirectory {
+class TempDirectory : public TempEntry {
  public:
-  TempDirectory(const fs::path& target, const fs::path& shown) : shown_(shown) {
+  TempDirectory(const fs::path& target, const fs::path& shown) : TempEntry(shown) {
     path_ = unique_sibling(directory_of(target), target.filename().string(), shown,
                            [&](const fs::path& p) {
                              if (::mkdir(p.c_str(), kNewDirectoryMode) == 0) return true;
@@ -154,23 +163,11 @@ class TempDirectory {
                              throw os_error(shown, errno);
                            });
   }
-  TempDirectory(const TempDirectory&) = delete;
-  TempDirectory& operator=(const TempDirectory&) = delete;
   ~TempDirectory() {
     if (released_) return;
     std::error_code ignored;
     fs::remove_all(path_, ignored);
   }
-  const fs::path& path() const { return path_; }
-  void rename_to(const fs::path& target) {
-    if (::rename(path_.c_str(), target.c_str()) != 0) throw os_error(shown_, errno);
-    released_ = true;
-  }
-
- private:
-  fs::path shown_;
-  fs::path path_;
-  bool released_ = false;
 };
 
 /// Parent directories created for a new output directory, removed again (when still empty)
@@ -269,22 +266,23 @@ void write_to_stream(const fs::path& shown, int fd, std::string_view text) {
   if (error != 0) throw os_error(shown, error);
 }
 
-/// Writes `text` into an existing non-regular file (device, FIFO) as a redirection would.
-void write_directly(const fs::path& shown, const fs::path& path, std::string_view text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+/// Opens `path` with `flags`, writes all of `text` and closes it; errors name `shown`.
+void write_opened(const fs::path& shown, const fs::path& path, int flags, std::string_view text) {
+  const int fd = ::open(path.c_str(), flags, kNewFileMode);
   if (fd < 0) throw os_error(shown, errno);
   int error = write_all(fd, text);
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error != 0) throw os_error(shown, error);
 }
 
+/// Writes `text` into an existing non-regular file (device, FIFO) as a redirection would.
+void write_directly(const fs::path& shown, const fs::path& path, std::string_view text) {
+  write_opened(shown, path, O_WRONLY | O_CLOEXEC | O_NOCTTY, text);
+}
+
 /// Writes a new file in a directory nobody else sees yet (no temporary name needed).
 void write_new_file(const fs::path& shown, const fs::path& path, std::string_view text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, kNewFileMode);
-  if (fd < 0) throw os_error(shown, errno);
-  int error = write_all(fd, text);
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error != 0) throw os_error(shown, error);
+  write_opened(shown, path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, text);
 }
 
 /// Bytes std::cout collects before a write(2) under watch_stdout() (the size of a pipe buffer).
