@@ -209,9 +209,9 @@ int run_plan(const PlanArguments& args) {
   }
   add_bundled_inputs(inputs, scene);
   // The robot is not needed for the facts, but a scene that names an unknown robot is as bad
-  // here as it is for `tabula clear`.
+  // here as it is for `tabula clear` (its file is looked up, not parsed: plan needs no arm).
   try {
-    (void)kinematics::load_robot(scene.robot.model);
+    (void)kinematics::robot_file(scene.robot.model);
   } catch (const kinematics::RobotModelError& e) {
     std::cerr << "tabula plan: " << args.scene_file << ": robot.model: " << e.what() << "\n";
     return kInputError;
