@@ -104,17 +104,19 @@ class ClearingLoop {
  private:
   Decision decide(const SymbolicState& state, const std::vector<int>& goal, StepRecord& record);
   ScenePlan plan(const SymbolicState& state, const std::vector<int>& goal,
-                 const ReachabilityFacts& facts, StepRecord& record) const;
+                 const ReachabilityFacts& facts, StepRecord& record);
 
   sim::Executor& executor_;
   const ClearingOptions& options_;
   const ClearingCallbacks& callbacks_;
   std::optional<reachability::ReachabilityChecker> checker_;
   std::set<reachability::ReachabilityChecker::ActionKey> eager_seen_;  ///< for the eager count
+  /// The domain, read at the first plan, and the groundings the replans of a decision reuse.
+  PlanningContext planning_;
 };
 
 ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>& goal,
-                             const ReachabilityFacts& facts, StepRecord& record) const {
+                             const ReachabilityFacts& facts, StepRecord& record) {
   ScenePlanOptions plan_options;
   plan_options.goal = goal;
   plan_options.planner = options_.planner;
@@ -124,8 +126,12 @@ ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>&
       std::max(0.0, options_.decision_budget_s - record.planning_ms / 1000.0);
   plan_options.fallback = greedy_fallback(
       std::max(kMinFallbackSeconds, kFallbackBudgetFactor * options_.decision_budget_s));
-  ScenePlan result = plan_scene(state, plan_options);
+  ScenePlan result = plan_scene(state, plan_options, planning_);
   record.planning_ms += result.planning_ms;
+  record.parse_ms += result.parse_ms;
+  record.ground_ms += result.ground_ms;
+  record.search_ms += result.search_ms;
+  record.groundings_reused += result.groundings_reused;
   return result;
 }
 

@@ -8,6 +8,8 @@
 //   2. start from the reachability facts already known for this geometry (the checker's cache:
 //      an action whose object has not moved keeps its result);
 //   3. plan the cheapest clearing plan (within the decision's time budget, past it greedily);
+//      the domain is read once per run, and a replan of the same state reuses the grounding of
+//      the plan before (PlanningContext: only the task is built again);
 //   4. check the first action's IK; unreachable → add ik_unfeasible_grasp / ik_unfeasible_push
 //      and replan with the same geometric state (3);
 //   5. no plan → drop from the goal every object that cannot be removed on its own (each says
@@ -77,6 +79,13 @@ struct StepRecord {
   int ik_solves = 0;
   double predicates_ms = 0;
   double planning_ms = 0;
+  /// Parts of planning_ms (every plan of the step): reading the domain (the run's first plan
+  /// only), grounding, search.
+  double parse_ms = 0;
+  double ground_ms = 0;
+  double search_ms = 0;
+  /// Plans of groups whose grounding reused the one kept from the plan before (a replan).
+  int groundings_reused = 0;
   double ik_ms = 0;
   double decision_ms = 0;         ///< everything but the execution
   std::vector<reachability::Waypoint> waypoints;  ///< the arm's path (with IK checks on)

@@ -193,7 +193,40 @@ planner::PlannerResult run_external_planner(const std::string& command, const pd
   return result;
 }
 
+PlanningContext::PlanningContext(pddl::Domain domain)
+    : domain_(std::make_unique<pddl::Domain>(std::move(domain))) {}
+
+const pddl::Domain& PlanningContext::domain(double* parse_ms) {
+  if (domain_ == nullptr) {
+    const auto start = std::chrono::steady_clock::now();
+    domain_ = std::make_unique<pddl::Domain>(load_domain());
+    if (parse_ms != nullptr) {
+      *parse_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                             start).count();
+    }
+  }
+  return *domain_;
+}
+
+planner::ReusableGrounder& PlanningContext::grounder(const std::vector<int>& group) {
+  auto it = grounders_.find(group);
+  if (it == grounders_.end()) it = grounders_.emplace(group, planner::ReusableGrounder(domain())).first;
+  return it->second;
+}
+
+void PlanningContext::keep_only(const std::vector<std::vector<int>>& groups) {
+  std::erase_if(grounders_, [&](const auto& entry) {
+    return std::find(groups.begin(), groups.end(), entry.first) == groups.end();
+  });
+}
+
 ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options) {
+  PlanningContext context;
+  return plan_scene(state, options, context);
+}
+
+ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options,
+                     PlanningContext& context) {
   const auto start = std::chrono::steady_clock::now();
   ScenePlan out;
   const int n = static_cast<int>(state.objects.size());
@@ -208,14 +241,22 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
       out.goal.push_back(o);
     }
   }
-  const pddl::Domain domain = load_domain();
+  const pddl::Domain& domain = context.domain(&out.parse_ms);
+  const std::vector<std::vector<int>> groups = independent_groups(state);
+  context.keep_only(groups);
+  // A result planned now (not found in singleton_results): its grounding and search times.
+  const auto count = [&](const planner::PlannerResult& r, planner::ReusableGrounder& grounder) {
+    out.ground_ms += r.timings.ground_ms;
+    out.search_ms += r.timings.search_ms;
+    if (grounder.reused()) ++out.groundings_reused;
+  };
   // Groups of one object, planned once per distinct problem: grounding numbers objects in
   // declaration order and neither it nor the search reads a name, so two singleton problems
   // that differ only by the object's name have the same plan, cost and statistics up to that
   // name. They are planned under one name (kSingletonName) and keyed by the problem's text, so
   // many objects apart (each its own group) cost one search per kind of object, not per object.
   std::map<std::string, planner::PlannerResult> singleton_results;
-  for (const std::vector<int>& group : independent_groups(state)) {
+  for (const std::vector<int>& group : groups) {
     std::vector<int> goal;
     for (int o : group) {
       if (std::binary_search(out.goal.begin(), out.goal.end(), o)) goal.push_back(o);
@@ -236,7 +277,9 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
         if (known != singleton_results.end()) {
           r = known->second;
         } else {
-          r = planner::plan(domain, canonical, planner_options);
+          planner::ReusableGrounder& grounder = context.grounder(group);
+          r = planner::plan(grounder, canonical, planner_options);
+          count(r, grounder);
           if (r.status == planner::SearchStatus::Solved) singleton_results.emplace(singleton_key, r);
         }
         for (planner::PlanStep& step : r.plan) {
@@ -245,12 +288,16 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
           }
         }
       } else {
-        r = planner::plan(domain, problem, planner_options);
+        planner::ReusableGrounder& grounder = context.grounder(group);
+        r = planner::plan(grounder, problem, planner_options);
+        count(r, grounder);
       }
       if (r.status == planner::SearchStatus::OutOfTime && options.fallback) {
         out.expanded += r.statistics.expanded;
         planner_options.search = *options.fallback;
-        r = planner::plan(domain, problem, planner_options);
+        planner::ReusableGrounder& grounder = context.grounder(group);
+        r = planner::plan(grounder, problem, planner_options);
+        count(r, grounder);
         r.optimal = false;
         ++out.groups_fallback;
       }

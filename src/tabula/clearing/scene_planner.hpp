@@ -9,6 +9,8 @@
 #pragma once
 
 #include <limits>
+#include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,6 +19,7 @@
 
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/planner/planner.hpp"
+#include "tabula/planner/reusable_grounder.hpp"
 #include "tabula/predicates/predicates.hpp"
 
 namespace tabula::clearing {
@@ -55,6 +58,43 @@ struct ScenePlan {
   int groups_fallback = 0;   ///< groups planned by the fallback search past the budget
   std::uint64_t expanded = 0;
   double planning_ms = 0;
+  /// Parts of planning_ms (the rest: building problems, the external planner's files): reading
+  /// the domain (only in the plan that read it: PlanningContext), grounding, search.
+  double parse_ms = 0;
+  double ground_ms = 0;
+  double search_ms = 0;
+  /// Groups whose grounding reused the exploration kept from the plan before (PlanningContext).
+  int groundings_reused = 0;
+};
+
+/// What the plans of one run keep (`tabula plan`, one `tabula clear`): the domain, read once,
+/// and for each group of objects the grounding of its last problem (planner::ReusableGrounder).
+/// A replan of the same symbolic state (a lazily added ik_unfeasible_* fact, an object dropped
+/// from the goal) changes only :init atoms that grounding's exploration does not read and the
+/// goal, so it reuses the exploration and only builds the task: the same task, and so the same
+/// plan, as grounding it anew. Not thread-safe; not copyable (the groundings refer to the
+/// domain).
+class PlanningContext {
+ public:
+  /// The bundled domain (load_domain), read at the first domain() call.
+  PlanningContext() = default;
+  explicit PlanningContext(pddl::Domain domain);
+  PlanningContext(const PlanningContext&) = delete;
+  PlanningContext& operator=(const PlanningContext&) = delete;
+
+  /// The domain; the first call reads the bundled one (throws as load_domain does) and adds the
+  /// time it took to *parse_ms when given.
+  const pddl::Domain& domain(double* parse_ms = nullptr);
+
+  /// The grounding kept for `group` (scene indices, ascending), created empty at first.
+  planner::ReusableGrounder& grounder(const std::vector<int>& group);
+
+  /// Forgets the groundings of every group not in `groups` (their state is gone).
+  void keep_only(const std::vector<std::vector<int>>& groups);
+
+ private:
+  std::unique_ptr<pddl::Domain> domain_;
+  std::map<std::vector<int>, planner::ReusableGrounder> grounders_;
 };
 
 /// Greedy best-first search (same heuristic), time-limited to `time_limit_s`: the fallback for
@@ -70,7 +110,13 @@ class ExternalPlannerError : public std::runtime_error {
 };
 
 /// Throws ExternalPlannerError when the external planner fails or returns an invalid plan.
+/// With a context of its own: the domain is read for this call.
 ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options);
+
+/// The same plan, with the domain and the groundings kept in `context` (the other groups'
+/// groundings are forgotten).
+ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options,
+                     PlanningContext& context);
 
 /// The plan of one problem through an external IPC planner (for plan_scene and tests). Its
 /// files live in a fresh private directory (mkdtemp under the system's temporary directory),

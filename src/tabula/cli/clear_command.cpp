@@ -87,8 +87,12 @@ nlohmann::json step_json(const clearing::StepRecord& s) {
                               {"solves", s.ik_solves}}},
                       {"timings_ms", {{"predicates", s.predicates_ms},
                                       {"planning", s.planning_ms},
+                                      {"parse", s.parse_ms},
+                                      {"ground", s.ground_ms},
+                                      {"search", s.search_ms},
                                       {"ik", s.ik_ms},
                                       {"decision", s.decision_ms}}},
+                      {"groundings_reused", s.groundings_reused},
                       {"waypoints", waypoints_json(s.waypoints)},
                       {"following_grasp", waypoints_json(s.following_grasp)},
                       {"events", s.events}};
@@ -129,10 +133,10 @@ std::string step_line(const clearing::StepRecord& s) {
   if (s.action == "push") action += " dir" + std::to_string(s.direction + 1);
   std::snprintf(text, sizeof text,
                 "step %2d  %-24s cost %-4lld plan %-5lld IK %d checked, %d known  replans %d  "
-                "%.1f ms",
+                "%.1f ms (ground %.1f, search %.1f)",
                 s.index, action.c_str(), static_cast<long long>(s.cost),
                 static_cast<long long>(s.plan_cost), s.ik_checks, s.ik_cache_hits, s.replans,
-                s.decision_ms);
+                s.decision_ms, s.ground_ms, s.search_ms);
   std::string line = text;
   if (!s.optimal) line += "\n         plan found greedily past the time budget: it may not be optimal";
   for (const std::string& fact : s.facts_added) line += "\n         unreachable: " + one_line(fact);
@@ -141,6 +145,30 @@ std::string step_line(const clearing::StepRecord& s) {
   }
   for (const std::string& e : s.events) line += "\n         " + one_line(e);
   return line;
+}
+
+/// Where the decisions' time went, all steps (and the final decision) together.
+std::string time_line(const clearing::ClearingResult& r) {
+  double decision = 0, planning = 0, parse = 0, ground = 0, search = 0, ik = 0;
+  int decisions = 0;
+  const auto add = [&](const clearing::StepRecord& s) {
+    ++decisions;
+    decision += s.decision_ms;
+    planning += s.planning_ms;
+    parse += s.parse_ms;
+    ground += s.ground_ms;
+    search += s.search_ms;
+    ik += s.ik_ms;
+  };
+  for (const clearing::StepRecord& s : r.steps) add(s);
+  if (r.final_decision.index != 0) add(r.final_decision);
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "time: %d decisions, %.1f ms (%.2f ms each); planning %.1f ms: parse %.1f, "
+                "ground %.1f, search %.1f; IK %.1f ms",
+                decisions, decision, decisions > 0 ? decision / decisions : 0.0, planning, parse,
+                ground, search, ik);
+  return text;
 }
 
 int clear_exit_code(const clearing::ClearingResult& result) {
@@ -258,6 +286,7 @@ int run_clear(const ClearArguments& args) {
               << " (an eager check of every action: " << result.eager_checks
               << " keeping results as the lazy one does, " << result.eager_checks_all
               << " from scratch at every step), replans " << result.replans << "\n";
+    std::cout << time_line(result) << "\n";
     if (result.status != clearing::ClearingStatus::Cleared) {
       std::cout << "stopped: " << one_line(result.stop_reason) << "\n";
     }

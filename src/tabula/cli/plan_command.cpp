@@ -187,7 +187,9 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
                {"optimal", plan.optimal},
                {"cost", plan.cost},
                {"steps", steps}};
-  j["timings_ms"] = {{"load", load_ms}, {"predicates", predicates_ms}, {"planning", plan.planning_ms}};
+  j["timings_ms"] = {{"load", load_ms},          {"predicates", predicates_ms},
+                     {"planning", plan.planning_ms}, {"parse", plan.parse_ms},
+                     {"ground", plan.ground_ms},     {"search", plan.search_ms}};
   return j;
 }
 
@@ -235,11 +237,10 @@ int run_plan(const PlanArguments& args) {
   const double predicates_ms = ms_since(t);
 
   clearing::ScenePlan plan;
-  pddl::Domain domain;
+  clearing::PlanningContext context;  // the domain, read once for the plan and the output
   pddl::Problem full_problem;
   try {
-    plan = clearing::plan_scene(state, options);
-    domain = clearing::load_domain();
+    plan = clearing::plan_scene(state, options, context);
     std::vector<int> all(state.objects.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
     full_problem = clearing::make_problem(state, all, plan.goal, options.reachability);
@@ -256,12 +257,12 @@ int run_plan(const PlanArguments& args) {
       std::string domain_text, problem_text;
       std::string plan_text;
       if (args.grounded) {
-        const pddl::GroundedPddl g = pddl::ground_to_parameterless(domain, full_problem);
+        const pddl::GroundedPddl g = pddl::ground_to_parameterless(context.domain(), full_problem);
         domain_text = pddl::write_domain(g.domain);
         problem_text = pddl::write_problem(g.problem);
         for (const clearing::PlannedStep& s : plan.steps) plan_text += grounded_step_text(s) + "\n";
       } else {
-        domain_text = pddl::write_domain(domain);
+        domain_text = pddl::write_domain(context.domain());
         problem_text = pddl::write_problem(full_problem);
         for (const clearing::PlannedStep& s : plan.steps) plan_text += pddl_text(s) + "\n";
       }

@@ -5,6 +5,7 @@
 // under a binding yields a DNF over fluent literals: static atoms and equality are decided on the
 // spot (constant folding), quantifiers expand over the objects of their type.
 #include "tabula/planner/grounding.hpp"
+#include "tabula/planner/reusable_grounder.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -154,7 +155,7 @@ struct GroundOperator {
 class Grounder {
  public:
   Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options)
-      : domain_(domain), problem_(problem), options_(options) {}
+      : domain_(domain), problem_(&problem), options_(options) {}
 
   /// One elementary step: checks the deadline every kLimitCheckInterval steps.
   void tick() {
@@ -190,17 +191,116 @@ class Grounder {
   }
 
   Task run() {
+    explore_problem();
+    return build_task();
+  }
+
+  /// Indexes, compiles and explores the problem (everything but building the task). With
+  /// `keep` (ReusableGrounder), also records what build_variant needs.
+  void explore_problem(bool keep = false) {
     index_objects_and_types();
     index_predicates();
     index_functions();
     for (const pddl::Action& action : domain_.actions) schemas_.push_back(compile_schema(action));
-    for (const pddl::Atom& atom : problem_.init) {
+    for (const pddl::Atom& atom : problem_->init) {
       const std::int32_t id = intern(predicate_index_.at(atom.predicate), object_ids(atom.args));
+      if (keep && !in_init_[id]) init_order_.push_back(id);
       mark_initial(id);
     }
+    keep_ = keep;
+    logging_ = keep;
     explore();
+    logging_ = false;
+    if (!keep) return;
+    explored_problem_ = problem_;
+    exploration_order_ = std::move(use_log_);
+    explored_operators_ = operators_;
+    explored_bytes_ = used_bytes_;
+    explored_init_ = in_init_;
+    mark_positive_reads();
+  }
+
+  /// True when ground(domain, variant) would explore exactly as this grounder's problem did, so
+  /// that build_variant(variant) gives its task: the same objects (names, types, order), metric
+  /// and function values, and an :init that differs only in atoms of predicates exploration
+  /// never reads — fluent (so their initial value is not folded as a static one) and never in a
+  /// positive literal of a precondition or effect condition (relaxed reachability ignores
+  /// negative literals). The goal may differ: exploration does not read it.
+  bool explores_as(const pddl::Problem& variant) const {
+    const pddl::Problem& p = *explored_problem_;
+    if (variant.metric_minimize_total_cost != p.metric_minimize_total_cost ||
+        variant.objects.size() != p.objects.size() ||
+        variant.function_values.size() != p.function_values.size()) {
+      return false;
+    }
+    for (std::size_t i = 0; i < p.objects.size(); ++i) {
+      if (variant.objects[i].name != p.objects[i].name ||
+          variant.objects[i].type != p.objects[i].type) {
+        return false;
+      }
+    }
+    for (std::size_t i = 0; i < p.function_values.size(); ++i) {
+      const pddl::FunctionValue& a = variant.function_values[i];
+      const pddl::FunctionValue& b = p.function_values[i];
+      if (a.value != b.value || a.term.predicate != b.term.predicate || a.term.args != b.term.args) {
+        return false;
+      }
+    }
+    std::vector<bool> in_variant(atoms_.size(), false);
+    std::vector<std::int32_t> key;
+    for (const pddl::Atom& atom : variant.init) {
+      const auto predicate = predicate_index_.find(atom.predicate);
+      if (predicate == predicate_index_.end()) return false;
+      key.assign(1, predicate->second);
+      for (const std::string& name : atom.args) {
+        const auto object = object_index_.find(name);
+        if (object == object_index_.end()) return false;
+        key.push_back(object->second);
+      }
+      const auto id = atom_index_.find(key);
+      const bool known = id != atom_index_.end();
+      if (known) in_variant[id->second] = true;
+      const bool explored_initial = known && static_cast<std::size_t>(id->second) < explored_init_.size() &&
+                                    explored_init_[id->second];
+      if (!explored_initial && !unread_by_exploration(predicate->second)) {
+        return false;
+      }
+    }
+    for (std::size_t a = 0; a < explored_init_.size(); ++a) {
+      if (explored_init_[a] && !in_variant[a] && !unread_by_exploration(atoms_[a][0])) return false;
+    }
+    return true;
+  }
+
+  /// The task of `variant` (explores_as(variant) must hold), from the kept exploration: the
+  /// initial values and the goal are the variant's; atoms (and so facts) are ordered as
+  /// ground(domain, variant) would intern them: the variant's :init first, then in the order
+  /// exploration first used them, then the goal's.
+  Task build_variant(const pddl::Problem& variant, const GroundingOptions& options) {
+    struct Restore {  // the explored problem again, on every path (explores_as reads it)
+      Grounder& g;
+      ~Restore() { g.problem_ = g.explored_problem_; }
+    } restore{*this};
+    problem_ = &variant;
+    options_ = options;
+    used_bytes_ = explored_bytes_;
+    operators_ = explored_operators_;
+    init_order_.clear();
+    in_init_.assign(atoms_.size(), false);
+    for (const pddl::Atom& atom : variant.init) {
+      key_.assign(1, predicate_index_.at(atom.predicate));
+      for (const std::string& name : atom.args) key_.push_back(object_index_.at(name));
+      const std::int32_t id = find_key();
+      // An atom exploration never met is in no operator: it has no fact in either task.
+      if (id < 0 || in_init_[id]) continue;
+      in_init_[id] = true;
+      init_order_.push_back(id);
+    }
     return build_task();
   }
+
+  /// The task of the problem explore_problem(true) explored.
+  Task build_explored() { return build_task(); }
 
  private:
   // -- indexing --
@@ -215,7 +315,7 @@ class Grounder {
       object_types_.push_back(o.type);
     };
     for (const pddl::TypedName& c : domain_.constants) add_object(c);
-    for (const pddl::TypedName& o : problem_.objects) add_object(o);
+    for (const pddl::TypedName& o : problem_->objects) add_object(o);
     type_index_["object"] = 0;
     type_objects_.emplace_back();
     for (const pddl::TypeDecl& t : domain_.types) {
@@ -269,7 +369,7 @@ class Grounder {
   }
 
   void index_functions() {
-    for (const pddl::FunctionValue& v : problem_.function_values) {
+    for (const pddl::FunctionValue& v : problem_->function_values) {
       std::vector<std::int32_t> key = object_ids(v.term.args);
       function_values_[v.term.predicate][key] = v.value;
     }
@@ -485,7 +585,80 @@ class Grounder {
       in_init_.push_back(false);
       reached_.push_back(false);
     }
+    if (logging_) log_use(it->second);
     return it->second;
+  }
+
+  /// Records the first use of an atom since use_log_ was cleared (see logging_).
+  void log_use(std::int32_t id) {
+    if (logged_.size() < atoms_.size()) logged_.resize(atoms_.size(), false);
+    if (logged_[id]) return;
+    logged_[id] = true;
+    use_log_.push_back(id);
+  }
+
+  void clear_use_log() {
+    use_log_.clear();
+    logged_.assign(atoms_.size(), false);
+  }
+
+  /// The atoms in the order a grounding of the current problem from scratch interns them (see
+  /// build_variant): its :init (in_init_ then holds exactly those), the atoms in the order
+  /// exploration first used them, those of the goal (`goal_log`), then any left (in no
+  /// operator and not in the goal: they get no fact).
+  std::vector<std::int32_t> intern_order(const std::vector<std::int32_t>& goal_log) const {
+    std::vector<std::int32_t> order;
+    order.reserve(atoms_.size());
+    std::vector<bool> placed(atoms_.size(), false);
+    auto place = [&](std::int32_t a) {
+      if (placed[a]) return;
+      placed[a] = true;
+      order.push_back(a);
+    };
+    for (std::int32_t a : init_order_) place(a);
+    for (std::int32_t a : exploration_order_) place(a);
+    for (std::int32_t a : goal_log) place(a);
+    for (std::size_t a = 0; a < atoms_.size(); ++a) place(static_cast<std::int32_t>(a));
+    return order;
+  }
+
+  /// Marks the predicates that occur in a positive literal of a precondition or effect
+  /// condition (after pushing negations inward, as ground_condition does).
+  void mark_positive_reads() {
+    read_positively_.assign(predicates_.size(), false);
+    for (const CompiledSchema& s : schemas_) {
+      mark_positive_reads(s.precondition, false);
+      mark_positive_reads(s.effect);
+    }
+  }
+
+  void mark_positive_reads(const CompiledCondition& c, bool negated) {
+    using K = Condition::Kind;
+    switch (c.kind) {
+      case K::True:
+        return;
+      case K::Atom:
+        if (!negated && c.atom.predicate >= 0) read_positively_[c.atom.predicate] = true;
+        return;
+      case K::Not:
+        mark_positive_reads(c.children[0], !negated);
+        return;
+      case K::Imply:
+        mark_positive_reads(c.children[0], !negated);
+        mark_positive_reads(c.children[1], negated);
+        return;
+      default:
+        for (const CompiledCondition& child : c.children) mark_positive_reads(child, negated);
+    }
+  }
+
+  void mark_positive_reads(const CompiledEffect& e) {
+    if (e.kind == Effect::Kind::When) mark_positive_reads(e.condition, false);
+    for (const CompiledEffect& child : e.children) mark_positive_reads(child);
+  }
+
+  bool unread_by_exploration(int predicate) const {
+    return fluent_[predicate] && !read_positively_[predicate];
   }
 
   /// The atom id of a key if it exists, else -1 (no insertion).
@@ -545,7 +718,7 @@ class Grounder {
 
   void check_size(const Dnf& d) const {
     if (d.disjuncts.size() > options_.max_dnf_disjuncts) {
-      throw GroundingError(problem_.file + ": a condition has more than " +
+      throw GroundingError(problem_->file + ": a condition has more than " +
                                std::to_string(options_.max_dnf_disjuncts) +
                                " disjuncts in disjunctive normal form (not supported)",
                            true);
@@ -669,7 +842,7 @@ class Grounder {
       }
       case K::IncreaseCost:
         // Without (:metric minimize (total-cost)) every action costs 1 and costs are not read.
-        if (problem_.metric_minimize_total_cost) add_cost(op, cost_value(e, slots, op), e.loc);
+        if (problem_->metric_minimize_total_cost) add_cost(op, cost_value(e, slots, op), e.loc);
         break;
     }
   }
@@ -714,7 +887,7 @@ class Grounder {
     }
     std::string term = "(" + name;
     for (std::int32_t a : args) term += " " + objects_[a];
-    throw GroundingError(problem_.file + ": no value for " + abbreviate(term + ")") +
+    throw GroundingError(problem_->file + ": no value for " + abbreviate(term + ")") +
                          " in :init, needed by (" + abbreviate(operator_name(op)) + ")");
   }
 
@@ -786,7 +959,7 @@ class Grounder {
       op.binding = binding;
       op.pre = pre.disjuncts[d];
       ground_effect(s.effect, Conjunction{}, slots, op);
-      if (!problem_.metric_minimize_total_cost) op.cost = 1;
+      if (!problem_->metric_minimize_total_cost) op.cost = 1;
       charge(operator_bytes(op));
       operators_.push_back(std::move(op));
       changed = true;
@@ -839,10 +1012,24 @@ class Grounder {
   Task build_task() {
     Scope goal_scope;
     int goal_slots = 0;
-    const CompiledCondition goal_condition = compile_condition(problem_.goal, goal_scope, goal_slots);
+    const CompiledCondition goal_condition = compile_condition(problem_->goal, goal_scope, goal_slots);
     std::vector<std::int32_t> slots(static_cast<std::size_t>(goal_slots), 0);
+    if (keep_) {
+      clear_use_log();
+      logging_ = true;
+    }
     Dnf goal = ground_condition(goal_condition, false, slots);
+    logging_ = false;
     const std::size_t num_atoms = atoms_.size();
+    // Facts are numbered in the order atoms were interned: their ids, or for a grounder that is
+    // reused (keep_), the ids a grounding from scratch would have given them.
+    std::vector<std::int32_t> order;
+    rank_.clear();
+    if (keep_) {
+      order = intern_order(use_log_);
+      rank_.assign(num_atoms, 0);
+      for (std::size_t i = 0; i < num_atoms; ++i) rank_[order[i]] = static_cast<std::int32_t>(i);
+    }
     // Constant atoms: never added and false initially, or never deleted and true initially.
     // Dropping operators can make more atoms constant, so iterate to a fixpoint.
     std::vector<Value> value(num_atoms, Value::Fluent);
@@ -889,9 +1076,10 @@ class Grounder {
     for (const Conjunction& d : goal.disjuncts) mark(d);
 
     Task task;
-    task.uses_action_costs = problem_.metric_minimize_total_cost;
+    task.uses_action_costs = problem_->metric_minimize_total_cost;
     std::vector<FactId> positive_fact(num_atoms, -1), negative_fact(num_atoms, -1);
-    for (std::size_t a = 0; a < num_atoms; ++a) {
+    for (std::size_t i = 0; i < num_atoms; ++i) {
+      const std::size_t a = order.empty() ? i : static_cast<std::size_t>(order[i]);
       if (value[a] != Value::Fluent) continue;
       const std::string name = atom_name(static_cast<std::int32_t>(a));
       if (used_positive[a]) {
@@ -987,7 +1175,15 @@ class Grounder {
         if (neg >= 0) cond_dels[e.atom].push_back(&e.condition);
       }
     }
-    for (const auto& [atom, adds] : cond_adds) {
+    // The first atom as a grounding from scratch numbers them (the same error from a variant).
+    std::vector<std::int32_t> conflict_order;
+    for (const auto& entry : cond_adds) conflict_order.push_back(entry.first);
+    if (!rank_.empty()) {
+      std::sort(conflict_order.begin(), conflict_order.end(),
+                [&](std::int32_t a, std::int32_t b) { return rank_[a] < rank_[b]; });
+    }
+    for (const std::int32_t atom : conflict_order) {
+      const std::vector<const Conjunction*>& adds = cond_adds.at(atom);
       auto dels = cond_dels.find(atom);
       if (dels == cond_dels.end()) continue;
       for (const Conjunction* a : adds) {
@@ -1033,7 +1229,7 @@ class Grounder {
   }
 
   const pddl::Domain& domain_;
-  const pddl::Problem& problem_;
+  const pddl::Problem* problem_;  ///< the problem explored, or the variant being built
   GroundingOptions options_;
   std::uint64_t ticks_ = 0;       ///< elementary steps so far (see tick())
   std::uint64_t used_bytes_ = 0;  ///< grounder data charged so far (see charge())
@@ -1063,7 +1259,32 @@ class Grounder {
   std::vector<GroundOperator> operators_;
   std::unordered_set<std::vector<std::int32_t>, KeyHash> instantiated_;
   std::unordered_set<std::vector<std::int32_t>, KeyHash> completed_bindings_;
+
+  // -- kept for variants (ReusableGrounder; explore_problem(true)) --
+  bool keep_ = false;
+  bool logging_ = false;                        ///< intern_key records first uses (log_use)
+  std::vector<std::int32_t> use_log_;           ///< atoms in the order of their first use
+  std::vector<bool> logged_;                    ///< atom → in use_log_
+  std::vector<std::int32_t> exploration_order_;  ///< the use log of exploration
+  std::vector<GroundOperator> explored_operators_;  ///< as explored (build_task simplifies them)
+  std::uint64_t explored_bytes_ = 0;            ///< charged when exploration ended
+  std::vector<bool> explored_init_;             ///< atom → in the explored problem's :init
+  std::vector<std::int32_t> init_order_;        ///< a variant's :init atoms, first occurrences
+  std::vector<bool> read_positively_;           ///< predicate → in a positive condition literal
+  std::vector<std::int32_t> rank_;  ///< atom → its place in intern_order (empty: its id)
+  const pddl::Problem* explored_problem_ = nullptr;  ///< the problem explore_problem(true) read
 };
+
+/// A stopped grounding may hold millions of small heap blocks, whose freeing takes a good part
+/// of a second: more than the slack the limits promise. A detached thread frees them (it
+/// touches nothing but the grounder's own containers) while the caller reports the limit.
+void free_detached(std::unique_ptr<Grounder> grounder) {
+  try {
+    std::thread([doomed = std::move(grounder)]() mutable { doomed.reset(); }).detach();
+  } catch (const std::system_error&) {
+    grounder.reset();  // no thread to be had: free them here
+  }
+}
 
 }  // namespace
 
@@ -1073,16 +1294,37 @@ Task ground(const pddl::Domain& domain, const pddl::Problem& problem,
   try {
     return grounder->run();
   } catch (const GroundingLimitExceeded&) {
-    // A stopped grounding may hold millions of small heap blocks, whose freeing takes a good part
-    // of a second: more than the slack the limits promise. A detached thread frees them (it
-    // touches nothing but the grounder's own containers) while the caller reports the limit.
-    try {
-      std::thread([doomed = std::move(grounder)]() mutable { doomed.reset(); }).detach();
-    } catch (const std::system_error&) {
-      grounder.reset();  // no thread to be had: free them here
-    }
+    free_detached(std::move(grounder));
     throw;
   }
+}
+
+struct ReusableGrounder::Kept {
+  pddl::Problem problem;  ///< the problem explored (the grounder reads it)
+  std::unique_ptr<Grounder> grounder;
+};
+
+ReusableGrounder::ReusableGrounder(const pddl::Domain& domain) : domain_(domain) {}
+ReusableGrounder::~ReusableGrounder() = default;
+ReusableGrounder::ReusableGrounder(ReusableGrounder&&) noexcept = default;
+
+Task ReusableGrounder::ground(const pddl::Problem& problem, const GroundingOptions& options) {
+  reused_ = kept_ != nullptr && kept_->grounder->explores_as(problem);
+  if (reused_) return kept_->grounder->build_variant(problem, options);
+  kept_.reset();
+  auto kept = std::make_unique<Kept>();
+  kept->problem = problem;
+  kept->grounder = std::make_unique<Grounder>(domain_, kept->problem, options);
+  try {
+    kept->grounder->explore_problem(true);
+  } catch (const GroundingLimitExceeded&) {
+    free_detached(std::move(kept->grounder));
+    throw;
+  }
+  // Kept even when building fails (a limit, an unsupported effect): the exploration is sound,
+  // and build_variant starts again from the explored operators.
+  kept_ = std::move(kept);
+  return kept_->grounder->build_explored();
 }
 
 }  // namespace tabula::planner

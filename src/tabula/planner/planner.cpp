@@ -10,6 +10,7 @@
 #include "tabula/planner/grounding.hpp"
 #include "tabula/planner/heuristic.hpp"
 #include "tabula/planner/pruning.hpp"
+#include "tabula/planner/reusable_grounder.hpp"
 
 namespace tabula::planner {
 namespace {
@@ -51,8 +52,12 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
   return result;
 }
 
-PlannerResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
-                   const PlannerOptions& options) {
+namespace {
+
+/// Grounds with `ground_task(GroundingOptions)` under the limits of options.search, then
+/// searches with what is left of the time.
+template <typename GroundTask>
+PlannerResult ground_and_plan(const GroundTask& ground_task, const PlannerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   GroundingOptions grounding;
   grounding.memory_limit_bytes = memory_limit_bytes(options.search.memory_limit_mb);
@@ -64,7 +69,7 @@ PlannerResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
   }
   std::optional<Task> task;
   try {
-    task.emplace(ground(domain, problem, grounding));
+    task.emplace(ground_task(grounding));
   } catch (const GroundingLimitExceeded& e) {
     PlannerResult result;
     result.status = e.limit() == GroundingLimitExceeded::Limit::Time ? SearchStatus::OutOfTime
@@ -81,6 +86,22 @@ PlannerResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
   PlannerResult result = plan(*task, search_options);
   result.timings.ground_ms = ground_ms;
   return result;
+}
+
+}  // namespace
+
+PlannerResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                   const PlannerOptions& options) {
+  return ground_and_plan(
+      [&](const GroundingOptions& grounding) { return ground(domain, problem, grounding); },
+      options);
+}
+
+PlannerResult plan(ReusableGrounder& grounder, const pddl::Problem& problem,
+                   const PlannerOptions& options) {
+  return ground_and_plan(
+      [&](const GroundingOptions& grounding) { return grounder.ground(problem, grounding); },
+      options);
 }
 
 }  // namespace tabula::planner

@@ -52,6 +52,14 @@ struct PlannerResult {
 PlannerResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
                    const PlannerOptions& options = {});
 
+class ReusableGrounder;
+
+/// plan(domain, problem, options), grounding through `grounder` (reusable_grounder.hpp): the
+/// same result; the exploration is kept for the next problem of a series that differs in
+/// little (the clearing loop's replans).
+PlannerResult plan(ReusableGrounder& grounder, const pddl::Problem& problem,
+                   const PlannerOptions& options = {});
+
 /// Searches an already grounded task.
 PlannerResult plan(const Task& task, const PlannerOptions& options = {});
 

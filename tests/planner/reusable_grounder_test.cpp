@@ -1,0 +1,151 @@
+// ReusableGrounder: every task is exactly ground()'s (facts, operators, initial state and goal,
+// in the same order), whether the kept exploration was reused or the problem explored anew;
+// which differences it reuses the exploration for.
+#include "tabula/planner/reusable_grounder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "support/same_task.hpp"
+#include "tabula/pddl/parser.hpp"
+#include "tabula/planner/planner.hpp"
+
+namespace tabula::planner {
+namespace {
+
+using test::expect_same_task;
+
+// `lit` is read only under negation (and deleted by `clean`): exploration does not read its
+// initial value. `key` is read positively, `wall` is static.
+constexpr const char* kDomain = R"(
+(define (domain d)
+ (:requirements :typing :negative-preconditions :conditional-effects)
+ (:types cell)
+ (:predicates (at ?c - cell) (lit ?c - cell) (key ?c - cell) (wall ?c - cell) (done ?c - cell))
+ (:action go :parameters (?a ?b - cell)
+  :precondition (and (at ?a) (not (wall ?b)) (not (lit ?b)))
+  :effect (and (at ?b) (not (at ?a))))
+ (:action clean :parameters (?c - cell)
+  :precondition (and (at ?c) (key ?c))
+  :effect (and (not (lit ?c)) (when (not (done ?c)) (done ?c))))
+ (:action pick :parameters (?c - cell)
+  :precondition (at ?c)
+  :effect (key ?c)))
+)";
+
+std::string problem_text(const std::string& init, const std::string& goal,
+                         const std::string& objects = "c1 c2 c3 c4") {
+  return "(define (problem p) (:domain d) (:objects " + objects + " - cell) (:init (at c1) " +
+         init + ") (:goal " + goal + "))";
+}
+
+class ReusableGrounderTest : public ::testing::Test {
+ protected:
+  pddl::Problem problem(const std::string& init, const std::string& goal,
+                        const std::string& objects = "c1 c2 c3 c4") {
+    return pddl::parse_problem(problem_text(init, goal, objects), domain_, "p.pddl");
+  }
+  /// Grounds through the kept grounder and from scratch; expects the same task.
+  void ground_both(const pddl::Problem& p) {
+    const Task fresh = ground(domain_, p);
+    const Task kept = grounder_.ground(p);
+    expect_same_task(fresh, kept);
+  }
+
+  pddl::Domain domain_ = pddl::parse_domain(kDomain, "d.pddl");
+  ReusableGrounder grounder_{domain_};
+};
+
+TEST_F(ReusableGrounderTest, TheFirstProblemIsExploredAndGroundedAsGroundDoes) {
+  ground_both(problem("(wall c3)", "(at c4)"));
+  EXPECT_FALSE(grounder_.reused());
+}
+
+TEST_F(ReusableGrounderTest, ANegativelyReadFactAddedOrRemovedReusesTheExploration) {
+  ground_both(problem("(wall c3)", "(at c4)"));
+  // (lit c2) now in :init: a new complement fact in go's precondition, numbered as ground()
+  // numbers it (its atom first in :init, before exploration's).
+  ground_both(problem("(lit c2) (wall c3)", "(at c4)"));
+  EXPECT_TRUE(grounder_.reused());
+  ground_both(problem("(wall c3) (lit c4) (lit c2)", "(at c4)"));
+  EXPECT_TRUE(grounder_.reused());
+  ground_both(problem("(wall c3)", "(at c4)"));  // removed again
+  EXPECT_TRUE(grounder_.reused());
+}
+
+TEST_F(ReusableGrounderTest, ADifferentGoalReusesTheExploration) {
+  ground_both(problem("(wall c3)", "(at c4)"));
+  ground_both(problem("(wall c3)", "(and (at c2) (done c2))"));
+  EXPECT_TRUE(grounder_.reused());
+  ground_both(problem("(wall c3)", "(or (at c2) (not (done c4)))"));
+  EXPECT_TRUE(grounder_.reused());
+}
+
+TEST_F(ReusableGrounderTest, APositivelyReadOrStaticFactDifferenceIsExploredAnew) {
+  ground_both(problem("(wall c3)", "(at c4)"));
+  ground_both(problem("(wall c3) (key c2)", "(at c4)"));  // key: read positively by clean
+  EXPECT_FALSE(grounder_.reused());
+  ground_both(problem("(key c2)", "(at c4)"));  // wall: static (folded at exploration)
+  EXPECT_FALSE(grounder_.reused());
+  ground_both(problem("(key c2) (lit c1)", "(at c4)"));  // and the new one is kept
+  EXPECT_TRUE(grounder_.reused());
+}
+
+TEST_F(ReusableGrounderTest, DifferentObjectsAreExploredAnew) {
+  ground_both(problem("(wall c3)", "(at c4)"));
+  ground_both(problem("(wall c3)", "(at c4)", "c1 c2 c3 c4 c5"));
+  EXPECT_FALSE(grounder_.reused());
+  ground_both(problem("(wall c3)", "(at c4)", "c1 c4 c3 c2"));  // same names, other order
+  EXPECT_FALSE(grounder_.reused());
+}
+
+TEST_F(ReusableGrounderTest, PlansAreTheSameAsFromScratch) {
+  // pick c1, clean c1, go c1 c4 (not through the lit c2).
+  const pddl::Problem first = problem("(wall c3)", "(and (at c4) (done c1))");
+  const pddl::Problem second = problem("(wall c3) (lit c2)", "(and (at c4) (done c1))");
+  PlannerOptions options;
+  options.heuristic = "hmax";  // LM-cut refuses conditional effects
+  (void)plan(grounder_, first, options);
+  const PlannerResult kept = plan(grounder_, second, options);
+  EXPECT_TRUE(grounder_.reused());
+  const PlannerResult fresh = plan(domain_, second, options);
+  ASSERT_EQ(fresh.status, SearchStatus::Solved);
+  EXPECT_EQ(kept.status, fresh.status);
+  EXPECT_EQ(kept.cost, fresh.cost);
+  ASSERT_EQ(kept.plan.size(), fresh.plan.size());
+  for (std::size_t i = 0; i < kept.plan.size(); ++i) {
+    EXPECT_EQ(kept.plan[i].action, fresh.plan[i].action);
+    EXPECT_EQ(kept.plan[i].args, fresh.plan[i].args);
+  }
+  EXPECT_EQ(kept.statistics.expanded, fresh.statistics.expanded);
+  EXPECT_EQ(kept.cost, 3);
+}
+
+TEST_F(ReusableGrounderTest, ALimitWhileExploringForgetsTheKeptExploration) {
+  ground_both(problem("(wall c3)", "(at c4)"));
+  GroundingOptions tiny;
+  tiny.memory_limit_bytes = 1;
+  EXPECT_THROW(grounder_.ground(problem("(key c2)", "(at c4)"), tiny), GroundingLimitExceeded);
+  // The next problem differs from the first only in lit, but nothing is kept any more.
+  ground_both(problem("(wall c3) (lit c2)", "(at c4)"));
+  EXPECT_FALSE(grounder_.reused());
+}
+
+TEST_F(ReusableGrounderTest, ALimitWhileBuildingKeepsTheExploration) {
+  ground_both(problem("(wall c3)", "(at c4)"));
+  GroundingOptions past;
+  past.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  // The deadline is checked every few hundred steps: a build this small may finish first.
+  try {
+    (void)grounder_.ground(problem("(wall c3) (lit c2)", "(at c4)"), past);
+  } catch (const GroundingLimitExceeded&) {
+  }
+  EXPECT_TRUE(grounder_.reused());
+  ground_both(problem("(wall c3) (lit c1)", "(at c4)"));
+  EXPECT_TRUE(grounder_.reused());
+}
+
+}  // namespace
+}  // namespace tabula::planner
