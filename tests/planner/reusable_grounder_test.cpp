@@ -18,12 +18,15 @@ namespace {
 using test::expect_same_task;
 
 // `lit` is read only under negation (and deleted by `clean`): exploration does not read its
-// initial value. `key` is read positively, `wall` is static.
+// initial value. `key` is read positively, `wall` is static. `painted` is fluent and read by no
+// condition, but no cell can be painted (a wall cell cannot be reached): exploration never
+// meets a painted atom.
 constexpr const char* kDomain = R"(
 (define (domain d)
  (:requirements :typing :negative-preconditions :conditional-effects)
  (:types cell)
- (:predicates (at ?c - cell) (lit ?c - cell) (key ?c - cell) (wall ?c - cell) (done ?c - cell))
+ (:predicates (at ?c - cell) (lit ?c - cell) (key ?c - cell) (wall ?c - cell) (done ?c - cell)
+   (painted ?c - cell))
  (:action go :parameters (?a ?b - cell)
   :precondition (and (at ?a) (not (wall ?b)) (not (lit ?b)))
   :effect (and (at ?b) (not (at ?a))))
@@ -32,7 +35,10 @@ constexpr const char* kDomain = R"(
   :effect (and (not (lit ?c)) (when (not (done ?c)) (done ?c))))
  (:action pick :parameters (?c - cell)
   :precondition (at ?c)
-  :effect (key ?c)))
+  :effect (key ?c))
+ (:action paint :parameters (?c - cell)
+  :precondition (and (key ?c) (wall ?c))
+  :effect (painted ?c)))
 )";
 
 std::string problem_text(const std::string& init, const std::string& goal,
@@ -81,6 +87,16 @@ TEST_F(ReusableGrounderTest, ADifferentGoalReusesTheExploration) {
   EXPECT_TRUE(grounder_.reused());
   ground_both(problem("(wall c3)", "(or (at c2) (not (done c4)))"));
   EXPECT_TRUE(grounder_.reused());
+}
+
+TEST_F(ReusableGrounderTest, AnInitialAtomExplorationNeverMetCountsForTheGoal) {
+  ground_both(problem("(wall c3)", "(at c4)"));
+  ground_both(problem("(wall c3) (painted c3)", "(and (at c4) (painted c3))"));
+  EXPECT_TRUE(grounder_.reused());
+  // True initially and never deleted: the goal is (at c4) alone, not unreachable.
+  const Task task = grounder_.ground(problem("(wall c3) (painted c3)", "(and (at c4) (painted c3))"));
+  ASSERT_EQ(task.goal.size(), 1u);
+  EXPECT_EQ(task.facts[task.goal[0]].name, "(at c4)");
 }
 
 TEST_F(ReusableGrounderTest, APositivelyReadOrStaticFactDifferenceIsExploredAnew) {

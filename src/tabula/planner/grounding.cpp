@@ -290,9 +290,10 @@ class Grounder {
     for (const pddl::Atom& atom : variant.init) {
       key_.assign(1, predicate_index_.at(atom.predicate));
       for (const std::string& name : atom.args) key_.push_back(object_index_.at(name));
-      const std::int32_t id = find_key();
-      // An atom exploration never met is in no operator: it has no fact in either task.
-      if (id < 0 || in_init_[id]) continue;
+      // An atom exploration never met is in no operator, but the goal may name it: interned
+      // here (after the atoms known), it comes first in intern_order as in a fresh grounding.
+      const std::int32_t id = intern_key();
+      if (in_init_[id]) continue;
       in_init_[id] = true;
       init_order_.push_back(id);
     }
