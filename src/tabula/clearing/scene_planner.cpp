@@ -214,9 +214,16 @@ planner::ReusableGrounder& PlanningContext::grounder(const std::vector<int>& gro
   return it->second;
 }
 
+planner::ReusableGrounder& PlanningContext::singleton_grounder() {
+  if (singleton_grounder_ == nullptr) {
+    singleton_grounder_ = std::make_unique<planner::ReusableGrounder>(domain());
+  }
+  return *singleton_grounder_;
+}
+
 void PlanningContext::keep_only(const std::vector<std::vector<int>>& groups) {
   std::erase_if(grounders_, [&](const auto& entry) {
-    return std::find(groups.begin(), groups.end(), entry.first) == groups.end();
+    return !std::binary_search(groups.begin(), groups.end(), entry.first);
   });
 }
 
@@ -277,7 +284,7 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
         if (known != singleton_results.end()) {
           r = known->second;
         } else {
-          planner::ReusableGrounder& grounder = context.grounder(group);
+          planner::ReusableGrounder& grounder = context.singleton_grounder();
           r = planner::plan(grounder, canonical, planner_options);
           count(r, grounder);
           if (r.status == planner::SearchStatus::Solved) singleton_results.emplace(singleton_key, r);

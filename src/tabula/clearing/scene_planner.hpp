@@ -89,12 +89,19 @@ class PlanningContext {
   /// The grounding kept for `group` (scene indices, ascending), created empty at first.
   planner::ReusableGrounder& grounder(const std::vector<int>& group);
 
-  /// Forgets the groundings of every group not in `groups` (their state is gone).
+  /// The one grounding shared by the groups of one object, planned under one name
+  /// (kSingletonName in scene_planner.cpp): tiny problems, so one kept exploration at most, however
+  /// many objects stand apart.
+  planner::ReusableGrounder& singleton_grounder();
+
+  /// Forgets the groundings of every group not in `groups` (their state is gone). `groups` is
+  /// sorted, as independent_groups gives them (disjoint, ordered by their smallest object).
   void keep_only(const std::vector<std::vector<int>>& groups);
 
  private:
   std::unique_ptr<pddl::Domain> domain_;
   std::map<std::vector<int>, planner::ReusableGrounder> grounders_;
+  std::unique_ptr<planner::ReusableGrounder> singleton_grounder_;
 };
 
 /// Greedy best-first search (same heuristic), time-limited to `time_limit_s`: the fallback for
