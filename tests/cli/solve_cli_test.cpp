@@ -89,11 +89,12 @@ TEST_F(SolveCli, MissingFileIsAnInputError) {
 TEST_F(SolveCli, UnsupportedConstructExitsWithThirtyTwo) {
   const std::string domain = write("derived.pddl", R"((define (domain d) (:requirements :derived-predicates)
   (:predicates (a) (b))
-  (:derived (a) (b))))");
+  (:derived (a) (not (a)))))");
   const std::string problem = write("p.pddl", "(define (problem p) (:domain d) (:init) (:goal (a)))");
   const CommandRun r = run("solve " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 32);
-  EXPECT_NE(r.err.find("derived.pddl:3:3: derived predicates are not supported"), std::string::npos)
+  EXPECT_NE(r.err.find("derived.pddl:3:3: derived predicate a depends on its own negation"),
+            std::string::npos)
       << r.err;
 }
 

@@ -62,7 +62,7 @@ TEST(ErrorKinds, ValidButUnsupportedConstructsAreUnsupported) {
 
   for (const std::string& text : {
            std::string("(define (domain d) (:durative-action a))"),
-           std::string("(define (domain d) (:predicates (p)) (:derived (p) (p)))"),
+           std::string("(define (domain d) (:predicates (p)) (:derived (p) (not (p))))"),
            std::string("(define (domain d) (:predicates (p)) (:constraints (p)))"),
            std::string("(define (domain d) (:types t) (:functions (f) - t))"),
            std::string("(define (domain d) (:types t - (either object)))"),

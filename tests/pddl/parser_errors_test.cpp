@@ -284,10 +284,11 @@ TEST(ParserErrors, EitherTypes) {
             "domain.pddl:2:24: either types are not supported");
 }
 
-TEST(ParserErrors, DerivedPredicates) {
+TEST(ParserErrors, DerivedPredicatesThatAreNotStratified) {
   EXPECT_EQ(domain_error("(define (domain d)\n  (:requirements :derived-predicates)\n"
-                         "  (:predicates (p) (q))\n  (:derived (p) (q)))"),
-            "domain.pddl:4:3: derived predicates are not supported");
+                         "  (:predicates (p) (q))\n  (:derived (p) (not (q)))\n  (:derived (q) (p)))"),
+            "domain.pddl:4:3: derived predicate p depends on its own negation (the :derived rules "
+            "are not stratified; not supported)");
 }
 
 TEST(ParserErrors, DurativeActions) {
@@ -459,14 +460,14 @@ TEST(ParserErrors, UnreadableFile) {
 
 TEST(ParserErrors, ErrorsNameTheFileGiven) {
   try {
-    parse_domain("(define (domain d) (:derived (p) (q)))", "dir/my-domain.pddl");
+    parse_domain("(define (domain d) (:durative-action a))", "dir/my-domain.pddl");
     FAIL() << "no error";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.location().file, "dir/my-domain.pddl");
     EXPECT_EQ(e.location().line, 1);
     EXPECT_EQ(e.location().column, 20);
-    EXPECT_EQ(e.message(), "derived predicates are not supported");
-    EXPECT_STREQ(e.what(), "dir/my-domain.pddl:1:20: derived predicates are not supported");
+    EXPECT_EQ(e.message(), "durative actions are not supported");
+    EXPECT_STREQ(e.what(), "dir/my-domain.pddl:1:20: durative actions are not supported");
     EXPECT_TRUE(e.unsupported());
   }
 }

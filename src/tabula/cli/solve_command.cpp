@@ -31,6 +31,9 @@ constexpr double kProgressInterval_s = 1.0;
 constexpr std::uint64_t kMaxWeight = 1000;
 constexpr double kMaxTimeLimit_s = 1e6;          // 11.6 days
 constexpr std::uint64_t kMaxMemoryLimit_mb = std::uint64_t{1} << 20;  // 1 TiB
+/// What the default heuristic (lmcut) gives way to when it cannot handle the task: admissible,
+/// and handles conditional effects and axioms.
+constexpr const char* kFallbackHeuristic = "hmax";
 
 using planner::SearchAlgorithm;
 using planner::SearchStatus;
@@ -40,6 +43,8 @@ struct SolveArguments {
   std::string problem_file;
   std::string search = "astar";
   std::string heuristic = "lmcut";
+  /// --heuristic given: a refusal is final (32); by default lmcut falls back to kFallbackHeuristic.
+  bool heuristic_given = false;
   int weight = 2;
   double time_limit_s = std::numeric_limits<double>::infinity();
   std::uint64_t memory_limit_mb = 4096;
@@ -69,7 +74,8 @@ void print_summary(const planner::PlannerResult& r, double parse_ms, const Solve
   std::cerr << "; " << r.statistics.expanded << " expanded, " << r.statistics.generated
             << " generated; " << r.num_facts << " facts, " << r.num_operators << " operators; "
             << "parse " << parse_ms << " ms, ground " << r.timings.ground_ms << " ms, search "
-            << r.timings.search_ms << " ms [" << args.search << ", " << args.heuristic << "]\n";
+            << r.timings.search_ms << " ms [" << args.search << ", "
+            << (r.heuristic.empty() ? args.heuristic : r.heuristic) << "]\n";
 }
 
 int solve(const SolveArguments& args, const common::InputFiles& inputs) {
@@ -87,6 +93,7 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
 
   planner::PlannerOptions options;
   options.heuristic = args.heuristic;
+  if (!args.heuristic_given) options.fallback_heuristic = kFallbackHeuristic;
   options.safe_pruning = !args.no_pruning;
   options.search.algorithm = algorithm_named(args.search);
   options.search.weight = args.weight;
@@ -110,6 +117,10 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
   } catch (const planner::UnsupportedTask& e) {
     std::cerr << "tabula solve: " << args.problem_file << ": " << e.what() << "\n";
     return kUnsupported;
+  }
+  if (!result.fallback_reason.empty()) {
+    std::cerr << "tabula solve: " << args.heuristic << " does not handle " << result.fallback_reason
+              << "; using " << result.heuristic << "\n";
   }
   if (result.stopped_in_grounding) {
     // The stream's default format is %g-like: "5", "0.5", "1e+06".
@@ -157,7 +168,7 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     j["facts"] = result.num_facts;
     j["operators"] = result.num_operators;
     j["search"] = args.search;
-    j["heuristic"] = args.heuristic;
+    j["heuristic"] = result.heuristic.empty() ? args.heuristic : result.heuristic;
     j["time_ms"] = {{"parse", parse_ms},
                     {"ground", result.timings.ground_ms},
                     {"search", result.timings.search_ms}};
@@ -228,8 +239,9 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
                   "astar (optimal with an admissible heuristic), wastar (weighted A*), gbfs (greedy)")
       ->check(CLI::IsMember({"astar", "gbfs", "wastar"}))
       ->capture_default_str();
-  sub->add_option("--heuristic", args->heuristic,
-                  "lmcut (admissible; refuses conditional effects), hmax (admissible), "
+  CLI::Option* heuristic_option = sub->add_option("--heuristic", args->heuristic,
+                  "lmcut (admissible; refuses conditional effects and derived predicates: by "
+                  "default hmax is used then, given explicitly it exits 32), hmax (admissible), "
                   "ff (inadmissible, for gbfs/wastar), blind")
       ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}))
       ->capture_default_str();
@@ -257,7 +269,8 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
                 "as JSON on stdout instead of the plan");
   sub->add_flag("--no-pruning", args->no_pruning,
                 "disable the safe pruning (commitment, useless operators); for measurements");
-  sub->callback([args, &selected, plan_argument, plan_file_option] {
+  sub->callback([args, &selected, plan_argument, plan_file_option, heuristic_option] {
+    args->heuristic_given = heuristic_option->count() > 0;
     if (plan_argument->count() > 0 && plan_file_option->count() > 0) {
       throw CLI::ValidationError(
           "solve: the plan file is given twice (as the third argument and as --plan-file): "

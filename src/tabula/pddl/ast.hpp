@@ -97,6 +97,18 @@ struct Action {
   SourceLocation loc;
 };
 
+/// `(:derived (p ?x - t ...) CONDITION)`: p(x...) holds in a state exactly when some rule for p
+/// makes it hold (the least fixpoint, stratum by stratum: a derived predicate negated in a body is
+/// complete before the rules that negate it are applied). `head.predicate` is a declared
+/// predicate, `head.args` are the parameters' names; `parameters` types them. Derived predicates
+/// appear in no effect and in no :init.
+struct DerivedRule {
+  Atom head;
+  std::vector<TypedName> parameters;
+  Condition body;
+  SourceLocation loc;
+};
+
 struct Domain {
   std::string name;
   std::vector<std::string> requirements;  ///< as written, e.g. ":typing"
@@ -105,6 +117,7 @@ struct Domain {
   std::vector<PredicateDecl> predicates;
   std::vector<FunctionDecl> functions;  ///< includes total-cost when declared
   std::vector<Action> actions;
+  std::vector<DerivedRule> derived;  ///< in file order (several rules may share a predicate)
   std::string file;  ///< the file it was read from ("" for text)
 };
 

@@ -118,6 +118,13 @@ inline std::string diff_action(const Action& a, const Action& b) {
   return d;
 }
 
+inline std::string diff_derived(const DerivedRule& a, const DerivedRule& b) {
+  std::string d = in("head", diff_atom(a.head, b.head));
+  if (d.empty()) d = in("parameters", diff_list(a.parameters, b.parameters, diff_typed_name));
+  if (d.empty()) d = in("body", diff_condition(a.body, b.body));
+  return d;
+}
+
 inline std::string diff_function_value(const FunctionValue& a, const FunctionValue& b) {
   std::string d = in("term", diff_atom(a.term, b.term));
   return d.empty() ? in("value", diff_value(a.value, b.value)) : d;
@@ -137,6 +144,7 @@ inline std::string first_difference(const Domain& a, const Domain& b) {
   if (d.empty()) {
     d = in("functions", diff_list(a.functions, b.functions, diff_signature<FunctionDecl>));
   }
+  if (d.empty()) d = in("derived", diff_list(a.derived, b.derived, diff_derived));
   if (d.empty()) d = in("actions", diff_list(a.actions, b.actions, diff_action));
   return d;
 }

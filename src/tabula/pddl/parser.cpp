@@ -16,6 +16,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "tabula/pddl/derived.hpp"
 #include "tabula/pddl/lexer.hpp"
 
 namespace tabula::pddl {
@@ -50,13 +51,13 @@ const std::string kMetricError = "only the metric (minimize (total-cost)) is sup
 
 /// Requirement flags tabula plans with.
 // clang-format off
-constexpr std::array<std::string_view, 11> kSupportedRequirements = {
+constexpr std::array<std::string_view, 12> kSupportedRequirements = {
     ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
     ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
-    ":conditional-effects", ":adl", ":action-costs"};
+    ":conditional-effects", ":adl", ":action-costs", ":derived-predicates"};
 /// Other PDDL flags: accepted as declarations; the constructs they enable are rejected where used.
-constexpr std::array<std::string_view, 10> kDeclaredOnlyRequirements = {
-    ":fluents", ":numeric-fluents", ":durative-actions", ":derived-predicates",
+constexpr std::array<std::string_view, 9> kDeclaredOnlyRequirements = {
+    ":fluents", ":numeric-fluents", ":durative-actions",
     ":timed-initial-literals", ":preferences", ":constraints", ":object-fluents",
     ":duration-inequalities", ":continuous-effects"};
 // clang-format on
@@ -560,10 +561,15 @@ class DomainParser : public Parser {
     // order of the PDDL grammar so that every name is declared before it is used.
     std::map<int, const Node*> headers;
     std::vector<const Node*> actions;
+    std::vector<const Node*> derived;
     int last_rank = -1;  // for strict mode's order check
     for (std::size_t i = 2; i < root.items.size(); ++i) {
       const Node& section = root.items[i];
       const std::string& keyword = section_keyword(section);
+      if (keyword == ":derived") {  // parsed after the headers, which declare its names
+        derived.push_back(&section);
+        continue;
+      }
       reject_unsupported_section(section, keyword);
       const int rank = header_rank(keyword);
       strict_check(keyword == ":action" || rank < 0 || (actions.empty() && rank > last_rank),
@@ -587,6 +593,7 @@ class DomainParser : public Parser {
         default: break;
       }
     }
+    for (const Node* section : derived) domain_.derived.push_back(parse_derived(*section));
     std::unordered_set<std::string> action_names;
     for (const Node* section : actions) {
       domain_.actions.push_back(parse_action(*section));
@@ -594,6 +601,7 @@ class DomainParser : public Parser {
         fail(section->items[1], "duplicate action " + q(domain_.actions.back().name));
       }
     }
+    if (!domain_.derived.empty()) check_derived_predicates();
     return std::move(domain_);
   }
 
@@ -783,6 +791,51 @@ class DomainParser : public Parser {
     return action;
   }
 
+  /// `(:derived (p ?x - t ...) CONDITION)`: p a declared predicate, the parameters distinct
+  /// variables (typed as in any typed list), the body a condition over them.
+  DerivedRule parse_derived(const Node& section) {
+    if (section.items.size() != 3) fail(section, "expected (:derived (PREDICATE ?x ...) CONDITION)");
+    const Node& head = section.items[1];
+    if (!head.is_list || head.items.empty()) {
+      fail(head, "expected (PREDICATE ?x ...) after :derived, got " + describe(head));
+    }
+    DerivedRule rule;
+    rule.loc = loc(section);
+    rule.head.predicate = expect_name(head.items[0], "a predicate");
+    rule.head.loc = loc(head);
+    const auto declared = symbols_storage_.predicate_arity.find(rule.head.predicate);
+    if (declared == symbols_storage_.predicate_arity.end()) {
+      fail(head.items[0], "undeclared predicate " + q(rule.head.predicate));
+    }
+    rule.parameters = parse_variables(head.items, 1, symbols_storage_);
+    if (rule.parameters.size() != declared->second) {
+      fail(head, "predicate " + q(rule.head.predicate) + " expects " +
+                     plural(declared->second, "argument") + ", got " +
+                     std::to_string(rule.parameters.size()));
+    }
+    for (const TypedName& p : rule.parameters) rule.head.args.push_back(p.name);
+    bind(rule.parameters);
+    rule.body = parse_condition(section.items[2]);
+    unbind(rule.parameters);
+    return rule;
+  }
+
+  /// No effect may change a derived predicate, and the rules must be stratified (derived_strata).
+  void check_derived_predicates() const {
+    std::unordered_set<std::string> derived;
+    for (const DerivedRule& rule : domain_.derived) derived.insert(rule.head.predicate);
+    const auto check = [&](const Effect& effect, const auto& self) -> void {
+      if ((effect.kind == Effect::Kind::Add || effect.kind == Effect::Kind::Delete) &&
+          derived.count(effect.atom.predicate) != 0) {
+        throw ParseError(effect.atom.loc, "derived predicate " + q(effect.atom.predicate) +
+                                              " cannot be changed by an effect");
+      }
+      for (const Effect& child : effect.children) self(child, self);
+    };
+    for (const Action& action : domain_.actions) check(action.effect, check);
+    derived_strata(domain_);  // throws ParseError (unsupported) for rules that are not stratified
+  }
+
   Symbols symbols_storage_;
   Domain domain_;
 };
@@ -804,6 +857,7 @@ class ProblemParser : public Parser {
       symbols_storage_.function_arity.emplace(f.name, f.parameters.size());
     }
     for (const TypedName& c : domain.constants) symbols_storage_.objects.insert(c.name);
+    for (const DerivedRule& rule : domain.derived) derived_.insert(rule.head.predicate);
   }
 
   Problem parse(std::string_view text) {
@@ -894,6 +948,10 @@ class ProblemParser : public Parser {
       }
       if (!head.is_atom(AtomKind::Name)) fail(head, "expected a predicate, got " + describe(head));
       problem_.init.push_back(parse_predicate_atom(item));
+      if (derived_.count(problem_.init.back().predicate) != 0) {
+        fail(item, "derived predicate " + q(problem_.init.back().predicate) +
+                       " cannot be given in :init (it is computed from the rules)");
+      }
     }
   }
 
@@ -935,6 +993,7 @@ class ProblemParser : public Parser {
   const Domain& domain_;
   Symbols symbols_storage_;
   Problem problem_;
+  std::unordered_set<std::string> derived_;  ///< the domain's derived predicates
 };
 
 /// The whole file, or ParseError "PATH: cannot read: REASON" with the operating system's

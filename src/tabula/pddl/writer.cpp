@@ -306,6 +306,16 @@ void write_action(const Action& action, std::string& out) {
   out += ")\n";
 }
 
+/// `(:derived (p ?x - t) BODY)`: derived rules come before the actions (the PDDL 2.2 grammar
+/// allows structure definitions in any order; Fast Downward and VAL read either).
+void write_derived(const DerivedRule& rule, std::string& out) {
+  constexpr std::size_t kBodyIndent = 4;
+  out += "  (:derived " + signature(rule.head.predicate, rule.parameters) + "\n";
+  out.append(kBodyIndent, ' ');
+  render(condition_doc(rule.body), kBodyIndent, kBodyIndent, out);
+  out += ")\n";
+}
+
 }  // namespace
 
 std::string write_atom(const Atom& atom) {
@@ -341,6 +351,7 @@ std::string write_domain(const Domain& domain) {
     }
     write_section(":functions", items, out);
   }
+  for (const DerivedRule& rule : domain.derived) write_derived(rule, out);
   for (const Action& action : domain.actions) write_action(action, out);
   out += ")\n";
   return out;

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "tabula/pddl/derived.hpp"
 #include "tabula/pddl/lexer.hpp"
 
 namespace tabula::planner {
@@ -49,6 +50,12 @@ constexpr const char* kTotalCost = "total-cost";
 constexpr const char* kGoalReachedFact = "(goal-reached)";
 /// The fact of a goal that relaxed reachability already proves impossible: never true.
 constexpr const char* kUnreachableGoalFact = "(unreachable-goal)";
+/// The name of the auxiliary derived predicates that stand for sub-conditions whose DNF would be
+/// too large (followed by a number: "derived-condition-3").
+constexpr const char* kAuxiliaryPredicate = "derived-condition-";
+/// predicate_stratum_ of a basic (not derived) predicate and of an auxiliary one.
+constexpr int kBasicPredicate = -1;
+constexpr int kAuxiliaryStratum = -2;
 
 std::string where(const pddl::SourceLocation& loc) {
   return loc.file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": ";
@@ -131,6 +138,8 @@ struct CompiledSchema {
   /// its parameters are bound).
   std::vector<std::pair<const CompiledCondition*, int>> filters;
   pddl::SourceLocation loc;
+  /// A :derived rule rather than an action: its "operators" are axioms (effect: add the head).
+  bool axiom = false;
 };
 
 /// A ground effect: under `condition` (a conjunction of fluent literals), add or delete `atom`.
@@ -141,7 +150,10 @@ struct GroundEffect {
   bool never_fires = false;  ///< its condition can never hold (found when building the task)
 };
 
+/// An operator, or an axiom (axiom: pre is the body, the one effect adds the head; schema is the
+/// rule's, or -1 for the axioms of an auxiliary derived atom).
 struct GroundOperator {
+  bool axiom = false;
   int schema = 0;
   std::vector<std::int32_t> binding;  ///< object per parameter
   Conjunction pre;
@@ -194,6 +206,7 @@ class Grounder {
     index_predicates();
     index_functions();
     for (const pddl::Action& action : domain_.actions) schemas_.push_back(compile_schema(action));
+    for (const pddl::DerivedRule& rule : domain_.derived) schemas_.push_back(compile_rule(rule));
     for (const pddl::Atom& atom : problem_.init) {
       const std::int32_t id = intern(predicate_index_.at(atom.predicate), object_ids(atom.args));
       mark_initial(id);
@@ -259,6 +272,14 @@ class Grounder {
     }
     fluent_.assign(predicates_.size(), false);
     for (const pddl::Action& a : domain_.actions) mark_fluents(a.effect);
+    predicate_stratum_.assign(predicates_.size(), kBasicPredicate);
+    if (!domain_.derived.empty()) {
+      for (const auto& [name, stratum] : pddl::derived_strata(domain_)) {
+        const int p = predicate_index_.at(name);
+        predicate_stratum_[p] = stratum;
+        fluent_[p] = true;  // computed per state: never static
+      }
+    }
   }
 
   void mark_fluents(const Effect& e) {
@@ -444,6 +465,28 @@ class Grounder {
     return s;
   }
 
+  /// A :derived rule as a schema whose parameters are the head's and whose effect adds the head.
+  CompiledSchema compile_rule(const pddl::DerivedRule& rule) {
+    CompiledSchema s;
+    s.name = rule.head.predicate;
+    s.loc = rule.loc;
+    s.axiom = true;
+    Scope scope;
+    int num_slots = 0;
+    s.effect.kind = Effect::Kind::Add;
+    s.effect.loc = rule.loc;
+    s.effect.atom.predicate = predicate_index_.at(rule.head.predicate);
+    for (const pddl::TypedName& p : rule.parameters) {
+      s.parameter_types.push_back(type_id(p.type));
+      s.effect.atom.args.push_back(-1 - num_slots);
+      scope.variables.emplace_back(p.name, num_slots++);
+    }
+    s.num_parameters = num_slots;
+    s.precondition = compile_condition(rule.body, scope, num_slots);
+    s.num_slots = num_slots;
+    return s;
+  }
+
   void prepare_filters(CompiledSchema& s) {
     std::vector<const CompiledCondition*> literals;
     collect_filters(s.precondition, false, literals);
@@ -580,17 +623,17 @@ class Grounder {
       case K::And:
       case K::Or: {
         const bool conjunctive = (c.kind == K::And) != negated;
-        return combine(c.children, negated, conjunctive, slots);
+        return combine(c, negated, conjunctive, slots);
       }
       case K::Imply: {
         // (imply a b) = (or (not a) b); negated: (and a (not b)).
         Dnf a = ground_condition(c.children[0], !negated, slots);
         Dnf b = ground_condition(c.children[1], negated, slots);
         if (negated) {
-          conjoin_into(a, b);
+          conjoin_bounded(a, std::move(b), c.children[1], negated, slots);
         } else {
           disjoin_into(a, std::move(b));
-          check_size(a);
+          a = bounded_disjunction(c, negated, slots, std::move(a));
         }
         return a;
       }
@@ -599,26 +642,133 @@ class Grounder {
         const bool conjunctive = (c.kind == K::Forall) != negated;
         Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
         expand_quantifier(c, 0, negated, conjunctive, slots, acc);
-        return acc;
+        return conjunctive ? std::move(acc) : bounded_disjunction(c, negated, slots, std::move(acc));
       }
     }
     return Dnf::falsity();
   }
 
-  Dnf combine(const std::vector<CompiledCondition>& children, bool negated, bool conjunctive,
+  Dnf combine(const CompiledCondition& c, bool negated, bool conjunctive,
               std::vector<std::int32_t>& slots) {
     Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
-    for (const CompiledCondition& child : children) {
+    for (const CompiledCondition& child : c.children) {
       Dnf d = ground_condition(child, negated, slots);
       if (conjunctive) {
-        conjoin_into(acc, d);
+        conjoin_bounded(acc, std::move(d), child, negated, slots);
         if (acc.is_false()) break;
       } else {
         disjoin_into(acc, std::move(d));
-        check_size(acc);
       }
     }
-    return acc;
+    return conjunctive ? std::move(acc) : bounded_disjunction(c, negated, slots, std::move(acc));
+  }
+
+  // -- auxiliary derived atoms (instead of a DNF beyond max_dnf_disjuncts) --
+  //
+  // A sub-condition (node, negated) whose disjuncts would multiply the DNF past the limit, or a
+  // disjunction that has more disjuncts than the limit, becomes one auxiliary derived atom whose
+  // arguments are the values of the node's free variables, with one axiom per disjunct. Every DNF
+  // grounding returns then has at most max_dnf_disjuncts disjuncts, and the axioms are linear in
+  // the size of the ground formula (Fast Downward's translator introduces such axioms as well).
+
+  /// acc ∧ d, with d replaced by an auxiliary atom when the product would exceed the limit.
+  void conjoin_bounded(Dnf& acc, Dnf&& d, const CompiledCondition& node, bool negated,
+                       const std::vector<std::int32_t>& slots) {
+    const std::size_t limit = options_.max_dnf_disjuncts;
+    const std::size_t n = d.disjuncts.size();
+    if (n > 1 && acc.disjuncts.size() > limit / n) d = auxiliary(node, negated, slots, std::move(d));
+    conjoin_into(acc, d);
+  }
+
+  /// A disjunction with more disjuncts than the limit becomes an auxiliary atom.
+  Dnf bounded_disjunction(const CompiledCondition& node, bool negated,
+                          const std::vector<std::int32_t>& slots, Dnf&& d) {
+    if (d.disjuncts.size() <= options_.max_dnf_disjuncts) return std::move(d);
+    return auxiliary(node, negated, slots, std::move(d));
+  }
+
+  struct AuxiliarySite {
+    int predicate = 0;
+    std::vector<int> free_slots;  ///< ascending
+  };
+
+  static void collect_free_slots(const CompiledCondition& c, std::vector<bool>& bound,
+                                 std::set<int>& out) {
+    for (Term t : c.atom.args) {
+      if (c.kind == Condition::Kind::Atom && is_slot(t) &&
+          (static_cast<std::size_t>(slot_of(t)) >= bound.size() || !bound[slot_of(t)])) {
+        out.insert(slot_of(t));
+      }
+    }
+    std::vector<int> newly;
+    for (int slot : c.slots) {
+      if (static_cast<std::size_t>(slot) >= bound.size()) bound.resize(slot + 1, false);
+      if (!bound[slot]) newly.push_back(slot);
+      bound[slot] = true;
+    }
+    for (const CompiledCondition& child : c.children) collect_free_slots(child, bound, out);
+    for (int slot : newly) bound[slot] = false;
+  }
+
+  const AuxiliarySite& auxiliary_site(const CompiledCondition& node, bool negated) {
+    const auto key = std::make_pair(&node, negated);
+    auto it = auxiliary_sites_.find(key);
+    if (it != auxiliary_sites_.end()) return it->second;
+    AuxiliarySite site;
+    site.predicate = static_cast<int>(predicates_.size());
+    predicates_.push_back(kAuxiliaryPredicate + std::to_string(auxiliary_sites_.size()));
+    fluent_.push_back(true);
+    predicate_stratum_.push_back(kAuxiliaryStratum);
+    std::vector<bool> bound;
+    std::set<int> free;
+    collect_free_slots(node, bound, free);
+    site.free_slots.assign(free.begin(), free.end());
+    return auxiliary_sites_.emplace(key, std::move(site)).first->second;
+  }
+
+  /// The layer in which a derived atom is computed; -1 for a basic atom.
+  int atom_layer(std::int32_t atom) const {
+    const int stratum = predicate_stratum_[atoms_[atom][0]];
+    if (stratum == kAuxiliaryStratum) return auxiliary_layer_.at(atom);
+    return stratum;
+  }
+
+  /// The lowest layer an axiom with this literal in its body can be in.
+  int literal_layer(Lit l) const {
+    const int layer = atom_layer(lit_atom(l));
+    if (layer < 0) return 0;
+    return lit_negated(l) ? layer + 1 : layer;
+  }
+
+  Dnf auxiliary(const CompiledCondition& node, bool negated, const std::vector<std::int32_t>& slots,
+                Dnf&& d) {
+    if (d.disjuncts.size() <= 1) return std::move(d);
+    for (const Conjunction& c : d.disjuncts) {
+      if (c.empty()) return Dnf::truth();
+    }
+    const AuxiliarySite& site = auxiliary_site(node, negated);
+    key_.assign(1, site.predicate);
+    for (int slot : site.free_slots) key_.push_back(slots[slot]);
+    const std::size_t before = atoms_.size();
+    const std::int32_t id = intern_key();
+    if (atoms_.size() != before) {  // a new atom: its axioms
+      int layer = 0;
+      for (const Conjunction& c : d.disjuncts) {
+        for (Lit l : c) layer = std::max(layer, literal_layer(l));
+      }
+      auxiliary_layer_[id] = layer;
+      for (Conjunction& c : d.disjuncts) {
+        tick();
+        GroundOperator axiom;
+        axiom.axiom = true;
+        axiom.schema = -1;
+        axiom.pre = std::move(c);
+        axiom.effects.push_back(GroundEffect{Conjunction{}, id, true});
+        charge(operator_bytes(axiom) + sizeof(GroundEffect));
+        operators_.push_back(std::move(axiom));
+      }
+    }
+    return Dnf::literal(make_lit(id, false));
   }
 
   void expand_quantifier(const CompiledCondition& c, std::size_t i, bool negated, bool conjunctive,
@@ -628,10 +778,9 @@ class Grounder {
     if (i == c.slots.size()) {
       Dnf body = ground_condition(c.children[0], negated, slots);
       if (conjunctive) {
-        conjoin_into(acc, body);
+        conjoin_bounded(acc, std::move(body), c.children[0], negated, slots);
       } else {
         disjoin_into(acc, std::move(body));
-        check_size(acc);
       }
       return;
     }
@@ -719,6 +868,7 @@ class Grounder {
   }
 
   std::string operator_name(const GroundOperator& op) const {
+    if (op.schema < 0) return "axiom";
     std::string s = schemas_[op.schema].name;
     for (std::int32_t o : op.binding) s += " " + objects_[o];
     return s;
@@ -782,6 +932,7 @@ class Grounder {
       instantiated_.insert(op_key);
       charge(key_bytes(op_key));
       GroundOperator op;
+      op.axiom = s.axiom;
       op.schema = schema;
       op.binding = binding;
       op.pre = pre.disjuncts[d];
@@ -879,7 +1030,7 @@ class Grounder {
       for (Lit l : c) (lit_negated(l) ? used_negative : used_positive)[lit_atom(l)] = true;
     };
     for (std::size_t i = 0; i < operators_.size(); ++i) {
-      if (!alive[i]) continue;
+      if (!alive[i] || operators_[i].axiom) continue;
       mark(operators_[i].pre);
       for (GroundEffect& e : operators_[i].effects) {
         e.never_fires = !simplify(e.condition, value);
@@ -887,6 +1038,7 @@ class Grounder {
       }
     }
     for (const Conjunction& d : goal.disjuncts) mark(d);
+    mark_axiom_bodies(alive, used_positive, used_negative);
 
     Task task;
     task.uses_action_costs = problem_.metric_minimize_total_cost;
@@ -894,15 +1046,20 @@ class Grounder {
     for (std::size_t a = 0; a < num_atoms; ++a) {
       if (value[a] != Value::Fluent) continue;
       const std::string name = atom_name(static_cast<std::int32_t>(a));
+      const bool derived = atom_layer(static_cast<std::int32_t>(a)) >= 0;
       if (used_positive[a]) {
         positive_fact[a] = static_cast<FactId>(task.facts.size());
-        task.facts.push_back(Fact{name, false});
-        if (in_init_[a]) task.initial.push_back(positive_fact[a]);
+        task.facts.push_back(Fact{name, false, derived});
+        if (in_init_[a] && !derived) task.initial.push_back(positive_fact[a]);
       }
       if (used_negative[a]) {
         negative_fact[a] = static_cast<FactId>(task.facts.size());
-        task.facts.push_back(Fact{"(not " + name + ")", true});
-        if (!in_init_[a]) task.initial.push_back(negative_fact[a]);
+        task.facts.push_back(Fact{"(not " + name + ")", true, derived});
+        if (!in_init_[a] && !derived) task.initial.push_back(negative_fact[a]);
+        if (derived) {
+          task.derived_negations.push_back(DerivedNegation{
+              positive_fact[a], negative_fact[a], atom_layer(static_cast<std::int32_t>(a))});
+        }
       }
     }
     auto to_facts = [&](const Conjunction& c) {
@@ -919,6 +1076,13 @@ class Grounder {
     for (std::size_t i = 0; i < operators_.size(); ++i) {
       tick();
       if (!alive[i]) continue;
+      if (operators_[i].axiom) {
+        const std::int32_t head = operators_[i].effects.front().atom;
+        if (value[head] != Value::Fluent || positive_fact[head] < 0) continue;
+        task.axioms.push_back(
+            Axiom{to_facts(operators_[i].pre), positive_fact[head], atom_layer(head)});
+        continue;
+      }
       if (auto op = make_operator(operators_[i], value, positive_fact, negative_fact, to_facts)) {
         task.has_conditional_effects = task.has_conditional_effects || !op->conditional.empty();
         task.operators.push_back(std::move(*op));
@@ -946,8 +1110,44 @@ class Grounder {
       task.goal = {f};
     }
     std::sort(task.initial.begin(), task.initial.end());
+    std::stable_sort(task.axioms.begin(), task.axioms.end(),
+                     [](const Axiom& a, const Axiom& b) { return a.layer < b.layer; });
+    std::stable_sort(task.derived_negations.begin(), task.derived_negations.end(),
+                     [](const DerivedNegation& a, const DerivedNegation& b) { return a.layer < b.layer; });
     check_task(task);
     return task;
+  }
+
+  /// Relevance through the axioms: the body of an axiom matters when its head is used (either
+  /// way); a derived atom used negatively needs its positive fact (its complement is computed).
+  void mark_axiom_bodies(const std::vector<bool>& alive, std::vector<bool>& used_positive,
+                         std::vector<bool>& used_negative) {
+    std::vector<std::vector<std::size_t>> axioms_of(atoms_.size());
+    for (std::size_t i = 0; i < operators_.size(); ++i) {
+      if (alive[i] && operators_[i].axiom) axioms_of[operators_[i].effects.front().atom].push_back(i);
+    }
+    std::vector<std::int32_t> work;
+    std::vector<bool> done(atoms_.size(), false);
+    for (std::size_t a = 0; a < atoms_.size(); ++a) {
+      if ((used_positive[a] || used_negative[a]) && !axioms_of[a].empty()) {
+        work.push_back(static_cast<std::int32_t>(a));
+      }
+    }
+    while (!work.empty()) {
+      const std::int32_t a = work.back();
+      work.pop_back();
+      if (done[a]) continue;
+      done[a] = true;
+      used_positive[a] = true;
+      for (std::size_t i : axioms_of[a]) {
+        tick();
+        for (Lit l : operators_[i].pre) {
+          const std::int32_t b = lit_atom(l);
+          (lit_negated(l) ? used_negative : used_positive)[b] = true;
+          if (!done[b] && !axioms_of[b].empty()) work.push_back(b);
+        }
+      }
+    }
   }
 
   template <typename ToFacts>
@@ -1047,6 +1247,10 @@ class Grounder {
   std::vector<std::string> predicates_;
   std::unordered_map<std::string, int> predicate_index_;
   std::vector<bool> fluent_;
+  /// Per predicate: its stratum when derived (derived.hpp), kBasicPredicate, or kAuxiliaryStratum.
+  std::vector<int> predicate_stratum_;
+  std::map<std::pair<const CompiledCondition*, bool>, AuxiliarySite> auxiliary_sites_;
+  std::unordered_map<std::int32_t, int> auxiliary_layer_;  ///< layer of each auxiliary atom
 
   std::map<std::string, int> function_names_;
   std::vector<std::string> function_list_;

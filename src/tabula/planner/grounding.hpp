@@ -9,6 +9,12 @@
 // 3. Negative literals on fluents become complement facts "(not (p ...))"; a negative literal
 //    whose atom can never be true is dropped (it always holds).
 // 4. Facts that no precondition, goal or effect condition mentions are dropped (irrelevant).
+// 5. Derived predicates (:derived rules) are grounded like operators into axioms (task.hpp), one
+//    per binding and DNF disjunct of the body, in the layer of the predicate's stratum
+//    (pddl::derived_strata; rules that are not stratified are refused there). A sub-condition
+//    whose DNF would exceed GroundingOptions::max_dnf_disjuncts becomes an auxiliary derived atom
+//    "(derived-condition-N args)" over its free variables, with one axiom per disjunct, as Fast
+//    Downward's translator does: no condition is refused for its size.
 // Operators keep the order schema order × bindings in object declaration order.
 #pragma once
 
@@ -53,7 +59,8 @@ class GroundingLimitExceeded : public std::runtime_error {
 };
 
 struct GroundingOptions {
-  /// Upper bound on the disjuncts of one condition in DNF before grounding gives up.
+  /// Upper bound on the disjuncts of one condition in DNF: beyond it, sub-conditions become
+  /// auxiliary derived atoms (one operator per disjunct up to it).
   std::size_t max_dnf_disjuncts = 4096;
   /// Grounding (binding enumeration, DNF expansion, relaxed reachability, building the task)
   /// stops with GroundingLimitExceeded once the steady clock passes this. The check runs every

@@ -3,8 +3,9 @@
 // Heuristics estimate the cost from a state to the goal. blind, hmax and lmcut are admissible
 // (A* with them is optimal); ff is not (for greedy and weighted search). All handle the task's
 // complement facts as ordinary facts; hmax and ff handle conditional effects (an effect's
-// condition joins the operator's precondition in the relaxation); lmcut refuses tasks with
-// conditional effects (UnsupportedTask) rather than compute an unsound value.
+// condition joins the operator's precondition in the relaxation) and axioms (zero-cost operators;
+// complements of derived facts are ignored, which keeps hmax admissible); lmcut refuses tasks with
+// conditional effects or axioms (UnsupportedTask) rather than compute an unsound value.
 #pragma once
 
 #include <limits>
@@ -12,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "tabula/planner/state.hpp"
 #include "tabula/planner/task.hpp"
@@ -22,9 +24,15 @@ namespace tabula::planner {
 inline constexpr Cost kDeadEnd = std::numeric_limits<Cost>::max();
 
 /// A heuristic cannot handle a construct of the task (e.g. lmcut with conditional effects).
+/// construct() names it ("conditional effects", "derived predicates"), or is empty.
 class UnsupportedTask : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit UnsupportedTask(const std::string& message, std::string construct = "")
+      : std::runtime_error(message), construct_(std::move(construct)) {}
+  const std::string& construct() const { return construct_; }
+
+ private:
+  std::string construct_;
 };
 
 class Heuristic {

@@ -32,7 +32,15 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 PlannerResult plan(const Task& task, const PlannerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<Heuristic> heuristic = make_heuristic(options.heuristic, task);
+  std::unique_ptr<Heuristic> heuristic;
+  std::string fallback_reason;
+  try {
+    heuristic = make_heuristic(options.heuristic, task);
+  } catch (const UnsupportedTask& e) {
+    if (options.fallback_heuristic.empty()) throw;
+    heuristic = make_heuristic(options.fallback_heuristic, task);
+    fallback_reason = e.construct().empty() ? e.what() : e.construct();
+  }
   std::unique_ptr<PruningMethod> pruning;
   if (options.safe_pruning) pruning = std::make_unique<SafePruning>(task);
   const SearchResult found = search(task, *heuristic, options.search, pruning.get());
@@ -44,6 +52,8 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
   result.plan = plan_steps(task, found.plan);
   result.optimal = found.status == SearchStatus::Solved &&
                    options.search.algorithm == SearchAlgorithm::AStar && heuristic->is_admissible();
+  result.heuristic = std::string(heuristic->name());
+  result.fallback_reason = fallback_reason;
   result.uses_action_costs = task.uses_action_costs;
   result.num_facts = task.facts.size();
   result.num_operators = task.operators.size();

@@ -19,6 +19,9 @@ namespace tabula::planner {
 struct PlannerOptions {
   SearchOptions search;
   std::string heuristic = "lmcut";  ///< blind | hmax | lmcut | ff
+  /// When `heuristic` refuses the task (UnsupportedTask), this one is used instead (empty: the
+  /// refusal is thrown). PlannerResult::heuristic and fallback_reason say what happened.
+  std::string fallback_heuristic;
   /// Safe pruning (see pruning.hpp): commit to required actions that cannot hurt, skip actions
   /// that make nothing new true. Off only to measure what it saves.
   bool safe_pruning = true;
@@ -37,6 +40,10 @@ struct PlannerResult {
   SearchStatistics statistics;
   PlannerTimings timings;
   bool optimal = false;       ///< solved by A* with an admissible heuristic
+  std::string heuristic;      ///< the heuristic the search used
+  /// Set when PlannerOptions::heuristic refused the task and the fallback was used: the construct
+  /// it refused ("derived predicates", "conditional effects").
+  std::string fallback_reason;
   bool uses_action_costs = false;
   std::size_t num_facts = 0;
   std::size_t num_operators = 0;

@@ -16,7 +16,14 @@ SafePruning::SafePruning(const Task& task) : task_(task) {
   commit_safe_.assign(num_ops, false);
   sole_goal_achiever_of_.assign(num_ops, {});
   enabled_ = !task.has_conditional_effects;
-  if (!enabled_) return;
+  // A successor with fewer basic facts has no more positive derived facts (axioms are monotone in
+  // their positive bodies), so useless operators stay useless unless a derived complement fact can
+  // appear; commitment reasons about operators only and ignores what axioms need.
+  prune_useless_ = enabled_ && task.derived_negations.empty();
+  if (!enabled_ || task.has_axioms()) {
+    enabled_ = prune_useless_;
+    return;
+  }
 
   const std::size_t num_facts = task.facts.size();
   std::vector<bool> added(num_facts, false), deleted(num_facts, false), goal(num_facts, false);
@@ -78,6 +85,7 @@ void SafePruning::prune(StateView s, std::vector<OperatorId>& applicable) {
       return;
     }
   }
+  if (!prune_useless_) return;
   std::erase_if(applicable, [&](OperatorId o) { return holds_all(s, task_.operators[o].add); });
 }
 

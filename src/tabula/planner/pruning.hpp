@@ -20,7 +20,8 @@ class PruningMethod {
   virtual void prune(StateView s, std::vector<OperatorId>& applicable) = 0;
 };
 
-/// Safe pruning for tasks without conditional effects (on other tasks it keeps everything).
+/// Safe pruning for tasks without conditional effects (on other tasks it keeps everything). With
+/// axioms only useless operators are pruned, and only when no derived complement fact exists.
 ///
 /// Commitment. An operator a is *commit-safe* when (1) no operator deletes a fact a adds, (2) no
 /// operator adds a fact a deletes, and (3) every fact that an operator b needing a deleted fact
@@ -45,6 +46,7 @@ class SafePruning final : public PruningMethod {
  private:
   const Task& task_;
   bool enabled_ = false;
+  bool prune_useless_ = false;
   std::vector<bool> commit_safe_;
   /// For each operator: the goal facts only it achieves.
   std::vector<std::vector<FactId>> sole_goal_achiever_of_;

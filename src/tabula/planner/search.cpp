@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "tabula/planner/axioms.hpp"
 #include "tabula/planner/open_list.hpp"
 #include "tabula/planner/pruning.hpp"
 #include "tabula/planner/state.hpp"
@@ -71,6 +72,7 @@ class BestFirstSearch {
         start_(std::chrono::steady_clock::now()),
         budget_(limit_in_bytes(options.memory_limit_mb)),
         words_(words_for(static_cast<int>(task.facts.size()))),
+        axioms_(task),
         registry_(words_, budget_),
         open_(budget_),
         current_(static_cast<std::size_t>(words_)),
@@ -173,6 +175,7 @@ class BestFirstSearch {
     for (const OperatorId op_id : applicable_) {
       const Operator& op = task_.operators[static_cast<std::size_t>(op_id)];
       apply(op, current_, successor_);
+      if (axioms_.active()) axioms_.evaluate(successor_);
       ++stats.generated;
       const Cost successor_g = g + op.cost;
       const StateRegistry::InsertResult inserted = registry_.insert(successor_);
@@ -260,6 +263,7 @@ class BestFirstSearch {
 
   MemoryBudget budget_;
   int words_;
+  AxiomEvaluator axioms_;
   StateRegistry registry_;
   std::vector<SearchNode> nodes_;  ///< indexed by state id
   OpenList open_;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 
+#include "tabula/planner/axioms.hpp"
+
 namespace tabula::planner {
 
 bool holds_all(StateView s, const std::vector<FactId>& facts) {
@@ -12,6 +14,7 @@ bool holds_all(StateView s, const std::vector<FactId>& facts) {
 PackedState initial_state(const Task& task) {
   PackedState s(words_for(static_cast<int>(task.facts.size())), 0);
   for (FactId f : task.initial) set_fact(s, f);
+  if (task.has_axioms()) AxiomEvaluator(task).evaluate(s);
   return s;
 }
 

@@ -25,11 +25,13 @@ inline void clear_fact(std::span<Word> s, FactId f) { s[f >> 6] &= ~(Word{1} << 
 /// True when every fact of the (sorted) list holds.
 bool holds_all(StateView s, const std::vector<FactId>& facts);
 
+/// The initial facts, with the derived facts computed from them (axioms.hpp).
 PackedState initial_state(const Task& task);
 bool is_goal(const Task& task, StateView s);
 bool is_applicable(const Operator& op, StateView s);
 
 /// Writes the successor of s under op into out (out.size() == s.size()); s and out may not alias.
+/// Derived facts are left as in s: a task with axioms needs AxiomEvaluator::evaluate(out) next.
 void apply(const Operator& op, StateView s, std::span<Word> out);
 
 /// The true facts of s, ascending.

@@ -19,6 +19,54 @@ void check_fact_list(const Task& task, const std::vector<FactId>& list, const st
   }
 }
 
+bool is_derived(const Task& task, FactId f) {
+  return f >= 0 && f < static_cast<FactId>(task.facts.size()) && task.facts[f].derived;
+}
+
+void check_axioms(const Task& task) {
+  // The layer each derived fact is computed in (positive facts by their axioms, complements by
+  // their DerivedNegation); -1 for basic facts.
+  std::vector<int> layer(task.facts.size(), -1);
+  int previous = 0;
+  for (const Axiom& a : task.axioms) {
+    const std::string where = "axiom for " + (is_derived(task, a.head) ? task.facts[a.head].name : std::string("?"));
+    check_fact_list(task, a.body, where + " body");
+    if (!is_derived(task, a.head) || task.facts[a.head].complement) {
+      throw std::invalid_argument(where + ": head is not a positive derived fact");
+    }
+    if (a.layer < previous) throw std::invalid_argument(where + ": axioms not sorted by layer");
+    previous = a.layer;
+    if (layer[a.head] >= 0 && layer[a.head] != a.layer) {
+      throw std::invalid_argument(where + ": head derived in two layers");
+    }
+    layer[a.head] = a.layer;
+  }
+  previous = 0;
+  for (const DerivedNegation& n : task.derived_negations) {
+    if (!is_derived(task, n.positive) || !is_derived(task, n.negative) ||
+        !task.facts[n.negative].complement || n.layer < previous) {
+      throw std::invalid_argument("derived negation: facts not derived, or not sorted by layer");
+    }
+    previous = n.layer;
+    if (layer[n.positive] >= 0 && layer[n.positive] != n.layer) {
+      throw std::invalid_argument("derived negation of " + task.facts[n.positive].name +
+                                  ": not in its fact's layer");
+    }
+    layer[n.negative] = n.layer;
+  }
+  for (const Axiom& a : task.axioms) {
+    for (FactId f : a.body) {
+      if (!task.facts[f].derived) continue;
+      const bool same_layer_ok = !task.facts[f].complement && layer[f] <= a.layer;
+      const bool lower = layer[f] < a.layer;
+      if (!(lower || same_layer_ok)) {
+        throw std::invalid_argument("axiom for " + task.facts[a.head].name + ": body fact " +
+                                    task.facts[f].name + " is not of a lower layer (not stratified)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void check_task(const Task& task) {
@@ -39,6 +87,12 @@ void check_task(const Task& task) {
       check_fact_list(task, e.add, where + " conditional add effects");
       check_fact_list(task, e.del, where + " conditional delete effects");
     }
+    for (FactId f : op.add) {
+      if (task.facts[f].derived) throw std::invalid_argument(where + ": adds derived fact " + task.facts[f].name);
+    }
+    for (FactId f : op.del) {
+      if (task.facts[f].derived) throw std::invalid_argument(where + ": deletes derived fact " + task.facts[f].name);
+    }
     if (op.cost < 0) throw std::invalid_argument(where + ": negative cost");
     if (op.cost > kMaxActionCost) {
       throw std::invalid_argument(where + ": cost " + std::to_string(op.cost) +
@@ -46,6 +100,7 @@ void check_task(const Task& task) {
                                   std::to_string(kMaxActionCost));
     }
   }
+  check_axioms(task);
 }
 
 }  // namespace tabula::planner

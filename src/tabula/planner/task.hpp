@@ -10,6 +10,15 @@
 // in s. The successor is (s \ D) ∪ A, where A = o.add ∪ the adds of every conditional effect
 // whose condition holds in s, and D likewise; conditions are evaluated in s; add wins over delete.
 // Costs are non-negative integers.
+//
+// Axioms (derived predicates, PDDL 2.2). Derived facts are not changed by operators: in every
+// state (the initial one and after each operator) they are recomputed from the other facts. Every
+// derived fact is false unless an axiom derives it; the axioms are evaluated layer by layer, each
+// layer to its least fixpoint (an axiom whose body facts hold makes its head true), and after a
+// layer the complement fact "(not d)" of each of its derived facts d that has one is set to the
+// negation of d. An axiom's body reads only basic facts, derived facts of its own or a lower layer
+// and complements of derived facts of a lower layer (stratification), so the result is unique.
+// axioms.hpp evaluates them.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +50,22 @@ inline constexpr Cost kMaxActionCost = (Cost{1} << 31) - 1;
 struct Fact {
   std::string name;  ///< "(on o1 o2)" or "(not (on o1 o2))", for output and debugging
   bool complement = false;  ///< true for a compiled negative fact "(not (p ...))"
+  /// Computed by the axioms: a derived atom, or (with complement) the complement of one.
+  bool derived = false;
+};
+
+/// head ← body: in a state where every fact of body holds, head (a derived fact) holds.
+struct Axiom {
+  std::vector<FactId> body;  ///< conjunction, sorted, unique
+  FactId head = 0;
+  int layer = 0;  ///< head's layer; body facts of the same layer are positive derived facts
+};
+
+/// After `layer` is evaluated, `negative` (a derived complement fact) is set to not `positive`.
+struct DerivedNegation {
+  FactId positive = 0;
+  FactId negative = 0;
+  int layer = 0;
 };
 
 struct ConditionalEffect {
@@ -66,9 +91,14 @@ struct Task {
   std::vector<Operator> operators;  ///< in grounding order: schema order, then binding order
   std::vector<FactId> initial;      ///< the facts true initially, sorted
   std::vector<FactId> goal;         ///< conjunction of facts, sorted
+  /// Sorted by layer. `initial` lists basic facts only: initial_state() evaluates the axioms.
+  std::vector<Axiom> axioms;
+  std::vector<DerivedNegation> derived_negations;  ///< sorted by layer
   bool has_conditional_effects = false;
   /// Costs come from the metric (action costs); otherwise every operator costs 1.
   bool uses_action_costs = false;
+
+  bool has_axioms() const { return !axioms.empty() || !derived_negations.empty(); }
 };
 
 /// Consistency checks a hand-built task must pass (ids in range, lists sorted and unique,

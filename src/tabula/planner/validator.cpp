@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "tabula/pddl/derived.hpp"
 #include "tabula/pddl/lexer.hpp"
 
 namespace tabula::planner {
@@ -78,6 +79,16 @@ class Validator {
     for (const pddl::Atom& a : problem.init) state_.insert(ground(a, {}));
     for (const pddl::FunctionValue& v : problem.function_values) {
       function_values_.insert_or_assign(ground(v.term, {}), v.value);
+    }
+    if (!domain.derived.empty()) {
+      const std::unordered_map<std::string, int> strata = pddl::derived_strata(domain);
+      for (const pddl::DerivedRule& rule : domain.derived) {
+        const auto stratum = static_cast<std::size_t>(strata.at(rule.head.predicate));
+        if (rules_by_stratum_.size() <= stratum) rules_by_stratum_.resize(stratum + 1);
+        rules_by_stratum_[stratum].push_back(&rule);
+        derived_predicates_.insert(intern(rule.head.predicate));
+      }
+      update_derived();
     }
   }
 
@@ -392,6 +403,32 @@ class Validator {
     return it->second;
   }
 
+  // ---- derived predicates ---------------------------------------------------------------------
+
+  /// Recomputes the derived atoms of the state from its basic atoms: all false, then stratum by
+  /// stratum every rule is applied to every binding of its parameters until nothing changes (the
+  /// least fixpoint; a stratum reads lower strata, which are complete, under negation only).
+  void update_derived() {
+    if (rules_by_stratum_.empty()) return;
+    std::erase_if(state_, [&](const GroundAtom& a) { return derived_predicates_.count(a[0]) != 0; });
+    Bindings bindings;
+    for (const std::vector<const pddl::DerivedRule*>& rules : rules_by_stratum_) {
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const pddl::DerivedRule* rule : rules) {
+          for_each_assignment(rule->parameters, bindings, 0, [&] {
+            GroundAtom head = ground(rule->head, bindings);
+            if (state_.count(head) == 0 && holds(rule->body, bindings)) {
+              state_.insert(std::move(head));
+              changed = true;
+            }
+            return true;
+          });
+        }
+      }
+    }
+  }
+
   // ---- steps ----------------------------------------------------------------------------------
 
   /// Checks and applies one step; returns its cost. Throws StepFailure.
@@ -430,6 +467,7 @@ class Validator {
     // Deletes first, then adds: an atom both added and deleted ends up true.
     for (const GroundAtom& a : changes.del) state_.erase(a);
     for (GroundAtom& a : changes.add) state_.insert(std::move(a));
+    update_derived();
     // Without the metric every step costs 1 (plan length), as Fast Downward and VAL count it.
     return problem_.metric_minimize_total_cost ? changes.cost : 1;
   }
@@ -445,6 +483,8 @@ class Validator {
   std::unordered_map<std::string, std::vector<Symbol>> objects_by_type_;  ///< cache
 
   std::unordered_map<std::string, const pddl::Action*> actions_;
+  std::vector<std::vector<const pddl::DerivedRule*>> rules_by_stratum_;
+  std::unordered_set<Symbol> derived_predicates_;
   AtomSet state_;
   std::unordered_map<GroundAtom, Cost, GroundAtomHash> function_values_;
 };

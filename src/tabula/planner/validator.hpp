@@ -4,8 +4,9 @@
 // catch grounding bugs: for each step it binds the action's parameters (checking object types),
 // evaluates the precondition formula (quantifiers over typed objects, equality, negation) in the
 // current state, collects the effects (forall, when — conditions evaluated in the state before the
-// step), applies deletes then adds, and accumulates the cost from the metric; at the end it checks
-// the goal and, when given, the claimed cost.
+// step), applies deletes then adds, recomputes the derived predicates from their :derived rules
+// (stratum by stratum, each to its least fixpoint), and accumulates the cost from the metric; at
+// the end it checks the goal and, when given, the claimed cost.
 #pragma once
 
 #include <optional>

@@ -35,9 +35,21 @@ RelaxedTask::RelaxedTask(const Task& task)
   pre_begin_.push_back(0);
   add_begin_.push_back(0);
   std::vector<FactId> pre;
-  auto add_operator = [&](const std::vector<FactId>& precondition, const std::vector<FactId>& adds,
-                          Cost cost, OperatorId source) {
+  // Complements of derived facts are not monotone in the relaxation: they are dropped from every
+  // precondition (which only weakens it, so the relaxation stays a relaxation).
+  std::vector<bool> dropped(task.facts.size(), false);
+  for (std::size_t f = 0; f < task.facts.size(); ++f) {
+    dropped[f] = task.facts[f].derived && task.facts[f].complement;
+  }
+  std::vector<FactId> kept;
+  auto add_operator = [&](const std::vector<FactId>& full_precondition,
+                          const std::vector<FactId>& adds, Cost cost, OperatorId source) {
     if (adds.empty()) return;
+    kept.clear();
+    for (FactId f : full_precondition) {
+      if (!dropped[static_cast<std::size_t>(f)]) kept.push_back(f);
+    }
+    const std::vector<FactId>& precondition = kept;
     if (precondition.empty()) {
       pre_facts_.push_back(always_true_fact());
     } else {
@@ -60,6 +72,11 @@ RelaxedTask::RelaxedTask(const Task& task)
                      effect.condition.end(), std::back_inserter(pre));
       add_operator(pre, effect.add, op.cost, id);
     }
+  }
+  // Axioms are zero-cost operators of no task operator.
+  const Cost kAxiomCost = 0;
+  for (const Axiom& axiom : task.axioms) {
+    add_operator(axiom.body, {axiom.head}, kAxiomCost, kNoSourceOperator);
   }
   // The artificial goal operator comes last (goal_operator() relies on it).
   const Cost kGoalOperatorCost = 0;

@@ -6,7 +6,11 @@
 //   - per conditional effect e of o with a non-empty add list: pre = o.pre ∪ e.condition,
 //     adds = e.add;
 //   both with cost o.cost and source o. Deletes are dropped; relaxed operators that add nothing
-//   are dropped as well (they cannot matter in the relaxation).
+//   are dropped as well (they cannot matter in the relaxation);
+//   - per axiom: pre = its body, adds = its head, cost 0, source kNoSourceOperator.
+//   Complements of derived facts are dropped from every precondition (and the goal): they are
+//   not monotone, so treating them as always reachable keeps the relaxation admissible (h^max
+//   with axioms as zero-cost operators, as in Fast Downward's relaxation heuristics).
 // Two artificial facts follow the task's facts: `always_true_fact()` holds in every state and is
 // the only precondition of every relaxed operator whose precondition would otherwise be empty
 // (LM-cut needs every operator to have a precondition to choose), and `goal_fact()` is added by the

@@ -1,0 +1,4 @@
+(define (problem cycle-1)
+  (:domain cycle)
+  (:init)
+  (:goal (p)))
