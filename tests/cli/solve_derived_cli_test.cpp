@@ -21,7 +21,7 @@ class SolveDerivedCli : public tabula::test::CliTest {};
 
 std::string files(const std::string& name) {
   const std::string dir = tabula::test::data_path("pddl/derived/");
-  return "'" + dir + name + "-domain.pddl' '" + dir + name + "-p01.pddl'";
+  return "'" + dir + name + "/domain.pddl' '" + dir + name + "/p01.pddl'";
 }
 
 TEST_F(SolveDerivedCli, DefaultHeuristicFallsBackToHmaxAndSaysSo) {
@@ -67,9 +67,19 @@ TEST_F(SolveDerivedCli, BlindGivenExplicitlyIsUsedWithoutFallbackLine) {
 }
 
 TEST_F(SolveDerivedCli, RulesThatAreNotStratifiedExitThirtyTwoNamingThePredicate) {
-  const CommandRun r = run("solve " + files("cycle"));
+  // p holds when q does not, q when p and r do: p depends on its own negation.
+  const std::string domain = write("cycle.pddl", R"((define (domain cycle)
+  (:requirements :negative-preconditions :derived-predicates)
+  (:predicates (p) (q) (r))
+  (:derived (p) (not (q)))
+  (:derived (q) (and (p) (r)))
+  (:action set-r :parameters () :precondition (not (r)) :effect (r))))");
+  const std::string problem = write("p.pddl", "(define (problem c) (:domain cycle) (:init) (:goal (p)))");
+  write("sas_plan", "(old plan)\n");
+  const CommandRun r = run("solve " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 32);
-  EXPECT_NE(r.err.find("cycle-domain.pddl:5:3: derived predicate p depends on its own negation"),
+  EXPECT_NE(r.err.find("cycle.pddl:4:3: derived predicate p depends on its own negation (the "
+                       ":derived rules are not stratified; not supported)"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "sas_plan"));

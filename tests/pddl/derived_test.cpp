@@ -30,7 +30,7 @@ std::string domain_with(const std::string& sections) {
 }
 
 TEST(Derived, RulesAreParsedWithTheirParametersAndBody) {
-  const Domain d = read_domain_file(test::data_path("pddl/derived/reach-domain.pddl"));
+  const Domain d = read_domain_file(test::data_path("pddl/derived/reach/domain.pddl"));
   ASSERT_EQ(d.derived.size(), 1u);
   const DerivedRule& rule = d.derived[0];
   EXPECT_EQ(rule.head.predicate, "reachable");
@@ -52,7 +52,7 @@ TEST(Derived, SeveralRulesMayDefineOnePredicate) {
 }
 
 TEST(Derived, WriterRoundTripsRules) {
-  for (const char* file : {"reach-domain.pddl", "fire-domain.pddl", "colours-domain.pddl"}) {
+  for (const char* file : {"reach/domain.pddl", "fire/domain.pddl", "colours/domain.pddl"}) {
     SCOPED_TRACE(file);
     const Domain d = read_domain_file(test::data_path(std::string("pddl/derived/") + file));
     const std::string text = write_domain(d);
@@ -65,13 +65,13 @@ TEST(Derived, WriterRoundTripsRules) {
 }
 
 TEST(Derived, StrataPutNegatedPredicatesBelow) {
-  const Domain d = read_domain_file(test::data_path("pddl/derived/fire-domain.pddl"));
+  const Domain d = read_domain_file(test::data_path("pddl/derived/fire/domain.pddl"));
   const auto strata = derived_strata(d);
   ASSERT_EQ(strata.size(), 2u);
   EXPECT_EQ(strata.at("danger"), 0);
   EXPECT_EQ(strata.at("safe"), 1);
   // Positive recursion stays in one stratum.
-  const Domain reach = read_domain_file(test::data_path("pddl/derived/reach-domain.pddl"));
+  const Domain reach = read_domain_file(test::data_path("pddl/derived/reach/domain.pddl"));
   EXPECT_EQ(derived_strata(reach).at("reachable"), 0);
 }
 
@@ -90,30 +90,27 @@ TEST(Derived, RulesThatAreNotStratifiedAreUnsupported) {
             "domain.pddl:3:3: derived predicate p depends on its own negation (the :derived rules "
             "are not stratified; not supported)");
   EXPECT_TRUE(unsupported);
-  const std::string text = test::data_path("pddl/derived/cycle-domain.pddl");
-  try {
-    read_domain_file(text);
-    FAIL() << "no error";
-  } catch (const ParseError& e) {
-    EXPECT_TRUE(e.unsupported());
-    EXPECT_EQ(e.location().line, 5);
-  }
+  // Directly: p ← not p.
+  EXPECT_EQ(domain_error(domain_with("  (:derived (p ?x) (and (q ?x) (not (p ?x))))"), &unsupported),
+            "domain.pddl:3:3: derived predicate p depends on its own negation (the :derived rules "
+            "are not stratified; not supported)");
+  EXPECT_TRUE(unsupported);
 }
 
 TEST(Derived, MalformedRulesAreBadInput) {
   bool unsupported = true;
   EXPECT_EQ(domain_error(domain_with("  (:derived (s ?x) (q ?x))"), &unsupported),
-            "domain.pddl:3:15: undeclared predicate s");
+            "domain.pddl:3:14: undeclared predicate s");
   EXPECT_FALSE(unsupported);
   EXPECT_EQ(domain_error(domain_with("  (:derived (p ?x ?y) (q ?x))")),
-            "domain.pddl:3:14: predicate p expects 1 argument, got 2");
+            "domain.pddl:3:13: predicate p expects 1 argument, got 2");
   EXPECT_EQ(domain_error(domain_with("  (:derived (p ?x) (q ?z))")),
-            "domain.pddl:3:25: unbound variable ?z");
+            "domain.pddl:3:23: unbound variable ?z");
   EXPECT_EQ(domain_error(domain_with("  (:derived (p ?x))")),
             "domain.pddl:3:3: expected (:derived (PREDICATE ?x ...) CONDITION)");
   EXPECT_EQ(domain_error(domain_with("  (:derived (p ?x) (q ?x))\n"
                                      "  (:action a :parameters (?x) :effect (p ?x))")),
-            "domain.pddl:4:40: derived predicate p cannot be changed by an effect");
+            "domain.pddl:4:39: derived predicate p cannot be changed by an effect");
 }
 
 TEST(Derived, ProblemsCannotGiveDerivedAtomsInInit) {

@@ -19,7 +19,7 @@ namespace tabula::planner {
 namespace {
 
 test::LoadedProblem derived(const std::string& name) {
-  return test::load("pddl/derived/" + name + "-domain.pddl", "pddl/derived/" + name + "-p01.pddl");
+  return test::load("pddl/derived/" + name + "/domain.pddl", "pddl/derived/" + name + "/p01.pddl");
 }
 
 PlannerResult solve(const test::LoadedProblem& p, const std::string& heuristic) {

@@ -1,9 +1,11 @@
 // tabula::planner — evaluating a task's axioms (derived predicates) in a state.
 //
-// Semantics in task.hpp. Per layer, a counting fixpoint (as for Horn clauses): an axiom whose
-// body facts from lower layers and basic facts all hold waits for its same-layer body facts,
-// counted down as they become true; at zero its head becomes true and is propagated. Cost per
-// state: O(axioms + total body size + derived facts), no allocation after construction.
+// Semantics in task.hpp. A counting fixpoint (as for Horn clauses): every axiom counts its body
+// facts that are not true yet; the true basic facts of the state count down first, then layer by
+// layer the axioms at zero fire (their head becomes true and counts down the axioms that contain
+// it; one of the current layer reaching zero fires at once), and after the layer its derived
+// complements are set (and count down in turn). Cost per state: O(axioms + derived facts + the
+// occurrences in bodies of the facts that are true), no allocation after construction.
 #pragma once
 
 #include <span>
@@ -33,14 +35,16 @@ class AxiomEvaluator {
     int negations_end = 0;
   };
 
+  /// Counts down the axioms containing f; fires those of `layer` that reach zero.
+  void fact_became_true(std::span<Word> s, FactId f, int layer);
+
   const Task& task_;
   std::vector<Layer> layers_;
   std::vector<FactId> derived_facts_;  ///< every derived fact (cleared before evaluation)
-  /// Per axiom: its body facts that are fixed when its layer starts (basic facts, lower layers).
-  std::vector<std::vector<FactId>> fixed_body_;
-  std::vector<int> same_layer_count_;  ///< per axiom: its body facts of its own layer
-  /// Per derived fact: the axioms of the fact's layer that have it in their body.
-  std::vector<std::vector<int>> triggers_;
+  std::vector<int> body_size_;         ///< per axiom
+  /// Per fact: the axioms with it in their body (CSR: occurrence_begin_ has one entry per fact + 1).
+  std::vector<int> occurrence_begin_;
+  std::vector<int> occurrences_;
   // Scratch of one evaluation.
   std::vector<int> remaining_;
   std::vector<FactId> queue_;

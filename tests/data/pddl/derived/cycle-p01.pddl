@@ -1,4 +1,0 @@
-(define (problem cycle-1)
-  (:domain cycle)
-  (:init)
-  (:goal (p)))
