@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/pddl_files.hpp"
+#include "tabula/pddl/parser.hpp"
 #include "tabula/planner/grounding.hpp"
 #include "tabula/planner/heuristic.hpp"
 #include "tabula/planner/planner.hpp"
@@ -169,6 +170,39 @@ TEST(Axioms, PreconditionBeyondTheDnfLimitGetsAuxiliaryAtoms) {
   PlannerOptions options;
   options.heuristic = "hmax";
   EXPECT_EQ(plan(split, options).cost, 4);
+}
+
+TEST(Axioms, ConditionsWithinTheDnfLimitAreMultipliedOutAsBefore) {
+  // (or a b) ∧ (or c d): four disjuncts. Within the limit: four operators, no axioms. Beyond it:
+  // one operator whose precondition is two auxiliary atoms, each with two axioms.
+  const pddl::Domain domain = pddl::parse_domain(R"((define (domain d)
+    (:requirements :disjunctive-preconditions)
+    (:predicates (a) (b) (c) (e) (done))
+    (:action make-a :parameters () :effect (a))
+    (:action make-b :parameters () :effect (b))
+    (:action make-c :parameters () :effect (c))
+    (:action make-e :parameters () :effect (e))
+    (:action finish :parameters () :precondition (and (or (a) (b)) (or (c) (e))) :effect (done))))");
+  const pddl::Problem problem = pddl::parse_problem(
+      "(define (problem p) (:domain d) (:init) (:goal (done)))", domain);
+  GroundingOptions options;
+  options.max_dnf_disjuncts = 4;
+  const Task multiplied = ground(domain, problem, options);
+  EXPECT_FALSE(multiplied.has_axioms());
+  EXPECT_EQ(std::count_if(multiplied.operators.begin(), multiplied.operators.end(),
+                          [](const Operator& o) { return o.name == "finish"; }),
+            4);
+  options.max_dnf_disjuncts = 3;
+  const Task split = ground(domain, problem, options);
+  EXPECT_TRUE(split.has_axioms());
+  EXPECT_EQ(split.axioms.size(), 4u);
+  EXPECT_EQ(std::count_if(split.operators.begin(), split.operators.end(),
+                          [](const Operator& o) { return o.name == "finish"; }),
+            1);
+  PlannerOptions search;
+  search.heuristic = "hmax";
+  EXPECT_EQ(plan(multiplied, search).cost, 3);  // make one of a, b; one of c, e; finish
+  EXPECT_EQ(plan(split, search).cost, 3);
 }
 
 TEST(Axioms, EvaluatorComputesLayersToTheirFixpoint) {

@@ -665,25 +665,51 @@ class Grounder {
 
   // -- auxiliary derived atoms (instead of a DNF beyond max_dnf_disjuncts) --
   //
-  // A sub-condition (node, negated) whose disjuncts would multiply the DNF past the limit, or a
-  // disjunction that has more disjuncts than the limit, becomes one auxiliary derived atom whose
-  // arguments are the values of the node's free variables, with one axiom per disjunct. Every DNF
-  // grounding returns then has at most max_dnf_disjuncts disjuncts, and the axioms are linear in
-  // the size of the ground formula (Fast Downward's translator introduces such axioms as well).
+  // A whole condition (precondition, effect condition, goal, rule body) whose DNF has at most
+  // max_dnf_disjuncts disjuncts is multiplied out, as always. One that would have more is grounded
+  // again (and so is that condition for every later binding) with auxiliary atoms: every
+  // sub-condition (node, negated) with several disjuncts inside a conjunction, and every
+  // disjunction with more disjuncts than the limit, becomes one auxiliary derived atom whose
+  // arguments are the values of the node's free variables, with one axiom per disjunct. The DNF
+  // is then at most max_dnf_disjuncts long, and the axioms are linear in the size of the ground
+  // formula (Fast Downward's translator introduces such axioms as well).
 
-  /// acc ∧ d, with d replaced by an auxiliary atom when the product would exceed the limit.
+  /// Thrown (and caught in ground_bounded) when a DNF would pass the limit without auxiliaries.
+  struct DnfOverflow {};
+
+  Dnf ground_bounded(const CompiledCondition& c, std::vector<std::int32_t>& slots) {
+    if (overflowed_.count(&c) == 0) {
+      try {
+        return ground_condition(c, false, slots);
+      } catch (const DnfOverflow&) {
+        overflowed_.insert(&c);
+      }
+    }
+    with_auxiliaries_ = true;
+    Dnf d = ground_condition(c, false, slots);
+    with_auxiliaries_ = false;
+    return d;
+  }
+
+  /// acc ∧ d; with auxiliaries, d becomes an auxiliary atom when it has several disjuncts.
   void conjoin_bounded(Dnf& acc, Dnf&& d, const CompiledCondition& node, bool negated,
                        const std::vector<std::int32_t>& slots) {
-    const std::size_t limit = options_.max_dnf_disjuncts;
     const std::size_t n = d.disjuncts.size();
-    if (n > 1 && acc.disjuncts.size() > limit / n) d = auxiliary(node, negated, slots, std::move(d));
+    if (n > 1) {
+      if (with_auxiliaries_) {
+        d = auxiliary(node, negated, slots, std::move(d));
+      } else if (acc.disjuncts.size() > options_.max_dnf_disjuncts / n) {
+        throw DnfOverflow{};
+      }
+    }
     conjoin_into(acc, d);
   }
 
-  /// A disjunction with more disjuncts than the limit becomes an auxiliary atom.
+  /// A disjunction with more disjuncts than the limit: with auxiliaries, an auxiliary atom.
   Dnf bounded_disjunction(const CompiledCondition& node, bool negated,
                           const std::vector<std::int32_t>& slots, Dnf&& d) {
     if (d.disjuncts.size() <= options_.max_dnf_disjuncts) return std::move(d);
+    if (!with_auxiliaries_) throw DnfOverflow{};
     return auxiliary(node, negated, slots, std::move(d));
   }
 
@@ -808,7 +834,7 @@ class Grounder {
         expand_effect(e, 0, condition, slots, op);
         break;
       case K::When: {
-        Dnf cond = ground_condition(e.condition, false, slots);
+        Dnf cond = ground_bounded(e.condition, slots);
         for (const Conjunction& disjunct : cond.disjuncts) {
           auto merged = conjoin(condition, disjunct);
           if (!merged) continue;
@@ -919,7 +945,7 @@ class Grounder {
     done_key.push_back(schema);
     if (completed_bindings_.count(done_key) != 0) return;
     tick();
-    Dnf pre = ground_condition(s.precondition, false, slots);
+    Dnf pre = ground_bounded(s.precondition, slots);
     bool all_done = true;
     for (std::size_t d = 0; d < pre.disjuncts.size(); ++d) {
       std::vector<std::int32_t> op_key = done_key;
@@ -992,7 +1018,7 @@ class Grounder {
     int goal_slots = 0;
     const CompiledCondition goal_condition = compile_condition(problem_.goal, goal_scope, goal_slots);
     std::vector<std::int32_t> slots(static_cast<std::size_t>(goal_slots), 0);
-    Dnf goal = ground_condition(goal_condition, false, slots);
+    Dnf goal = ground_bounded(goal_condition, slots);
     const std::size_t num_atoms = atoms_.size();
     // Constant atoms: never added and false initially, or never deleted and true initially.
     // Dropping operators can make more atoms constant, so iterate to a fixpoint.
@@ -1251,6 +1277,9 @@ class Grounder {
   std::vector<int> predicate_stratum_;
   std::map<std::pair<const CompiledCondition*, bool>, AuxiliarySite> auxiliary_sites_;
   std::unordered_map<std::int32_t, int> auxiliary_layer_;  ///< layer of each auxiliary atom
+  /// Top-level conditions whose DNF passed the limit once: grounded with auxiliaries since.
+  std::unordered_set<const CompiledCondition*> overflowed_;
+  bool with_auxiliaries_ = false;  ///< see ground_bounded
 
   std::map<std::string, int> function_names_;
   std::vector<std::string> function_list_;
