@@ -50,8 +50,8 @@ std::unordered_map<std::string, int> derived_strata(const Domain& domain) {
   for (const DerivedRule& rule : domain.derived) {
     collect(rule.body, false, index.at(rule.head.predicate), index, edges);
   }
-  // Longest-path relaxation: with n derived predicates, stratified rules settle with strata ≤ n−1
-  // within n rounds; a stratum above n−1 proves a cycle through a negative edge.
+  // Longest-path relaxation: with n derived predicates, stratified rules settle with strata
+  // ≤ n−1 within n rounds; a stratum above n−1 proves a cycle through a negative edge.
   const auto n = static_cast<int>(first_rule.size());
   std::vector<int> stratum(first_rule.size(), 0);
   for (bool changed = true; changed;) {

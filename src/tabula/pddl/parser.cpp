@@ -794,7 +794,9 @@ class DomainParser : public Parser {
   /// `(:derived (p ?x - t ...) CONDITION)`: p a declared predicate, the parameters distinct
   /// variables (typed as in any typed list), the body a condition over them.
   DerivedRule parse_derived(const Node& section) {
-    if (section.items.size() != 3) fail(section, "expected (:derived (PREDICATE ?x ...) CONDITION)");
+    if (section.items.size() != 3) {
+      fail(section, "expected (:derived (PREDICATE ?x ...) CONDITION)");
+    }
     const Node& head = section.items[1];
     if (!head.is_list || head.items.empty()) {
       fail(head, "expected (PREDICATE ?x ...) after :derived, got " + describe(head));

@@ -36,12 +36,15 @@ AxiomEvaluator::AxiomEvaluator(const Task& task)
     body_size_[i] = static_cast<int>(task.axioms[i].body.size());
     for (FactId f : task.axioms[i].body) ++occurrence_begin_[static_cast<std::size_t>(f) + 1];
   }
-  for (std::size_t f = 0; f < task.facts.size(); ++f) occurrence_begin_[f + 1] += occurrence_begin_[f];
+  for (std::size_t f = 0; f < task.facts.size(); ++f) {
+    occurrence_begin_[f + 1] += occurrence_begin_[f];
+  }
   occurrences_.assign(static_cast<std::size_t>(occurrence_begin_.back()), 0);
   std::vector<int> next(occurrence_begin_.begin(), occurrence_begin_.end() - 1);
   for (std::size_t i = 0; i < task.axioms.size(); ++i) {
     for (FactId f : task.axioms[i].body) {
-      occurrences_[static_cast<std::size_t>(next[static_cast<std::size_t>(f)]++)] = static_cast<int>(i);
+      int& slot = next[static_cast<std::size_t>(f)];
+      occurrences_[static_cast<std::size_t>(slot++)] = static_cast<int>(i);
     }
   }
   queue_.reserve(task.facts.size());

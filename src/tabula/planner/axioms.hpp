@@ -42,7 +42,7 @@ class AxiomEvaluator {
   std::vector<Layer> layers_;
   std::vector<FactId> derived_facts_;  ///< every derived fact (cleared before evaluation)
   std::vector<int> body_size_;         ///< per axiom
-  /// Per fact: the axioms with it in their body (CSR: occurrence_begin_ has one entry per fact + 1).
+  /// Per fact: the axioms with it in their body (CSR offsets: one entry per fact, plus one).
   std::vector<int> occurrence_begin_;
   std::vector<int> occurrences_;
   // Scratch of one evaluation.

@@ -642,7 +642,8 @@ class Grounder {
         const bool conjunctive = (c.kind == K::Forall) != negated;
         Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
         expand_quantifier(c, 0, negated, conjunctive, slots, acc);
-        return conjunctive ? std::move(acc) : bounded_disjunction(c, negated, slots, std::move(acc));
+        if (conjunctive) return acc;
+        return bounded_disjunction(c, negated, slots, std::move(acc));
       }
     }
     return Dnf::falsity();
@@ -1139,7 +1140,9 @@ class Grounder {
     std::stable_sort(task.axioms.begin(), task.axioms.end(),
                      [](const Axiom& a, const Axiom& b) { return a.layer < b.layer; });
     std::stable_sort(task.derived_negations.begin(), task.derived_negations.end(),
-                     [](const DerivedNegation& a, const DerivedNegation& b) { return a.layer < b.layer; });
+                     [](const DerivedNegation& a, const DerivedNegation& b) {
+                       return a.layer < b.layer;
+                     });
     check_task(task);
     return task;
   }
@@ -1150,7 +1153,9 @@ class Grounder {
                          std::vector<bool>& used_negative) {
     std::vector<std::vector<std::size_t>> axioms_of(atoms_.size());
     for (std::size_t i = 0; i < operators_.size(); ++i) {
-      if (alive[i] && operators_[i].axiom) axioms_of[operators_[i].effects.front().atom].push_back(i);
+      if (alive[i] && operators_[i].axiom) {
+        axioms_of[operators_[i].effects.front().atom].push_back(i);
+      }
     }
     std::vector<std::int32_t> work;
     std::vector<bool> done(atoms_.size(), false);

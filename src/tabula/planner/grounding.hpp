@@ -11,10 +11,12 @@
 // 4. Facts that no precondition, goal or effect condition mentions are dropped (irrelevant).
 // 5. Derived predicates (:derived rules) are grounded like operators into axioms (task.hpp), one
 //    per binding and DNF disjunct of the body, in the layer of the predicate's stratum
-//    (pddl::derived_strata; rules that are not stratified are refused there). A sub-condition
-//    whose DNF would exceed GroundingOptions::max_dnf_disjuncts becomes an auxiliary derived atom
-//    "(derived-condition-N args)" over its free variables, with one axiom per disjunct, as Fast
-//    Downward's translator does: no condition is refused for its size.
+//    (pddl::derived_strata; rules that are not stratified are refused there). A condition whose
+//    DNF would exceed GroundingOptions::max_dnf_disjuncts is grounded with auxiliary derived atoms
+//    instead: each of its sub-conditions with several disjuncts inside a conjunction (and each
+//    disjunction beyond the limit) becomes "(derived-condition-N args)" over the sub-condition's
+//    free variables, with one axiom per disjunct, as Fast Downward's translator does: no
+//    condition is refused for its size.
 // Operators keep the order schema order × bindings in object declaration order.
 #pragma once
 
@@ -59,8 +61,8 @@ class GroundingLimitExceeded : public std::runtime_error {
 };
 
 struct GroundingOptions {
-  /// Upper bound on the disjuncts of one condition in DNF: beyond it, sub-conditions become
-  /// auxiliary derived atoms (one operator per disjunct up to it).
+  /// Upper bound on the disjuncts of one condition in DNF (one operator per disjunct): a
+  /// condition beyond it is grounded with auxiliary derived atoms (see above).
   std::size_t max_dnf_disjuncts = 4096;
   /// Grounding (binding enumeration, DNF expansion, relaxed reachability, building the task)
   /// stops with GroundingLimitExceeded once the steady clock passes this. The check runs every

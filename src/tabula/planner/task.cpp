@@ -29,7 +29,8 @@ void check_axioms(const Task& task) {
   std::vector<int> layer(task.facts.size(), -1);
   int previous = 0;
   for (const Axiom& a : task.axioms) {
-    const std::string where = "axiom for " + (is_derived(task, a.head) ? task.facts[a.head].name : std::string("?"));
+    const std::string where =
+        "axiom for " + (is_derived(task, a.head) ? task.facts[a.head].name : std::string("?"));
     check_fact_list(task, a.body, where + " body");
     if (!is_derived(task, a.head) || task.facts[a.head].complement) {
       throw std::invalid_argument(where + ": head is not a positive derived fact");
@@ -61,7 +62,8 @@ void check_axioms(const Task& task) {
       const bool lower = layer[f] < a.layer;
       if (!(lower || same_layer_ok)) {
         throw std::invalid_argument("axiom for " + task.facts[a.head].name + ": body fact " +
-                                    task.facts[f].name + " is not of a lower layer (not stratified)");
+                                    task.facts[f].name +
+                                    " is not of a lower layer (not stratified)");
       }
     }
   }
@@ -88,10 +90,14 @@ void check_task(const Task& task) {
       check_fact_list(task, e.del, where + " conditional delete effects");
     }
     for (FactId f : op.add) {
-      if (task.facts[f].derived) throw std::invalid_argument(where + ": adds derived fact " + task.facts[f].name);
+      if (task.facts[f].derived) {
+        throw std::invalid_argument(where + ": adds derived fact " + task.facts[f].name);
+      }
     }
     for (FactId f : op.del) {
-      if (task.facts[f].derived) throw std::invalid_argument(where + ": deletes derived fact " + task.facts[f].name);
+      if (task.facts[f].derived) {
+        throw std::invalid_argument(where + ": deletes derived fact " + task.facts[f].name);
+      }
     }
     if (op.cost < 0) throw std::invalid_argument(where + ": negative cost");
     if (op.cost > kMaxActionCost) {

@@ -410,7 +410,8 @@ class Validator {
   /// least fixpoint; a stratum reads lower strata, which are complete, under negation only).
   void update_derived() {
     if (rules_by_stratum_.empty()) return;
-    std::erase_if(state_, [&](const GroundAtom& a) { return derived_predicates_.count(a[0]) != 0; });
+    std::erase_if(state_,
+                  [&](const GroundAtom& a) { return derived_predicates_.count(a[0]) != 0; });
     Bindings bindings;
     for (const std::vector<const pddl::DerivedRule*>& rules : rules_by_stratum_) {
       for (bool changed = true; changed;) {
