@@ -946,7 +946,17 @@ class Grounder {
     done_key.push_back(schema);
     if (completed_bindings_.count(done_key) != 0) return;
     tick();
-    Dnf pre = ground_bounded(s.precondition, slots);
+    // A rule body is grounded once per binding and kept until all its disjuncts are instantiated:
+    // recursive rules take many rounds of the exploration to reach.
+    Dnf computed;
+    const Dnf* body = &computed;
+    const auto cached = s.axiom ? pending_rule_bodies_.find(done_key) : pending_rule_bodies_.end();
+    if (cached != pending_rule_bodies_.end()) {
+      body = &cached->second;
+    } else {
+      computed = ground_bounded(s.precondition, slots);
+    }
+    const Dnf& pre = *body;
     bool all_done = true;
     for (std::size_t d = 0; d < pre.disjuncts.size(); ++d) {
       std::vector<std::int32_t> op_key = done_key;
@@ -970,8 +980,14 @@ class Grounder {
       changed = true;
     }
     if (all_done) {
+      if (cached != pending_rule_bodies_.end()) pending_rule_bodies_.erase(cached);
       completed_bindings_.insert(done_key);
       charge(key_bytes(done_key));
+    } else if (s.axiom && cached == pending_rule_bodies_.end()) {
+      std::uint64_t bytes = key_bytes(done_key);
+      for (const Conjunction& c : computed.disjuncts) bytes += conjunction_bytes(c);
+      charge(bytes);
+      pending_rule_bodies_.emplace(std::move(done_key), std::move(computed));
     }
   }
 
@@ -1301,6 +1317,8 @@ class Grounder {
   std::vector<GroundOperator> operators_;
   std::unordered_set<std::vector<std::int32_t>, KeyHash> instantiated_;
   std::unordered_set<std::vector<std::int32_t>, KeyHash> completed_bindings_;
+  /// Ground bodies of rule bindings not completed yet (see instantiate).
+  std::unordered_map<std::vector<std::int32_t>, Dnf, KeyHash> pending_rule_bodies_;
 };
 
 }  // namespace
