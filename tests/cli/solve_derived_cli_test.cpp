@@ -93,7 +93,7 @@ TEST_F(SolveDerivedCli, PreconditionWithAHugeDnfSolves) {
   EXPECT_NE(r.out.find("(finish)\n; cost = 4 (unit cost)"), std::string::npos) << r.out;
 }
 
-TEST_F(SolveDerivedCli, ValidateRejectsNothingValidAndTheCliKeepsThePlanFileClean) {
+TEST_F(SolveDerivedCli, AnOldPlanFileIsReplacedByThisRunsPlan) {
   // A plan file left from before is replaced by this run's plan.
   write("sas_plan", "(old plan)\n");
   const CommandRun r = run("solve " + files("reach"));
