@@ -89,17 +89,19 @@ TEST_F(SolveCli, MissingFileIsAnInputError) {
 TEST_F(SolveCli, UnsupportedConstructExitsWithThirtyTwo) {
   const std::string domain = write("derived.pddl", R"((define (domain d) (:requirements :derived-predicates)
   (:predicates (a) (b))
-  (:derived (a) (b))))");
+  (:derived (a) (not (a)))))");
   const std::string problem = write("p.pddl", "(define (problem p) (:domain d) (:init) (:goal (a)))");
   const CommandRun r = run("solve " + domain + " " + problem);
   EXPECT_EQ(r.exit_code, 32);
-  EXPECT_NE(r.err.find("derived.pddl:3:3: derived predicates are not supported"), std::string::npos)
+  EXPECT_NE(r.err.find("derived.pddl:3:3: derived predicate a depends on its own negation"),
+            std::string::npos)
       << r.err;
 }
 
 TEST_F(SolveCli, LmcutRefusesConditionalEffectsClearly) {
   const std::string dir = tabula::test::data_path("pddl/miconic-simpleadl/");
-  const CommandRun r = run("solve " + dir + "domain.pddl " + dir + "s1-0.pddl");
+  // Given explicitly, lmcut refuses (by default it gives way to hmax: solve_derived_cli_test).
+  const CommandRun r = run("solve --heuristic lmcut " + dir + "domain.pddl " + dir + "s1-0.pddl");
   EXPECT_EQ(r.exit_code, 32);
   EXPECT_NE(r.err.find("lmcut heuristic does not support conditional effects; use hmax"),
             std::string::npos)

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "tabula/pddl/derived.hpp"
 #include "tabula/pddl/lexer.hpp"
 
 namespace tabula::planner {
@@ -50,6 +51,12 @@ constexpr const char* kTotalCost = "total-cost";
 constexpr const char* kGoalReachedFact = "(goal-reached)";
 /// The fact of a goal that relaxed reachability already proves impossible: never true.
 constexpr const char* kUnreachableGoalFact = "(unreachable-goal)";
+/// The name of the auxiliary derived predicates that stand for sub-conditions whose DNF would be
+/// too large (followed by a number: "derived-condition-3").
+constexpr const char* kAuxiliaryPredicate = "derived-condition-";
+/// predicate_stratum_ of a basic (not derived) predicate and of an auxiliary one.
+constexpr int kBasicPredicate = -1;
+constexpr int kAuxiliaryStratum = -2;
 
 std::string where(const pddl::SourceLocation& loc) {
   return loc.file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) + ": ";
@@ -132,6 +139,8 @@ struct CompiledSchema {
   /// its parameters are bound).
   std::vector<std::pair<const CompiledCondition*, int>> filters;
   pddl::SourceLocation loc;
+  /// A :derived rule rather than an action: its "operators" are axioms (effect: add the head).
+  bool axiom = false;
 };
 
 /// A ground effect: under `condition` (a conjunction of fluent literals), add or delete `atom`.
@@ -142,7 +151,10 @@ struct GroundEffect {
   bool never_fires = false;  ///< its condition can never hold (found when building the task)
 };
 
+/// An operator, or an axiom (axiom: pre is the body, the one effect adds the head; schema is the
+/// rule's, or -1 for the axioms of an auxiliary derived atom).
 struct GroundOperator {
+  bool axiom = false;
   int schema = 0;
   std::vector<std::int32_t> binding;  ///< object per parameter
   Conjunction pre;
@@ -202,6 +214,7 @@ class Grounder {
     index_predicates();
     index_functions();
     for (const pddl::Action& action : domain_.actions) schemas_.push_back(compile_schema(action));
+    for (const pddl::DerivedRule& rule : domain_.derived) schemas_.push_back(compile_rule(rule));
     for (const pddl::Atom& atom : problem_->init) {
       const std::int32_t id = intern(predicate_index_.at(atom.predicate), object_ids(atom.args));
       if (keep && !in_init_[id]) init_order_.push_back(id);
@@ -227,6 +240,12 @@ class Grounder {
   /// positive literal of a precondition or effect condition (relaxed reachability ignores
   /// negative literals). The goal may differ: exploration does not read it.
   bool explores_as(const pddl::Problem& variant) const {
+    // Derived rules and auxiliary atoms (ground_bounded) are grounded along with the problem's
+    // conditions; such tasks are not kept (always grounded from scratch), which is exact.
+    if (!domain_.derived.empty() || with_auxiliaries_ || !overflowed_.empty() ||
+        !auxiliary_sites_.empty()) {
+      return false;
+    }
     const pddl::Problem& p = *explored_problem_;
     if (variant.metric_minimize_total_cost != p.metric_minimize_total_cost ||
         variant.objects.size() != p.objects.size() ||
@@ -360,6 +379,14 @@ class Grounder {
     }
     fluent_.assign(predicates_.size(), false);
     for (const pddl::Action& a : domain_.actions) mark_fluents(a.effect);
+    predicate_stratum_.assign(predicates_.size(), kBasicPredicate);
+    if (!domain_.derived.empty()) {
+      for (const auto& [name, stratum] : pddl::derived_strata(domain_)) {
+        const int p = predicate_index_.at(name);
+        predicate_stratum_[p] = stratum;
+        fluent_[p] = true;  // computed per state: never static
+      }
+    }
   }
 
   void mark_fluents(const Effect& e) {
@@ -541,6 +568,28 @@ class Grounder {
     s.num_parameters = num_slots;
     s.precondition = compile_condition(action.precondition, scope, num_slots);
     s.effect = compile_effect(action.effect, scope, num_slots, false);
+    s.num_slots = num_slots;
+    return s;
+  }
+
+  /// A :derived rule as a schema whose parameters are the head's and whose effect adds the head.
+  CompiledSchema compile_rule(const pddl::DerivedRule& rule) {
+    CompiledSchema s;
+    s.name = rule.head.predicate;
+    s.loc = rule.loc;
+    s.axiom = true;
+    Scope scope;
+    int num_slots = 0;
+    s.effect.kind = Effect::Kind::Add;
+    s.effect.loc = rule.loc;
+    s.effect.atom.predicate = predicate_index_.at(rule.head.predicate);
+    for (const pddl::TypedName& p : rule.parameters) {
+      s.parameter_types.push_back(type_id(p.type));
+      s.effect.atom.args.push_back(-1 - num_slots);
+      scope.variables.emplace_back(p.name, num_slots++);
+    }
+    s.num_parameters = num_slots;
+    s.precondition = compile_condition(rule.body, scope, num_slots);
     s.num_slots = num_slots;
     return s;
   }
@@ -754,17 +803,17 @@ class Grounder {
       case K::And:
       case K::Or: {
         const bool conjunctive = (c.kind == K::And) != negated;
-        return combine(c.children, negated, conjunctive, slots);
+        return combine(c, negated, conjunctive, slots);
       }
       case K::Imply: {
         // (imply a b) = (or (not a) b); negated: (and a (not b)).
         Dnf a = ground_condition(c.children[0], !negated, slots);
         Dnf b = ground_condition(c.children[1], negated, slots);
         if (negated) {
-          conjoin_into(a, b);
+          conjoin_bounded(a, std::move(b), c.children[1], negated, slots);
         } else {
           disjoin_into(a, std::move(b));
-          check_size(a);
+          a = bounded_disjunction(c, negated, slots, std::move(a));
         }
         return a;
       }
@@ -773,26 +822,160 @@ class Grounder {
         const bool conjunctive = (c.kind == K::Forall) != negated;
         Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
         expand_quantifier(c, 0, negated, conjunctive, slots, acc);
-        return acc;
+        if (conjunctive) return acc;
+        return bounded_disjunction(c, negated, slots, std::move(acc));
       }
     }
     return Dnf::falsity();
   }
 
-  Dnf combine(const std::vector<CompiledCondition>& children, bool negated, bool conjunctive,
+  Dnf combine(const CompiledCondition& c, bool negated, bool conjunctive,
               std::vector<std::int32_t>& slots) {
     Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
-    for (const CompiledCondition& child : children) {
+    for (const CompiledCondition& child : c.children) {
       Dnf d = ground_condition(child, negated, slots);
       if (conjunctive) {
-        conjoin_into(acc, d);
+        conjoin_bounded(acc, std::move(d), child, negated, slots);
         if (acc.is_false()) break;
       } else {
         disjoin_into(acc, std::move(d));
-        check_size(acc);
       }
     }
-    return acc;
+    return conjunctive ? std::move(acc) : bounded_disjunction(c, negated, slots, std::move(acc));
+  }
+
+  // -- auxiliary derived atoms (instead of a DNF beyond max_dnf_disjuncts) --
+  //
+  // A whole condition (precondition, effect condition, goal, rule body) whose DNF has at most
+  // max_dnf_disjuncts disjuncts is multiplied out, as always. One that would have more is grounded
+  // again (and so is that condition for every later binding) with auxiliary atoms: every
+  // sub-condition (node, negated) with several disjuncts inside a conjunction, and every
+  // disjunction with more disjuncts than the limit, becomes one auxiliary derived atom whose
+  // arguments are the values of the node's free variables, with one axiom per disjunct. The DNF
+  // is then at most max_dnf_disjuncts long, and the axioms are linear in the size of the ground
+  // formula (Fast Downward's translator introduces such axioms as well).
+
+  /// Thrown (and caught in ground_bounded) when a DNF would pass the limit without auxiliaries.
+  struct DnfOverflow {};
+
+  Dnf ground_bounded(const CompiledCondition& c, std::vector<std::int32_t>& slots) {
+    if (overflowed_.count(&c) == 0) {
+      try {
+        return ground_condition(c, false, slots);
+      } catch (const DnfOverflow&) {
+        overflowed_.insert(&c);
+      }
+    }
+    with_auxiliaries_ = true;
+    Dnf d = ground_condition(c, false, slots);
+    with_auxiliaries_ = false;
+    return d;
+  }
+
+  /// acc ∧ d; with auxiliaries, d becomes an auxiliary atom when it has several disjuncts.
+  void conjoin_bounded(Dnf& acc, Dnf&& d, const CompiledCondition& node, bool negated,
+                       const std::vector<std::int32_t>& slots) {
+    const std::size_t n = d.disjuncts.size();
+    if (n > 1) {
+      if (with_auxiliaries_) {
+        d = auxiliary(node, negated, slots, std::move(d));
+      } else if (acc.disjuncts.size() > options_.max_dnf_disjuncts / n) {
+        throw DnfOverflow{};
+      }
+    }
+    conjoin_into(acc, d);
+  }
+
+  /// A disjunction with more disjuncts than the limit: with auxiliaries, an auxiliary atom.
+  Dnf bounded_disjunction(const CompiledCondition& node, bool negated,
+                          const std::vector<std::int32_t>& slots, Dnf&& d) {
+    if (d.disjuncts.size() <= options_.max_dnf_disjuncts) return std::move(d);
+    if (!with_auxiliaries_) throw DnfOverflow{};
+    return auxiliary(node, negated, slots, std::move(d));
+  }
+
+  struct AuxiliarySite {
+    int predicate = 0;
+    std::vector<int> free_slots;  ///< ascending
+  };
+
+  static void collect_free_slots(const CompiledCondition& c, std::vector<bool>& bound,
+                                 std::set<int>& out) {
+    for (Term t : c.atom.args) {
+      if (c.kind == Condition::Kind::Atom && is_slot(t) &&
+          (static_cast<std::size_t>(slot_of(t)) >= bound.size() || !bound[slot_of(t)])) {
+        out.insert(slot_of(t));
+      }
+    }
+    std::vector<int> newly;
+    for (int slot : c.slots) {
+      if (static_cast<std::size_t>(slot) >= bound.size()) bound.resize(slot + 1, false);
+      if (!bound[slot]) newly.push_back(slot);
+      bound[slot] = true;
+    }
+    for (const CompiledCondition& child : c.children) collect_free_slots(child, bound, out);
+    for (int slot : newly) bound[slot] = false;
+  }
+
+  const AuxiliarySite& auxiliary_site(const CompiledCondition& node, bool negated) {
+    const auto key = std::make_pair(&node, negated);
+    auto it = auxiliary_sites_.find(key);
+    if (it != auxiliary_sites_.end()) return it->second;
+    AuxiliarySite site;
+    site.predicate = static_cast<int>(predicates_.size());
+    predicates_.push_back(kAuxiliaryPredicate + std::to_string(auxiliary_sites_.size()));
+    fluent_.push_back(true);
+    predicate_stratum_.push_back(kAuxiliaryStratum);
+    std::vector<bool> bound;
+    std::set<int> free;
+    collect_free_slots(node, bound, free);
+    site.free_slots.assign(free.begin(), free.end());
+    return auxiliary_sites_.emplace(key, std::move(site)).first->second;
+  }
+
+  /// The layer in which a derived atom is computed; -1 for a basic atom.
+  int atom_layer(std::int32_t atom) const {
+    const int stratum = predicate_stratum_[atoms_[atom][0]];
+    if (stratum == kAuxiliaryStratum) return auxiliary_layer_.at(atom);
+    return stratum;
+  }
+
+  /// The lowest layer an axiom with this literal in its body can be in.
+  int literal_layer(Lit l) const {
+    const int layer = atom_layer(lit_atom(l));
+    if (layer < 0) return 0;
+    return lit_negated(l) ? layer + 1 : layer;
+  }
+
+  Dnf auxiliary(const CompiledCondition& node, bool negated, const std::vector<std::int32_t>& slots,
+                Dnf&& d) {
+    if (d.disjuncts.size() <= 1) return std::move(d);
+    for (const Conjunction& c : d.disjuncts) {
+      if (c.empty()) return Dnf::truth();
+    }
+    const AuxiliarySite& site = auxiliary_site(node, negated);
+    key_.assign(1, site.predicate);
+    for (int slot : site.free_slots) key_.push_back(slots[slot]);
+    const std::size_t before = atoms_.size();
+    const std::int32_t id = intern_key();
+    if (atoms_.size() != before) {  // a new atom: its axioms
+      int layer = 0;
+      for (const Conjunction& c : d.disjuncts) {
+        for (Lit l : c) layer = std::max(layer, literal_layer(l));
+      }
+      auxiliary_layer_[id] = layer;
+      for (Conjunction& c : d.disjuncts) {
+        tick();
+        GroundOperator axiom;
+        axiom.axiom = true;
+        axiom.schema = -1;
+        axiom.pre = std::move(c);
+        axiom.effects.push_back(GroundEffect{Conjunction{}, id, true});
+        charge(operator_bytes(axiom) + sizeof(GroundEffect));
+        operators_.push_back(std::move(axiom));
+      }
+    }
+    return Dnf::literal(make_lit(id, false));
   }
 
   void expand_quantifier(const CompiledCondition& c, std::size_t i, bool negated, bool conjunctive,
@@ -802,10 +985,9 @@ class Grounder {
     if (i == c.slots.size()) {
       Dnf body = ground_condition(c.children[0], negated, slots);
       if (conjunctive) {
-        conjoin_into(acc, body);
+        conjoin_bounded(acc, std::move(body), c.children[0], negated, slots);
       } else {
         disjoin_into(acc, std::move(body));
-        check_size(acc);
       }
       return;
     }
@@ -833,7 +1015,7 @@ class Grounder {
         expand_effect(e, 0, condition, slots, op);
         break;
       case K::When: {
-        Dnf cond = ground_condition(e.condition, false, slots);
+        Dnf cond = ground_bounded(e.condition, slots);
         for (const Conjunction& disjunct : cond.disjuncts) {
           auto merged = conjoin(condition, disjunct);
           if (!merged) continue;
@@ -893,6 +1075,7 @@ class Grounder {
   }
 
   std::string operator_name(const GroundOperator& op) const {
+    if (op.schema < 0) return "axiom";
     std::string s = schemas_[op.schema].name;
     for (std::int32_t o : op.binding) s += " " + objects_[o];
     return s;
@@ -943,7 +1126,17 @@ class Grounder {
     done_key.push_back(schema);
     if (completed_bindings_.count(done_key) != 0) return;
     tick();
-    Dnf pre = ground_condition(s.precondition, false, slots);
+    // A rule body is grounded once per binding and kept until all its disjuncts are instantiated:
+    // recursive rules take many rounds of the exploration to reach.
+    Dnf computed;
+    const Dnf* body = &computed;
+    const auto cached = s.axiom ? pending_rule_bodies_.find(done_key) : pending_rule_bodies_.end();
+    if (cached != pending_rule_bodies_.end()) {
+      body = &cached->second;
+    } else {
+      computed = ground_bounded(s.precondition, slots);
+    }
+    const Dnf& pre = *body;
     bool all_done = true;
     for (std::size_t d = 0; d < pre.disjuncts.size(); ++d) {
       std::vector<std::int32_t> op_key = done_key;
@@ -956,6 +1149,7 @@ class Grounder {
       instantiated_.insert(op_key);
       charge(key_bytes(op_key));
       GroundOperator op;
+      op.axiom = s.axiom;
       op.schema = schema;
       op.binding = binding;
       op.pre = pre.disjuncts[d];
@@ -966,8 +1160,14 @@ class Grounder {
       changed = true;
     }
     if (all_done) {
+      if (cached != pending_rule_bodies_.end()) pending_rule_bodies_.erase(cached);
       completed_bindings_.insert(done_key);
       charge(key_bytes(done_key));
+    } else if (s.axiom && cached == pending_rule_bodies_.end()) {
+      std::uint64_t bytes = key_bytes(done_key);
+      for (const Conjunction& c : computed.disjuncts) bytes += conjunction_bytes(c);
+      charge(bytes);
+      pending_rule_bodies_.emplace(std::move(done_key), std::move(computed));
     }
   }
 
@@ -1019,7 +1219,7 @@ class Grounder {
       clear_use_log();
       logging_ = true;
     }
-    Dnf goal = ground_condition(goal_condition, false, slots);
+    Dnf goal = ground_bounded(goal_condition, slots);
     logging_ = false;
     const std::size_t num_atoms = atoms_.size();
     // Facts are numbered in the order atoms were interned: their ids, or for a grounder that is
@@ -1067,7 +1267,7 @@ class Grounder {
       for (Lit l : c) (lit_negated(l) ? used_negative : used_positive)[lit_atom(l)] = true;
     };
     for (std::size_t i = 0; i < operators_.size(); ++i) {
-      if (!alive[i]) continue;
+      if (!alive[i] || operators_[i].axiom) continue;
       mark(operators_[i].pre);
       for (GroundEffect& e : operators_[i].effects) {
         e.never_fires = !simplify(e.condition, value);
@@ -1075,6 +1275,7 @@ class Grounder {
       }
     }
     for (const Conjunction& d : goal.disjuncts) mark(d);
+    mark_axiom_bodies(alive, used_positive, used_negative);
 
     Task task;
     task.uses_action_costs = problem_->metric_minimize_total_cost;
@@ -1083,15 +1284,20 @@ class Grounder {
       const std::size_t a = order.empty() ? i : static_cast<std::size_t>(order[i]);
       if (value[a] != Value::Fluent) continue;
       const std::string name = atom_name(static_cast<std::int32_t>(a));
+      const bool derived = atom_layer(static_cast<std::int32_t>(a)) >= 0;
       if (used_positive[a]) {
         positive_fact[a] = static_cast<FactId>(task.facts.size());
-        task.facts.push_back(Fact{name, false});
-        if (in_init_[a]) task.initial.push_back(positive_fact[a]);
+        task.facts.push_back(Fact{name, false, derived});
+        if (in_init_[a] && !derived) task.initial.push_back(positive_fact[a]);
       }
       if (used_negative[a]) {
         negative_fact[a] = static_cast<FactId>(task.facts.size());
-        task.facts.push_back(Fact{"(not " + name + ")", true});
-        if (!in_init_[a]) task.initial.push_back(negative_fact[a]);
+        task.facts.push_back(Fact{"(not " + name + ")", true, derived});
+        if (!in_init_[a] && !derived) task.initial.push_back(negative_fact[a]);
+        if (derived) {
+          task.derived_negations.push_back(DerivedNegation{
+              positive_fact[a], negative_fact[a], atom_layer(static_cast<std::int32_t>(a))});
+        }
       }
     }
     auto to_facts = [&](const Conjunction& c) {
@@ -1108,6 +1314,13 @@ class Grounder {
     for (std::size_t i = 0; i < operators_.size(); ++i) {
       tick();
       if (!alive[i]) continue;
+      if (operators_[i].axiom) {
+        const std::int32_t head = operators_[i].effects.front().atom;
+        if (value[head] != Value::Fluent || positive_fact[head] < 0) continue;
+        task.axioms.push_back(
+            Axiom{to_facts(operators_[i].pre), positive_fact[head], atom_layer(head)});
+        continue;
+      }
       if (auto op = make_operator(operators_[i], value, positive_fact, negative_fact, to_facts)) {
         task.has_conditional_effects = task.has_conditional_effects || !op->conditional.empty();
         task.operators.push_back(std::move(*op));
@@ -1135,8 +1348,48 @@ class Grounder {
       task.goal = {f};
     }
     std::sort(task.initial.begin(), task.initial.end());
+    std::stable_sort(task.axioms.begin(), task.axioms.end(),
+                     [](const Axiom& a, const Axiom& b) { return a.layer < b.layer; });
+    std::stable_sort(task.derived_negations.begin(), task.derived_negations.end(),
+                     [](const DerivedNegation& a, const DerivedNegation& b) {
+                       return a.layer < b.layer;
+                     });
     check_task(task);
     return task;
+  }
+
+  /// Relevance through the axioms: the body of an axiom matters when its head is used (either
+  /// way); a derived atom used negatively needs its positive fact (its complement is computed).
+  void mark_axiom_bodies(const std::vector<bool>& alive, std::vector<bool>& used_positive,
+                         std::vector<bool>& used_negative) {
+    std::vector<std::vector<std::size_t>> axioms_of(atoms_.size());
+    for (std::size_t i = 0; i < operators_.size(); ++i) {
+      if (alive[i] && operators_[i].axiom) {
+        axioms_of[operators_[i].effects.front().atom].push_back(i);
+      }
+    }
+    std::vector<std::int32_t> work;
+    std::vector<bool> done(atoms_.size(), false);
+    for (std::size_t a = 0; a < atoms_.size(); ++a) {
+      if ((used_positive[a] || used_negative[a]) && !axioms_of[a].empty()) {
+        work.push_back(static_cast<std::int32_t>(a));
+      }
+    }
+    while (!work.empty()) {
+      const std::int32_t a = work.back();
+      work.pop_back();
+      if (done[a]) continue;
+      done[a] = true;
+      used_positive[a] = true;
+      for (std::size_t i : axioms_of[a]) {
+        tick();
+        for (Lit l : operators_[i].pre) {
+          const std::int32_t b = lit_atom(l);
+          (lit_negated(l) ? used_negative : used_positive)[b] = true;
+          if (!done[b] && !axioms_of[b].empty()) work.push_back(b);
+        }
+      }
+    }
   }
 
   template <typename ToFacts>
@@ -1244,6 +1497,13 @@ class Grounder {
   std::vector<std::string> predicates_;
   std::unordered_map<std::string, int> predicate_index_;
   std::vector<bool> fluent_;
+  /// Per predicate: its stratum when derived (derived.hpp), kBasicPredicate, or kAuxiliaryStratum.
+  std::vector<int> predicate_stratum_;
+  std::map<std::pair<const CompiledCondition*, bool>, AuxiliarySite> auxiliary_sites_;
+  std::unordered_map<std::int32_t, int> auxiliary_layer_;  ///< layer of each auxiliary atom
+  /// Top-level conditions whose DNF passed the limit once: grounded with auxiliaries since.
+  std::unordered_set<const CompiledCondition*> overflowed_;
+  bool with_auxiliaries_ = false;  ///< see ground_bounded
 
   std::map<std::string, int> function_names_;
   std::vector<std::string> function_list_;
@@ -1260,6 +1520,8 @@ class Grounder {
   std::vector<GroundOperator> operators_;
   std::unordered_set<std::vector<std::int32_t>, KeyHash> instantiated_;
   std::unordered_set<std::vector<std::int32_t>, KeyHash> completed_bindings_;
+  /// Ground bodies of rule bindings not completed yet (see instantiate).
+  std::unordered_map<std::vector<std::int32_t>, Dnf, KeyHash> pending_rule_bodies_;
 
   // -- kept for variants (ReusableGrounder; explore_problem(true)) --
   bool keep_ = false;
