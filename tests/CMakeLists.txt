@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# Test data: the bundled copies of the planning benchmarks, and the CLI binary for system tests.
+# Test data: the bundled copies of the planning benchmarks, and the CLI binaries for system tests
+# (the core `tabula`, and the full program it runs for every command but solve).
 set(TABULA_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # Every tests/<stage>/<name>_test.cpp is one executable, labelled "unit" (or "system" for
@@ -19,7 +20,8 @@ function(tabula_add_tests stage)
     target_link_libraries(${stage}_${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main tabula_warnings)
     target_compile_definitions(${stage}_${name} PRIVATE
       TABULA_TEST_DATA_DIR="${TABULA_TEST_DATA_DIR}"
-      TABULA_BIN="$<TARGET_FILE:tabula>")
+      TABULA_BIN="$<TARGET_FILE:tabula>"
+      TABULA_FULL_BIN="$<TARGET_FILE:tabula_full>")
     set_target_properties(${stage}_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
     gtest_discover_tests(${stage}_${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
   endforeach()

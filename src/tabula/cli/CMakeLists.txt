@@ -1,11 +1,40 @@
-# The command line: its commands as a library (tabula_cli, which the option-parsing fuzz target
-# links too) and the tabula executable.
-add_library(tabula_cli STATIC command_line.cpp errors.cpp option_checks.cpp
-            solve_command.cpp plan_command.cpp clear_command.cpp generate_command.cpp)
-target_include_directories(tabula_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tabula_cli PUBLIC tabula::planner tabula::viz tabula::clearing tabula::sim
-                      tabula::kinematics tabula::scene tabula::common nlohmann_json::nlohmann_json CLI11::CLI11
-                      PRIVATE tabula_warnings)
+# The command line, as two programs (README, "Start-up") and two libraries:
+# - the core `tabula` (library tabula_cli_core: the command line's shared parts, the planning
+#   part of the error mapping, `solve`) links only common, pddl, planner and CLI11, so that
+#   `tabula solve` starts without loading FCL, octomap, KDL or urdfdom;
+# - the full program `tabula-full` (library tabula_cli, which the option-parsing fuzz target and
+#   the CLI tests link too: every command, the geometry part of the error mapping), which the
+#   core runs (execv, same arguments) for every other command.
+add_library(tabula_cli_core STATIC command_line.cpp core_command_line.cpp error_mapping.cpp
+            option_checks.cpp solve_command.cpp)
+target_include_directories(tabula_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tabula_cli_core PUBLIC tabula::planner tabula::common
+                      nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE tabula_warnings)
+
+add_library(tabula_cli STATIC full_command_line.cpp errors.cpp plan_command.cpp clear_command.cpp
+            generate_command.cpp)
+target_link_libraries(tabula_cli PUBLIC tabula_cli_core tabula::viz tabula::clearing tabula::sim
+                      tabula::kinematics tabula::scene PRIVATE tabula_warnings)
+
+# Where the core finds the full program, relative to its own directory: the installed layout
+# (bin/tabula and libexec/tabula/tabula-full by default), which the build tree mirrors.
+set(TABULA_FULL_PROGRAM_NAME tabula-full)
+file(RELATIVE_PATH tabula_full_program_from_core ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBEXECDIR}/tabula/${TABULA_FULL_PROGRAM_NAME})
+target_compile_definitions(tabula_cli_core PRIVATE
+                           TABULA_FULL_PROGRAM="${tabula_full_program_from_core}")
+cmake_path(GET tabula_full_program_from_core PARENT_PATH tabula_full_dir_from_core)
+cmake_path(SET tabula_full_build_dir NORMALIZE
+           "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${tabula_full_dir_from_core}")
+
+add_executable(tabula_full full_main.cpp)
+target_link_libraries(tabula_full PRIVATE tabula_cli tabula_warnings)
+set_target_properties(tabula_full PROPERTIES OUTPUT_NAME ${TABULA_FULL_PROGRAM_NAME}
+                      RUNTIME_OUTPUT_DIRECTORY ${tabula_full_build_dir})
+
 add_executable(tabula main.cpp)
-target_link_libraries(tabula PRIVATE tabula_cli tabula_warnings)
+target_link_libraries(tabula PRIVATE tabula_cli_core tabula_warnings)
+add_dependencies(tabula tabula_full)  # building `tabula` builds a program that runs every command
+
 install(TARGETS tabula RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS tabula_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/tabula)

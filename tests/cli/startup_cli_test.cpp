@@ -1,0 +1,132 @@
+// System tests of the two programs (README, "Start-up"): the core `tabula` runs `solve` with only
+// the planner linked and hands everything else to the full program (TABULA_FULL_BIN) with the
+// same arguments; what people see must not depend on which of the two answered.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/cli_run.hpp"
+#include "support/pddl_files.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using tabula::test::CommandRun;
+using tabula::test::slurp;
+
+/// What a command prints on stdout (and stderr with it), and its exit code.
+CommandRun capture(const std::string& command) {
+  CommandRun r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class StartupCli : public tabula::test::CliTest {
+ protected:
+  /// `PROGRAM ARGS` run in the scratch directory, as CliTest::run runs the core.
+  CommandRun run_program(const fs::path& program, const std::string& args) {
+    const fs::path err_file = dir_ / "stderr.txt";
+    CommandRun r = capture("cd '" + dir_.string() + "' && '" + program.string() + "' " + args +
+                           " 2>'" + err_file.string() + "'");
+    r.err = slurp(err_file);
+    return r;
+  }
+
+  std::string gripper() const {
+    return "'" + tabula::test::data_path("pddl/gripper/domain.pddl") + "' '" +
+           tabula::test::data_path("pddl/gripper/prob01.pddl") + "'";
+  }
+};
+
+// The brief's own check: the help the core prints is the full program's, byte for byte.
+TEST_F(StartupCli, SolveHelpIsTheFullProgramsHelp) {
+  const CommandRun core = run_program(TABULA_BIN, "solve --help");
+  const CommandRun full = run_program(TABULA_FULL_BIN, "solve --help");
+  EXPECT_EQ(core.exit_code, 0) << core.err;
+  EXPECT_EQ(full.exit_code, 0) << full.err;
+  EXPECT_NE(core.out.find("Usage: tabula solve [OPTIONS] domain problem [plan]"), std::string::npos)
+      << core.out;
+  EXPECT_NE(core.out.find("--heuristic"), std::string::npos) << core.out;
+  EXPECT_EQ(core.out, full.out);
+  EXPECT_EQ(core.err, full.err);
+}
+
+// Handed over or answered by the core, every command line gets the same stdout, stderr and exit
+// code (the ones with timings in their summary are compared below without it).
+TEST_F(StartupCli, TheCoreAnswersAsTheFullProgram) {
+  write("empty-domain.pddl", "(define (domain empty))\n");
+  write("empty-problem.pddl", "(define (problem p) (:domain empty) (:init) (:goal (and)))\n");
+  write("bad-domain.pddl", "(define (domain bad) (:action))\n");
+  const std::vector<std::string> command_lines = {
+      "", "--help", "--version", "--help-all", "frobnicate", "solve", "solve --version",
+      "solve --search nope " + gripper(), "solve " + gripper() + " one.plan two.plan",
+      "solve " + gripper() + " p --plan-file q", "solve missing.pddl missing.pddl",
+      "solve bad-domain.pddl empty-problem.pddl", "solve --weight 0 " + gripper(),
+      "solve " + gripper() + " plan", "plan --help", "generate --objects 2 --seed 1",
+      "clear"};
+  for (const std::string& args : command_lines) {
+    const CommandRun core = run_program(TABULA_BIN, args);
+    const CommandRun full = run_program(TABULA_FULL_BIN, args);
+    EXPECT_EQ(core.exit_code, full.exit_code) << "tabula " << args << "\n" << core.err;
+    EXPECT_EQ(core.out, full.out) << "tabula " << args;
+    if (args.find("gripper") == std::string::npos || core.exit_code != 0) {
+      EXPECT_EQ(core.err, full.err) << "tabula " << args;
+    }
+  }
+  EXPECT_EQ(run_program(TABULA_BIN, "solve bad-domain.pddl empty-problem.pddl").exit_code, 31);
+  EXPECT_EQ(run_program(TABULA_BIN, "frobnicate").exit_code, 30);
+  const CommandRun empty = run_program(TABULA_BIN, "solve empty-domain.pddl empty-problem.pddl");
+  EXPECT_EQ(empty.exit_code, 0) << empty.err;
+  EXPECT_EQ(empty.out, "; cost = 0 (unit cost)\n");
+}
+
+// The core solves on its own: copied somewhere without the full program, `solve` still works,
+// and anything else says which program is missing, with exit 35.
+TEST_F(StartupCli, SolveNeedsNoFullProgramAndTheRestSaysItIsMissing) {
+  const fs::path bin = dir_ / "bin";
+  fs::create_directories(bin);
+  fs::copy_file(TABULA_BIN, bin / "tabula");
+  const CommandRun solved = run_program(bin / "tabula", "solve " + gripper());
+  EXPECT_EQ(solved.exit_code, 0) << solved.err;
+  EXPECT_NE(solved.out.find("; cost = 11 (unit cost)\n"), std::string::npos) << solved.out;
+  EXPECT_TRUE(fs::exists(dir_ / "sas_plan"));
+
+  // Where the full program is expected: as far from the core as in the build tree.
+  const fs::path from_core =
+      fs::path(TABULA_FULL_BIN).lexically_relative(fs::path(TABULA_BIN).parent_path());
+  const std::string expected =
+      "tabula: cannot run " + (fs::canonical(bin) / from_core).lexically_normal().string() +
+      ": No such file or directory\n";
+  for (const char* args : {"--version", "plan x.json", "solve", "solve --search nope a b"}) {
+    const CommandRun missing = run_program(bin / "tabula", args);
+    EXPECT_EQ(missing.exit_code, 35) << args;
+    EXPECT_EQ(missing.err, expected) << args;
+    EXPECT_EQ(missing.out, "") << args;
+  }
+}
+
+// The point of the split: the core does not load the geometry libraries (the full program does,
+// so the check can tell).
+TEST_F(StartupCli, TheCoreLinksNoGeometryLibrary) {
+  const CommandRun core = capture("ldd '" TABULA_BIN "'");
+  const CommandRun full = capture("ldd '" TABULA_FULL_BIN "'");
+  ASSERT_EQ(full.exit_code, 0) << full.out;
+  for (const char* library : {"libfcl", "libccd", "liboctomap", "liboctomath", "liborocos-kdl",
+                              "liburdfdom", "libconsole_bridge", "libtinyxml"}) {
+    EXPECT_EQ(core.out.find(library), std::string::npos) << library << "\n" << core.out;
+  }
+  EXPECT_NE(full.out.find("libfcl"), std::string::npos) << full.out;
+  EXPECT_NE(full.out.find("liborocos-kdl"), std::string::npos) << full.out;
+}
+
+}  // namespace
