@@ -17,6 +17,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # tests: xmllint checks the SVGs (a test skips that check without it)
   libxml2-utils
+  # benchmarks: process start-up and whole runs of tabula solve (README, "Benchmarks")
+  hyperfine
   # file formats and command line
   nlohmann-json3-dev libcli11-dev
   # geometry: linear algebra, collision and distance queries

@@ -27,6 +27,12 @@ build-examples/solve_pddl tests/data/pddl/gripper/domain.pddl tests/data/pddl/gr
   | grep -qx '; cost = 11'
 TABULA_DATA_DIR="$prefix/share/tabula" build-examples/plan_scene data/scenes/paper_fig1.json | grep -q '^total cost '
 TABULA_DATA_DIR="$prefix/share/tabula" build-examples/clear_scene data/scenes/paper_fig1.json | grep -qx 'cleared'
+# the installed programs: the core runs solve, and finds the full program (libexec) for the rest
+"$prefix/bin/tabula" solve tests/data/pddl/gripper/domain.pddl tests/data/pddl/gripper/prob01.pddl \
+  --plan-file '' 2>/dev/null | grep -qx '; cost = 11 (unit cost)'
+"$prefix/bin/tabula" --version | grep -qx 'tabula 0.1.0'
+TABULA_DATA_DIR="$prefix/share/tabula" "$prefix/bin/tabula" plan data/scenes/paper_fig1.json \
+  | grep -q '^plan: 10 steps, cost 130 (optimal)$'
 rm -rf "$prefix"
 
 echo "== sanitizer build (ASan + UBSan)"

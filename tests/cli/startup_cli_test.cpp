@@ -19,10 +19,10 @@ namespace fs = std::filesystem;
 using tabula::test::CommandRun;
 using tabula::test::slurp;
 
-/// What a command prints on stdout (and stderr with it), and its exit code.
+/// What a shell command prints on stdout, and its exit code.
 CommandRun capture(const std::string& command) {
   CommandRun r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  FILE* pipe = popen(command.c_str(), "r");
   char buffer[4096];
   std::size_t n;
   while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
@@ -118,8 +118,8 @@ TEST_F(StartupCli, SolveNeedsNoFullProgramAndTheRestSaysItIsMissing) {
 // The point of the split: the core does not load the geometry libraries (the full program does,
 // so the check can tell).
 TEST_F(StartupCli, TheCoreLinksNoGeometryLibrary) {
-  const CommandRun core = capture("ldd '" TABULA_BIN "'");
-  const CommandRun full = capture("ldd '" TABULA_FULL_BIN "'");
+  const CommandRun core = capture("ldd '" TABULA_BIN "' 2>&1");
+  const CommandRun full = capture("ldd '" TABULA_FULL_BIN "' 2>&1");
   ASSERT_EQ(full.exit_code, 0) << full.out;
   for (const char* library : {"libfcl", "libccd", "liboctomap", "liboctomath", "liborocos-kdl",
                               "liburdfdom", "libconsole_bridge", "libtinyxml"}) {

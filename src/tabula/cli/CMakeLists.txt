@@ -35,6 +35,20 @@ set_target_properties(tabula_full PROPERTIES OUTPUT_NAME ${TABULA_FULL_PROGRAM_N
 add_executable(tabula main.cpp)
 target_link_libraries(tabula PRIVATE tabula_cli_core tabula_warnings)
 add_dependencies(tabula tabula_full)  # building `tabula` builds a program that runs every command
+# The core linked statically (static-pie keeps address randomisation): with no shared library to
+# load and bind, `tabula solve` starts in about the time of /bin/true (README, "Start-up");
+# -static-libstdc++ alone where a static link is not possible. Not under the sanitizers, whose
+# runtimes are shared libraries.
+option(TABULA_STATIC_CORE "Link the core tabula program (solve) statically" ON)
+if(TABULA_STATIC_CORE AND NOT TABULA_SANITIZE AND NOT TABULA_BUILD_FUZZERS)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -static-pie TABULA_HAVE_STATIC_PIE)
+  if(TABULA_HAVE_STATIC_PIE)
+    target_link_options(tabula PRIVATE -static-pie)
+  else()
+    target_link_options(tabula PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
+endif()
 
 install(TARGETS tabula RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS tabula_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/tabula)
