@@ -9,8 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "errors.hpp"
+#include "exit_codes.hpp"
 #include "support/cli_run.hpp"
 #include "support/pddl_files.hpp"
+#include "tabula/planner/grounding.hpp"
+#include "tabula/scene/scene_io.hpp"
 
 namespace {
 
@@ -127,6 +131,24 @@ TEST_F(StartupCli, TheCoreLinksNoGeometryLibrary) {
   }
   EXPECT_NE(full.out.find("libfcl"), std::string::npos) << full.out;
   EXPECT_NE(full.out.find("liborocos-kdl"), std::string::npos) << full.out;
+}
+
+// One mapping in two parts: the core's (planning, files, fallbacks) knows no geometry exception,
+// the full program's adds them, and neither part maps what the other does.
+TEST(ErrorMapping, TheGeometryPartIsOnlyInTheFullProgram) {
+  using tabula::cli::report_exception;
+  const auto scene_error =
+      std::make_exception_ptr(tabula::scene::SceneError("s.json: objects[0]: off the table"));
+  EXPECT_EQ(report_exception("test", scene_error, nullptr), tabula::cli::kInternalError);
+  EXPECT_EQ(report_exception("test", scene_error, tabula::cli::map_geometry_exception),
+            tabula::cli::kInputError);
+  EXPECT_EQ(report_exception("test", scene_error), tabula::cli::kInputError);
+
+  const auto out_of_time = std::make_exception_ptr(tabula::planner::GroundingLimitExceeded(
+      tabula::planner::GroundingLimitExceeded::Limit::Time));
+  EXPECT_FALSE(tabula::cli::map_geometry_exception(out_of_time).has_value());
+  EXPECT_EQ(report_exception("test", out_of_time, nullptr), tabula::cli::kOutOfTime);
+  EXPECT_EQ(report_exception("test", out_of_time), tabula::cli::kOutOfTime);
 }
 
 }  // namespace
