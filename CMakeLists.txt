@@ -15,6 +15,7 @@ option(TABULA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TABULA_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(TABULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TABULA_WERROR "Treat warnings as errors" OFF)
+option(TABULA_STATIC_CORE "Link the core tabula program (solve) statically (src/tabula/cli)" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

@@ -38,8 +38,7 @@ add_dependencies(tabula tabula_full)  # building `tabula` builds a program that 
 # The core linked statically (static-pie keeps address randomisation): with no shared library to
 # load and bind, `tabula solve` starts in about the time of /bin/true (README, "Start-up");
 # -static-libstdc++ alone where a static link is not possible. Not under the sanitizers, whose
-# runtimes are shared libraries.
-option(TABULA_STATIC_CORE "Link the core tabula program (solve) statically" ON)
+# runtimes are shared libraries (option TABULA_STATIC_CORE, on by default).
 if(TABULA_STATIC_CORE AND NOT TABULA_SANITIZE AND NOT TABULA_BUILD_FUZZERS)
   include(CheckLinkerFlag)
   check_linker_flag(CXX -static-pie TABULA_HAVE_STATIC_PIE)
