@@ -189,19 +189,27 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
   return exit_code_for(result.status);
 }
 
-/// The plan file is never one of the inputs, and holds this run's plan or nothing: when no plan
-/// is written (no plan, bad input, invalid plan) an old regular file there is removed, as Fast
-/// Downward's driver removes old plan files before it searches.
+/// The plan file is never one of the inputs, and holds this run's plan or nothing. An old
+/// regular file there is removed before the search, as Fast Downward's driver removes old plan
+/// files before it searches; when no plan is written (no plan, bad input, invalid plan) stderr
+/// says it was removed. (Removing it first also makes the new plan a new file, which needs no
+/// fsync: write_file syncs only a file that replaces content worth keeping. That fsync was 7 ms
+/// of a 9 ms run of an empty problem.)
 int run_solve(const SolveArguments& args) {
   const common::InputFiles inputs{args.domain_file, args.problem_file};
+  bool removed_old_plan = false;
   const auto remove_stale_plan = [&] {
-    if (!args.plan_file.empty() && common::remove_stale_file(args.plan_file, inputs)) {
+    if (!args.plan_file.empty() &&
+        (common::remove_stale_file(args.plan_file, inputs) || removed_old_plan)) {
       std::cerr << "tabula solve: removed the old plan file " << args.plan_file << "\n";
     }
   };
   int code = kSolved;
   try {
-    if (!args.plan_file.empty()) inputs.check(args.plan_file);
+    if (!args.plan_file.empty()) {
+      inputs.check(args.plan_file);
+      removed_old_plan = common::remove_stale_file(args.plan_file, inputs);
+    }
     try {
       code = solve(args, inputs);
     } catch (const common::OutputError&) {
