@@ -1,2 +1,2 @@
-tabula_add_library(pddl SOURCES lexer.cpp parser.cpp writer.cpp instantiate.cpp
+tabula_add_library(pddl SOURCES ast.cpp lexer.cpp parser.cpp writer.cpp instantiate.cpp
   PRIVATE_DEPS tabula::common)

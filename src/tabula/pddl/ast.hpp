@@ -13,14 +13,49 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tabula::pddl {
 
+/// The name of the file a construct comes from, cheap to copy: every location of a parse shares
+/// one immutable copy of it. Names are interned: each distinct name is kept once for the life of
+/// the process (a program reads few distinct files), so copying a location copies a pointer.
+/// Reads like a const std::string (str(), empty(), comparison and + with strings).
+class FileName {
+ public:
+  FileName() = default;  ///< ""
+  // Implicit, so that a location is written {file, line, column} with a std::string file.
+  FileName(const std::string& name);  // NOLINT(google-explicit-constructor)
+  FileName(std::string_view name);    // NOLINT(google-explicit-constructor)
+  FileName(const char* name);         // NOLINT(google-explicit-constructor)
+
+  const std::string& str() const { return name_ != nullptr ? *name_ : empty_name(); }
+  operator const std::string&() const { return str(); }  // NOLINT(google-explicit-constructor)
+  bool empty() const { return name_ == nullptr || name_->empty(); }
+
+  friend bool operator==(const FileName& a, const FileName& b) { return a.str() == b.str(); }
+  friend bool operator==(const FileName& a, std::string_view b) { return a.str() == b; }
+  friend bool operator==(const FileName& a, const std::string& b) { return a.str() == b; }
+  friend bool operator==(const FileName& a, const char* b) { return a.str() == b; }
+  friend std::string operator+(const FileName& a, std::string_view b) {
+    return a.str() + std::string(b);
+  }
+  friend std::string operator+(std::string_view a, const FileName& b) {
+    return std::string(a) + b.str();
+  }
+  friend std::ostream& operator<<(std::ostream& out, const FileName& name);
+
+ private:
+  static const std::string& empty_name();
+  const std::string* name_ = nullptr;  ///< the interned name; null for ""
+};
+
 /// Where a construct starts in its file (1-based line and column).
 struct SourceLocation {
-  std::string file;
+  FileName file;
   int line = 0;
   int column = 0;
 };

@@ -2,28 +2,28 @@
 
 #include "tabula/common/text.hpp"
 
+#include <algorithm>
 #include <array>
+#include <chrono>
+#include <climits>
 #include <cstdio>
+#include <cstring>
+#include <iterator>
 #include <utility>
+#include <vector>
 
 #include "tabula/pddl/parser.hpp"
 
 namespace tabula::pddl::detail {
 namespace {
 
-/// Longest token text quoted in an error message.
-/// What replaces the rest of a cut token: U+2026 HORIZONTAL ELLIPSIS in UTF-8.
-
-bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_space(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
-}
-bool is_name_char(char c) { return is_letter(c) || is_digit(c) || c == '-' || c == '_'; }
+constexpr bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+constexpr bool is_digit(char c) { return c >= '0' && c <= '9'; }
+constexpr bool is_name_char(char c) { return is_letter(c) || is_digit(c) || c == '-' || c == '_'; }
 
 /// Characters that may be part of a word (name, variable, keyword, number or symbol); which
 /// arrangements are valid is decided once the whole word is read.
-bool is_word_char(char c) {
+constexpr bool is_word_char_slow(char c) {
   switch (c) {
     case '?':
     case ':':
@@ -37,6 +37,29 @@ bool is_word_char(char c) {
     default: return is_name_char(c);
   }
 }
+
+/// What each byte is, as bits of one table lookup (the reader's inner loops test these).
+enum CharClass : unsigned char {
+  kSpace = 1U << 0U,     ///< blank: space, tab, newline, return, form feed, vertical tab
+  kWord = 1U << 1U,      ///< may be part of a word
+  kNameChar = 1U << 2U,  ///< letter, digit, '-', '_'
+};
+
+constexpr std::array<unsigned char, 256> make_classes() {
+  std::array<unsigned char, 256> classes{};
+  for (int b = 0; b < 256; ++b) {
+    const char c = static_cast<char>(b);
+    unsigned char bits = 0;
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') bits |= kSpace;
+    if (is_word_char_slow(c)) bits |= kWord;
+    if (is_name_char(c)) bits |= kNameChar;
+    classes[static_cast<std::size_t>(b)] = bits;
+  }
+  return classes;
+}
+constexpr std::array<unsigned char, 256> kClasses = make_classes();
+
+unsigned char char_class(char c) { return kClasses[static_cast<unsigned char>(c)]; }
 
 char to_lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
@@ -79,96 +102,162 @@ std::string describe_char(char c) {
   return buffer.data();
 }
 
+/// Nodes are kept in blocks that never move, so that a list's items can point at them; a block
+/// holds at first this many nodes, each next one twice as many up to kMaxBlockNodes.
+constexpr std::size_t kFirstBlockNodes = 64;
+/// Largest block (4 MB of nodes): big enough that allocation costs nothing per node, small enough
+/// that the unused end of the last block wastes little.
+constexpr std::size_t kMaxBlockNodes = std::size_t{1} << 16U;
+
+/// What the root owns: the lower-cased words back to back, and the nodes of every list.
+struct Storage {
+  std::unique_ptr<char[]> words;
+  std::vector<std::vector<Node>> blocks;
+};
+
 class Reader {
  public:
-  Reader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  Reader(std::string_view text, const std::string& file, const ParseOptions& options)
+      : text_(text), file_(file), options_(options), storage_(std::make_shared<Storage>()) {
+    // The words are never longer than the text they come from.
+    storage_->words = std::make_unique<char[]>(std::max<std::size_t>(text.size(), 1));
+    words_ = storage_->words.get();
+    bytes_ = text.size();
+  }
 
   Node read() {
-    // An explicit stack of open lists instead of recursion: the depth is bounded anyway, but this
-    // keeps the reader's own stack use constant.
-    std::vector<Node> open;
+    // An explicit stack instead of recursion: the depth is bounded anyway, but this keeps the
+    // reader's own stack use constant. `pending` holds the open lists and the items read so far
+    // for each; `open` the index in `pending` of each open list.
     bool have_document = false;
     Node document;
+    const std::size_t size = text_.size();
+    const char* const data = text_.data();
     for (;;) {
       skip_space_and_comments();
-      if (pos_ >= text_.size()) break;
-      const char c = text_[pos_];
-      const int line = line_;
-      const int column = column_;
-      if (have_document && open.empty()) fail(line, column, "unexpected text after the definition");
+      if (pos_ >= size) break;
+      const char c = data[pos_];
+      if (have_document && open_.empty()) fail(pos_, "unexpected text after the definition");
+      if (++tokens_ == kLimitCheckInterval) check_limits();
       if (c == '(') {
-        if (static_cast<int>(open.size()) >= kMaxNestingDepth) {
-          fail(line, column, "nesting too deep");
-        }
-        advance();
+        if (static_cast<int>(open_.size()) >= kMaxNestingDepth) fail(pos_, "nesting too deep");
         Node list;
         list.is_list = true;
-        list.line = line;
-        list.column = column;
-        open.push_back(std::move(list));
+        set_position(list, pos_);
+        open_.push_back(pending_.size());
+        pending_.push_back(std::move(list));
+        ++pos_;
       } else if (c == ')') {
-        if (open.empty()) fail(line, column, "unexpected ')'");
-        advance();
-        Node finished = std::move(open.back());
-        open.pop_back();
-        if (open.empty()) {
-          document = std::move(finished);
+        if (open_.empty()) fail(pos_, "unexpected ')'");
+        ++pos_;
+        const std::size_t list = open_.back();
+        open_.pop_back();
+        pending_[list].items = store_items(list + 1);
+        if (open_.empty()) {
+          document = std::move(pending_[list]);
+          pending_.pop_back();
           have_document = true;
-        } else {
-          open.back().items.push_back(std::move(finished));
         }
-      } else if (is_word_char(c)) {
+      } else if ((char_class(c) & kWord) != 0) {
+        const std::size_t start = pos_;
         Node word = read_word();
-        if (open.empty()) fail(line, column, "expected '(', got " + quote(word.text));
-        open.back().items.push_back(std::move(word));
+        if (open_.empty()) fail(start, "expected '(', got " + quote(word.text));
+        pending_.push_back(std::move(word));
       } else {
-        fail(line, column, "unexpected character " + describe_char(c));
+        fail(pos_, "unexpected character " + describe_char(c));
       }
     }
-    if (!open.empty()) fail(open.back().line, open.back().column, "unclosed '('");
-    if (!have_document) fail(line_, column_, "expected a definition, got end of file");
+    if (!open_.empty()) {
+      const Node& innermost = pending_[open_.back()];
+      throw_error(innermost.line, innermost.column, "unclosed '('");
+    }
+    if (!have_document) fail(size, "expected a definition, got end of file");
+    document.storage = std::move(storage_);
     return document;
   }
 
  private:
-  void advance() {
-    if (text_[pos_] == '\n') {
-      ++line_;
-      column_ = 1;
-    } else {
-      ++column_;
-    }
-    ++pos_;
+  int column_of(std::size_t pos) const {
+    return static_cast<int>(std::min<std::size_t>(pos - line_start_ + 1, INT_MAX));
+  }
+  void set_position(Node& node, std::size_t pos) const {
+    node.line = line_;
+    node.column = column_of(pos);
   }
 
   void skip_space_and_comments() {
-    while (pos_ < text_.size()) {
-      const char c = text_[pos_];
-      if (is_space(c)) {
-        advance();
+    const std::size_t size = text_.size();
+    const char* const data = text_.data();
+    while (pos_ < size) {
+      const char c = data[pos_];
+      if ((char_class(c) & kSpace) != 0) {
+        if (c == '\n') {
+          if (line_ < INT_MAX) ++line_;
+          line_start_ = pos_ + 1;
+        }
+        ++pos_;
       } else if (c == ';') {
-        while (pos_ < text_.size() && text_[pos_] != '\n') advance();
+        const void* newline = std::memchr(data + pos_, '\n', size - pos_);
+        pos_ = newline == nullptr ? size : static_cast<std::size_t>(
+                                               static_cast<const char*>(newline) - data);
       } else {
         return;
       }
     }
   }
 
+  /// Moves pending_[first..] into the current block (a new one when they do not fit) and returns
+  /// the view of them there.
+  NodeList store_items(std::size_t first) {
+    const std::size_t count = pending_.size() - first;
+    if (count == 0) return {};
+    std::vector<Node>* block = storage_->blocks.empty() ? nullptr : &storage_->blocks.back();
+    if (count > next_block_nodes_ / 2) {
+      // A long list (a big :init) gets a block of its own, inserted before the current one, which
+      // stays current for the short lists that follow.
+      auto& blocks = storage_->blocks;
+      blocks.emplace(blocks.empty() ? blocks.end() : blocks.end() - 1);
+      block = &blocks[blocks.size() - (blocks.size() == 1 ? 1 : 2)];
+      block->reserve(count);
+      bytes_ += count * sizeof(Node);
+    } else if (block == nullptr || block->capacity() - block->size() < count) {
+      storage_->blocks.emplace_back();
+      block = &storage_->blocks.back();
+      block->reserve(next_block_nodes_);
+      bytes_ += next_block_nodes_ * sizeof(Node);
+      next_block_nodes_ = std::min(next_block_nodes_ * 2, kMaxBlockNodes);
+    }
+    const std::size_t offset = block->size();
+    block->insert(block->end(), std::make_move_iterator(pending_.begin() + first),
+                  std::make_move_iterator(pending_.end()));
+    pending_.resize(first);
+    return {block->data() + offset, count};
+  }
+
   Node read_word() {
     Node node;
-    node.line = line_;
-    node.column = column_;
+    set_position(node, pos_);
+    const std::size_t size = text_.size();
+    const char* const data = text_.data();
     const std::size_t start = pos_;
+    char* const out = words_;
+    bool all_name_chars = true;
     // A '?' inside a word starts the next one: "(aircraft?a)" is "aircraft" and "?a", as Fast
     // Downward reads it (IPC's zenotravel writes it so); no name can hold a '?'.
-    while (pos_ < text_.size() && is_word_char(text_[pos_]) &&
-           (pos_ == start || text_[pos_] != '?')) {
-      advance();
-    }
-    std::string word(text_.substr(start, pos_ - start));
-    for (char& c : word) c = to_lower(c);
-    const std::string_view view(word);
-    if (is_number(view)) {
+    do {
+      const char c = data[pos_];
+      const unsigned char bits = char_class(c);
+      if ((bits & kWord) == 0 || (c == '?' && pos_ != start)) break;
+      all_name_chars = all_name_chars && (bits & kNameChar) != 0;
+      out[pos_ - start] = to_lower(c);
+      ++pos_;
+    } while (pos_ < size);
+    const std::string_view view(out, pos_ - start);
+    words_ += view.size();
+    node.text = view;
+    if (all_name_chars && is_letter(view[0])) {
+      node.kind = AtomKind::Name;  // the common case, decided without looking again
+    } else if (is_number(view)) {
       node.kind = AtomKind::Number;
     } else if (is_symbol(view)) {
       node.kind = AtomKind::Symbol;
@@ -176,27 +265,53 @@ class Reader {
       node.kind = AtomKind::Variable;
     } else if (view[0] == ':' && is_plain_name(view.substr(1))) {
       node.kind = AtomKind::Keyword;
-    } else if (is_plain_name(view)) {
-      node.kind = AtomKind::Name;
     } else {
-      fail(node.line, node.column,
-           std::string(is_digit(view[0]) ? "invalid number " : "invalid name ") + quote(word));
+      fail(start, std::string(is_digit(view[0]) ? "invalid number " : "invalid name ") +
+                      quote(view));
     }
-    node.text = std::move(word);
     return node;
+  }
+
+  /// The storage counted against the memory limit: the words' copy, the blocks of nodes and the
+  /// reader's stacks.
+  std::uint64_t bytes_used() const {
+    return bytes_ + pending_.capacity() * sizeof(Node) + open_.capacity() * sizeof(std::size_t);
+  }
+
+  void check_limits() {
+    tokens_ = 0;
+    if (bytes_used() > options_.memory_limit_bytes) {
+      throw ParseLimitExceeded(ParseLimitExceeded::Limit::Memory, file_);
+    }
+    if (options_.deadline != std::chrono::steady_clock::time_point::max() &&
+        std::chrono::steady_clock::now() > options_.deadline) {
+      throw ParseLimitExceeded(ParseLimitExceeded::Limit::Time, file_);
+    }
   }
 
   static std::string quote(std::string_view text) { return "'" + abbreviate(text) + "'"; }
 
-  [[noreturn]] void fail(int line, int column, const std::string& message) const {
+  [[noreturn]] void fail(std::size_t pos, const std::string& message) const {
+    throw_error(line_, column_of(pos), message);
+  }
+
+  [[noreturn]] void throw_error(int line, int column, const std::string& message) const {
     throw ParseError(SourceLocation{file_, line, column}, message);
   }
 
   std::string_view text_;
   const std::string& file_;
+  const ParseOptions& options_;
+  std::shared_ptr<Storage> storage_;
+  char* words_ = nullptr;  ///< where the next word's lower-cased copy goes
+  std::vector<Node> pending_;
+  std::vector<std::size_t> open_;
+  std::size_t next_block_nodes_ = kFirstBlockNodes;
+  std::uint64_t bytes_ = 0;  ///< the words' copy and the blocks' capacity
+  int tokens_ = 0;           ///< since the last look at the limits
   std::size_t pos_ = 0;
   int line_ = 1;
-  int column_ = 1;
+  std::size_t line_start_ = 0;  ///< where line_ starts in text_
 };
 
 }  // namespace
@@ -204,7 +319,11 @@ class Reader {
 std::string abbreviate(std::string_view text) { return common::cut_token(text); }
 
 Node read_document(std::string_view text, const std::string& file) {
-  return Reader(text, file).read();
+  return read_document(text, file, ParseOptions{});
+}
+
+Node read_document(std::string_view text, const std::string& file, const ParseOptions& options) {
+  return Reader(text, file, options).read();
 }
 
 }  // namespace tabula::pddl::detail

@@ -3,13 +3,22 @@
 // Tokens: '(' ')', names ([a-z][a-z0-9_-]*), variables (?name), keywords (:name), numbers
 // (-?digits[.digits]) and the symbols = < > <= >= + - * /. Identifiers are lower-cased (PDDL is
 // case-insensitive). ';' starts a comment to the end of the line. Lines and columns are 1-based;
-// a tab counts as one column. Lists nest at most kMaxNestingDepth deep, so that neither this
-// reader nor the recursive parser above it can overflow the stack.
+// a tab counts as one column (columns count bytes). Lists nest at most kMaxNestingDepth deep, so
+// that neither this reader nor the recursive parser above it can overflow the stack.
+//
+// The reader makes one pass over the bytes. It allocates no string per token: a token's text is a
+// view of one lower-cased copy of the words, and a list's items are a view of a block of nodes;
+// the root node owns both (the tree lives as long as the root, or a copy of it).
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
-#include <vector>
+
+namespace tabula::pddl {
+struct ParseOptions;
+}
 
 namespace tabula::pddl::detail {
 
@@ -18,14 +27,36 @@ inline constexpr int kMaxNestingDepth = 1000;
 
 enum class AtomKind { Name, Variable, Keyword, Number, Symbol };
 
+struct Node;
+
+/// The items of a list: a read-only view of consecutive nodes of the tree (like std::span, which
+/// cannot be a member of the type it holds).
+class NodeList {
+ public:
+  NodeList() = default;
+  NodeList(const Node* data, std::size_t size) : data_(data), size_(size) {}
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const Node& operator[](std::size_t i) const;
+  const Node* begin() const { return data_; }
+  const Node* end() const;
+
+ private:
+  const Node* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 /// One S-expression: a list of nodes or a single token.
 struct Node {
   bool is_list = false;
   AtomKind kind = AtomKind::Name;  ///< when !is_list
-  std::string text;                ///< when !is_list; lower-cased
-  std::vector<Node> items;         ///< when is_list
+  std::string_view text;           ///< when !is_list; lower-cased; a view into the tree
+  NodeList items;                  ///< when is_list
   int line = 0;                    ///< of the token, or of a list's '('
   int column = 0;
+  /// The tree's storage (the words' text and the nodes): set on the root read_document returns
+  /// (and its copies), empty on the nodes inside.
+  std::shared_ptr<const void> storage;
 
   bool is_atom(AtomKind k) const { return !is_list && kind == k; }
   bool is_name(std::string_view name) const { return is_atom(AtomKind::Name) && text == name; }
@@ -34,10 +65,20 @@ struct Node {
   }
 };
 
+inline const Node& NodeList::operator[](std::size_t i) const { return data_[i]; }
+inline const Node* NodeList::end() const { return data_ + size_; }
+
 /// Reads a text that holds exactly one list (a PDDL definition). Throws ParseError (naming
 /// `file`) on a stray character, a malformed token, an unbalanced parenthesis, nesting deeper than
-/// kMaxNestingDepth, an empty text or text after the list.
+/// kMaxNestingDepth, an empty text or text after the list. Throws ParseLimitExceeded once the
+/// steady clock passes `options.deadline` or the tree's storage passes
+/// `options.memory_limit_bytes` (checked every kLimitCheckInterval tokens).
 Node read_document(std::string_view text, const std::string& file);
+Node read_document(std::string_view text, const std::string& file, const ParseOptions& options);
+
+/// How many tokens the reader reads between two looks at the clock and its memory: a token takes
+/// a few nanoseconds, so the limits are overrun by well under a millisecond.
+inline constexpr int kLimitCheckInterval = 4096;
 
 /// `text` shortened for an error message: at most 40 bytes (never splitting a UTF-8 character),
 /// then "…" when cut.

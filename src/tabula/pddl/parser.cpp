@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -34,10 +35,20 @@ ParseError::ParseError(SourceLocation loc, const std::string& message, Kind kind
       message_(message),
       kind_(kind) {}
 
+ParseLimitExceeded::ParseLimitExceeded(Limit limit, const std::string& file)
+    : std::runtime_error(std::string(limit == Limit::Time ? "out of time" : "out of memory") +
+                         " while parsing " + file),
+      limit_(limit),
+      file_(file) {}
+
 namespace {
 
 using detail::AtomKind;
 using detail::Node;
+
+/// How many atoms the parser builds between two looks at the clock: an atom takes well under a
+/// microsecond, so the deadline is overrun by under a millisecond.
+constexpr int kAtomsPerLimitCheck = 512;
 
 const std::string kObjectType = "object";
 const std::string kNumberType = "number";
@@ -61,7 +72,7 @@ constexpr std::array<std::string_view, 10> kDeclaredOnlyRequirements = {
     ":duration-inequalities", ":continuous-effects"};
 // clang-format on
 
-bool is_known_requirement(const std::string& flag) {
+bool is_known_requirement(std::string_view flag) {
   for (std::string_view f : kSupportedRequirements) {
     if (flag == f) return true;
   }
@@ -78,11 +89,21 @@ std::string describe(const Node& node) {
 }
 
 /// A name or token for an error message, cut to the quoted length (see detail::abbreviate).
-std::string q(const std::string& name) { return detail::abbreviate(name); }
+std::string q(std::string_view name) { return detail::abbreviate(name); }
 
 std::string plural(std::size_t count, const std::string& word) {
   return std::to_string(count) + " " + word + (count == 1 ? "" : "s");
 }
+
+/// Hashes strings and string views alike, so that the tables below are looked up with a token's
+/// text (a view into the reader's tree) without making a std::string of it.
+struct NameHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view name) const { return std::hash<std::string_view>{}(name); }
+};
+using NameSet = std::unordered_set<std::string, NameHash, std::equal_to<>>;
+template <typename Value>
+using NameMap = std::unordered_map<std::string, Value, NameHash, std::equal_to<>>;
 
 /// What a name in an argument position may refer to.
 enum class NameKind { Variable, Object, Type };
@@ -90,20 +111,21 @@ enum class NameKind { Variable, Object, Type };
 /// The names a condition or effect may use: declared in the domain (and, for a problem, its
 /// objects), plus the variables bound by the enclosing action and quantifiers.
 struct Symbols {
-  std::unordered_set<std::string> types;  ///< declared types plus "object"
-  std::unordered_map<std::string, std::size_t> predicate_arity;
-  std::unordered_map<std::string, std::size_t> function_arity;
-  std::unordered_set<std::string> objects;  ///< constants (domain) or constants + objects (problem)
+  NameSet types;  ///< declared types plus "object"
+  NameMap<std::size_t> predicate_arity;
+  NameMap<std::size_t> function_arity;
+  NameSet objects;  ///< constants (domain) or constants + objects (problem)
   const char* object_word = "constant";     ///< "constant" in a domain, "object" in a problem
 };
 
 class Parser {
  public:
-  Parser(const std::string& file, const ParseOptions& options) : file_(file), options_(options) {}
+  Parser(const std::string& file, const ParseOptions& options)
+      : file_(file), file_name_(file), options_(options) {}
 
  protected:
   SourceLocation loc(const Node& node) const {
-    return SourceLocation{file_, node.line, node.column};
+    return SourceLocation{file_name_, node.line, node.column};
   }
 
   [[noreturn]] void fail(const Node& node, const std::string& message) const {
@@ -120,7 +142,7 @@ class Parser {
     return node;
   }
 
-  const std::string& expect_name(const Node& node, const std::string& what) const {
+  std::string_view expect_name(const Node& node, const std::string& what) const {
     if (!node.is_atom(AtomKind::Name)) fail(node, "expected " + what + ", got " + describe(node));
     return node.text;
   }
@@ -134,15 +156,15 @@ class Parser {
     if (header.items.size() != 2 || !header.items[0].is_name(kind)) {
       fail(header, "expected (" + kind + " NAME)");
     }
-    return expect_name(header.items[1], kind + " name");
+    return std::string(expect_name(header.items[1], kind + " name"));
   }
 
   /// A section `(:keyword ...)` of a define; returns the keyword.
-  const std::string& section_keyword(const Node& section) const {
+  std::string section_keyword(const Node& section) const {
     if (!section.is_list || section.items.empty() || !section.items[0].is_atom(AtomKind::Keyword)) {
       fail(section, "expected a section (:keyword ...), got " + describe(section));
     }
-    return section.items[0].text;
+    return std::string(section.items[0].text);
   }
 
   std::vector<std::string> parse_requirements(const Node& section) const {
@@ -153,7 +175,7 @@ class Parser {
         fail(item, "expected a requirement flag, got " + describe(item));
       }
       if (!is_known_requirement(item.text)) fail(item, "unknown requirement " + q(item.text));
-      flags.push_back(item.text);
+      flags.emplace_back(item.text);
     }
     return flags;
   }
@@ -166,7 +188,7 @@ class Parser {
 
   /// `a b - t c - u d`: names of `kind`, each with its type ("object" when untyped). Types are
   /// checked against `symbols` unless it is null (the :types section checks its own).
-  std::vector<TypedEntry> parse_typed_list(const std::vector<Node>& items, std::size_t begin,
+  std::vector<TypedEntry> parse_typed_list(const detail::NodeList& items, std::size_t begin,
                                            NameKind kind, const Symbols* symbols) const {
     std::vector<TypedEntry> entries;
     std::size_t untyped_begin = 0;  // first entry still waiting for its type
@@ -179,7 +201,7 @@ class Parser {
         if (type_node.is_list && !type_node.items.empty() && type_node.items[0].is_name("either")) {
           unsupported(type_node, "either types are not supported");
         }
-        const std::string& type = expect_name(type_node, "a type");
+        const std::string_view type = expect_name(type_node, "a type");
         if (symbols != nullptr && symbols->types.count(type) == 0) {
           fail(type_node, "undeclared type " + q(type));
         }
@@ -212,7 +234,7 @@ class Parser {
   /// Fast Downward reads); where they bind (parameters, quantifiers) a repeat is an error.
   enum class Repeats { Allowed, Refused };
 
-  std::vector<TypedName> parse_variables(const std::vector<Node>& items, std::size_t begin,
+  std::vector<TypedName> parse_variables(const detail::NodeList& items, std::size_t begin,
                                          const Symbols& symbols,
                                          Repeats repeats = Repeats::Refused) const {
     std::vector<TypedName> variables;
@@ -230,7 +252,7 @@ class Parser {
   std::int64_t parse_cost_value(const Node& node) const {
     const std::string refusal = kCostValueError + ", got " + describe(node);
     if (!node.is_atom(AtomKind::Number)) unsupported(node, refusal);
-    const std::string& text = node.text;
+    const std::string_view text = node.text;
     if (text[0] == '-') unsupported(node, refusal);
     const std::size_t dot = text.find('.');
     if (dot != std::string::npos && text.find_first_not_of('0', dot + 1) != std::string::npos) {
@@ -266,19 +288,20 @@ class Parser {
   std::string parse_term(const Node& node) const {
     if (node.is_atom(AtomKind::Variable)) {
       if (bound_.count(node.text) == 0) fail(node, "unbound variable " + q(node.text));
-      return node.text;
+      return std::string(node.text);
     }
     if (node.is_atom(AtomKind::Name)) {
       if (symbols_->objects.count(node.text) == 0) {
         fail(node, std::string("undeclared ") + symbols_->object_word + " " + q(node.text));
       }
-      return node.text;
+      return std::string(node.text);
     }
     fail(node, "expected a variable or an object name, got " + describe(node));
   }
 
   std::vector<std::string> parse_terms(const Node& list, std::size_t begin) const {
     std::vector<std::string> args;
+    args.reserve(list.items.size() - std::min(begin, list.items.size()));
     for (std::size_t i = begin; i < list.items.size(); ++i) {
       args.push_back(parse_term(list.items[i]));
     }
@@ -288,7 +311,8 @@ class Parser {
   /// `(p t1 ... tn)` with p a declared predicate of arity n.
   Atom parse_predicate_atom(const Node& list) const {
     const Node& head = list.items[0];
-    const std::string& name = expect_name(head, "a predicate");
+    tick();
+    const std::string_view name = expect_name(head, "a predicate");
     auto it = symbols_->predicate_arity.find(name);
     if (it == symbols_->predicate_arity.end()) fail(head, "undeclared predicate " + q(name));
     const std::size_t got = list.items.size() - 1;
@@ -306,7 +330,7 @@ class Parser {
   /// `(f t1 ... tn)` with f a declared function of arity n (a cost function).
   Atom parse_function_term(const Node& list) const {
     const Node& head = list.items[0];
-    const std::string& name = expect_name(head, "a function");
+    const std::string_view name = expect_name(head, "a function");
     auto it = symbols_->function_arity.find(name);
     if (it == symbols_->function_arity.end()) fail(head, "undeclared function " + q(name));
     const std::size_t got = list.items.size() - 1;
@@ -337,7 +361,7 @@ class Parser {
     if (node.items.empty()) return condition;  // () is the empty conjunction: true
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
-      const std::string& word = head.text;
+      const std::string_view word = head.text;
       if (word == "and" || word == "or") {
         if (word == "and" && node.items.size() == 1) return condition;  // (and) is true
         condition.kind = word == "and" ? Condition::Kind::And : Condition::Kind::Or;
@@ -406,7 +430,7 @@ class Parser {
     if (node.items.empty()) return effect;  // () is the empty conjunction
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
-      const std::string& word = head.text;
+      const std::string_view word = head.text;
       if (word == "and") {
         for (std::size_t i = 1; i < node.items.size(); ++i) {
           strict_check(!has_head(node.items[i], "and"), node.items[i],
@@ -483,7 +507,7 @@ class Parser {
     }
   }
 
-  static bool is_effect_keyword(const std::string& word) {
+  static bool is_effect_keyword(std::string_view word) {
     return word == "and" || word == "not" || word == "forall" || word == "when" ||
            word == "increase" || word == "assign" || word == "decrease" || word == "scale-up" ||
            word == "scale-down";
@@ -530,6 +554,17 @@ class Parser {
     if (options_.strict && !ok) fail(node, message + " (strict mode: not in the PDDL 3.1 grammar)");
   }
 
+  /// Counts an atom built; every kAtomsPerLimitCheck atoms, throws ParseLimitExceeded past the
+  /// deadline (the reader checks the memory: the tree is what grows with the text).
+  void tick() const {
+    if (++atoms_since_check_ < kAtomsPerLimitCheck) return;
+    atoms_since_check_ = 0;
+    if (options_.deadline != std::chrono::steady_clock::time_point::max() &&
+        std::chrono::steady_clock::now() > options_.deadline) {
+      throw ParseLimitExceeded(ParseLimitExceeded::Limit::Time, file_);
+    }
+  }
+
   /// Strict mode: `()` is allowed only as a whole :precondition or :effect, which the callers
   /// accept before parsing.
   void strict_no_empty(const Node& node, const char* what) const {
@@ -537,9 +572,11 @@ class Parser {
   }
 
   const std::string& file_;
+  const FileName file_name_;  ///< file_, shared by every location of the parse
   ParseOptions options_;
   const Symbols* symbols_ = nullptr;
-  std::unordered_map<std::string, int> bound_;  ///< variable -> how many enclosing scopes bind it
+  NameMap<int> bound_;  ///< variable -> how many enclosing scopes bind it
+  mutable int atoms_since_check_ = 0;  ///< see tick()
 };
 
 // ---- domains --------------------------------------------------------------------------------
@@ -551,7 +588,7 @@ class DomainParser : public Parser {
   }
 
   Domain parse(std::string_view text) {
-    const Node root = detail::read_document(text, file_);
+    const Node root = detail::read_document(text, file_, options_);
     domain_.file = file_;
     domain_.name = parse_define_header(root, "domain");
     symbols_storage_.types.insert(kObjectType);
@@ -701,7 +738,7 @@ class DomainParser : public Parser {
 
   /// `(f ?x - t) (g) - number (h)`: function declarations, optionally typed "number".
   void parse_functions(const Node& section) {
-    const std::vector<Node>& items = section.items;
+    const detail::NodeList& items = section.items;
     for (std::size_t i = 1; i < items.size(); ++i) {
       const Node& item = items[i];
       if (item.is_symbol("-")) {
@@ -757,12 +794,12 @@ class DomainParser : public Parser {
       } else {
         fail(key, "unknown action field " + q(key.text));
       }
-      if (*slot != nullptr) fail(key, "duplicate " + key.text);
-      if (i + 1 >= section.items.size()) fail(key, "missing value for " + key.text);
+      if (*slot != nullptr) fail(key, "duplicate " + std::string(key.text));
+      if (i + 1 >= section.items.size()) fail(key, "missing value for " + std::string(key.text));
       *slot = &section.items[i + 1];
       strict_check((slot != &parameters || (precondition == nullptr && effect == nullptr)) &&
                        (slot != &precondition || effect == nullptr),
-                   key, "action field " + key.text + " out of order");
+                   key, "action field " + std::string(key.text) + " out of order");
     }
     strict_check(parameters != nullptr, section,
                  "action " + q(action.name) + " without :parameters");
@@ -807,7 +844,7 @@ class ProblemParser : public Parser {
   }
 
   Problem parse(std::string_view text) {
-    const Node root = detail::read_document(text, file_);
+    const Node root = detail::read_document(text, file_, options_);
     problem_.file = file_;
     problem_.name = parse_define_header(root, "problem");
 
@@ -921,7 +958,7 @@ class ProblemParser : public Parser {
   }
 
   void parse_metric(const Node& section) {
-    const std::vector<Node>& items = section.items;
+    const detail::NodeList& items = section.items;
     if (items.size() != 3 || !items[1].is_name("minimize") || !items[2].is_list ||
         items[2].items.size() != 1 || !items[2].items[0].is_name(kTotalCost)) {
       unsupported(section, kMetricError);

@@ -13,7 +13,10 @@
 // types, constants, functions, unbound variables, arities.
 #pragma once
 
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -59,6 +62,28 @@ class ParseError : public std::runtime_error {
 /// Not checked in either mode: that a construct's requirement flag is declared.
 struct ParseOptions {
   bool strict = false;
+  /// Parsing stops with ParseLimitExceeded once the steady clock passes this. The reader looks
+  /// every few thousand tokens, the parser every few hundred atoms (each a fraction of a
+  /// microsecond), so the overrun is well under a millisecond.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// ... or once the reader's tree for the text (the lower-cased words and the nodes: about 64
+  /// bytes a token; a lower bound of the heap the parse uses, as the AST is not counted) passes
+  /// this many bytes. Each parse_* call counts its own text.
+  std::uint64_t memory_limit_bytes = std::numeric_limits<std::uint64_t>::max();
+};
+
+/// Parsing ran past ParseOptions::deadline or memory_limit_bytes. what() is "out of time while
+/// parsing FILE" or "out of memory while parsing FILE"; file() is FILE.
+class ParseLimitExceeded : public std::runtime_error {
+ public:
+  enum class Limit { Time, Memory };
+  ParseLimitExceeded(Limit limit, const std::string& file);
+  Limit limit() const { return limit_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  Limit limit_;
+  std::string file_;
 };
 
 /// Parses a domain. `file` is only used in locations and error messages.
