@@ -35,6 +35,9 @@ Mapped map_exception(const std::exception_ptr& error) {
     return {kInputError, e.what()};
   } catch (const pddl::ParseError& e) {
     return {e.unsupported() ? kUnsupported : kInputError, e.what()};
+  } catch (const pddl::ParseLimitExceeded& e) {
+    return {e.limit() == pddl::ParseLimitExceeded::Limit::Time ? kOutOfTime : kOutOfMemory,
+            e.what()};
   } catch (const planner::PlanParseError& e) {
     return {kInputError, e.what()};
   } catch (const planner::GroundingError& e) {

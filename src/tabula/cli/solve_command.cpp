@@ -1,13 +1,19 @@
 // `tabula solve`: the built-in planner on PDDL files, with Fast Downward's conventions
 // (IPC plan file `sas_plan`, exit codes by range).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <system_error>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -31,6 +37,14 @@ constexpr double kProgressInterval_s = 1.0;
 constexpr std::uint64_t kMaxWeight = 1000;
 constexpr double kMaxTimeLimit_s = 1e6;          // 11.6 days
 constexpr std::uint64_t kMaxMemoryLimit_mb = std::uint64_t{1} << 20;  // 1 TiB
+/// The memory limit's unit: MiB, as the planner counts it (planner.cpp).
+constexpr int kMebibyteShift = 20;
+/// Sizes and throughput on the summary line are decimal: KB = 1e3 bytes, MB = 1e6 bytes.
+constexpr double kBytesPerKilobyte = 1e3;
+constexpr double kBytesPerMegabyte = 1e6;
+constexpr double kMillisecondsPerSecond = 1e3;
+/// Significant digits of the size and the throughput on the summary line ("855 KB", "1.9 MB/s").
+constexpr int kSummaryDigits = 3;
 
 using planner::SearchAlgorithm;
 using planner::SearchStatus;
@@ -59,8 +73,60 @@ SearchAlgorithm algorithm_named(const std::string& name) {
   return SearchAlgorithm::AStar;
 }
 
+/// What reading the PDDL took: the time and the bytes of both files.
+struct ParseStatistics {
+  double ms = 0;
+  std::uintmax_t bytes = 0;
+  /// Throughput in MB/s (1e6 bytes a second); 0 when the time is too short to measure.
+  double mb_per_s() const {
+    return ms > 0 ? static_cast<double>(bytes) / kBytesPerMegabyte / (ms / kMillisecondsPerSecond)
+                  : 0.0;
+  }
+};
+
+/// The size of a file that was just read; 0 when it has none (a pipe).
+std::uintmax_t file_bytes(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  return error ? 0 : bytes;
+}
+
+/// "parse 3.1 ms (655 KB, 210 MB/s)": sizes and rates with kSummaryDigits digits, %g-like.
+std::string describe_parse(const ParseStatistics& parse) {
+  std::ostringstream out;
+  out << "parse " << parse.ms << " ms (" << std::setprecision(kSummaryDigits);
+  const auto bytes = static_cast<double>(parse.bytes);
+  if (bytes < kBytesPerMegabyte) {
+    out << bytes / kBytesPerKilobyte << " KB";
+  } else {
+    out << bytes / kBytesPerMegabyte << " MB";
+  }
+  if (parse.mb_per_s() > 0) out << ", " << parse.mb_per_s() << " MB/s";
+  out << ")";
+  return out.str();
+}
+
+/// The deadline `limit_s` seconds after `start`, or none (time_point::max()) for a limit beyond
+/// what the clock can hold (or infinite).
+std::chrono::steady_clock::time_point deadline_after(std::chrono::steady_clock::time_point start,
+                                                     double limit_s) {
+  const std::chrono::duration<double> limit(limit_s);
+  if (!(limit < std::chrono::steady_clock::time_point::max() - start)) {
+    return std::chrono::steady_clock::time_point::max();
+  }
+  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit);
+}
+
+/// Megabytes (MiB) as bytes, saturating.
+std::uint64_t mebibytes(std::uint64_t megabytes) {
+  const std::uint64_t max_megabytes = std::numeric_limits<std::uint64_t>::max() >> kMebibyteShift;
+  return megabytes > max_megabytes ? std::numeric_limits<std::uint64_t>::max()
+                                   : megabytes << kMebibyteShift;
+}
+
 /// One line for people, on stderr (stdout carries the plan).
-void print_summary(const planner::PlannerResult& r, double parse_ms, const SolveArguments& args) {
+void print_summary(const planner::PlannerResult& r, const ParseStatistics& parse,
+                   const SolveArguments& args) {
   std::cerr << "tabula solve: " << planner::to_string(r.status);
   if (r.status == SearchStatus::Solved) {
     std::cerr << ", cost " << r.cost << (r.optimal ? " (optimal)" : " (not proven optimal)")
@@ -68,7 +134,7 @@ void print_summary(const planner::PlannerResult& r, double parse_ms, const Solve
   }
   std::cerr << "; " << r.statistics.expanded << " expanded, " << r.statistics.generated
             << " generated; " << r.num_facts << " facts, " << r.num_operators << " operators; "
-            << "parse " << parse_ms << " ms, ground " << r.timings.ground_ms << " ms, search "
+            << describe_parse(parse) << ", ground " << r.timings.ground_ms << " ms, search "
             << r.timings.search_ms << " ms [" << args.search << ", " << args.heuristic << "]\n";
 }
 
@@ -76,21 +142,38 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
   const auto start = std::chrono::steady_clock::now();
   pddl::Domain domain;
   pddl::Problem problem;
+  // The limits hold from the start: parsing counts against them as grounding and search do.
+  pddl::ParseOptions parse_options;
+  parse_options.deadline = deadline_after(start, args.time_limit_s);
+  parse_options.memory_limit_bytes = mebibytes(args.memory_limit_mb);
   try {
-    domain = pddl::read_domain_file(args.domain_file);
-    problem = pddl::read_problem_file(args.problem_file, domain);
+    domain = pddl::read_domain_file(args.domain_file, parse_options);
+    problem = pddl::read_problem_file(args.problem_file, domain, parse_options);
+  } catch (const pddl::ParseLimitExceeded& e) {
+    // The stream's default format is %g-like: "5", "0.5", "1e+06".
+    std::cerr << "tabula solve: " << e.what() << " (limit ";
+    if (e.limit() == pddl::ParseLimitExceeded::Limit::Time) {
+      std::cerr << args.time_limit_s << " s)\n";
+      return kOutOfTime;
+    }
+    std::cerr << args.memory_limit_mb << " MB)\n";
+    return kOutOfMemory;
   } catch (const pddl::ParseError& e) {
     std::cerr << "tabula solve: " << e.what() << "\n";
     return e.unsupported() ? kUnsupported : kInputError;
   }
-  const double parse_ms = elapsed_ms(start);
+  ParseStatistics parse;
+  parse.ms = elapsed_ms(start);
+  parse.bytes = file_bytes(args.domain_file) + file_bytes(args.problem_file);
 
   planner::PlannerOptions options;
   options.heuristic = args.heuristic;
   options.safe_pruning = !args.no_pruning;
   options.search.algorithm = algorithm_named(args.search);
   options.search.weight = args.weight;
-  options.search.time_limit_s = args.time_limit_s;
+  // What is left of the time limit after parsing (grounding then stops at once when nothing is).
+  options.search.time_limit_s =
+      std::max(0.0, args.time_limit_s - parse.ms / kMillisecondsPerSecond);
   options.search.memory_limit_mb = args.memory_limit_mb;
   // Progress on stderr for long searches only: at most one line per interval.
   auto last_report = std::make_shared<double>(0.0);
@@ -158,7 +241,9 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     j["operators"] = result.num_operators;
     j["search"] = args.search;
     j["heuristic"] = args.heuristic;
-    j["time_ms"] = {{"parse", parse_ms},
+    j["parse_bytes"] = parse.bytes;
+    j["parse_mb_per_s"] = parse.mb_per_s();
+    j["time_ms"] = {{"parse", parse.ms},
                     {"ground", result.timings.ground_ms},
                     {"search", result.timings.search_ms}};
     if (validation) {
@@ -168,7 +253,7 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     std::cout << json_text(j) << "\n";
   } else {
     std::cout << plan_text;
-    print_summary(result, parse_ms, args);
+    print_summary(result, parse, args);
   }
   if (validation && !validation->valid) {
     std::cerr << "tabula solve: the plan failed validation: " << validation->error << "\n";
@@ -239,10 +324,10 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
       ->check(integer_in(1, kMaxWeight))
       ->capture_default_str();
   sub->add_option("--time-limit", args->time_limit_s,
-                  "time limit of grounding and search together, seconds (default: none), at most " + readable(kMaxTimeLimit_s))
+                  "time limit of parsing, grounding and search together, seconds (default: none), at most " + readable(kMaxTimeLimit_s))
       ->check(finite_positive(kMaxTimeLimit_s, "s"));
   sub->add_option("--memory-limit", args->memory_limit_mb,
-                  "memory limit in MB of grounding and search, counted by the planner itself, at most " +
+                  "memory limit in MB of parsing, grounding and search, each counted by the planner itself, at most " +
                       std::to_string(kMaxMemoryLimit_mb))
       ->check(integer_in(1, kMaxMemoryLimit_mb))
       ->capture_default_str();
@@ -253,8 +338,8 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_flag("--validate", args->validate,
                 "check the plan with the independent lifted validator before writing it");
   sub->add_flag("--json", args->json,
-                "print {status, cost, plan, expanded, generated, time_ms{parse, ground, search}} "
-                "as JSON on stdout instead of the plan");
+                "print {status, cost, plan, expanded, generated, parse_bytes, parse_mb_per_s, "
+                "time_ms{parse, ground, search}} as JSON on stdout instead of the plan");
   sub->add_flag("--no-pruning", args->no_pruning,
                 "disable the safe pruning (commitment, useless operators); for measurements");
   sub->callback([args, &selected, plan_argument, plan_file_option] {

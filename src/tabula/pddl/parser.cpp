@@ -365,6 +365,7 @@ class Parser {
       if (word == "and" || word == "or") {
         if (word == "and" && node.items.size() == 1) return condition;  // (and) is true
         condition.kind = word == "and" ? Condition::Kind::And : Condition::Kind::Or;
+        condition.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
           condition.children.push_back(parse_condition(node.items[i]));
         }
@@ -432,9 +433,12 @@ class Parser {
     if (head.is_atom(AtomKind::Name)) {
       const std::string_view word = head.text;
       if (word == "and") {
+        effect.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
-          strict_check(!has_head(node.items[i], "and"), node.items[i],
-                       "an effect conjunction (and ...) inside an effect conjunction");
+          if (options_.strict) {  // the message is built only when it may be needed
+            strict_check(!has_head(node.items[i], "and"), node.items[i],
+                         "an effect conjunction (and ...) inside an effect conjunction");
+          }
           effect.children.push_back(parse_effect(node.items[i], context, conditional));
         }
         return effect;
@@ -568,6 +572,7 @@ class Parser {
   /// Strict mode: `()` is allowed only as a whole :precondition or :effect, which the callers
   /// accept before parsing.
   void strict_no_empty(const Node& node, const char* what) const {
+    if (!options_.strict) return;  // the message is built only when it may be needed
     strict_check(!node.is_list || !node.items.empty(), node, std::string("empty ") + what + " ()");
   }
 
