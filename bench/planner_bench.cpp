@@ -1,18 +1,24 @@
 // Planner benchmarks: end to end (read + parse, ground, search) on the table-clearing problems
 // and the IPC problems bundled under tests/data/pddl. Counters per problem: the time of each
-// phase (ms, from the last iteration), expansions, and the plan cost.
+// phase (ms, from the last iteration), expansions, and the plan cost. The parse/ cases read PDDL
+// text only (the grounded 20-object domain, written here from the bundled lifted problem) and
+// report the throughput (bytes_per_second, shown as MB/s or similar).
 //
 //   build/bin/tabula_bench_planner                      all
 //   build/bin/tabula_bench_planner --benchmark_filter=table/n30
+//   build/bin/tabula_bench_planner --benchmark_filter=parse/
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "tabula/pddl/instantiate.hpp"
 #include "tabula/pddl/parser.hpp"
+#include "tabula/pddl/writer.hpp"
 #include "tabula/planner/planner.hpp"
 
 namespace {
@@ -53,9 +59,36 @@ void solve_files(benchmark::State& state, const std::string& domain_path,
   if (result.status != tabula::planner::SearchStatus::Solved) state.SkipWithError("not solved");
 }
 
+/// Parsing the grounded twin of a table-clearing problem (`tabula plan --pddl-out --grounded`
+/// writes the same form): the domain holds one action per object and direction, ~0.8 MB at 20
+/// objects. The text is written once, then parsed per iteration.
+void parse_grounded(benchmark::State& state, const std::string& domain_path,
+                    const std::string& problem_path) {
+  const auto lifted_domain = tabula::pddl::read_domain_file(domain_path);
+  const auto lifted_problem = tabula::pddl::read_problem_file(problem_path, lifted_domain);
+  const tabula::pddl::GroundedPddl grounded =
+      tabula::pddl::ground_to_parameterless(lifted_domain, lifted_problem);
+  const std::string domain_text = tabula::pddl::write_domain(grounded.domain);
+  const std::string problem_text = tabula::pddl::write_problem(grounded.problem);
+  for (auto _ : state) {
+    const auto domain = tabula::pddl::parse_domain(domain_text, "domain.pddl");
+    const auto problem = tabula::pddl::parse_problem(problem_text, domain, "problem.pddl");
+    benchmark::DoNotOptimize(problem.init.size());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(domain_text.size() + problem_text.size()));
+  state.counters["bytes"] = static_cast<double>(domain_text.size() + problem_text.size());
+}
+
 void register_all() {
   const std::string data = TABULA_TEST_DATA_DIR "/pddl/";
   const std::string tc = data + "table-clearing/";
+  for (const char* n : {"n7", "n20"}) {
+    benchmark::RegisterBenchmark((std::string("parse/table/") + n + "-s1/grounded").c_str(),
+                                 parse_grounded, tc + "lifted/domain.pddl",
+                                 tc + "lifted/" + n + "-s1.pddl")
+        ->Unit(benchmark::kMillisecond);
+  }
   for (const char* n : {"n5", "n7", "n10", "n15", "n20", "n30"}) {
     for (const char* s : {"s1", "s2"}) {
       const std::string name = std::string(n) + "-" + s;

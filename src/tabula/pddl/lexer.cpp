@@ -8,7 +8,7 @@
 #include <climits>
 #include <cstdio>
 #include <cstring>
-#include <iterator>
+#include <new>
 #include <utility>
 #include <vector>
 
@@ -40,9 +40,11 @@ constexpr bool is_word_char_slow(char c) {
 
 /// What each byte is, as bits of one table lookup (the reader's inner loops test these).
 enum CharClass : unsigned char {
-  kSpace = 1U << 0U,     ///< blank: space, tab, newline, return, form feed, vertical tab
-  kWord = 1U << 1U,      ///< may be part of a word
-  kNameChar = 1U << 2U,  ///< letter, digit, '-', '_'
+  kSpace = 1U << 0U,         ///< blank: space, tab, newline, return, form feed, vertical tab
+  kWord = 1U << 1U,          ///< may be part of a word
+  kWordContinue = 1U << 2U,  ///< may continue a word: a word character but '?'
+  kNameChar = 1U << 3U,      ///< letter, digit, '-', '_'
+  kUpper = 1U << 4U,         ///< 'A'..'Z'
 };
 
 constexpr std::array<unsigned char, 256> make_classes() {
@@ -52,7 +54,9 @@ constexpr std::array<unsigned char, 256> make_classes() {
     unsigned char bits = 0;
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') bits |= kSpace;
     if (is_word_char_slow(c)) bits |= kWord;
+    if (is_word_char_slow(c) && c != '?') bits |= kWordContinue;
     if (is_name_char(c)) bits |= kNameChar;
+    if (c >= 'A' && c <= 'Z') bits |= kUpper;
     classes[static_cast<std::size_t>(b)] = bits;
   }
   return classes;
@@ -105,23 +109,58 @@ std::string describe_char(char c) {
 /// Nodes are kept in blocks that never move, so that a list's items can point at them; a block
 /// holds at first this many nodes, each next one twice as many up to kMaxBlockNodes.
 constexpr std::size_t kFirstBlockNodes = 64;
-/// Largest block (4 MB of nodes): big enough that allocation costs nothing per node, small enough
-/// that the unused end of the last block wastes little.
-constexpr std::size_t kMaxBlockNodes = std::size_t{1} << 16U;
+/// Largest block (64 KB of nodes): big enough that allocation costs nothing per node, small
+/// enough to stay below malloc's mmap threshold (128 KB), so that the memory of one parse is
+/// reused by the next rather than mapped and faulted in afresh.
+constexpr std::size_t kMaxBlockNodes = std::size_t{1} << 10U;
 
-/// What the root owns: the lower-cased words back to back, and the nodes of every list.
+/// A node while its list is open: Node without the storage handle, so trivially copyable (the
+/// reader moves every node once, from its stack into a block).
+struct PendingNode {
+  bool is_list = false;
+  AtomKind kind = AtomKind::Name;
+  std::string_view text;
+  NodeList items;
+  int line = 0;
+  int column = 0;
+
+  Node to_node() const { return Node{is_list, kind, text, items, line, column, {}}; }
+};
+
+/// What the root owns: the lower-cased copies of the words that have upper-case letters, and
+/// the blocks of nodes. The nodes in the blocks are never destroyed one by one: their storage
+/// handles are empty (only the root's is set), so their destructors would do nothing.
 struct Storage {
+  struct Block {
+    Node* nodes = nullptr;
+    std::size_t capacity = 0;
+    std::size_t size = 0;
+  };
   std::unique_ptr<char[]> words;
-  std::vector<std::vector<Node>> blocks;
+  std::vector<Block> blocks;
+
+  Storage() = default;
+  Storage(const Storage&) = delete;
+  Storage& operator=(const Storage&) = delete;
+  ~Storage() {
+    for (const Block& block : blocks) ::operator delete(block.nodes);
+  }
+
+  /// A block with room for `capacity` nodes, added last or (`before_last`) before the last one.
+  Block& add_block(std::size_t capacity, bool before_last) {
+    blocks.reserve(blocks.size() + 1);  // so that the insertion below cannot fail and leak
+    Block block;
+    block.nodes = static_cast<Node*>(::operator new(capacity * sizeof(Node)));
+    block.capacity = capacity;
+    const bool before = before_last && !blocks.empty();
+    return *blocks.insert(before ? blocks.end() - 1 : blocks.end(), block);
+  }
 };
 
 class Reader {
  public:
   Reader(std::string_view text, const std::string& file, const ParseOptions& options)
       : text_(text), file_(file), options_(options), storage_(std::make_shared<Storage>()) {
-    // The words are never longer than the text they come from.
-    storage_->words = std::make_unique<char[]>(std::max<std::size_t>(text.size(), 1));
-    words_ = storage_->words.get();
     bytes_ = text.size();
   }
 
@@ -130,7 +169,7 @@ class Reader {
     // reader's own stack use constant. `pending` holds the open lists and the items read so far
     // for each; `open` the index in `pending` of each open list.
     bool have_document = false;
-    Node document;
+    PendingNode document;
     const std::size_t size = text_.size();
     const char* const data = text_.data();
     for (;;) {
@@ -141,11 +180,11 @@ class Reader {
       if (++tokens_ == kLimitCheckInterval) check_limits();
       if (c == '(') {
         if (static_cast<int>(open_.size()) >= kMaxNestingDepth) fail(pos_, "nesting too deep");
-        Node list;
+        PendingNode list;
         list.is_list = true;
         set_position(list, pos_);
         open_.push_back(pending_.size());
-        pending_.push_back(std::move(list));
+        pending_.push_back(list);
         ++pos_;
       } else if (c == ')') {
         if (open_.empty()) fail(pos_, "unexpected ')'");
@@ -154,56 +193,64 @@ class Reader {
         open_.pop_back();
         pending_[list].items = store_items(list + 1);
         if (open_.empty()) {
-          document = std::move(pending_[list]);
+          document = pending_[list];
           pending_.pop_back();
           have_document = true;
         }
       } else if ((char_class(c) & kWord) != 0) {
         const std::size_t start = pos_;
-        Node word = read_word();
+        const PendingNode word = read_word();
         if (open_.empty()) fail(start, "expected '(', got " + quote(word.text));
-        pending_.push_back(std::move(word));
+        pending_.push_back(word);
       } else {
         fail(pos_, "unexpected character " + describe_char(c));
       }
     }
     if (!open_.empty()) {
-      const Node& innermost = pending_[open_.back()];
+      const PendingNode& innermost = pending_[open_.back()];
       throw_error(innermost.line, innermost.column, "unclosed '('");
     }
     if (!have_document) fail(size, "expected a definition, got end of file");
-    document.storage = std::move(storage_);
-    return document;
+    Node root = document.to_node();
+    root.storage = std::move(storage_);
+    return root;
   }
 
  private:
   int column_of(std::size_t pos) const {
     return static_cast<int>(std::min<std::size_t>(pos - line_start_ + 1, INT_MAX));
   }
-  void set_position(Node& node, std::size_t pos) const {
+  void set_position(PendingNode& node, std::size_t pos) const {
     node.line = line_;
     node.column = column_of(pos);
   }
 
   void skip_space_and_comments() {
+    // Locals rather than members in the loop: the compiler keeps them in registers.
     const std::size_t size = text_.size();
     const char* const data = text_.data();
-    while (pos_ < size) {
-      const char c = data[pos_];
+    std::size_t pos = pos_;
+    int line = line_;
+    std::size_t line_start = line_start_;
+    while (pos < size) {
+      const char c = data[pos];
       if ((char_class(c) & kSpace) != 0) {
         if (c == '\n') {
-          if (line_ < INT_MAX) ++line_;
-          line_start_ = pos_ + 1;
+          if (line < INT_MAX) ++line;
+          line_start = pos + 1;
         }
-        ++pos_;
+        ++pos;
       } else if (c == ';') {
-        const void* newline = std::memchr(data + pos_, '\n', size - pos_);
-        pos_ = newline == nullptr ? size : static_cast<std::size_t>(
-                                               static_cast<const char*>(newline) - data);
+        const void* newline = std::memchr(data + pos, '\n', size - pos);
+        pos = newline == nullptr ? size
+                                 : static_cast<std::size_t>(static_cast<const char*>(newline) - data);
       } else {
-        return;
+        break;
       }
     }
+    pos_ = pos;
+    line_ = line;
+    line_start_ = line_start;
   }
 
   /// Moves pending_[first..] into the current block (a new one when they do not fit) and returns
@@ -211,51 +258,48 @@ class Reader {
   NodeList store_items(std::size_t first) {
     const std::size_t count = pending_.size() - first;
     if (count == 0) return {};
-    std::vector<Node>* block = storage_->blocks.empty() ? nullptr : &storage_->blocks.back();
+    Storage::Block* block = storage_->blocks.empty() ? nullptr : &storage_->blocks.back();
     if (count > next_block_nodes_ / 2) {
       // A long list (a big :init) gets a block of its own, inserted before the current one, which
       // stays current for the short lists that follow.
-      auto& blocks = storage_->blocks;
-      blocks.emplace(blocks.empty() ? blocks.end() : blocks.end() - 1);
-      block = &blocks[blocks.size() - (blocks.size() == 1 ? 1 : 2)];
-      block->reserve(count);
+      block = &storage_->add_block(count, true);
       bytes_ += count * sizeof(Node);
-    } else if (block == nullptr || block->capacity() - block->size() < count) {
-      storage_->blocks.emplace_back();
-      block = &storage_->blocks.back();
-      block->reserve(next_block_nodes_);
+    } else if (block == nullptr || block->capacity - block->size < count) {
+      block = &storage_->add_block(next_block_nodes_, false);
       bytes_ += next_block_nodes_ * sizeof(Node);
       next_block_nodes_ = std::min(next_block_nodes_ * 2, kMaxBlockNodes);
     }
-    const std::size_t offset = block->size();
-    block->insert(block->end(), std::make_move_iterator(pending_.begin() + first),
-                  std::make_move_iterator(pending_.end()));
+    Node* const items = block->nodes + block->size;
+    for (std::size_t i = 0; i < count; ++i) {
+      ::new (static_cast<void*>(items + i)) Node(pending_[first + i].to_node());
+    }
+    block->size += count;
     pending_.resize(first);
-    return {block->data() + offset, count};
+    return {items, count};
   }
 
-  Node read_word() {
-    Node node;
+  PendingNode read_word() {
+    PendingNode node;
     set_position(node, pos_);
     const std::size_t size = text_.size();
     const char* const data = text_.data();
     const std::size_t start = pos_;
-    char* const out = words_;
-    bool all_name_chars = true;
     // A '?' inside a word starts the next one: "(aircraft?a)" is "aircraft" and "?a", as Fast
     // Downward reads it (IPC's zenotravel writes it so); no name can hold a '?'.
-    do {
-      const char c = data[pos_];
-      const unsigned char bits = char_class(c);
-      if ((bits & kWord) == 0 || (c == '?' && pos_ != start)) break;
-      all_name_chars = all_name_chars && (bits & kNameChar) != 0;
-      out[pos_ - start] = to_lower(c);
-      ++pos_;
-    } while (pos_ < size);
-    const std::string_view view(out, pos_ - start);
-    words_ += view.size();
+    unsigned char all = char_class(data[start]);  // the bits every character has
+    unsigned char any = all;                      // the bits some character has
+    std::size_t end = start + 1;
+    for (; end < size; ++end) {
+      const unsigned char bits = char_class(data[end]);
+      if ((bits & kWordContinue) == 0) break;
+      all = static_cast<unsigned char>(all & bits);
+      any = static_cast<unsigned char>(any | bits);
+    }
+    pos_ = end;
+    std::string_view view(data + start, end - start);
+    if ((any & kUpper) != 0) view = lower_case_copy(view);
     node.text = view;
-    if (all_name_chars && is_letter(view[0])) {
+    if ((all & kNameChar) != 0 && is_letter(view[0])) {
       node.kind = AtomKind::Name;  // the common case, decided without looking again
     } else if (is_number(view)) {
       node.kind = AtomKind::Number;
@@ -272,10 +316,25 @@ class Reader {
     return node;
   }
 
-  /// The storage counted against the memory limit: the words' copy, the blocks of nodes and the
-  /// reader's stacks.
+  /// `word` lower-cased, in the storage's buffer of copies (made on the first such word; the
+  /// copies are never longer than the text they come from).
+  std::string_view lower_case_copy(std::string_view word) {
+    if (words_ == nullptr) {
+      storage_->words = std::make_unique_for_overwrite<char[]>(text_.size());
+      words_ = storage_->words.get();
+      bytes_ += text_.size();
+    }
+    char* const out = words_;
+    for (std::size_t i = 0; i < word.size(); ++i) out[i] = to_lower(word[i]);
+    words_ += word.size();
+    return {out, word.size()};
+  }
+
+  /// The storage counted against the memory limit: the text, the copies of words, the blocks of
+  /// nodes and the reader's stacks.
   std::uint64_t bytes_used() const {
-    return bytes_ + pending_.capacity() * sizeof(Node) + open_.capacity() * sizeof(std::size_t);
+    return bytes_ + pending_.capacity() * sizeof(PendingNode) +
+           open_.capacity() * sizeof(std::size_t);
   }
 
   void check_limits() {
@@ -303,11 +362,11 @@ class Reader {
   const std::string& file_;
   const ParseOptions& options_;
   std::shared_ptr<Storage> storage_;
-  char* words_ = nullptr;  ///< where the next word's lower-cased copy goes
-  std::vector<Node> pending_;
+  char* words_ = nullptr;  ///< where the next lower-cased copy goes (null: no buffer yet)
+  std::vector<PendingNode> pending_;
   std::vector<std::size_t> open_;
   std::size_t next_block_nodes_ = kFirstBlockNodes;
-  std::uint64_t bytes_ = 0;  ///< the words' copy and the blocks' capacity
+  std::uint64_t bytes_ = 0;  ///< the text, the copies' buffer and the blocks' capacity
   int tokens_ = 0;           ///< since the last look at the limits
   std::size_t pos_ = 0;
   int line_ = 1;

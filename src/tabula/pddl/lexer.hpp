@@ -7,8 +7,9 @@
 // that neither this reader nor the recursive parser above it can overflow the stack.
 //
 // The reader makes one pass over the bytes. It allocates no string per token: a token's text is a
-// view of one lower-cased copy of the words, and a list's items are a view of a block of nodes;
-// the root node owns both (the tree lives as long as the root, or a copy of it).
+// view of the text read (or, for a word with upper-case letters, of its lower-cased copy), and a
+// list's items are a view of a block of nodes. The root node owns the nodes and the copies (the
+// tree lives as long as the root, or a copy of it); the text read must outlive the tree.
 #pragma once
 
 #include <cstddef>
@@ -50,7 +51,7 @@ class NodeList {
 struct Node {
   bool is_list = false;
   AtomKind kind = AtomKind::Name;  ///< when !is_list
-  std::string_view text;           ///< when !is_list; lower-cased; a view into the tree
+  std::string_view text;           ///< when !is_list; lower-cased; a view into the text or tree
   NodeList items;                  ///< when is_list
   int line = 0;                    ///< of the token, or of a list's '('
   int column = 0;
@@ -68,10 +69,11 @@ struct Node {
 inline const Node& NodeList::operator[](std::size_t i) const { return data_[i]; }
 inline const Node* NodeList::end() const { return data_ + size_; }
 
-/// Reads a text that holds exactly one list (a PDDL definition). Throws ParseError (naming
+/// Reads a text that holds exactly one list (a PDDL definition); the tree refers to `text`, which
+/// must outlive it. Throws ParseError (naming
 /// `file`) on a stray character, a malformed token, an unbalanced parenthesis, nesting deeper than
 /// kMaxNestingDepth, an empty text or text after the list. Throws ParseLimitExceeded once the
-/// steady clock passes `options.deadline` or the tree's storage passes
+/// steady clock passes `options.deadline` or the text and the tree's storage pass
 /// `options.memory_limit_bytes` (checked every kLimitCheckInterval tokens).
 Node read_document(std::string_view text, const std::string& file);
 Node read_document(std::string_view text, const std::string& file, const ParseOptions& options);

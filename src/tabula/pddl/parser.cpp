@@ -97,9 +97,17 @@ std::string plural(std::size_t count, const std::string& word) {
 
 /// Hashes strings and string views alike, so that the tables below are looked up with a token's
 /// text (a view into the reader's tree) without making a std::string of it.
+/// FNV-1a: names are short (a few bytes), where it is several times faster than std::hash's
+/// general-purpose byte hash.
 struct NameHash {
   using is_transparent = void;
-  std::size_t operator()(std::string_view name) const { return std::hash<std::string_view>{}(name); }
+  std::size_t operator()(std::string_view name) const {
+    constexpr std::uint64_t kOffsetBasis = 14695981039346656037ULL;
+    constexpr std::uint64_t kPrime = 1099511628211ULL;
+    std::uint64_t hash = kOffsetBasis;
+    for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * kPrime;
+    return static_cast<std::size_t>(hash);
+  }
 };
 using NameSet = std::unordered_set<std::string, NameHash, std::equal_to<>>;
 template <typename Value>

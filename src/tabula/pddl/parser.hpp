@@ -66,9 +66,9 @@ struct ParseOptions {
   /// every few thousand tokens, the parser every few hundred atoms (each a fraction of a
   /// microsecond), so the overrun is well under a millisecond.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
-  /// ... or once the reader's tree for the text (the lower-cased words and the nodes: about 64
-  /// bytes a token; a lower bound of the heap the parse uses, as the AST is not counted) passes
-  /// this many bytes. Each parse_* call counts its own text.
+  /// ... or once the text and the reader's tree of it (the nodes, about 64 bytes a token, and
+  /// lower-cased copies of words with upper-case letters; a lower bound of the heap the parse
+  /// uses, as the AST is not counted) pass this many bytes. Each parse_* call counts its own text.
   std::uint64_t memory_limit_bytes = std::numeric_limits<std::uint64_t>::max();
 };
 
