@@ -145,5 +145,20 @@ TEST(ReaderTree, LongListsAndTheListsAfterThemKeepTheirItems) {
   EXPECT_EQ(copy.items[kItems + 1].column, static_cast<int>(text.size()) - 3);
 }
 
+TEST(ReaderTree, ReleasingOneItemOfTheRootKeepsTheOthers) {
+  const std::string text = "(define (a (b c) d) (e (f (g h))) x (i j))";
+  const detail::Node root = detail::read_document(text, "f");
+  ASSERT_EQ(root.items.size(), 5u);
+  detail::release_items(root, 1);  // (a (b c) d)
+  detail::release_items(root, 3);  // x: a word, nothing below it
+  detail::release_items(root, 9);  // beyond the items: nothing
+  EXPECT_EQ(root.items[0].text, "define");
+  EXPECT_EQ(root.items[1].line, 1);
+  EXPECT_EQ(root.items[1].column, 9);
+  EXPECT_EQ(root.items[2].items[1].items[1].items[1].text, "h");
+  EXPECT_EQ(root.items[3].text, "x");
+  EXPECT_EQ(root.items[4].items[1].text, "j");
+}
+
 }  // namespace
 }  // namespace tabula::pddl

@@ -8,6 +8,7 @@
 #include <climits>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <new>
 #include <utility>
 #include <vector>
@@ -131,13 +132,25 @@ struct PendingNode {
 /// the blocks of nodes. The nodes in the blocks are never destroyed one by one: their storage
 /// handles are empty (only the root's is set), so their destructors would do nothing.
 struct Storage {
+  /// Marks the block of the root's own items, which release_items never frees.
+  static constexpr std::size_t kRootItems = std::numeric_limits<std::size_t>::max();
+
   struct Block {
     Node* nodes = nullptr;
     std::size_t capacity = 0;
     std::size_t size = 0;
+    /// The last item of the root whose nodes went here (items come in order, so every item
+    /// with nodes here is at most this), or kRootItems.
+    std::size_t last_item = 0;
+  };
+  /// The blocks [first, last) that hold nodes below one item of the root (first == last: none).
+  struct BlockRange {
+    std::size_t first = 0;
+    std::size_t last = 0;
   };
   std::unique_ptr<char[]> words;
   std::vector<Block> blocks;
+  std::vector<BlockRange> items;  ///< per item of the root (empty for a word)
 
   Storage() = default;
   Storage(const Storage&) = delete;
@@ -146,14 +159,24 @@ struct Storage {
     for (const Block& block : blocks) ::operator delete(block.nodes);
   }
 
-  /// A block with room for `capacity` nodes, added last or (`before_last`) before the last one.
-  Block& add_block(std::size_t capacity, bool before_last) {
-    blocks.reserve(blocks.size() + 1);  // so that the insertion below cannot fail and leak
+  /// Frees the blocks below item `item` of the root that no later item uses.
+  void release(std::size_t item) {
+    const BlockRange& range = items[item];
+    for (std::size_t b = range.first; b < range.last; ++b) {
+      if (blocks[b].last_item > item) continue;  // shared with a later item (or the root's)
+      ::operator delete(blocks[b].nodes);
+      blocks[b] = Block{};
+    }
+  }
+
+  /// A new last block with room for `capacity` nodes; returns its index.
+  std::size_t add_block(std::size_t capacity) {
+    blocks.reserve(blocks.size() + 1);  // so that the push below cannot fail and leak
     Block block;
     block.nodes = static_cast<Node*>(::operator new(capacity * sizeof(Node)));
     block.capacity = capacity;
-    const bool before = before_last && !blocks.empty();
-    return *blocks.insert(before ? blocks.end() - 1 : blocks.end(), block);
+    blocks.push_back(block);
+    return blocks.size() - 1;
   }
 };
 
@@ -185,6 +208,7 @@ class Reader {
         set_position(list, pos_);
         open_.push_back(pending_.size());
         pending_.push_back(list);
+        if (open_.size() == 2) storage_->items.emplace_back();  // an item of the root begins
         ++pos_;
       } else if (c == ')') {
         if (open_.empty()) fail(pos_, "unexpected ')'");
@@ -202,6 +226,7 @@ class Reader {
         const PendingNode word = read_word();
         if (open_.empty()) fail(start, "expected '(', got " + quote(word.text));
         pending_.push_back(word);
+        if (open_.size() == 1) storage_->items.emplace_back();  // a word: no nodes below
       } else {
         fail(pos_, "unexpected character " + describe_char(c));
       }
@@ -254,20 +279,41 @@ class Reader {
   }
 
   /// Moves pending_[first..] into the current block (a new one when they do not fit) and returns
-  /// the view of them there.
+  /// the view of them there. Records which blocks hold the nodes below each item of the root, so
+  /// that release_items can free them.
   NodeList store_items(std::size_t first) {
     const std::size_t count = pending_.size() - first;
     if (count == 0) return {};
-    Storage::Block* block = storage_->blocks.empty() ? nullptr : &storage_->blocks.back();
-    if (count > next_block_nodes_ / 2) {
-      // A long list (a big :init) gets a block of its own, inserted before the current one, which
+    Storage& storage = *storage_;
+    std::size_t index = 0;
+    if (open_.empty() || count > next_block_nodes_ / 2) {
+      // The root's own items, or a long list (a big :init): a block of its own; the current one
       // stays current for the short lists that follow.
-      block = &storage_->add_block(count, true);
+      index = storage.add_block(count);
       bytes_ += count * sizeof(Node);
-    } else if (block == nullptr || block->capacity - block->size < count) {
-      block = &storage_->add_block(next_block_nodes_, false);
-      bytes_ += next_block_nodes_ * sizeof(Node);
-      next_block_nodes_ = std::min(next_block_nodes_ * 2, kMaxBlockNodes);
+    } else {
+      if (current_block_ == kNoBlock ||
+          storage.blocks[current_block_].capacity - storage.blocks[current_block_].size < count) {
+        current_block_ = storage.add_block(next_block_nodes_);
+        bytes_ += next_block_nodes_ * sizeof(Node);
+        next_block_nodes_ = std::min(next_block_nodes_ * 2, kMaxBlockNodes);
+      }
+      index = current_block_;
+    }
+    Storage::Block* const block = &storage.blocks[index];
+    if (open_.empty()) {
+      block->last_item = Storage::kRootItems;
+    } else {
+      const std::size_t item = storage.items.size() - 1;
+      block->last_item = item;
+      Storage::BlockRange& range = storage.items[item];
+      if (range.first == range.last) {
+        range.first = index;
+        range.last = index + 1;
+      } else {
+        range.first = std::min(range.first, index);
+        range.last = std::max(range.last, index + 1);
+      }
     }
     Node* const items = block->nodes + block->size;
     for (std::size_t i = 0; i < count; ++i) {
@@ -366,6 +412,9 @@ class Reader {
   std::vector<PendingNode> pending_;
   std::vector<std::size_t> open_;
   std::size_t next_block_nodes_ = kFirstBlockNodes;
+  /// The block that short lists go into (kNoBlock: none yet).
+  static constexpr std::size_t kNoBlock = std::numeric_limits<std::size_t>::max();
+  std::size_t current_block_ = kNoBlock;
   std::uint64_t bytes_ = 0;  ///< the text, the copies' buffer and the blocks' capacity
   int tokens_ = 0;           ///< since the last look at the limits
   std::size_t pos_ = 0;
@@ -376,6 +425,16 @@ class Reader {
 }  // namespace
 
 std::string abbreviate(std::string_view text) { return common::cut_token(text); }
+
+void release_items(const Node& root, std::size_t index) {
+  // The storage is the reader's, shared by the root and its copies; freeing blocks changes no
+  // node that may still be read (the caller is done with everything below root.items[index]).
+  auto* storage = static_cast<Storage*>(const_cast<void*>(root.storage.get()));
+  if (storage != nullptr && index < storage->items.size()) {
+    storage->release(index);
+    storage->items[index] = Storage::BlockRange{};
+  }
+}
 
 Node read_document(std::string_view text, const std::string& file) {
   return read_document(text, file, ParseOptions{});

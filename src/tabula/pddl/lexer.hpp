@@ -78,6 +78,11 @@ inline const Node* NodeList::end() const { return data_ + size_; }
 Node read_document(std::string_view text, const std::string& file);
 Node read_document(std::string_view text, const std::string& file, const ParseOptions& options);
 
+/// Frees the nodes below `root.items[index]` (the item itself stays readable, its items no
+/// longer): for a parser that is done with one section, so that the AST it builds next reuses
+/// that memory. `root` must be the root read_document returned (or a copy of it).
+void release_items(const Node& root, std::size_t index);
+
 /// How many tokens the reader reads between two looks at the clock and its memory: a token takes
 /// a few nanoseconds, so the limits are overrun by well under a millisecond.
 inline constexpr int kLimitCheckInterval = 4096;

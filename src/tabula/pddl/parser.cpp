@@ -643,6 +643,8 @@ class DomainParser : public Parser {
       if (!action_names.insert(domain_.actions.back().name).second) {
         fail(section->items[1], "duplicate action " + q(domain_.actions.back().name));
       }
+      // Done with the action's nodes: their memory goes to the next actions' AST.
+      detail::release_items(root, static_cast<std::size_t>(section - root.items.begin()));
     }
     return std::move(domain_);
   }
