@@ -145,13 +145,16 @@ class Parser {
     throw ParseError(loc(node), message, ParseError::Kind::Unsupported);
   }
 
-  const Node& expect_list(const Node& node, const std::string& what) const {
-    if (!node.is_list) fail(node, "expected " + what + ", got " + describe(node));
+  // `what` is a view: the message is built only on failure (these run for every atom).
+  const Node& expect_list(const Node& node, std::string_view what) const {
+    if (!node.is_list) fail(node, "expected " + std::string(what) + ", got " + describe(node));
     return node;
   }
 
-  std::string_view expect_name(const Node& node, const std::string& what) const {
-    if (!node.is_atom(AtomKind::Name)) fail(node, "expected " + what + ", got " + describe(node));
+  std::string_view expect_name(const Node& node, std::string_view what) const {
+    if (!node.is_atom(AtomKind::Name)) {
+      fail(node, "expected " + std::string(what) + ", got " + describe(node));
+    }
     return node.text;
   }
 
