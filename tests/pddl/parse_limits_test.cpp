@@ -160,5 +160,19 @@ TEST(ReaderTree, ReleasingOneItemOfTheRootKeepsTheOthers) {
   EXPECT_EQ(root.items[4].items[1].text, "j");
 }
 
+TEST(ReaderTree, ReleasingALaterItemKeepsAnEarlierOneThatSharesItsBlock) {
+  // Both items' nodes go into the same block; the first is never released (as a section parsed
+  // after the actions would be).
+  std::string text = "(define (first (a b) c)";
+  for (int i = 0; i < 50; ++i) text += " (long" + std::string(40, 'x') + " ?v)";  // a long list
+  text += " (second (d e)))";
+  const detail::Node root = detail::read_document(text, "f");
+  ASSERT_EQ(root.items.size(), 53u);
+  for (std::size_t i = 2; i < root.items.size(); ++i) detail::release_items(root, i);
+  EXPECT_EQ(root.items[1].items[0].text, "first");
+  EXPECT_EQ(root.items[1].items[1].items[1].text, "b");
+  EXPECT_EQ(root.items[1].items[2].text, "c");
+}
+
 }  // namespace
 }  // namespace tabula::pddl

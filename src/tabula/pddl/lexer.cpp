@@ -132,19 +132,20 @@ struct PendingNode {
 /// the blocks of nodes. The nodes in the blocks are never destroyed one by one: their storage
 /// handles are empty (only the root's is set), so their destructors would do nothing.
 struct Storage {
-  /// Marks the block of the root's own items, which release_items never frees.
-  static constexpr std::size_t kRootItems = std::numeric_limits<std::size_t>::max();
-
   struct Block {
     Node* nodes = nullptr;
     std::size_t capacity = 0;
     std::size_t size = 0;
-    /// The last item of the root whose nodes went here (items come in order, so every item
-    /// with nodes here is at most this), or kRootItems.
-    std::size_t last_item = 0;
+    /// How many items of the root (or the root itself) have nodes here and were not released:
+    /// the block is freed when none is left.
+    std::size_t users = 0;
   };
-  /// The blocks [first, last) that hold nodes below one item of the root (first == last: none).
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  /// The blocks that hold nodes below one item of the root: maybe the block that was current
+  /// when the item began (`shared`), and the blocks [first, last) added while it was read (each
+  /// for its nodes).
   struct BlockRange {
+    std::size_t shared = kNone;
     std::size_t first = 0;
     std::size_t last = 0;
   };
@@ -159,13 +160,31 @@ struct Storage {
     for (const Block& block : blocks) ::operator delete(block.nodes);
   }
 
-  /// Frees the blocks below item `item` of the root that no later item uses.
+  /// Frees the blocks below item `item` of the root that no other unreleased item uses.
   void release(std::size_t item) {
-    const BlockRange& range = items[item];
-    for (std::size_t b = range.first; b < range.last; ++b) {
-      if (blocks[b].last_item > item) continue;  // shared with a later item (or the root's)
-      ::operator delete(blocks[b].nodes);
-      blocks[b] = Block{};
+    const BlockRange range = items[item];
+    items[item] = BlockRange{};
+    if (range.shared != kNone) unuse(range.shared);
+    for (std::size_t b = range.first; b < range.last; ++b) unuse(b);
+  }
+
+  void unuse(std::size_t b) {
+    if (--blocks[b].users > 0) return;  // another item (or the root) still has nodes there
+    ::operator delete(blocks[b].nodes);
+    blocks[b] = Block{};
+  }
+
+  /// Item `item` of the root stores nodes in block `b`.
+  void use(std::size_t item, std::size_t b) {
+    BlockRange& range = items[item];
+    if (b < range.first) {  // the block that was current when the item began
+      if (range.shared == kNone) {
+        range.shared = b;
+        ++blocks[b].users;
+      }
+    } else if (b >= range.last) {  // blocks are added in order: its first nodes there
+      range.last = b + 1;
+      ++blocks[b].users;
     }
   }
 
@@ -208,7 +227,7 @@ class Reader {
         set_position(list, pos_);
         open_.push_back(pending_.size());
         pending_.push_back(list);
-        if (open_.size() == 2) storage_->items.emplace_back();  // an item of the root begins
+        if (open_.size() == 2) begin_item();
         ++pos_;
       } else if (c == ')') {
         if (open_.empty()) fail(pos_, "unexpected ')'");
@@ -226,7 +245,7 @@ class Reader {
         const PendingNode word = read_word();
         if (open_.empty()) fail(start, "expected '(', got " + quote(word.text));
         pending_.push_back(word);
-        if (open_.size() == 1) storage_->items.emplace_back();  // a word: no nodes below
+        if (open_.size() == 1) begin_item();  // a word: no nodes below
       } else {
         fail(pos_, "unexpected character " + describe_char(c));
       }
@@ -278,6 +297,13 @@ class Reader {
     line_start_ = line_start;
   }
 
+  /// An item of the root begins: the blocks added from now on are its own (until the next).
+  void begin_item() {
+    Storage::BlockRange range;
+    range.first = range.last = storage_->blocks.size();
+    storage_->items.push_back(range);
+  }
+
   /// Moves pending_[first..] into the current block (a new one when they do not fit) and returns
   /// the view of them there. Records which blocks hold the nodes below each item of the root, so
   /// that release_items can free them.
@@ -302,18 +328,9 @@ class Reader {
     }
     Storage::Block* const block = &storage.blocks[index];
     if (open_.empty()) {
-      block->last_item = Storage::kRootItems;
+      ++block->users;  // the root's own items: never released
     } else {
-      const std::size_t item = storage.items.size() - 1;
-      block->last_item = item;
-      Storage::BlockRange& range = storage.items[item];
-      if (range.first == range.last) {
-        range.first = index;
-        range.last = index + 1;
-      } else {
-        range.first = std::min(range.first, index);
-        range.last = std::max(range.last, index + 1);
-      }
+      storage.use(storage.items.size() - 1, index);
     }
     Node* const items = block->nodes + block->size;
     for (std::size_t i = 0; i < count; ++i) {
@@ -430,10 +447,7 @@ void release_items(const Node& root, std::size_t index) {
   // The storage is the reader's, shared by the root and its copies; freeing blocks changes no
   // node that may still be read (the caller is done with everything below root.items[index]).
   auto* storage = static_cast<Storage*>(const_cast<void*>(root.storage.get()));
-  if (storage != nullptr && index < storage->items.size()) {
-    storage->release(index);
-    storage->items[index] = Storage::BlockRange{};
-  }
+  if (storage != nullptr && index < storage->items.size()) storage->release(index);
 }
 
 Node read_document(std::string_view text, const std::string& file) {

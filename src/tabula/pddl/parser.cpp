@@ -96,9 +96,8 @@ std::string plural(std::size_t count, const std::string& word) {
 }
 
 /// Hashes strings and string views alike, so that the tables below are looked up with a token's
-/// text (a view into the reader's tree) without making a std::string of it.
-/// FNV-1a: names are short (a few bytes), where it is several times faster than std::hash's
-/// general-purpose byte hash.
+/// text (a view into the text read) without making a std::string of it. FNV-1a: names are a few
+/// bytes long, where it is cheaper than std::hash's general-purpose byte hash.
 struct NameHash {
   using is_transparent = void;
   std::size_t operator()(std::string_view name) const {
