@@ -29,6 +29,9 @@ MappedError map_exception(const std::exception_ptr& error, StageErrors stage_err
     return {kInputError, e.what()};
   } catch (const planner::GroundingError& e) {
     return {e.unsupported() ? kUnsupported : kInputError, e.what()};
+  } catch (const pddl::ParseLimitExceeded& e) {
+    return {e.limit() == pddl::ParseLimitExceeded::Limit::Time ? kOutOfTime : kOutOfMemory,
+            e.what()};
   } catch (const planner::GroundingLimitExceeded& e) {
     return {e.limit() == planner::GroundingLimitExceeded::Limit::Time ? kOutOfTime : kOutOfMemory,
             e.what()};
