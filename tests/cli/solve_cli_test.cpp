@@ -99,7 +99,8 @@ TEST_F(SolveCli, UnsupportedConstructExitsWithThirtyTwo) {
 
 TEST_F(SolveCli, LmcutRefusesConditionalEffectsClearly) {
   const std::string dir = tabula::test::data_path("pddl/miconic-simpleadl/");
-  const CommandRun r = run("solve " + dir + "domain.pddl " + dir + "s1-0.pddl");
+  // Given explicitly (the default falls back to hmax: solve_fallback_cli_test.cpp).
+  const CommandRun r = run("solve --heuristic lmcut " + dir + "domain.pddl " + dir + "s1-0.pddl");
   EXPECT_EQ(r.exit_code, 32);
   EXPECT_NE(r.err.find("lmcut heuristic does not support conditional effects; use hmax"),
             std::string::npos)

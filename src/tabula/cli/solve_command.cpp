@@ -40,6 +40,9 @@ struct SolveArguments {
   std::string problem_file;
   std::string search = "astar";
   std::string heuristic = "lmcut";
+  /// --heuristic was given: a heuristic that refuses the task then exits 32 instead of falling
+  /// back (the default, lmcut, falls back to hmax, then blind).
+  bool heuristic_given = false;
   int weight = 2;
   double time_limit_s = std::numeric_limits<double>::infinity();
   std::uint64_t memory_limit_mb = 4096;
@@ -69,7 +72,8 @@ void print_summary(const planner::PlannerResult& r, double parse_ms, const Solve
   std::cerr << "; " << r.statistics.expanded << " expanded, " << r.statistics.generated
             << " generated; " << r.num_facts << " facts, " << r.num_operators << " operators; "
             << "parse " << parse_ms << " ms, ground " << r.timings.ground_ms << " ms, search "
-            << r.timings.search_ms << " ms [" << args.search << ", " << args.heuristic << "]\n";
+            << r.timings.search_ms << " ms [" << args.search << ", "
+            << (r.heuristic.empty() ? args.heuristic : r.heuristic) << "]\n";
 }
 
 int solve(const SolveArguments& args, const common::InputFiles& inputs) {
@@ -87,6 +91,7 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
 
   planner::PlannerOptions options;
   options.heuristic = args.heuristic;
+  options.heuristic_fallback = !args.heuristic_given;
   options.safe_pruning = !args.no_pruning;
   options.search.algorithm = algorithm_named(args.search);
   options.search.weight = args.weight;
@@ -111,6 +116,7 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     std::cerr << "tabula solve: " << args.problem_file << ": " << e.what() << "\n";
     return kUnsupported;
   }
+  if (!result.fallback_reason.empty()) std::cerr << "tabula solve: " << result.fallback_reason << "\n";
   if (result.stopped_in_grounding) {
     // The stream's default format is %g-like: "5", "0.5", "1e+06".
     std::cerr << "tabula solve: " << planner::to_string(result.status) << " while grounding (limit ";
@@ -157,7 +163,11 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     j["facts"] = result.num_facts;
     j["operators"] = result.num_operators;
     j["search"] = args.search;
-    j["heuristic"] = args.heuristic;
+    // The heuristic the search used, and why it is not the one asked for (null: it is).
+    j["heuristic"] = result.heuristic.empty() ? args.heuristic : result.heuristic;
+    j["heuristic_fallback"] = result.fallback_reason.empty()
+                                  ? nlohmann::json()
+                                  : nlohmann::json(result.fallback_reason);
     j["time_ms"] = {{"parse", parse_ms},
                     {"ground", result.timings.ground_ms},
                     {"search", result.timings.search_ms}};
@@ -228,11 +238,14 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
                   "astar (optimal with an admissible heuristic), wastar (weighted A*), gbfs (greedy)")
       ->check(CLI::IsMember({"astar", "gbfs", "wastar"}))
       ->capture_default_str();
-  sub->add_option("--heuristic", args->heuristic,
-                  "lmcut (admissible; refuses conditional effects), hmax (admissible), "
-                  "ff (inadmissible, for gbfs/wastar), blind")
-      ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}))
-      ->capture_default_str();
+  CLI::Option* heuristic_option =
+      sub->add_option("--heuristic", args->heuristic,
+                      "lmcut (admissible; refuses conditional effects), hmax (admissible), "
+                      "ff (inadmissible, for gbfs/wastar), blind. Not given: lmcut, and where "
+                      "lmcut refuses the task hmax (then blind), said on stderr; given: a "
+                      "heuristic that refuses the task exits 32")
+          ->check(CLI::IsMember({"lmcut", "hmax", "ff", "blind"}))
+          ->capture_default_str();
   sub->add_option("--weight", args->weight,
                   "weight W of wastar (f = g + W*h), an integer in [1, " +
                       std::to_string(kMaxWeight) + "]")
@@ -257,12 +270,13 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
                 "as JSON on stdout instead of the plan");
   sub->add_flag("--no-pruning", args->no_pruning,
                 "disable the safe pruning (commitment, useless operators); for measurements");
-  sub->callback([args, &selected, plan_argument, plan_file_option] {
+  sub->callback([args, &selected, plan_argument, plan_file_option, heuristic_option] {
     if (plan_argument->count() > 0 && plan_file_option->count() > 0) {
       throw CLI::ValidationError(
           "solve: the plan file is given twice (as the third argument and as --plan-file): "
           "give one");
     }
+    args->heuristic_given = heuristic_option->count() > 0;
     selected = {"solve", [args] { return run_solve(*args); }};
   });
 }

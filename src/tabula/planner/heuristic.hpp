@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "tabula/planner/state.hpp"
 #include "tabula/planner/task.hpp"
@@ -22,9 +23,17 @@ namespace tabula::planner {
 inline constexpr Cost kDeadEnd = std::numeric_limits<Cost>::max();
 
 /// A heuristic cannot handle a construct of the task (e.g. lmcut with conditional effects).
+/// construct() names it in a few words ("conditional effects"), or is empty when only the
+/// message says what it is.
 class UnsupportedTask : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  UnsupportedTask(const std::string& message, std::string construct)
+      : std::runtime_error(message), construct_(std::move(construct)) {}
+  const std::string& construct() const { return construct_; }
+
+ private:
+  std::string construct_;
 };
 
 class Heuristic {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "tabula/planner/grounding.hpp"
 #include "tabula/planner/heuristic.hpp"
@@ -24,6 +26,33 @@ std::uint64_t memory_limit_bytes(std::uint64_t megabytes) {
                                    : megabytes << kMebibyteShift;
 }
 
+/// The heuristic named by options, or (with the fallback on) the first fallback that accepts the
+/// task; `reason` says why it fell back.
+std::unique_ptr<Heuristic> make_heuristic_or_fallback(const Task& task,
+                                                      const PlannerOptions& options,
+                                                      std::string& reason) {
+  try {
+    return make_heuristic(options.heuristic, task);
+  } catch (const UnsupportedTask& refused) {
+    if (!options.heuristic_fallback) throw;
+    const std::string why =
+        refused.construct().empty()
+            ? options.heuristic + " cannot handle this task (" + refused.what() + ")"
+            : options.heuristic + " does not handle " + refused.construct();
+    for (const char* fallback : kFallbackHeuristics) {
+      if (options.heuristic == fallback) continue;
+      try {
+        std::unique_ptr<Heuristic> heuristic = make_heuristic(fallback, task);
+        reason = why + "; using " + fallback + " (admissible)";
+        return heuristic;
+      } catch (const UnsupportedTask&) {
+        // The next one handles more.
+      }
+    }
+    throw;  // not even blind: the task itself is the problem
+  }
+}
+
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -32,7 +61,8 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 PlannerResult plan(const Task& task, const PlannerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<Heuristic> heuristic = make_heuristic(options.heuristic, task);
+  std::string fallback_reason;
+  std::unique_ptr<Heuristic> heuristic = make_heuristic_or_fallback(task, options, fallback_reason);
   std::unique_ptr<PruningMethod> pruning;
   if (options.safe_pruning) pruning = std::make_unique<SafePruning>(task);
   const SearchResult found = search(task, *heuristic, options.search, pruning.get());
@@ -45,6 +75,8 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
   result.optimal = found.status == SearchStatus::Solved &&
                    options.search.algorithm == SearchAlgorithm::AStar && heuristic->is_admissible();
   result.uses_action_costs = task.uses_action_costs;
+  result.heuristic = std::string(heuristic->name());
+  result.fallback_reason = std::move(fallback_reason);
   result.num_facts = task.facts.size();
   result.num_operators = task.operators.size();
   result.timings.search_ms = milliseconds_since(start);

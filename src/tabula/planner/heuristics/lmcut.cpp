@@ -13,7 +13,8 @@ bool has_conditional_effect(const Task& task) {
 
 const Task& checked(const Task& task) {
   if (has_conditional_effect(task)) {
-    throw UnsupportedTask("the lmcut heuristic does not support conditional effects; use hmax");
+    throw UnsupportedTask("the lmcut heuristic does not support conditional effects; use hmax",
+                          "conditional effects");
   }
   return task;
 }
