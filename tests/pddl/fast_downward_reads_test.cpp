@@ -68,4 +68,32 @@ TEST(FastDownwardReads, APredicateDeclarationMayRepeatAVariableName) {
   EXPECT_EQ(problem.objects.size(), 2u);
 }
 
+// storage: "(in ?x - (either storearea crate) ?p - place)": in a declaration a union type reads
+// as its members' nearest common ancestor (nothing is grounded over declared predicate types).
+TEST(FastDownwardReads, AnEitherTypeInAPredicateDeclarationIsItsMembersCommonAncestor) {
+  const Domain d = parse_domain(
+      "(define (domain storage) (:requirements :typing)\n"
+      " (:types hoist surface place area - object container depot - place\n"
+      "   storearea transitarea - area area crate - surface)\n"
+      " (:predicates (in ?x - (either storearea crate) ?p - place)\n"
+      "   (apart ?x - (either crate hoist)) (one ?x - (either depot)) (two ?x - (either area storearea)))\n"
+      " (:functions (weight ?x - (either container depot))))");
+  ASSERT_EQ(d.predicates.size(), 4u);
+  EXPECT_EQ(d.predicates[0].parameters[0].type, "surface");  // storearea < area < surface > crate
+  EXPECT_EQ(d.predicates[0].parameters[1].type, "place");
+  EXPECT_EQ(d.predicates[1].parameters[0].type, "object");   // unrelated roots
+  EXPECT_EQ(d.predicates[2].parameters[0].type, "depot");    // one member: itself
+  EXPECT_EQ(d.predicates[3].parameters[0].type, "area");     // a member above the other
+  ASSERT_EQ(d.functions.size(), 1u);
+  EXPECT_EQ(d.functions[0].parameters[0].type, "place");
+  // Its members must be declared types.
+  try {
+    parse_domain("(define (domain d) (:types t) (:predicates (p ?x - (either t nope))))");
+    FAIL() << "expected a ParseError";
+  } catch (const tabula::pddl::ParseError& e) {
+    EXPECT_FALSE(e.unsupported());
+    EXPECT_NE(std::string(e.what()).find("undeclared type nope"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace

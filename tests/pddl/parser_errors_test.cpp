@@ -277,11 +277,12 @@ TEST(ParserErrors, BadConditionsAndEffects) {
 // ---- unsupported constructs -------------------------------------------------------------------
 
 TEST(ParserErrors, EitherTypes) {
+  // Read in predicate and function declarations (fast_downward_reads_test.cpp), not elsewhere.
   EXPECT_EQ(domain_error("(define (domain d)\n  (:types t u)\n  (:constants k - (either t u)))"),
-            "domain.pddl:3:19: either types are not supported");
-  EXPECT_EQ(domain_error("(define (domain d) (:types t u)\n"
-                         "  (:predicates (p ?x - (either t u))))"),
-            "domain.pddl:2:24: either types are not supported");
+            "domain.pddl:3:19: either types are not supported outside predicate and function declarations");
+  EXPECT_EQ(domain_error("(define (domain d) (:types t u) (:predicates (p ?x))\n"
+                         "  (:action a :parameters (?x - (either t u)) :effect (p ?x)))"),
+            "domain.pddl:2:32: either types are not supported outside predicate and function declarations");
 }
 
 TEST(ParserErrors, DerivedPredicates) {

@@ -91,6 +91,7 @@ enum class NameKind { Variable, Object, Type };
 /// objects), plus the variables bound by the enclosing action and quantifiers.
 struct Symbols {
   std::unordered_set<std::string> types;  ///< declared types plus "object"
+  std::unordered_map<std::string, std::string> type_parent;  ///< declared type -> its parent
   std::unordered_map<std::string, std::size_t> predicate_arity;
   std::unordered_map<std::string, std::size_t> function_arity;
   std::unordered_set<std::string> objects;  ///< constants (domain) or constants + objects (problem)
@@ -164,10 +165,38 @@ class Parser {
     SourceLocation type_loc;
   };
 
+  /// How `(either t1 t2 ...)` is read as a type. In a predicate's or function's declaration the
+  /// types only say what may be written there (nothing is grounded over them, as in Fast
+  /// Downward, which reads IPC's storage: `(in ?x - (either storearea crate) ?p - place)`): the
+  /// types' nearest common ancestor accepts every argument they accept. Where variables range
+  /// over objects (parameters, quantifiers) or objects are declared, a union type is unsupported.
+  enum class Either { Refused, CommonAncestor };
+
+  /// The most specific type that every one of `types` is (a subtype of), "object" at worst.
+  static std::string common_ancestor(const std::vector<std::string>& types,
+                                     const Symbols& symbols) {
+    const auto parent_of = [&](const std::string& type) -> const std::string& {
+      const auto it = symbols.type_parent.find(type);
+      return it == symbols.type_parent.end() ? kObjectType : it->second;
+    };
+    std::vector<std::string> chain;  // types[0] and its ancestors, most specific first
+    for (std::string t = types[0]; t != kObjectType; t = parent_of(t)) chain.push_back(t);
+    chain.push_back(kObjectType);
+    for (std::size_t i = 1; i < types.size(); ++i) {
+      std::unordered_set<std::string> ancestors;
+      for (std::string t = types[i]; t != kObjectType; t = parent_of(t)) ancestors.insert(t);
+      std::size_t keep = 0;  // the first of chain that is an ancestor of types[i] (or object)
+      while (chain[keep] != kObjectType && ancestors.count(chain[keep]) == 0) ++keep;
+      chain.erase(chain.begin(), chain.begin() + static_cast<std::ptrdiff_t>(keep));
+    }
+    return chain.front();
+  }
+
   /// `a b - t c - u d`: names of `kind`, each with its type ("object" when untyped). Types are
   /// checked against `symbols` unless it is null (the :types section checks its own).
   std::vector<TypedEntry> parse_typed_list(const std::vector<Node>& items, std::size_t begin,
-                                           NameKind kind, const Symbols* symbols) const {
+                                           NameKind kind, const Symbols* symbols,
+                                           Either either = Either::Refused) const {
     std::vector<TypedEntry> entries;
     std::size_t untyped_begin = 0;  // first entry still waiting for its type
     for (std::size_t i = begin; i < items.size(); ++i) {
@@ -176,12 +205,27 @@ class Parser {
         if (entries.size() == untyped_begin) fail(item, "expected a name before '-'");
         if (i + 1 >= items.size()) fail(item, "expected a type after '-'");
         const Node& type_node = items[++i];
+        std::string type;
         if (type_node.is_list && !type_node.items.empty() && type_node.items[0].is_name("either")) {
-          unsupported(type_node, "either types are not supported");
-        }
-        const std::string& type = expect_name(type_node, "a type");
-        if (symbols != nullptr && symbols->types.count(type) == 0) {
-          fail(type_node, "undeclared type " + q(type));
+          if (either == Either::Refused || symbols == nullptr) {
+            unsupported(type_node, "either types are not supported outside predicate and "
+                                   "function declarations");
+          }
+          if (type_node.items.size() < 2) fail(type_node, "expected (either TYPE ...)");
+          std::vector<std::string> members;
+          for (std::size_t m = 1; m < type_node.items.size(); ++m) {
+            const Node& member = type_node.items[m];
+            members.push_back(expect_name(member, "a type"));
+            if (symbols->types.count(members.back()) == 0) {
+              fail(member, "undeclared type " + q(members.back()));
+            }
+          }
+          type = common_ancestor(members, *symbols);
+        } else {
+          type = expect_name(type_node, "a type");
+          if (symbols != nullptr && symbols->types.count(type) == 0) {
+            fail(type_node, "undeclared type " + q(type));
+          }
         }
         for (std::size_t k = untyped_begin; k < entries.size(); ++k) {
           entries[k].name.type = type;
@@ -214,10 +258,11 @@ class Parser {
 
   std::vector<TypedName> parse_variables(const std::vector<Node>& items, std::size_t begin,
                                          const Symbols& symbols,
-                                         Repeats repeats = Repeats::Refused) const {
+                                         Repeats repeats = Repeats::Refused,
+                                         Either either = Either::Refused) const {
     std::vector<TypedName> variables;
     std::unordered_set<std::string> seen;
-    for (TypedEntry& entry : parse_typed_list(items, begin, NameKind::Variable, &symbols)) {
+    for (TypedEntry& entry : parse_typed_list(items, begin, NameKind::Variable, &symbols, either)) {
       if (!seen.insert(entry.name.name).second && repeats == Repeats::Refused) {
         throw ParseError(entry.name.loc, "duplicate variable " + q(entry.name.name));
       }
@@ -671,6 +716,7 @@ class DomainParser : public Parser {
       }
       for (std::size_t t : chain) marks[t] = Mark::Done;
     }
+    for (const TypeDecl& t : domain_.types) symbols_storage_.type_parent[t.name] = t.parent;
   }
 
   void parse_constants(const Node& section) {
@@ -689,7 +735,9 @@ class DomainParser : public Parser {
       if (!item.is_list || item.items.empty()) fail(item, "expected a predicate (name ?x ...)");
       PredicateDecl predicate;
       predicate.name = expect_name(item.items[0], "a predicate name");
-      predicate.parameters = parse_variables(item.items, 1, symbols_storage_, Repeats::Allowed);
+      predicate.parameters =
+          parse_variables(item.items, 1, symbols_storage_, Repeats::Allowed,
+                          Either::CommonAncestor);
       predicate.loc = loc(item);
       const bool is_new =
           symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size())
@@ -719,7 +767,9 @@ class DomainParser : public Parser {
       if (!item.is_list || item.items.empty()) fail(item, "expected a function (name ?x ...)");
       FunctionDecl function;
       function.name = expect_name(item.items[0], "a function name");
-      function.parameters = parse_variables(item.items, 1, symbols_storage_, Repeats::Allowed);
+      function.parameters =
+          parse_variables(item.items, 1, symbols_storage_, Repeats::Allowed,
+                          Either::CommonAncestor);
       function.loc = loc(item);
       if (function.name == kTotalCost && !function.parameters.empty()) {
         fail(item, "total-cost takes no arguments");

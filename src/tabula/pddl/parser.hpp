@@ -2,12 +2,14 @@
 //
 // Supported: :strips :typing :negative-preconditions :equality :existential-preconditions
 // :universal-preconditions :quantified-preconditions :conditional-effects :adl :action-costs
-// (type hierarchies without `either`, constants, not/and/or/imply/exists/forall, `=`, forall and
+// (type hierarchies; `either` only in predicate and function declarations, read as its types'
+// nearest common ancestor; constants, not/and/or/imply/exists/forall, `=`, forall and
 // when in effects, `increase (total-cost)` by a constant or a function term, metric
 // `minimize (total-cost)`). Requirement flags are accepted as declarations; what is rejected is a
 // construct the file actually uses and tabula cannot plan with (derived predicates, durative
-// actions, numeric fluents beyond total-cost, `either`, preferences, constraints, a metric other
-// than minimize (total-cost), a cost beyond the planner's range), as ParseError::Kind::Unsupported:
+// actions, numeric fluents beyond total-cost, `either` elsewhere, preferences, constraints, a
+// metric other than minimize (total-cost), a cost beyond the planner's range), as
+// ParseError::Kind::Unsupported:
 //   domain.pddl:17:4: derived predicates are not supported
 // Every error names file, line and column. The parser also checks names: undeclared predicates,
 // types, constants, functions, unbound variables, arities.
