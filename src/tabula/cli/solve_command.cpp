@@ -116,7 +116,9 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     std::cerr << "tabula solve: " << args.problem_file << ": " << e.what() << "\n";
     return kUnsupported;
   }
-  if (!result.fallback_reason.empty()) std::cerr << "tabula solve: " << result.fallback_reason << "\n";
+  if (!result.fallback_reason.empty()) {
+    std::cerr << "tabula solve: " << result.fallback_reason << "\n";
+  }
   if (result.stopped_in_grounding) {
     // The stream's default format is %g-like: "5", "0.5", "1e+06".
     std::cerr << "tabula solve: " << planner::to_string(result.status) << " while grounding (limit ";
