@@ -129,10 +129,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$corpus" ] || { echo "conformance.sh: no corpus directory given" >&2; usage 30; }
-[ -d "$corpus" ] || { echo "conformance.sh: $corpus: not a directory" >&2; exit 31; }
-corpus=$(cd "$corpus" && pwd)
 [[ "$time_limit" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "conformance.sh: --time-limit $time_limit: expected seconds > 0" >&2; exit 30; }
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "conformance.sh: --jobs $jobs: expected an integer >= 1" >&2; exit 30; }
+[ -d "$corpus" ] || { echo "conformance.sh: $corpus: not a directory" >&2; exit 31; }
+corpus=$(cd "$corpus" && pwd)
 if [ -z "$tabula" ]; then tabula="$(cd "$(dirname "$0")/.." && pwd)/build/bin/tabula"; fi
 [ -x "$tabula" ] || { echo "conformance.sh: $tabula: no tabula binary (build the tabula target, or give --tabula)" >&2; exit 31; }
 tabula=$(cd "$(dirname "$tabula")" && pwd)/$(basename "$tabula")
