@@ -18,6 +18,8 @@
 #   bad-input   exit 31 (a bug on this corpus)         invalid     exit 34, or VAL rejects the plan
 #   killed      still running at the hard limit        error       anything else (35, a signal, ...)
 # "overran" is "yes" when a run's wall time exceeded T + 0.5 s.
+# With --val, a plan VAL rejects, or whose value VAL computes otherwise than tabula, is "invalid";
+# a problem VAL cannot read keeps its outcome, its VAL column saying "unchecked".
 set -uo pipefail
 
 usage() {
@@ -87,6 +89,8 @@ run_one() {
         *"Problem in domain definition"*|*"Problem in problem specification"*|*"Type problem"*|*"Error in"*)
           verdict="unchecked (VAL cannot read the files: ${verdict#INVALID })" ;;
         INVALID*) outcome=invalid ;;
+        VALID\ *)  # VAL's value of the metric (or the plan's length) must be tabula's cost
+          [ "${verdict#VALID }" = "$cost" ] || { outcome=invalid; verdict="$verdict (tabula: $cost)"; } ;;
       esac
       ;;
     11) outcome=unsolvable ;;
