@@ -27,7 +27,7 @@ std::string files(const std::string& name) {
 TEST_F(SolveDerivedCli, DefaultHeuristicFallsBackToHmaxAndSaysSo) {
   const CommandRun r = run("solve --validate " + files("reach"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("tabula solve: lmcut does not handle derived predicates; using hmax\n"),
+  EXPECT_NE(r.err.find("tabula solve: lmcut does not handle derived predicates; using hmax (admissible)\n"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("solved, cost 6 (optimal)"), std::string::npos) << r.err;

@@ -200,10 +200,13 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     std::cerr << "tabula solve: " << args.problem_file << ": " << e.what() << "\n";
     return kUnsupported;
   }
-  if (!result.fallback_reason.empty()) {
-    std::cerr << "tabula solve: " << args.heuristic << " does not handle " << result.fallback_reason
-              << "; using " << result.heuristic << "\n";
-  }
+  // "lmcut does not handle derived predicates; using hmax (admissible)": on stderr and in JSON.
+  const std::string fallback_note =
+      result.fallback_reason.empty()
+          ? std::string()
+          : args.heuristic + " does not handle " + result.fallback_reason + "; using " +
+                result.heuristic + " (admissible)";
+  if (!fallback_note.empty()) std::cerr << "tabula solve: " << fallback_note << "\n";
   if (result.stopped_in_grounding) {
     // The stream's default format is %g-like: "5", "0.5", "1e+06".
     std::cerr << "tabula solve: " << planner::to_string(result.status) << " while grounding (limit ";
@@ -251,6 +254,8 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
     j["operators"] = result.num_operators;
     j["search"] = args.search;
     j["heuristic"] = result.heuristic.empty() ? args.heuristic : result.heuristic;
+    j["heuristic_fallback"] =
+        fallback_note.empty() ? nlohmann::json(nullptr) : nlohmann::json(fallback_note);
     j["parse_bytes"] = parse.bytes;
     j["parse_mb_per_s"] = parse.mb_per_s();
     j["time_ms"] = {{"parse", parse.ms},

@@ -2,12 +2,13 @@
 //
 // Supported: :strips :typing :negative-preconditions :equality :existential-preconditions
 // :universal-preconditions :quantified-preconditions :conditional-effects :adl :action-costs
-// :derived-predicates (type hierarchies without `either`, constants, not/and/or/imply/exists/
-// forall, `=`, forall and when in effects, `increase (total-cost)` by a constant or a function
-// term, metric `minimize (total-cost)`, `(:derived (p ?x - t) CONDITION)` rules for declared
-// predicates that no effect and no :init mentions, stratified: see derived.hpp). Requirement flags
-// are accepted as declarations; what is rejected is a construct the file actually uses and tabula
-// cannot plan with (durative actions, numeric fluents beyond total-cost, `either`, preferences,
+// :derived-predicates (type hierarchies; `either` only in predicate and function declarations,
+// read as its types' nearest common ancestor; constants, not/and/or/imply/exists/forall, `=`,
+// forall and when in effects, `increase (total-cost)` by a constant or a function term, metric
+// `minimize (total-cost)`, `(:derived (p ?x - t) CONDITION)` rules for declared predicates that
+// no effect and no :init mentions, stratified: see derived.hpp). Requirement flags are accepted
+// as declarations; what is rejected is a construct the file actually uses and tabula cannot plan
+// with (durative actions, numeric fluents beyond total-cost, `either` elsewhere, preferences,
 // constraints, a metric other than minimize (total-cost), a cost beyond the planner's range,
 // derived rules that are not stratified), as ParseError::Kind::Unsupported:
 //   domain.pddl:17:4: durative actions are not supported
