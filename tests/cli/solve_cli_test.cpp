@@ -116,7 +116,7 @@ TEST_F(SolveCli, TimeLimitGivesTwentyThree) {
   const CommandRun r = run("solve --heuristic blind --no-pruning --time-limit 0.2 '" +
                     tc("lifted/domain.pddl") + "' '" + tc("lifted/n30-s1.pddl") + "'");
   EXPECT_EQ(r.exit_code, 23) << r.err;
-  EXPECT_NE(r.err.find("out of time"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("out of time while searching (limit "), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "sas_plan"));
 }
 

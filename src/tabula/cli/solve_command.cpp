@@ -133,6 +133,12 @@ std::uint64_t mebibytes(std::uint64_t megabytes) {
 void print_summary(const planner::PlannerResult& r, const ParseStatistics& parse,
                    const SolveArguments& args) {
   std::cerr << "tabula solve: " << planner::to_string(r.status);
+  // A limit names its stage, as parsing and grounding do ("out of time while grounding").
+  if (r.status == SearchStatus::OutOfTime) {
+    std::cerr << " while searching (limit " << args.time_limit_s << " s)";
+  } else if (r.status == SearchStatus::OutOfMemory) {
+    std::cerr << " while searching (limit " << args.memory_limit_mb << " MB)";
+  }
   if (r.status == SearchStatus::Solved) {
     std::cerr << ", cost " << r.cost << (r.optimal ? " (optimal)" : " (not proven optimal)")
               << ", " << r.plan.size() << " steps";
