@@ -37,6 +37,7 @@ void expect_optimal(const Case& c, bool pruning) {
   // LM-cut refuses conditional effects; h^max is what Fast Downward used there too.
   options.heuristic = c.domain == "miconic-simpleadl" ? "hmax" : "lmcut";
   options.safe_pruning = pruning;
+  options.stubborn_sets = pruning;
   const PlannerResult r = plan(p.domain, p.problem, options);
   ASSERT_EQ(r.status, SearchStatus::Solved);
   EXPECT_TRUE(r.optimal);

@@ -84,6 +84,7 @@ TEST_P(SmallTableClearing, PruningKeepsTheOptimalCost) {
                             "pddl/table-clearing/lifted/" + c.problem + ".pddl");
   PlannerOptions options;
   options.safe_pruning = false;
+  options.stubborn_sets = false;
   const PlannerResult unpruned = solve_and_validate(p, options);
   const PlannerResult pruned = solve_and_validate(p, PlannerOptions{});
   EXPECT_EQ(unpruned.cost, c.optimal_cost);

@@ -52,6 +52,8 @@ struct SolveArguments {
   bool validate = false;
   bool json = false;
   bool no_pruning = false;
+  /// all (stubborn sets, then safe pruning) | safe | stubborn | none; --no-pruning is none.
+  std::string pruning = "all";
 };
 
 double elapsed_ms(std::chrono::steady_clock::time_point start) {
@@ -94,7 +96,9 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
   planner::PlannerOptions options;
   options.heuristic = args.heuristic;
   if (!args.heuristic_given) options.fallback_heuristic = kFallbackHeuristic;
-  options.safe_pruning = !args.no_pruning;
+  const std::string pruning = args.no_pruning ? "none" : args.pruning;
+  options.safe_pruning = pruning == "all" || pruning == "safe";
+  options.stubborn_sets = pruning == "all" || pruning == "stubborn";
   options.search.algorithm = algorithm_named(args.search);
   options.search.weight = args.weight;
   options.search.time_limit_s = args.time_limit_s;
@@ -276,7 +280,12 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
                 "print {status, cost, plan, expanded, generated, time_ms{parse, ground, search}} "
                 "as JSON on stdout instead of the plan");
   sub->add_flag("--no-pruning", args->no_pruning,
-                "disable the safe pruning (commitment, useless operators); for measurements");
+                "disable all pruning (same as --pruning none); for measurements");
+  sub->add_option("--pruning", args->pruning,
+                  "all (strong stubborn sets, then the safe pruning), safe (commitment, useless "
+                  "operators), stubborn (strong stubborn sets), none; every one keeps A* optimal")
+      ->check(CLI::IsMember({"all", "safe", "stubborn", "none"}))
+      ->capture_default_str();
   sub->callback([args, &selected, plan_argument, plan_file_option, heuristic_option] {
     args->heuristic_given = heuristic_option->count() > 0;
     if (plan_argument->count() > 0 && plan_file_option->count() > 0) {

@@ -4,6 +4,6 @@ tabula_add_library(planner
     search.cpp state_registry.cpp
     heuristic.cpp heuristics/relaxed_task.cpp heuristics/blind.cpp heuristics/hmax.cpp
     heuristics/lmcut.cpp heuristics/ff.cpp
-    pruning.cpp plan.cpp validator.cpp planner.cpp
+    pruning.cpp stubborn_sets.cpp plan.cpp validator.cpp planner.cpp
   DEPS tabula::pddl
   PRIVATE_DEPS Threads::Threads)

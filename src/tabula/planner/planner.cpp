@@ -11,6 +11,7 @@
 #include "tabula/planner/heuristic.hpp"
 #include "tabula/planner/pruning.hpp"
 #include "tabula/planner/reusable_grounder.hpp"
+#include "tabula/planner/stubborn_sets.hpp"
 
 namespace tabula::planner {
 namespace {
@@ -42,9 +43,11 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
     heuristic = make_heuristic(options.fallback_heuristic, task);
     fallback_reason = e.construct().empty() ? e.what() : e.construct();
   }
-  std::unique_ptr<PruningMethod> pruning;
-  if (options.safe_pruning) pruning = std::make_unique<SafePruning>(task);
-  const SearchResult found = search(task, *heuristic, options.search, pruning.get());
+  PruningSequence pruning;
+  if (options.stubborn_sets) pruning.add(std::make_unique<StubbornSets>(task));
+  if (options.safe_pruning) pruning.add(std::make_unique<SafePruning>(task));
+  const SearchResult found =
+      search(task, *heuristic, options.search, pruning.empty() ? nullptr : &pruning);
 
   PlannerResult result;
   result.status = found.status;

@@ -25,6 +25,9 @@ struct PlannerOptions {
   /// Safe pruning (see pruning.hpp): commit to required actions that cannot hurt, skip actions
   /// that make nothing new true. Off only to measure what it saves.
   bool safe_pruning = true;
+  /// Strong stubborn sets (stubborn_sets.hpp), applied before the safe pruning: expand only
+  /// operators that no reordering of a plan can do without. Admissible-safe.
+  bool stubborn_sets = true;
 };
 
 struct PlannerTimings {

@@ -6,6 +6,7 @@
 // search still proves unsolvability.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "tabula/planner/state.hpp"
@@ -50,6 +51,24 @@ class SafePruning final : public PruningMethod {
   std::vector<bool> commit_safe_;
   /// For each operator: the goal facts only it achieves.
   std::vector<std::vector<FactId>> sole_goal_achiever_of_;
+};
+
+/// Runs several methods in order, each on what the ones before kept. Safety does not compose in
+/// general (two safe methods may keep disjoint sets); it does for the combination the planner
+/// uses, stubborn sets (stubborn_sets.hpp) followed by SafePruning: commitment is safe whatever
+/// the list it is given, and a useless operator is never needed first, because every optimal plan
+/// with the fewest steps can be reordered to start with a stubborn operator, and if that one were
+/// useless, dropping it would leave a shorter optimal plan.
+class PruningSequence final : public PruningMethod {
+ public:
+  void add(std::unique_ptr<PruningMethod> method) { methods_.push_back(std::move(method)); }
+  bool empty() const { return methods_.empty(); }
+  void prune(StateView s, std::vector<OperatorId>& applicable) override {
+    for (const std::unique_ptr<PruningMethod>& method : methods_) method->prune(s, applicable);
+  }
+
+ private:
+  std::vector<std::unique_ptr<PruningMethod>> methods_;
 };
 
 }  // namespace tabula::planner

@@ -1,0 +1,75 @@
+// tabula::planner — strong stubborn sets: partial-order reduction that keeps A* optimal.
+//
+// In a state s that is no goal, a strong stubborn set T is a set of operators such that
+//   - T contains every achiever of some goal fact false in s;
+//   - for every operator o in T not applicable in s, T contains every achiever of some
+//     precondition fact of o false in s (a necessary enabling set);
+//   - for every operator o in T applicable in s, T contains every operator that interferes
+//     with o: one that deletes a precondition of o or whose precondition o deletes (disabling),
+//     or one that deletes a fact o adds or adds a fact o deletes (conflict).
+// Then every plan from s can be reordered, at the same cost and length, into a plan that starts
+// with an applicable operator of T; so expanding only T ∩ applicable(s) is safe in the sense of
+// pruning.hpp (Alcázar, Borrajo, Fernández & Fuentetaja 2013; Wehrle & Helmert 2014). The sets
+// are computed from the definition above (nothing here comes from another planner's code).
+//
+// Choices: among the false goal facts (and among the false preconditions of an inapplicable
+// operator), the one with the fewest achievers is used, which tends to keep T small.
+//
+// Tasks with conditional effects or axioms are left unpruned (the definition above assumes
+// unconditional effects on basic facts). The closure costs time in every expansion, and on tasks
+// where operators interfere with nearly everything it prunes almost nothing: after
+// Options::probe_expansions calls, if less than Options::min_pruned_ratio of the applicable
+// operators was pruned, the method switches itself off for the rest of the search.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "tabula/planner/pruning.hpp"
+#include "tabula/planner/state.hpp"
+#include "tabula/planner/task.hpp"
+
+namespace tabula::planner {
+
+class StubbornSets final : public PruningMethod {
+ public:
+  struct Options {
+    /// Calls to prune() after which the pruned share is checked; 0: never check (always on).
+    std::uint64_t probe_expansions = 1000;
+    /// Below this share of pruned applicable operators (0..1) after the probe, pruning stops:
+    /// the closure then costs more than the expansions it saves.
+    double min_pruned_ratio = 0.2;
+  };
+
+  explicit StubbornSets(const Task& task) : StubbornSets(task, Options{}) {}
+  StubbornSets(const Task& task, const Options& options);
+  void prune(StateView s, std::vector<OperatorId>& applicable) override;
+
+  /// False for tasks it does not handle, or once switched off by the probe.
+  bool active() const { return active_; }
+
+ private:
+  /// Adds every achiever of the fact among `facts` that is false in s and has the fewest
+  /// achievers. Returns false when every fact of the list holds.
+  bool add_necessary_enabling_set(StateView s, const std::vector<FactId>& facts);
+  void add(const std::vector<OperatorId>& ops);
+
+  const Task& task_;
+  Options options_;
+  bool active_ = false;
+  std::vector<std::vector<OperatorId>> achievers_;  ///< per fact: operators adding it
+  std::vector<std::vector<OperatorId>> consumers_;  ///< per fact: operators needing it
+  std::vector<std::vector<OperatorId>> deleters_;   ///< per fact: operators deleting it
+
+  // Per-call scratch, marked by a stamp so that nothing is cleared between calls.
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> in_set_;      ///< == stamp_: the operator is in T
+  std::vector<std::uint32_t> applicable_;  ///< == stamp_: the operator is applicable in s
+  std::vector<OperatorId> queue_;
+
+  std::uint64_t calls_ = 0;
+  std::uint64_t seen_ = 0;    ///< applicable operators passed in, over all calls
+  std::uint64_t pruned_ = 0;  ///< of which were pruned
+};
+
+}  // namespace tabula::planner
