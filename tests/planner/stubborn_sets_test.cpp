@@ -151,7 +151,7 @@ TEST(StubbornSets, TheProbeSwitchesItOffWhenTooLittleIsPruned) {
 /// A random STRIPS task over few facts (positive preconditions and goals, as after grounding).
 Task random_strips_task(std::mt19937& rng) {
   constexpr int kFacts = 7;
-  std::uniform_int_distribution<int> num_ops(4, 12), cost(0, 4);
+  std::uniform_int_distribution<int> num_ops(4, 14), cost(1, 4);
   std::bernoulli_distribution in_pre(0.2), in_add(0.25), in_del(0.15), initially(0.3), goal(0.3);
   Task task;
   for (int f = 0; f < kFacts; ++f) task.facts.push_back({"(f" + std::to_string(f) + ")", false});
@@ -181,7 +181,7 @@ TEST(StubbornSets, NeverChangeTheOptimalCostOnRandomStripsTasks) {
   std::mt19937 rng(20261218);
   int solvable = 0;
   int pruned_some = 0;
-  for (int trial = 0; trial < 500; ++trial) {
+  for (int trial = 0; trial < 5000; ++trial) {
     const Task task = random_strips_task(rng);
     check_task(task);
     ZeroHeuristic h;
@@ -203,8 +203,9 @@ TEST(StubbornSets, NeverChangeTheOptimalCostOnRandomStripsTasks) {
     }
     pruned_some += alone.statistics.pruned > 0 ? 1 : 0;
   }
-  EXPECT_GT(solvable, 80);
-  EXPECT_GT(pruned_some, 50);  // the comparison means something
+  EXPECT_GT(solvable, 800);
+  // The comparison means something: dropping "o disables b" from the closure fails here.
+  EXPECT_GT(pruned_some, 500);
 }
 
 TEST(StubbornSets, KeepTheKnownOptimalCostsOfTheBundledIpcProblems) {
