@@ -76,6 +76,18 @@ TEST(StubbornSets, OperatorsThatDisableOrConflictWithAMemberAreKept) {
   EXPECT_EQ(kept_initially(b.task, stubborn), (Names{"make0", "make1", "other"}));
 }
 
+TEST(StubbornSets, AnOperatorThatOnlyDisablesAMemberIsPruned) {
+  // spoil deletes make0's precondition f1, but make0 neither disables nor conflicts with spoil:
+  // every plan that uses spoil before make0 can apply make0 first.
+  TaskBuilder b(3);
+  b.op("make0", {1}, {0});
+  b.op("spoil", {}, {2}, {1});
+  b.task.initial = {1};
+  b.task.goal = {0};
+  StubbornSets stubborn(b.task);
+  EXPECT_EQ(kept_initially(b.task, stubborn), Names{"make0"});
+}
+
 TEST(StubbornSets, AnInapplicableAchieverBringsInTheAchieversOfItsMissingPrecondition) {
   // The goal f0 needs reach (precondition f1), which only enable achieves; noise is unrelated.
   TaskBuilder b(3);
@@ -204,7 +216,8 @@ TEST(StubbornSets, NeverChangeTheOptimalCostOnRandomStripsTasks) {
     pruned_some += alone.statistics.pruned > 0 ? 1 : 0;
   }
   EXPECT_GT(solvable, 800);
-  // The comparison means something: dropping "o disables b" from the closure fails here.
+  // The comparison means something: dropping "o disables b" from the closure fails here (3 of
+  // the 5000 trials).
   EXPECT_GT(pruned_some, 500);
 }
 

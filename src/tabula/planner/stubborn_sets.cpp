@@ -69,12 +69,11 @@ void StubbornSets::prune(StateView s, std::vector<OperatorId>& applicable) {
       add_necessary_enabling_set(s, op.pre);
       continue;
     }
-    // Everything that interferes with an applicable member.
+    // What an applicable member disables or conflicts with (not what disables it: see the header).
     for (FactId f : op.del) {
       add(consumers_[static_cast<std::size_t>(f)]);  // o disables them
       add(achievers_[static_cast<std::size_t>(f)]);  // conflict: they add what o deletes
     }
-    for (FactId f : op.pre) add(deleters_[static_cast<std::size_t>(f)]);  // they disable o
     for (FactId f : op.add) add(deleters_[static_cast<std::size_t>(f)]);  // conflict
   }
 

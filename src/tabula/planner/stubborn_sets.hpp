@@ -4,13 +4,19 @@
 //   - T contains every achiever of some goal fact false in s;
 //   - for every operator o in T not applicable in s, T contains every achiever of some
 //     precondition fact of o false in s (a necessary enabling set);
-//   - for every operator o in T applicable in s, T contains every operator that interferes
-//     with o: one that deletes a precondition of o or whose precondition o deletes (disabling),
-//     or one that deletes a fact o adds or adds a fact o deletes (conflict).
+//   - for every operator o in T applicable in s, T contains every operator whose precondition
+//     o deletes (o disables it) and every operator that deletes a fact o adds or adds a fact o
+//     deletes (conflict).
 // Then every plan from s can be reordered, at the same cost and length, into a plan that starts
-// with an applicable operator of T; so expanding only T ∩ applicable(s) is safe in the sense of
-// pruning.hpp (Alcázar, Borrajo, Fernández & Fuentetaja 2013; Wehrle & Helmert 2014). The sets
-// are computed from the definition above (nothing here comes from another planner's code).
+// with an applicable operator of T, so expanding only T ∩ applicable(s) is safe in the sense of
+// pruning.hpp. Why: let o be the first operator of T in a plan π = b1 … bk o …. o is applicable
+// in s (a false precondition would need one of its achievers, all in T, before o). Moving o to
+// the front keeps every bi applicable (o disables none of them) and the state after o b1 … bk
+// equal to the one after b1 … bk o (no bi conflicts with o). The literature's strong stubborn
+// sets (Alcázar, Borrajo, Fernández & Fuentetaja 2013; Wehrle & Helmert 2014) also add the
+// operators that disable an applicable member; the argument above does not need them, as o is
+// applied in s, so they are left out and more is pruned. The sets are computed from the
+// definition above (nothing here comes from another planner's code).
 //
 // Choices: among the false goal facts (and among the false preconditions of an inapplicable
 // operator), the one with the fewest achievers is used, which tends to keep T small.
