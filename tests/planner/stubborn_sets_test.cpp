@@ -202,9 +202,7 @@ TEST(StubbornSets, NeverChangeTheOptimalCostOnRandomStripsTasks) {
     always_on.probe_expansions = 0;
     StubbornSets stubborn(task, always_on);
     const SearchResult alone = search(task, h, SearchOptions{}, &stubborn);
-    PruningSequence both;
-    both.add(std::make_unique<StubbornSets>(task, always_on));
-    both.add(std::make_unique<SafePruning>(task));
+    SafeAndStubbornPruning both(task, /*safe=*/true, /*stubborn=*/true);
     const SearchResult combined = search(task, h, SearchOptions{}, &both);
     ASSERT_EQ(full.status, alone.status) << "trial " << trial;
     ASSERT_EQ(full.status, combined.status) << "trial " << trial;
@@ -230,6 +228,7 @@ TEST(StubbornSets, KeepTheKnownOptimalCostsOfTheBundledIpcProblems) {
     options.heuristic = "lmcut";
     options.fallback_heuristic = "hmax";  // conditional effects (where stubborn sets are off)
     options.safe_pruning = false;
+    options.stubborn_sets = true;
     const PlannerResult stubborn_only = plan(p.domain, p.problem, options);
     options.safe_pruning = true;
     const PlannerResult both = plan(p.domain, p.problem, options);

@@ -43,11 +43,12 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
     heuristic = make_heuristic(options.fallback_heuristic, task);
     fallback_reason = e.construct().empty() ? e.what() : e.construct();
   }
-  PruningSequence pruning;
-  if (options.stubborn_sets) pruning.add(std::make_unique<StubbornSets>(task));
-  if (options.safe_pruning) pruning.add(std::make_unique<SafePruning>(task));
-  const SearchResult found =
-      search(task, *heuristic, options.search, pruning.empty() ? nullptr : &pruning);
+  std::unique_ptr<PruningMethod> pruning;
+  if (options.safe_pruning || options.stubborn_sets) {
+    pruning = std::make_unique<SafeAndStubbornPruning>(task, options.safe_pruning,
+                                                       options.stubborn_sets);
+  }
+  const SearchResult found = search(task, *heuristic, options.search, pruning.get());
 
   PlannerResult result;
   result.status = found.status;

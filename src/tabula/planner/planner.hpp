@@ -25,9 +25,12 @@ struct PlannerOptions {
   /// Safe pruning (see pruning.hpp): commit to required actions that cannot hurt, skip actions
   /// that make nothing new true. Off only to measure what it saves.
   bool safe_pruning = true;
-  /// Strong stubborn sets (stubborn_sets.hpp), applied before the safe pruning: expand only
-  /// operators that no reordering of a plan can do without. Admissible-safe.
-  bool stubborn_sets = true;
+  /// Strong stubborn sets (stubborn_sets.hpp), combined with the safe pruning (commitment
+  /// first, then stubborn sets, then useless operators): expand only operators that no
+  /// reordering of a plan can do without. Keeps A* optimal. Off by default here so that the
+  /// clearing loop keeps its plans (ties between optimal plans fall differently); `tabula solve`
+  /// turns it on (--pruning all).
+  bool stubborn_sets = false;
 };
 
 struct PlannerTimings {

@@ -76,16 +76,24 @@ SafePruning::SafePruning(const Task& task) : task_(task) {
 }
 
 void SafePruning::prune(StateView s, std::vector<OperatorId>& applicable) {
-  if (!enabled_) return;
+  if (!commit(s, applicable)) drop_useless(s, applicable);
+}
+
+bool SafePruning::commit(StateView s, std::vector<OperatorId>& applicable) const {
+  if (!enabled_) return false;
   for (OperatorId a : applicable) {
     if (!commit_safe_[a]) continue;
     const std::vector<FactId>& goals = sole_goal_achiever_of_[a];
     if (std::any_of(goals.begin(), goals.end(), [s](FactId g) { return !holds(s, g); })) {
       applicable.assign(1, a);
-      return;
+      return true;
     }
   }
-  if (!prune_useless_) return;
+  return false;
+}
+
+void SafePruning::drop_useless(StateView s, std::vector<OperatorId>& applicable) const {
+  if (!enabled_ || !prune_useless_) return;
   std::erase_if(applicable, [&](OperatorId o) { return holds_all(s, task_.operators[o].add); });
 }
 

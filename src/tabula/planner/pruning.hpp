@@ -6,7 +6,6 @@
 // search still proves unsolvability.
 #pragma once
 
-#include <memory>
 #include <vector>
 
 #include "tabula/planner/state.hpp"
@@ -39,7 +38,12 @@ class PruningMethod {
 class SafePruning final : public PruningMethod {
  public:
   explicit SafePruning(const Task& task);
+  /// commit(), and when it did not commit, drop_useless().
   void prune(StateView s, std::vector<OperatorId>& applicable) override;
+  /// Commitment alone: when it applies, leaves the one operator committed to and returns true.
+  bool commit(StateView s, std::vector<OperatorId>& applicable) const;
+  /// Useless operators alone (when the task allows it).
+  void drop_useless(StateView s, std::vector<OperatorId>& applicable) const;
 
   /// Operators that may be committed to (for tests and statistics).
   const std::vector<bool>& commit_safe() const { return commit_safe_; }
@@ -51,24 +55,6 @@ class SafePruning final : public PruningMethod {
   std::vector<bool> commit_safe_;
   /// For each operator: the goal facts only it achieves.
   std::vector<std::vector<FactId>> sole_goal_achiever_of_;
-};
-
-/// Runs several methods in order, each on what the ones before kept. Safety does not compose in
-/// general (two safe methods may keep disjoint sets); it does for the combination the planner
-/// uses, stubborn sets (stubborn_sets.hpp) followed by SafePruning: commitment is safe whatever
-/// the list it is given, and a useless operator is never needed first, because every optimal plan
-/// with the fewest steps can be reordered to start with a stubborn operator, and if that one were
-/// useless, dropping it would leave a shorter optimal plan.
-class PruningSequence final : public PruningMethod {
- public:
-  void add(std::unique_ptr<PruningMethod> method) { methods_.push_back(std::move(method)); }
-  bool empty() const { return methods_.empty(); }
-  void prune(StateView s, std::vector<OperatorId>& applicable) override {
-    for (const std::unique_ptr<PruningMethod>& method : methods_) method->prune(s, applicable);
-  }
-
- private:
-  std::vector<std::unique_ptr<PruningMethod>> methods_;
 };
 
 }  // namespace tabula::planner

@@ -89,4 +89,15 @@ void StubbornSets::prune(StateView s, std::vector<OperatorId>& applicable) {
   }
 }
 
+SafeAndStubbornPruning::SafeAndStubbornPruning(const Task& task, bool safe, bool stubborn) {
+  if (safe) safe_ = std::make_unique<SafePruning>(task);
+  if (stubborn) stubborn_ = std::make_unique<StubbornSets>(task);
+}
+
+void SafeAndStubbornPruning::prune(StateView s, std::vector<OperatorId>& applicable) {
+  if (safe_ && safe_->commit(s, applicable)) return;
+  if (stubborn_) stubborn_->prune(s, applicable);
+  if (safe_) safe_->drop_useless(s, applicable);
+}
+
 }  // namespace tabula::planner

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "tabula/planner/pruning.hpp"
@@ -76,6 +77,23 @@ class StubbornSets final : public PruningMethod {
   std::uint64_t calls_ = 0;
   std::uint64_t seen_ = 0;    ///< applicable operators passed in, over all calls
   std::uint64_t pruned_ = 0;  ///< of which were pruned
+};
+
+/// The planner's combination with the safe pruning: commitment on all applicable operators
+/// first (when it commits, that one operator is all); otherwise stubborn sets, then useless
+/// operators. Each part is safe, and so is the combination: commitment is safe whatever else
+/// is pruned, and a useless operator is never needed first, because every optimal plan with the
+/// fewest steps can be reordered to start with a stubborn operator, and if that one were useless
+/// (its successor a subset of s), dropping it would leave a shorter optimal plan. Either part may
+/// be left out (null).
+class SafeAndStubbornPruning final : public PruningMethod {
+ public:
+  SafeAndStubbornPruning(const Task& task, bool safe, bool stubborn);
+  void prune(StateView s, std::vector<OperatorId>& applicable) override;
+
+ private:
+  std::unique_ptr<SafePruning> safe_;
+  std::unique_ptr<StubbornSets> stubborn_;
 };
 
 }  // namespace tabula::planner
