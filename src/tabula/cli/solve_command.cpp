@@ -282,8 +282,8 @@ void register_solve_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_flag("--no-pruning", args->no_pruning,
                 "disable all pruning (same as --pruning none); for measurements");
   sub->add_option("--pruning", args->pruning,
-                  "all (strong stubborn sets, then the safe pruning), safe (commitment, useless "
-                  "operators), stubborn (strong stubborn sets), none; every one keeps A* optimal")
+                  "all (commitment, strong stubborn sets, useless operators), safe (commitment, "
+                  "useless operators), stubborn (strong stubborn sets), none; each keeps A* optimal")
       ->check(CLI::IsMember({"all", "safe", "stubborn", "none"}))
       ->capture_default_str();
   sub->callback([args, &selected, plan_argument, plan_file_option, heuristic_option] {
