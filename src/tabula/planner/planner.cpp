@@ -11,6 +11,7 @@
 #include "tabula/planner/heuristic.hpp"
 #include "tabula/planner/pruning.hpp"
 #include "tabula/planner/reusable_grounder.hpp"
+#include "tabula/planner/stubborn_sets.hpp"
 
 namespace tabula::planner {
 namespace {
@@ -43,7 +44,10 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
     fallback_reason = e.construct().empty() ? e.what() : e.construct();
   }
   std::unique_ptr<PruningMethod> pruning;
-  if (options.safe_pruning) pruning = std::make_unique<SafePruning>(task);
+  if (options.safe_pruning || options.stubborn_sets) {
+    pruning = std::make_unique<SafeAndStubbornPruning>(task, options.safe_pruning,
+                                                       options.stubborn_sets);
+  }
   const SearchResult found = search(task, *heuristic, options.search, pruning.get());
 
   PlannerResult result;

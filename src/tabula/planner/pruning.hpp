@@ -38,7 +38,12 @@ class PruningMethod {
 class SafePruning final : public PruningMethod {
  public:
   explicit SafePruning(const Task& task);
+  /// commit(), and when it did not commit, drop_useless().
   void prune(StateView s, std::vector<OperatorId>& applicable) override;
+  /// Commitment alone: when it applies, leaves the one operator committed to and returns true.
+  bool commit(StateView s, std::vector<OperatorId>& applicable) const;
+  /// Useless operators alone (when the task allows it).
+  void drop_useless(StateView s, std::vector<OperatorId>& applicable) const;
 
   /// Operators that may be committed to (for tests and statistics).
   const std::vector<bool>& commit_safe() const { return commit_safe_; }
