@@ -21,19 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using tabula::test::CommandRun;
+using tabula::test::capture;
 using tabula::test::slurp;
 
-/// What a shell command prints on stdout, and its exit code.
-CommandRun capture(const std::string& command) {
-  CommandRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 class StartupCli : public tabula::test::CliTest {
  protected:

@@ -26,6 +26,18 @@ inline std::string slurp(const std::filesystem::path& path) {
 }
 
 /// A fixture with a fresh scratch directory per test, where `run` executes `tabula ARGS`.
+/// What a shell command prints on stdout, and its exit code (-1 when it did not exit normally).
+inline CommandRun capture(const std::string& command) {
+  CommandRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -42,13 +54,7 @@ class CliTest : public ::testing::Test {
     const std::filesystem::path err_file = dir_ / "stderr.txt";
     const std::string cmd = "cd '" + dir_.string() + "' && '" TABULA_BIN "' " + args + " 2>'" +
                             err_file.string() + "'";
-    CommandRun r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    CommandRun r = capture(cmd);
     r.err = slurp(err_file);
     return r;
   }
