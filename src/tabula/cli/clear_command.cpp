@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bundled_inputs.hpp"
+#include "clearing_options.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
 #include "exit_codes.hpp"
@@ -34,23 +35,14 @@ namespace fs = std::filesystem;
 
 struct ClearArguments {
   std::string scene_file;
-  std::string sim = "kinematic";
-  double push_noise = 0;
+  ClearingArguments loop;  ///< --sim, --push-noise, --max-steps, --budget-ms, --no-ik
   std::uint64_t seed = 0;
-  int max_steps = 0;
   bool json = false;
   std::string report_dir;
   std::vector<std::string> goal_ids;
-  double budget_ms = 200;
-  bool no_ik = false;
 };
 
 constexpr const char* kClearFormat = "tabula-clear/1";
-/// Limits of the options: σ beyond 1 makes a third of the pushes go backwards; the others are
-/// far beyond any run (a million actions, 11.6 days per decision).
-constexpr double kMaxPushNoise = 1.0;
-constexpr std::uint64_t kMaxSteps = 1000000;
-constexpr double kMaxBudget_ms = 1e9;
 
 nlohmann::json left_json(const std::vector<clearing::LeftObject>& objects) {
   nlohmann::json out = nlohmann::json::array();
@@ -112,7 +104,8 @@ nlohmann::json result_json(const ClearArguments& args, const scene::Scene& scene
           {"scene", args.scene_file},
           {"robot", {{"model", scene.robot.model}, {"X_WB", pose_json(scene.robot.X_WB)},
                      {"joints", r.joint_names}}},
-          {"sim", {{"executor", args.sim}, {"push_noise", args.push_noise}, {"seed", args.seed}}},
+          {"sim",
+           {{"executor", args.loop.sim}, {"push_noise", args.loop.push_noise}, {"seed", args.seed}}},
           {"status", clearing::to_string(r.status)},
           {"stop_reason", r.stop_reason},
           {"goal", r.goal},
@@ -228,13 +221,10 @@ int run_clear(const ClearArguments& args) {
     }
   }
 
-  clearing::ClearingOptions options;
+  clearing::ClearingOptions options = clearing_options(args.loop);
   options.goal = args.goal_ids;
-  options.max_steps = args.max_steps;
-  options.decision_budget_s = args.budget_ms / 1000.0;
-  options.check_reachability = !args.no_ik;
   sim::KinematicOptions sim_options;
-  sim_options.push_noise = args.push_noise;
+  sim_options.push_noise = args.loop.push_noise;
   sim_options.seed = args.seed;
   sim::KinematicExecutor executor(scene, sim_options);
 
@@ -252,9 +242,10 @@ int run_clear(const ClearArguments& args) {
   }
   if (!args.json) {
     std::cout << "clearing " << args.scene_file << ": " << scene.objects.size() << " objects, "
-              << (args.no_ik ? "no reachability checks" : "arm " + scene.robot.model) << ", "
-              << args.sim << " executor"
-              << (args.push_noise > 0 ? ", push noise " + std::to_string(args.push_noise) : "")
+              << (args.loop.no_ik ? "no reachability checks" : "arm " + scene.robot.model)
+              << ", " << args.loop.sim << " executor"
+              << (args.loop.push_noise > 0 ? ", push noise " + std::to_string(args.loop.push_noise)
+                                           : "")
               << "\n";
   }
   clearing::ClearingResult result;
@@ -316,30 +307,13 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
       "33 cannot write; 35 internal error.");
   sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")
       ->required();
-  sub->add_option("--sim", args->sim, "executor: kinematic (a grasp removes, a push slides)")
-      ->check(CLI::IsMember({"kinematic"}))
-      ->capture_default_str();
-  CLI::Option* push_noise =
-      sub->add_option("--push-noise", args->push_noise,
-                      "relative push noise σ in [0, " + readable(kMaxPushNoise) +
-                          "]: distance L·(1+N(0,σ)), turn N(0,σ) rad")
-          ->check(finite_in(0.0, kMaxPushNoise))
-          ->capture_default_str();
-  sub->add_option("--seed", args->seed,
-                  "seed of the push noise (with --push-noise), an integer in [0, 2^64 - 1]")
-      ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
-      ->capture_default_str()
-      ->needs(push_noise);
-  sub->add_option("--max-steps", args->max_steps,
-                  "stop after K actions, K in [1, " + std::to_string(kMaxSteps) +
-                      "] (default: 4 × objects + 10)")
-      ->check(integer_in(1, kMaxSteps));
-  sub->add_option("--budget-ms", args->budget_ms,
-                  "planning time per decision in ms, at most " + readable(kMaxBudget_ms) +
-                      "; past it, greedy search (plan may not be optimal)")
-      ->check(finite_positive(kMaxBudget_ms, "ms"))
-      ->capture_default_str();
-  sub->add_flag("--no-ik", args->no_ik, "skip reachability checks (every action reachable)");
+  add_clearing_options(*sub, args->loop, [&](CLI::Option* push_noise) {
+    sub->add_option("--seed", args->seed,
+                    "seed of the push noise (with --push-noise), an integer in [0, 2^64 - 1]")
+        ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
+        ->capture_default_str()
+        ->needs(push_noise);
+  });
   sub->add_flag("--json", args->json, "print the whole run as JSON (format tabula-clear/1)");
   sub->add_option("--report", args->report_dir,
                   "write DIR/clear.json and DIR/step-NNN.svg (the scene before each step)");

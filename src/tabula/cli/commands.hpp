@@ -35,6 +35,9 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected);
 /// `tabula generate ...`: random cluttered scenes.
 void register_generate_command(CLI::App& app, SelectedCommand& selected);
 
+/// `tabula bench clear ...`: clear many tables (generated or scene files) and aggregate.
+void register_bench_command(CLI::App& app, SelectedCommand& selected);
+
 /// What both programs' command lines share: the application's description, --version, and
 /// exactly one command.
 void describe_application(CLI::App& app);

@@ -18,6 +18,7 @@ void build_command_line(CLI::App& app, SelectedCommand& selected) {
   register_plan_command(app, selected);
   register_generate_command(app, selected);
   register_solve_command(app, selected);
+  register_bench_command(app, selected);
 }
 
 namespace {

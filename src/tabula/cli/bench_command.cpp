@@ -1,0 +1,381 @@
+// `tabula bench clear`: clear many tables (generated, or scene files) and report how well the
+// closed loop does: tables cleared, objects removed and left (by reason), actions, IK checks,
+// decision times. The work is clearing::run_bench; this file reads the command line, shows the
+// progress and writes the table, JSON or CSV.
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "clearing_options.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "json_text.hpp"
+#include "option_checks.hpp"
+#include "progress.hpp"
+#include "tabula/clearing/bench.hpp"
+#include "tabula/kinematics/robot_model.hpp"
+#include "tabula/scene/generate.hpp"
+#include "tabula/scene/scene_io.hpp"
+
+namespace tabula::cli {
+namespace {
+
+constexpr const char* kBenchFormat = "tabula-bench/1";
+/// Limits of the options, beyond which a value is a typing mistake: clearing grows much faster
+/// than linearly in the objects of a table; a million tables is weeks of computing; a thousand
+/// threads are far more than any machine's cores.
+constexpr std::uint64_t kMaxBenchObjects = 1000;
+constexpr std::uint64_t kMaxScenes = 1000000;
+constexpr std::uint64_t kMaxJobs = 1000;
+/// Defaults: a quick benchmark of tables as `tabula generate` makes them by default.
+constexpr int kDefaultObjects = 10;
+constexpr int kDefaultScenes = 20;
+constexpr std::uint64_t kDefaultSeed = 1;
+
+struct BenchClearArguments {
+  std::vector<std::string> scene_files;
+  int objects = kDefaultObjects;
+  int scenes = kDefaultScenes;
+  std::uint64_t seed = kDefaultSeed;
+  ClearingArguments loop;
+  int jobs = 1;
+  bool json = false;
+  bool csv = false;
+};
+
+double percent(std::uint64_t part, std::uint64_t whole) {
+  return whole > 0 ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+}
+
+/// Executed actions per object removed (0 when none was).
+double actions_per_object(const clearing::BenchStatistics& s) {
+  return s.objects_removed > 0
+             ? static_cast<double>(s.actions) / static_cast<double>(s.objects_removed)
+             : 0.0;
+}
+
+nlohmann::json times_json(const clearing::TimeSummary& t) {
+  return {{"mean", t.mean}, {"p95", t.p95}, {"max", t.max}};
+}
+
+nlohmann::json run_json(const clearing::BenchRun& r) {
+  nlohmann::json left = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.left.size(); ++i) {
+    left.push_back({{"id", r.left[i].id}, {"reason", r.left[i].reason},
+                    {"class", r.left_classes[i]}});
+  }
+  nlohmann::json j = {{"table", r.index}};
+  if (r.file.empty()) {
+    j["seed"] = r.seed;
+  } else {
+    j["file"] = r.file;
+  }
+  j.update({{"objects", r.objects},
+            {"removed", r.removed},
+            {"actions", r.actions},
+            {"status", clearing::to_string(r.status)},
+            {"pushes", r.pushes},
+            {"grasps", r.grasps},
+            {"replans", r.replans},
+            {"ik_checks", {{"lazy", r.ik_lazy}, {"eager", r.ik_eager}, {"eager_all", r.ik_eager_all}}},
+            {"greedy_decisions", r.greedy_decisions},
+            {"decisions", r.decision.count},
+            {"decision_ms", times_json(r.decision)},
+            {"left", left},
+            {"fell_off", r.fell_off}});
+  return j;
+}
+
+nlohmann::json bench_json(const BenchClearArguments& args, const clearing::BenchStatistics& s,
+                          double wall_s) {
+  nlohmann::json source;
+  if (args.scene_files.empty()) {
+    source = {{"generated", {{"objects", args.objects}, {"seed", args.seed}}}};
+  } else {
+    source = {{"files", args.scene_files}};
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  for (const clearing::BenchRun& r : s.runs) runs.push_back(run_json(r));
+  return {{"format", kBenchFormat},
+          {"command", "clear"},
+          {"source", source},
+          {"options",
+           {{"sim", args.loop.sim},
+            {"push_noise", args.loop.push_noise},
+            {"noise_seed", args.seed},
+            {"ik", !args.loop.no_ik},
+            {"budget_ms", args.loop.budget_ms},
+            {"max_steps", args.loop.max_steps}}},
+          {"tables", s.tables},
+          {"tables_cleared", s.tables_cleared},
+          {"objects", s.objects},
+          {"objects_removed", s.objects_removed},
+          {"objects_left_by_reason", s.objects_left_by_reason},
+          {"actions", s.actions},
+          {"actions_per_object", actions_per_object(s)},
+          {"pushes", s.pushes},
+          {"grasps", s.grasps},
+          {"replans", s.replans},
+          {"ik_checks", {{"lazy", s.ik_lazy}, {"eager", s.ik_eager}, {"eager_all", s.ik_eager_all}}},
+          {"greedy_decisions", s.greedy_decisions},
+          {"fell_off", s.fell_off},
+          {"decisions", s.decision.count},
+          {"decision_ms", times_json(s.decision)},
+          {"wall_s", wall_s},
+          {"runs", runs}};
+}
+
+/// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string csv_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", value);
+  return text;
+}
+
+std::string bench_csv(const clearing::BenchStatistics& s) {
+  std::string out =
+      "table,seed,file,objects,removed,actions,status,pushes,grasps,replans,ik_lazy,ik_eager,"
+      "ik_eager_all,greedy_decisions,decisions,decision_ms_mean,decision_ms_p95,"
+      "decision_ms_max,left\n";
+  for (const clearing::BenchRun& r : s.runs) {
+    std::string left;
+    for (const clearing::LeftObject& o : r.left) {
+      left += (left.empty() ? "" : "; ") + o.id + ": " + one_line(o.reason);
+    }
+    const std::vector<std::string> fields = {
+        std::to_string(r.index),
+        r.file.empty() ? std::to_string(r.seed) : "",
+        csv_field(r.file),
+        std::to_string(r.objects),
+        std::to_string(r.removed),
+        std::to_string(r.actions),
+        clearing::to_string(r.status),
+        std::to_string(r.pushes),
+        std::to_string(r.grasps),
+        std::to_string(r.replans),
+        std::to_string(r.ik_lazy),
+        std::to_string(r.ik_eager),
+        std::to_string(r.ik_eager_all),
+        std::to_string(r.greedy_decisions),
+        std::to_string(r.decision.count),
+        csv_number(r.decision.mean),
+        csv_number(r.decision.p95),
+        csv_number(r.decision.max),
+        csv_field(left)};
+    std::string line;
+    for (const std::string& f : fields) line += (line.empty() ? "" : ",") + f;
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::string bench_table(const BenchClearArguments& args, const clearing::BenchStatistics& s,
+                        double wall_s, int jobs) {
+  char text[512];
+  std::string out;
+  const auto row = [&out](const char* name, const std::string& value) {
+    char line[512];
+    std::snprintf(line, sizeof line, "%-22s %s\n", name, value.c_str());
+    out += line;
+  };
+  if (args.scene_files.empty()) {
+    std::snprintf(text, sizeof text,
+                  "bench clear: %zu generated tables of %d objects (seeds %llu to %llu)", s.tables,
+                  args.objects, static_cast<unsigned long long>(args.seed),
+                  static_cast<unsigned long long>(args.seed + s.tables - 1));
+  } else {
+    std::snprintf(text, sizeof text, "bench clear: %zu scene files", s.tables);
+  }
+  out += std::string(text) + ", " + args.loop.sim + " executor" +
+         (args.loop.push_noise > 0 ? ", push noise " + readable(args.loop.push_noise) : "") +
+         (args.loop.no_ik ? ", no reachability checks" : ", IK on") + "\n";
+  std::snprintf(text, sizeof text, "%zu of %zu (%.1f %%)", s.tables_cleared, s.tables,
+                percent(s.tables_cleared, s.tables));
+  row("tables fully cleared", text);
+  std::snprintf(text, sizeof text, "%llu of %llu (%.1f %%)",
+                static_cast<unsigned long long>(s.objects_removed),
+                static_cast<unsigned long long>(s.objects), percent(s.objects_removed, s.objects));
+  row("objects removed", text);
+  row("objects left", std::to_string(s.objects - s.objects_removed));
+  for (const auto& [reason, count] : s.objects_left_by_reason) {
+    std::snprintf(text, sizeof text, "  %-40s %llu\n", one_line(reason).c_str(),
+                  static_cast<unsigned long long>(count));
+    out += text;
+  }
+  if (s.fell_off > 0) row("fell off the table", std::to_string(s.fell_off));
+  std::snprintf(text, sizeof text, "%.2f per object removed (%llu: %llu pushes, %llu grasps)",
+                actions_per_object(s), static_cast<unsigned long long>(s.actions),
+                static_cast<unsigned long long>(s.pushes),
+                static_cast<unsigned long long>(s.grasps));
+  row("actions", text);
+  row("replans", std::to_string(s.replans));
+  std::snprintf(text, sizeof text, "lazy %llu, eager %llu (from scratch at every step: %llu)",
+                static_cast<unsigned long long>(s.ik_lazy),
+                static_cast<unsigned long long>(s.ik_eager),
+                static_cast<unsigned long long>(s.ik_eager_all));
+  row("IK checks", text);
+  if (s.greedy_decisions > 0) {
+    row("greedy decisions",
+        std::to_string(s.greedy_decisions) + " (past the time budget: may not be optimal)");
+  }
+  std::snprintf(text, sizeof text, "mean %.2f ms, p95 %.2f ms, max %.2f ms (%zu decisions)",
+                s.decision.mean, s.decision.p95, s.decision.max, s.decision.count);
+  row("decision time", text);
+  std::snprintf(text, sizeof text, "%.1f s (%d job%s)", wall_s, jobs, jobs == 1 ? "" : "s");
+  row("wall time", text);
+  return out;
+}
+
+/// The tables: the scene files read, or the generated ones. Returns an exit code (0: go on).
+int make_tables(const BenchClearArguments& args, std::vector<clearing::BenchTable>& tables) {
+  if (!args.scene_files.empty()) {
+    std::set<std::string> models;
+    for (const std::string& file : args.scene_files) {
+      clearing::BenchTable table;
+      try {
+        table.scene = scene::read_scene_file(file);
+      } catch (const scene::SceneError& e) {
+        std::cerr << "tabula bench clear: " << one_line(e.what()) << "\n";
+        return kInputError;
+      }
+      table.file = file;
+      if (models.insert(table.scene.robot.model).second) {
+        try {
+          (void)kinematics::load_robot(table.scene.robot.model);
+        } catch (const kinematics::RobotModelError& e) {
+          std::cerr << "tabula bench clear: " << file << ": robot.model: " << one_line(e.what())
+                    << "\n";
+          return kInputError;
+        }
+      }
+      tables.push_back(std::move(table));
+    }
+    return kSolved;
+  }
+  // TODO(issue 8, item 1): `--region reachable|table` (generate's reachable region, the new
+  // default there) once scene::GenerateOptions has it; tables are generated on the whole
+  // placement square until then.
+  for (int i = 0; i < args.scenes; ++i) {
+    scene::GenerateOptions options;
+    options.objects = args.objects;
+    options.seed = args.seed + static_cast<std::uint64_t>(i);
+    clearing::BenchTable table;
+    try {
+      table.scene = scene::generate_scene(options);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "tabula bench clear: --objects " << args.objects << ", seed " << options.seed
+                << ": " << one_line(e.what()) << "\n";
+      return kUsageError;
+    }
+    table.seed = options.seed;
+    tables.push_back(std::move(table));
+  }
+  return kSolved;
+}
+
+int run_bench_clear(const BenchClearArguments& args) {
+  std::vector<clearing::BenchTable> tables;
+  if (const int code = make_tables(args, tables); code != kSolved) return code;
+
+  clearing::BenchOptions options;
+  options.clearing = clearing_options(args.loop);
+  options.push_noise = args.loop.push_noise;
+  options.noise_seed = args.seed;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  options.jobs = args.jobs == 0 ? static_cast<int>(cores) : args.jobs;
+
+  ProgressBar bar(std::cerr, static_cast<int>(tables.size()), "bench clear", stderr_is_terminal());
+  options.progress = [&bar](int done, int /*total*/) { bar.update(done); };
+  bar.update(0);
+  const auto start = std::chrono::steady_clock::now();
+  const clearing::BenchStatistics stats = clearing::run_bench(tables, options);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  bar.finish();
+
+  if (args.json) {
+    std::cout << json_text(bench_json(args, stats, wall_s)) << "\n";
+  } else if (args.csv) {
+    std::cout << bench_csv(stats);
+  } else {
+    std::cout << bench_table(args, stats, wall_s, options.jobs);
+  }
+  return kSolved;
+}
+
+}  // namespace
+
+void register_bench_command(CLI::App& app, SelectedCommand& selected) {
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Benchmarks of tabula's parts on many inputs; `tabula bench clear --help`.");
+  bench->require_subcommand(1);
+  auto args = std::make_shared<BenchClearArguments>();
+  CLI::App* sub = bench->add_subcommand(
+      "clear",
+      "Clear many tables with the closed loop of `tabula clear` and report how it does: tables\n"
+      "fully cleared, objects removed, objects left by reason (the reason up to its first ':',\n"
+      "object ids as X), actions per object removed, pushes, grasps, replans, IK checks (lazy,\n"
+      "as the loop does; eager, for comparison), decision time (predicates + planning + IK of\n"
+      "a step: mean, p95 by nearest rank, max, over every decision of every table).\n"
+      "Tables: K generated ones (--objects N, seeds S, S+1, ..., as `tabula generate` makes\n"
+      "them), or the SCENE files given. Table i's push noise is seeded with S + i.\n"
+      "--jobs J clears J tables at a time; the results are the same for any J (times aside).\n"
+      "A progress bar with the time left goes to stderr when it is a terminal.\n"
+      "Output: a table; --json (format tabula-bench/1: the totals and one entry per table in\n"
+      "`runs`); --csv (a header line, then one row per table).\n"
+      "Exit codes: 0 the benchmark ran (whatever the tables' outcomes); 30 bad command line\n"
+      "(or tables that cannot be generated); 31 bad scene file; 33 cannot write;\n"
+      "22 out of memory; 35 internal error.");
+  sub->add_option("scene", args->scene_files,
+                  "scene files (JSON, format tabula-scene/1) instead of generated tables");
+  CLI::Option* objects =
+      sub->add_option("--objects", args->objects,
+                      "objects per generated table, N in [1, " +
+                          std::to_string(kMaxBenchObjects) + "]")
+          ->check(integer_in(1, kMaxBenchObjects))
+          ->capture_default_str();
+  CLI::Option* scenes =
+      sub->add_option("--scenes", args->scenes,
+                      "generated tables, K in [1, " + std::to_string(kMaxScenes) + "]")
+          ->check(integer_in(1, kMaxScenes))
+          ->capture_default_str();
+  sub->add_option("--seed", args->seed,
+                  "seed S of the first generated table (then S+1, ...) and of the push noise, an "
+                  "integer in [0, 2^64 - 1]")
+      ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
+  add_clearing_options(*sub, args->loop);
+  sub->add_option("--jobs", args->jobs,
+                  "tables cleared in parallel, J in [0, " + std::to_string(kMaxJobs) +
+                      "]; 0: one per core")
+      ->check(integer_in(0, kMaxJobs))
+      ->capture_default_str();
+  CLI::Option* json =
+      sub->add_flag("--json", args->json, "print JSON (format tabula-bench/1) instead of a table");
+  CLI::Option* csv = sub->add_flag("--csv", args->csv, "print CSV, one row per table");
+  json->excludes(csv);
+  sub->callback([args, objects, scenes, &selected] {
+    if (!args->scene_files.empty() && (objects->count() > 0 || scenes->count() > 0)) {
+      throw CLI::ValidationError("--objects and --scenes generate tables: not with scene files");
+    }
+    selected = {"bench clear", [args] { return run_bench_clear(*args); }};
+  });
+}
+
+}  // namespace tabula::cli

@@ -1,0 +1,53 @@
+#include "clearing_options.hpp"
+
+#include <cstdint>
+
+#include "option_checks.hpp"
+
+namespace tabula::cli {
+namespace {
+
+/// Limits of the options: σ beyond 1 makes a third of the pushes go backwards; the others are
+/// far beyond any run (a million actions, 11.6 days per decision).
+constexpr double kMaxPushNoise = 1.0;
+constexpr std::uint64_t kMaxSteps = 1000000;
+constexpr double kMaxBudget_ms = 1e9;
+
+}  // namespace
+
+void add_clearing_options(CLI::App& command, ClearingArguments& args,
+                          const std::function<void(CLI::Option* push_noise)>& after_push_noise) {
+  command.add_option("--sim", args.sim, "executor: kinematic (a grasp removes, a push slides)")
+      ->check(CLI::IsMember({"kinematic"}))
+      ->capture_default_str();
+  CLI::Option* push_noise =
+      command
+          .add_option("--push-noise", args.push_noise,
+                      "relative push noise σ in [0, " + readable(kMaxPushNoise) +
+                          "]: distance L·(1+N(0,σ)), turn N(0,σ) rad")
+          ->check(finite_in(0.0, kMaxPushNoise))
+          ->capture_default_str();
+  if (after_push_noise) after_push_noise(push_noise);
+  command
+      .add_option("--max-steps", args.max_steps,
+                  "stop after K actions, K in [1, " + std::to_string(kMaxSteps) +
+                      "] (default: 4 × objects + 10)")
+      ->check(integer_in(1, kMaxSteps));
+  command
+      .add_option("--budget-ms", args.budget_ms,
+                  "planning time per decision in ms, at most " + readable(kMaxBudget_ms) +
+                      "; past it, greedy search (plan may not be optimal)")
+      ->check(finite_positive(kMaxBudget_ms, "ms"))
+      ->capture_default_str();
+  command.add_flag("--no-ik", args.no_ik, "skip reachability checks (every action reachable)");
+}
+
+clearing::ClearingOptions clearing_options(const ClearingArguments& args) {
+  clearing::ClearingOptions options;
+  options.max_steps = args.max_steps;
+  options.decision_budget_s = args.budget_ms / 1000.0;
+  options.check_reachability = !args.no_ik;
+  return options;
+}
+
+}  // namespace tabula::cli

@@ -1,0 +1,32 @@
+// The options of the closed loop that `tabula clear` and `tabula bench clear` share (--sim,
+// --push-noise, --max-steps, --budget-ms, --no-ik), registered in one place so that both
+// commands offer the same ones with the same words, limits and defaults.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+#include "tabula/clearing/clearing_loop.hpp"
+
+namespace tabula::cli {
+
+struct ClearingArguments {
+  std::string sim = "kinematic";  ///< the executor
+  double push_noise = 0;          ///< relative σ, in [0, 1]
+  int max_steps = 0;              ///< 0: the loop's default (4 × objects + 10)
+  double budget_ms = 200;         ///< planning time per decision
+  bool no_ik = false;
+};
+
+/// Adds the shared options to `command`, writing into `args` (which must outlive the parse).
+/// `after_push_noise`, if given, is called right after --push-noise is added, with its option,
+/// so that a command can add options that go with it (clear's --seed `needs` it) at that place
+/// of its --help.
+void add_clearing_options(CLI::App& command, ClearingArguments& args,
+                          const std::function<void(CLI::Option* push_noise)>& after_push_noise = {});
+
+/// The loop's options for `args` (max steps, the decision budget, reachability checks).
+clearing::ClearingOptions clearing_options(const ClearingArguments& args);
+
+}  // namespace tabula::cli
