@@ -133,6 +133,7 @@ TEST(Bench, TwoJobsGiveTheRunsOfOne) {
   BenchOptions options;
   options.push_noise = 0.05;  // the noise is seeded per table, not per thread
   options.noise_seed = 3;
+  options.clearing.decision_budget_s = 60;  // never reached: past it, plans depend on speed
   const BenchStatistics one = run_bench(tables, options);
   options.jobs = 2;
   const BenchStatistics two = run_bench(tables, options);

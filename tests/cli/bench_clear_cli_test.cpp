@@ -75,7 +75,9 @@ TEST_F(BenchClearCli, JsonHasTheTotalsOfItsRuns) {
 }
 
 TEST_F(BenchClearCli, TwoJobsPrintWhatOneJobPrints) {
-  const std::string args = "bench clear --objects 5 --scenes 4 --seed 11 --push-noise 0.05 --json";
+  // A budget no decision reaches, even on a loaded machine: past it, plans depend on speed.
+  const std::string args =
+      "bench clear --objects 5 --scenes 4 --seed 11 --push-noise 0.05 --budget-ms 60000 --json";
   const CommandRun one = run(args + " --jobs 1");
   const CommandRun two = run(args + " --jobs 2");
   ASSERT_EQ(one.exit_code, 0) << one.err;
