@@ -181,6 +181,22 @@ TEST_F(BenchClearCli, HelpExplainsTheOptionsAndExitCodes) {
   EXPECT_NE(top.out.find("bench"), std::string::npos);
 }
 
+TEST_F(BenchClearCli, ProgressBarOnATerminal) {
+  // script(1) (util-linux, essential on Debian) runs the command on a pseudo-terminal; stdout
+  // goes to a file, so what script records is stderr: the progress bar.
+  if (tabula::test::capture("command -v script >/dev/null").exit_code != 0) {
+    GTEST_SKIP() << "script(1) not installed";
+  }
+  const std::string out = (dir_ / "out.json").string();
+  const tabula::test::CommandRun r = tabula::test::capture(
+      "script -qec \"'" TABULA_BIN "' bench clear --objects 5 --scenes 3 --json >'" + out +
+      "'\" /dev/null");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("\rbench clear ["), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3/3 100 %"), std::string::npos) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(tabula::test::slurp(out)).at("tables"), 3);
+}
+
 TEST(ProgressBar, RedrawsOneLineAndEndsItWithANewline) {
   std::ostringstream out;
   {
