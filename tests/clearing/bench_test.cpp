@@ -136,7 +136,9 @@ TEST(Bench, TwoJobsGiveTheRunsOfOne) {
   options.clearing.decision_budget_s = 60;  // never reached: past it, plans depend on speed
   const BenchStatistics one = run_bench(tables, options);
   options.jobs = 2;
-  const BenchStatistics two = run_bench(tables, options);
+  // The tables made by the workers as their runs start, at the same time.
+  const BenchStatistics two = run_bench(
+      tables.size(), [](std::size_t i) { return generated_tables(1, 5, 7 + i).front(); }, options);
   ASSERT_EQ(two.runs.size(), one.runs.size());
   for (std::size_t i = 0; i < one.runs.size(); ++i) {
     const BenchRun &a = one.runs[i], &b = two.runs[i];

@@ -147,6 +147,7 @@ TEST_F(BenchClearCli, BadCommandLinesExitThirtyWithOneLine) {
       {"bench clear --json --csv", "excludes"},
       {"bench clear --objects 5 '" + demo + "'", "not with scene files"},
       {"bench", "subcommand"},
+      {"bench clear --objects 1000 --scenes 2", "--objects 1000, seed 1: "},
   };
   for (const auto& c : cases) {
     const CommandRun r = run(c.args);

@@ -123,7 +123,14 @@ BenchStatistics aggregate(std::vector<BenchRun> runs) {
 }
 
 BenchStatistics run_bench(const std::vector<BenchTable>& tables, const BenchOptions& options) {
-  const std::size_t n = tables.size();
+  return run_bench(
+      tables.size(), [&tables](std::size_t i) { return tables[i]; }, options);
+}
+
+BenchStatistics run_bench(std::size_t count,
+                          const std::function<BenchTable(std::size_t index)>& make_table,
+                          const BenchOptions& options) {
+  const std::size_t n = count;
   std::vector<BenchRun> runs(n);
   std::vector<std::exception_ptr> errors(n);
   std::atomic<std::size_t> next{0};
@@ -134,7 +141,7 @@ BenchStatistics run_bench(const std::vector<BenchTable>& tables, const BenchOpti
   const auto work = [&] {
     for (std::size_t i = next++; i < n && !failed; i = next++) {
       try {
-        const BenchTable& table = tables[i];
+        const BenchTable table = make_table(i);
         sim::KinematicOptions sim_options;
         sim_options.push_noise = options.push_noise;
         sim_options.seed = options.noise_seed + i;

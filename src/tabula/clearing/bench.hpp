@@ -118,4 +118,11 @@ BenchStatistics aggregate(std::vector<BenchRun> runs);
 /// skipped.
 BenchStatistics run_bench(const std::vector<BenchTable>& tables, const BenchOptions& options);
 
+/// The same for `count` tables made when their run starts, by `make_table(i)` (called from the
+/// workers, at the same time for different i: it must be safe to call so), so that only the
+/// tables being cleared are in memory. An exception of `make_table` is one of the run's.
+BenchStatistics run_bench(std::size_t count,
+                          const std::function<BenchTable(std::size_t index)>& make_table,
+                          const BenchOptions& options);
+
 }  // namespace tabula::clearing

@@ -2,6 +2,7 @@
 // closed loop does: tables cleared, objects removed and left (by reason), actions, IK checks,
 // decision times. The work is clearing::run_bench; this file reads the command line, shows the
 // progress and writes the table, JSON or CSV.
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -242,56 +243,63 @@ std::string bench_table(const BenchClearArguments& args, const clearing::BenchSt
   return out;
 }
 
-/// The tables: the scene files read, or the generated ones. Returns an exit code (0: go on).
-int make_tables(const BenchClearArguments& args, std::vector<clearing::BenchTable>& tables) {
-  if (!args.scene_files.empty()) {
-    std::set<std::string> models;
-    for (const std::string& file : args.scene_files) {
-      clearing::BenchTable table;
-      try {
-        table.scene = scene::read_scene_file(file);
-      } catch (const scene::SceneError& e) {
-        std::cerr << "tabula bench clear: " << one_line(e.what()) << "\n";
-        return kInputError;
-      }
-      table.file = file;
-      if (models.insert(table.scene.robot.model).second) {
-        try {
-          (void)kinematics::load_robot(table.scene.robot.model);
-        } catch (const kinematics::RobotModelError& e) {
-          std::cerr << "tabula bench clear: " << file << ": robot.model: " << one_line(e.what())
-                    << "\n";
-          return kInputError;
-        }
-      }
-      tables.push_back(std::move(table));
-    }
-    return kSolved;
-  }
+/// A generated table that cannot be made (too many objects for the table): a bad command line.
+class GenerationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Generated table `index`: seed S + index. Throws GenerationError.
+clearing::BenchTable generated_table(const BenchClearArguments& args, std::size_t index) {
   // TODO(issue 8, item 1): `--region reachable|table` (generate's reachable region, the new
   // default there) once scene::GenerateOptions has it; tables are generated on the whole
   // placement square until then.
-  for (int i = 0; i < args.scenes; ++i) {
-    scene::GenerateOptions options;
-    options.objects = args.objects;
-    options.seed = args.seed + static_cast<std::uint64_t>(i);
+  scene::GenerateOptions options;
+  options.objects = args.objects;
+  options.seed = args.seed + index;
+  clearing::BenchTable table;
+  try {
+    table.scene = scene::generate_scene(options);
+  } catch (const std::invalid_argument& e) {
+    throw GenerationError("--objects " + std::to_string(args.objects) + ", seed " +
+                          std::to_string(options.seed) + ": " + one_line(e.what()));
+  }
+  table.seed = options.seed;
+  return table;
+}
+
+/// The scene files, read (each robot model loaded once, so that a bad one is exit 31 before
+/// anything runs). Returns an exit code (0: go on).
+int read_tables(const BenchClearArguments& args, std::vector<clearing::BenchTable>& tables) {
+  std::set<std::string> models;
+  for (const std::string& file : args.scene_files) {
     clearing::BenchTable table;
     try {
-      table.scene = scene::generate_scene(options);
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "tabula bench clear: --objects " << args.objects << ", seed " << options.seed
-                << ": " << one_line(e.what()) << "\n";
-      return kUsageError;
+      table.scene = scene::read_scene_file(file);
+    } catch (const scene::SceneError& e) {
+      std::cerr << "tabula bench clear: " << one_line(e.what()) << "\n";
+      return kInputError;
     }
-    table.seed = options.seed;
+    table.file = file;
+    if (models.insert(table.scene.robot.model).second) {
+      try {
+        (void)kinematics::load_robot(table.scene.robot.model);
+      } catch (const kinematics::RobotModelError& e) {
+        std::cerr << "tabula bench clear: " << file << ": robot.model: " << one_line(e.what())
+                  << "\n";
+        return kInputError;
+      }
+    }
     tables.push_back(std::move(table));
   }
   return kSolved;
 }
 
 int run_bench_clear(const BenchClearArguments& args) {
-  std::vector<clearing::BenchTable> tables;
-  if (const int code = make_tables(args, tables); code != kSolved) return code;
+  std::vector<clearing::BenchTable> tables;  // scene files; generated tables are made by the workers
+  if (const int code = read_tables(args, tables); code != kSolved) return code;
+  const std::size_t count = args.scene_files.empty() ? static_cast<std::size_t>(args.scenes)
+                                                     : tables.size();
 
   clearing::BenchOptions options;
   options.clearing = clearing_options(args.loop);
@@ -300,11 +308,21 @@ int run_bench_clear(const BenchClearArguments& args) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   options.jobs = args.jobs == 0 ? static_cast<int>(cores) : args.jobs;
 
-  ProgressBar bar(std::cerr, static_cast<int>(tables.size()), "bench clear", stderr_is_terminal());
+  ProgressBar bar(std::cerr, static_cast<int>(count), "bench clear", stderr_is_terminal());
   options.progress = [&bar](int done, int /*total*/) { bar.update(done); };
   bar.update(0);
   const auto start = std::chrono::steady_clock::now();
-  const clearing::BenchStatistics stats = clearing::run_bench(tables, options);
+  clearing::BenchStatistics stats;
+  try {
+    stats = args.scene_files.empty()
+                ? clearing::run_bench(
+                      count, [&args](std::size_t i) { return generated_table(args, i); }, options)
+                : clearing::run_bench(tables, options);
+  } catch (const GenerationError& e) {
+    bar.finish();
+    std::cerr << "tabula bench clear: " << e.what() << "\n";
+    return kUsageError;
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bar.finish();
