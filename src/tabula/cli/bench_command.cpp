@@ -87,7 +87,8 @@ nlohmann::json run_json(const clearing::BenchRun& r) {
             {"pushes", r.pushes},
             {"grasps", r.grasps},
             {"replans", r.replans},
-            {"ik_checks", {{"lazy", r.ik_lazy}, {"eager", r.ik_eager}, {"eager_all", r.ik_eager_all}}},
+            {"ik_checks",
+             {{"lazy", r.ik_lazy}, {"eager", r.ik_eager}, {"eager_all", r.ik_eager_all}}},
             {"greedy_decisions", r.greedy_decisions},
             {"decisions", r.decision.count},
             {"decision_ms", times_json(r.decision)},
@@ -126,7 +127,8 @@ nlohmann::json bench_json(const BenchClearArguments& args, const clearing::Bench
           {"pushes", s.pushes},
           {"grasps", s.grasps},
           {"replans", s.replans},
-          {"ik_checks", {{"lazy", s.ik_lazy}, {"eager", s.ik_eager}, {"eager_all", s.ik_eager_all}}},
+          {"ik_checks",
+           {{"lazy", s.ik_lazy}, {"eager", s.ik_eager}, {"eager_all", s.ik_eager_all}}},
           {"greedy_decisions", s.greedy_decisions},
           {"fell_off", s.fell_off},
           {"decisions", s.decision.count},
@@ -296,7 +298,7 @@ int read_tables(const BenchClearArguments& args, std::vector<clearing::BenchTabl
 }
 
 int run_bench_clear(const BenchClearArguments& args) {
-  std::vector<clearing::BenchTable> tables;  // scene files; generated tables are made by the workers
+  std::vector<clearing::BenchTable> tables;  // scene files (generated tables: by the workers)
   if (const int code = read_tables(args, tables); code != kSolved) return code;
   const std::size_t count = args.scene_files.empty() ? static_cast<std::size_t>(args.scenes)
                                                      : tables.size();

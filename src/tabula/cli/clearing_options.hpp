@@ -23,8 +23,9 @@ struct ClearingArguments {
 /// `after_push_noise`, if given, is called right after --push-noise is added, with its option,
 /// so that a command can add options that go with it (clear's --seed `needs` it) at that place
 /// of its --help.
-void add_clearing_options(CLI::App& command, ClearingArguments& args,
-                          const std::function<void(CLI::Option* push_noise)>& after_push_noise = {});
+void add_clearing_options(
+    CLI::App& command, ClearingArguments& args,
+    const std::function<void(CLI::Option* push_noise)>& after_push_noise = {});
 
 /// The loop's options for `args` (max steps, the decision budget, reachability checks).
 clearing::ClearingOptions clearing_options(const ClearingArguments& args);
