@@ -135,11 +135,14 @@ std::uint64_t mebibytes(std::uint64_t megabytes) {
 void print_summary(const planner::PlannerResult& r, const ParseStatistics& parse,
                    const SolveArguments& args) {
   std::cerr << "tabula solve: " << planner::to_string(r.status);
-  // A limit names its stage, as parsing and grounding do ("out of time while grounding").
+  // A limit names its stage, as parsing and grounding do ("out of time while grounding", "…
+  // while building the heuristic", "… while searching").
   if (r.status == SearchStatus::OutOfTime) {
-    std::cerr << " while searching (limit " << args.time_limit_s << " s)";
+    std::cerr << " while " << planner::to_string(r.stopped_in) << " (limit " << args.time_limit_s
+              << " s)";
   } else if (r.status == SearchStatus::OutOfMemory) {
-    std::cerr << " while searching (limit " << args.memory_limit_mb << " MB)";
+    std::cerr << " while " << planner::to_string(r.stopped_in) << " (limit "
+              << args.memory_limit_mb << " MB)";
   }
   if (r.status == SearchStatus::Solved) {
     std::cerr << ", cost " << r.cost << (r.optimal ? " (optimal)" : " (not proven optimal)")

@@ -8,6 +8,7 @@
 // conditional effects or axioms (UnsupportedTask) rather than compute an unsound value.
 #pragma once
 
+#include <chrono>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -35,13 +36,30 @@ class UnsupportedTask : public std::runtime_error {
   std::string construct_;
 };
 
+/// An evaluation passed the heuristic's deadline (Heuristic::set_deadline) and was abandoned. The
+/// search reports it as SearchStatus::OutOfTime; it never escapes search().
+class HeuristicDeadlineReached : public std::runtime_error {
+ public:
+  HeuristicDeadlineReached() : std::runtime_error("out of time while evaluating the heuristic") {}
+};
+
 class Heuristic {
  public:
+  using Clock = std::chrono::steady_clock;
   virtual ~Heuristic() = default;
-  /// Estimated cost to the goal from s, or kDeadEnd.
+  /// Estimated cost to the goal from s, or kDeadEnd. A heuristic whose single evaluation can take
+  /// long on huge tasks (lmcut: one cut per landmark) throws HeuristicDeadlineReached once the
+  /// steady clock passes deadline(); the others finish the evaluation (one exploration, linear
+  /// in the task).
   virtual Cost evaluate(StateView s) = 0;
   virtual bool is_admissible() const = 0;
   virtual std::string_view name() const = 0;
+  /// The search sets this to the end of its time limit (default: none, time_point::max()).
+  void set_deadline(Clock::time_point deadline) { deadline_ = deadline; }
+  Clock::time_point deadline() const { return deadline_; }
+
+ private:
+  Clock::time_point deadline_ = Clock::time_point::max();
 };
 
 /// "blind", "hmax", "lmcut" or "ff". Throws std::invalid_argument for another name and

@@ -30,10 +30,41 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// The result of a run stopped at the time limit in `stage`, before any search.
+PlannerResult stopped_out_of_time(PlannerStage stage, const Task& task,
+                                  std::chrono::steady_clock::time_point start) {
+  PlannerResult result;
+  result.status = SearchStatus::OutOfTime;
+  result.stopped_in = stage;
+  result.uses_action_costs = task.uses_action_costs;
+  result.num_facts = task.facts.size();
+  result.num_operators = task.operators.size();
+  result.timings.search_ms = milliseconds_since(start);
+  return result;
+}
+
 }  // namespace
+
+const char* to_string(PlannerStage stage) {
+  switch (stage) {
+    case PlannerStage::Grounding: return "grounding";
+    case PlannerStage::Setup: return "building the heuristic";
+    case PlannerStage::Search: return "searching";
+  }
+  return "unknown";
+}
 
 PlannerResult plan(const Task& task, const PlannerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const double time_limit_s = options.search.time_limit_s;
+  // NaN and negative limits are left to search(), which refuses them (std::invalid_argument).
+  const bool limited = time_limit_s >= 0;
+  const auto out_of_time = [&] {
+    return limited && milliseconds_since(start) / kMillisecondsPerSecond >= time_limit_s;
+  };
+  if (out_of_time()) {
+    return stopped_out_of_time(PlannerStage::Setup, task, start);
+  }
   std::unique_ptr<Heuristic> heuristic;
   std::string fallback_reason;
   try {
@@ -48,7 +79,16 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
     pruning = std::make_unique<SafeAndStubbornPruning>(task, options.safe_pruning,
                                                        options.stubborn_sets);
   }
-  const SearchResult found = search(task, *heuristic, options.search, pruning.get());
+  if (out_of_time()) {
+    return stopped_out_of_time(PlannerStage::Setup, task, start);
+  }
+  // The search gets what the set-up left of the time limit.
+  SearchOptions search_options = options.search;
+  if (limited) {
+    search_options.time_limit_s =
+        std::max(0.0, time_limit_s - milliseconds_since(start) / kMillisecondsPerSecond);
+  }
+  const SearchResult found = search(task, *heuristic, search_options, pruning.get());
 
   PlannerResult result;
   result.status = found.status;
@@ -89,6 +129,7 @@ PlannerResult ground_and_plan(const GroundTask& ground_task, const PlannerOption
     result.status = e.limit() == GroundingLimitExceeded::Limit::Time ? SearchStatus::OutOfTime
                                                                      : SearchStatus::OutOfMemory;
     result.stopped_in_grounding = true;
+    result.stopped_in = PlannerStage::Grounding;
     result.timings.ground_ms = milliseconds_since(start);
     return result;
   }

@@ -33,6 +33,14 @@ struct PlannerOptions {
   bool stubborn_sets = false;
 };
 
+/// Where a run stopped at a limit: grounding, building the heuristic and the pruning method
+/// (linear in the task, but a fraction of a second on tasks of 250,000 operators), or searching
+/// (which includes evaluating the heuristic).
+enum class PlannerStage { Grounding, Setup, Search };
+
+/// "grounding", "building the heuristic", "searching": for "out of time while …".
+const char* to_string(PlannerStage stage);
+
 struct PlannerTimings {
   double parse_ms = 0;
   double ground_ms = 0;
@@ -56,6 +64,9 @@ struct PlannerResult {
   /// The status OutOfTime or OutOfMemory was reached while grounding, before any search (the
   /// plan, statistics and sizes are then empty).
   bool stopped_in_grounding = false;
+  /// With status OutOfTime or OutOfMemory: the stage that reached the limit (Grounding exactly
+  /// when stopped_in_grounding; Setup leaves the statistics empty too).
+  PlannerStage stopped_in = PlannerStage::Search;
 };
 
 /// Grounds and searches. The time and memory limits of options.search hold for grounding too:
@@ -73,7 +84,9 @@ class ReusableGrounder;
 PlannerResult plan(ReusableGrounder& grounder, const pddl::Problem& problem,
                    const PlannerOptions& options = {});
 
-/// Searches an already grounded task.
+/// Searches an already grounded task. options.search.time_limit_s counts from this call: building
+/// the heuristic and the pruning method is checked against it before and after (status
+/// OutOfTime, stopped_in Setup), and the search gets what is left.
 PlannerResult plan(const Task& task, const PlannerOptions& options = {});
 
 }  // namespace tabula::planner

@@ -96,6 +96,13 @@ class BestFirstSearch {
         break;
     }
     applicable_.reserve(task.operators.size());
+    // The heuristic stops a long evaluation at the end of the time limit (infinite or beyond
+    // what the clock holds: no deadline).
+    const std::chrono::duration<double> limit(time_limit_s_);
+    heuristic_.set_deadline(
+        limit < std::chrono::steady_clock::time_point::max() - start_
+            ? start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(limit)
+            : std::chrono::steady_clock::time_point::max());
   }
 
   SearchResult run() {
@@ -201,7 +208,12 @@ class BestFirstSearch {
   std::optional<SearchStatus> add_node(StateView s, Cost g, StateId parent, OperatorId op) {
     SearchStatistics& stats = result_.statistics;
     if (!budget_.reserve(nodes_, nodes_.size() + 1)) return SearchStatus::OutOfMemory;
-    const Cost h = heuristic_.evaluate(s);
+    Cost h = 0;
+    try {
+      h = heuristic_.evaluate(s);
+    } catch (const HeuristicDeadlineReached&) {
+      return SearchStatus::OutOfTime;
+    }
     ++stats.evaluated;
     const auto id = static_cast<StateId>(nodes_.size());
     if (h == kDeadEnd) {

@@ -9,8 +9,9 @@
 // generated in operator-id order, so the same task and options give the same plan.
 // Duplicate detection on the full bit-packed state. Dead ends (h = kDeadEnd) are dropped.
 //
-// Limits: the wall-clock limit is checked at every expansion (and so held to well within 100 ms
-// of the limit unless one heuristic evaluation takes longer); the memory limit counts the bytes
+// Limits: the wall-clock limit is checked at every expansion and after every evaluation, and the
+// heuristic gets it as its deadline (lmcut abandons an evaluation that passes it, on huge tasks
+// where one evaluation takes a second); the memory limit counts the bytes
 // the search itself allocates (states, node records, open list, hash table), since the kernel
 // would kill rather than report.
 #pragma once

@@ -6,6 +6,12 @@
 namespace tabula::planner {
 namespace {
 
+// The deadline is read once per this many landmarks: each landmark costs at least a goal-zone and
+// a cut search (microseconds even on small tasks), so the clock read (~20 ns) stays below 1%,
+// while on a huge task (250,000 operators, a few ms per landmark) the overrun stays far below
+// the 0.5 s the limits allow.
+constexpr int kLandmarksPerDeadlineCheck = 8;
+
 bool has_conditional_effect(const Task& task) {
   return std::any_of(task.operators.begin(), task.operators.end(),
                      [](const Operator& op) { return !op.conditional.empty(); });
@@ -205,7 +211,13 @@ Cost LmCutHeuristic::evaluate(StateView s) {
   if (fact_cost_[goal] == kDeadEnd) return kDeadEnd;
 
   Cost h = 0;
+  const bool has_deadline = deadline() != Clock::time_point::max();
+  int landmarks = 0;
   while (fact_cost_[goal] != 0) {
+    if (has_deadline && landmarks++ % kLandmarksPerDeadlineCheck == 0 &&
+        Clock::now() >= deadline()) {
+      throw HeuristicDeadlineReached();
+    }
     mark_goal_zone();
     find_cut(s);
     // Goal-zone facts have h^max ≥ h^max(goal) > 0, so the state side is outside the zone and the
