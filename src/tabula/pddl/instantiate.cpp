@@ -108,8 +108,31 @@ Condition instantiate(const Condition& c, Binding& binding, const TypedObjects& 
   return out;
 }
 
+/// The problem's function values by (function, arguments): the first one listed for each, as a
+/// scan of problem.function_values in order finds it. Built once per problem, so that grounding
+/// every schema is linear in the number of values rather than quadratic.
+class FunctionValues {
+ public:
+  explicit FunctionValues(const Problem& problem) : problem_(problem) {
+    for (const FunctionValue& v : problem.function_values) {
+      index_.try_emplace(Key{v.term.predicate, v.term.args}, v.value);
+    }
+  }
+  const Problem& problem() const { return problem_; }
+  /// The value of term, or nullptr.
+  const std::int64_t* find(const Atom& term) const {
+    auto it = index_.find(Key{term.predicate, term.args});
+    return it == index_.end() ? nullptr : &it->second;
+  }
+
+ private:
+  using Key = std::pair<std::string, std::vector<std::string>>;
+  const Problem& problem_;
+  std::map<Key, std::int64_t> index_;
+};
+
 Effect instantiate(const Effect& e, Binding& binding, const TypedObjects& objects,
-                   const Problem& problem) {
+                   const FunctionValues& values) {
   Effect out;
   out.loc = e.loc;
   out.kind = e.kind;
@@ -122,16 +145,16 @@ Effect instantiate(const Effect& e, Binding& binding, const TypedObjects& object
       out.kind = Effect::Kind::And;
       Binding inner = binding;
       for_each_assignment(e.variables, 0, inner, objects, [&](Binding& b) {
-        out.children.push_back(instantiate(e.children[0], b, objects, problem));
+        out.children.push_back(instantiate(e.children[0], b, objects, values));
       });
       break;
     }
     case Effect::Kind::When:
       out.condition = instantiate(e.condition, binding, objects);
-      for (const Effect& child : e.children) out.children.push_back(instantiate(child, binding, objects, problem));
+      for (const Effect& child : e.children) out.children.push_back(instantiate(child, binding, objects, values));
       break;
     case Effect::Kind::And:
-      for (const Effect& child : e.children) out.children.push_back(instantiate(child, binding, objects, problem));
+      for (const Effect& child : e.children) out.children.push_back(instantiate(child, binding, objects, values));
       break;
     case Effect::Kind::IncreaseCost:
       out.cost.kind = CostExpression::Kind::Constant;
@@ -140,18 +163,12 @@ Effect instantiate(const Effect& e, Binding& binding, const TypedObjects& object
         out.cost.value = e.cost.value;
       } else {
         const Atom term = bind(e.cost.function, binding);
-        bool found = false;
-        for (const FunctionValue& v : problem.function_values) {
-          if (v.term.predicate == term.predicate && v.term.args == term.args) {
-            out.cost.value = v.value;
-            found = true;
-            break;
-          }
-        }
-        if (!found) {
+        const std::int64_t* value = values.find(term);
+        if (value != nullptr) out.cost.value = *value;
+        if (value == nullptr) {
           std::string name = "(" + detail::abbreviate(term.predicate);
           for (const std::string& a : term.args) name += " " + detail::abbreviate(a);
-          throw std::invalid_argument(problem.file + ": no value for " + name + ")");
+          throw std::invalid_argument(values.problem().file + ": no value for " + name + ")");
         }
       }
       break;
@@ -159,24 +176,30 @@ Effect instantiate(const Effect& e, Binding& binding, const TypedObjects& object
   return out;
 }
 
-}  // namespace
-
-Action instantiate_action(const Domain& domain, const Problem& problem, const Action& schema,
-                          const std::vector<std::string>& args, const std::string& name) {
+Action instantiate_with(const Action& schema, const std::vector<std::string>& args,
+                        const std::string& name, const TypedObjects& objects,
+                        const FunctionValues& values) {
   if (args.size() != schema.parameters.size()) {
     throw std::invalid_argument("action " + detail::abbreviate(schema.name) + " takes " +
                                 std::to_string(schema.parameters.size()) + " arguments, got " +
                                 std::to_string(args.size()));
   }
-  const TypedObjects objects(domain, problem);
   Binding binding;
   for (std::size_t i = 0; i < args.size(); ++i) binding[schema.parameters[i].name] = args[i];
   Action out;
   out.name = name;
   out.loc = schema.loc;
   out.precondition = instantiate(schema.precondition, binding, objects);
-  out.effect = instantiate(schema.effect, binding, objects, problem);
+  out.effect = instantiate(schema.effect, binding, objects, values);
   return out;
+}
+
+}  // namespace
+
+Action instantiate_action(const Domain& domain, const Problem& problem, const Action& schema,
+                          const std::vector<std::string>& args, const std::string& name) {
+  return instantiate_with(schema, args, name, TypedObjects(domain, problem),
+                          FunctionValues(problem));
 }
 
 GroundedPddl ground_to_parameterless(const Domain& domain, const Problem& problem) {
@@ -189,7 +212,9 @@ GroundedPddl ground_to_parameterless(const Domain& domain, const Problem& proble
     if (f.name == kTotalCost) g.domain.functions.push_back(f);
   }
   for (const TypedName& o : problem.objects) g.domain.constants.push_back(o);
+  // Built once for all the schemas' bindings (per action, they made grounding quadratic).
   const TypedObjects objects(domain, problem);
+  const FunctionValues values(problem);
   for (const Action& schema : domain.actions) {
     Binding binding;
     for_each_assignment(schema.parameters, 0, binding, objects, [&](Binding& b) {
@@ -199,7 +224,7 @@ GroundedPddl ground_to_parameterless(const Domain& domain, const Problem& proble
         args.push_back(b.at(p.name));
         name += "-" + b.at(p.name);
       }
-      g.domain.actions.push_back(instantiate_action(domain, problem, schema, args, name));
+      g.domain.actions.push_back(instantiate_with(schema, args, name, objects, values));
     });
   }
   g.problem = problem;

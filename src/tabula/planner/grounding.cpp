@@ -8,11 +8,13 @@
 #include "tabula/planner/reusable_grounder.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -100,9 +102,35 @@ using Term = std::int32_t;
 inline bool is_slot(Term t) { return t < 0; }
 inline int slot_of(Term t) { return -1 - t; }
 
+/// The terms of a compiled atom: inline up to kInline of them (every atom of the table-clearing
+/// domains and of most IPC domains), so that compiling and copying an atom allocates nothing.
+class Terms {
+ public:
+  static constexpr std::size_t kInline = 4;
+  void push_back(Term t) {
+    if (size_ < kInline) {
+      inline_[size_++] = t;
+      return;
+    }
+    if (size_ == kInline) heap_.assign(inline_.begin(), inline_.end());
+    heap_.push_back(t);
+    ++size_;
+  }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const Term* begin() const { return size_ <= kInline ? inline_.data() : heap_.data(); }
+  const Term* end() const { return begin() + size_; }
+  Term operator[](std::size_t i) const { return begin()[i]; }
+
+ private:
+  std::array<Term, kInline> inline_{};
+  std::size_t size_ = 0;
+  std::vector<Term> heap_;  ///< all the terms, once there are more than kInline
+};
+
 struct CompiledAtom {
   int predicate = -1;  ///< index into predicates; -1 for equality
-  std::vector<Term> args;
+  Terms args;
 };
 
 struct CompiledCondition {
@@ -473,6 +501,7 @@ class Grounder {
         break;
       }
       default:
+        c.children.reserve(cond.children.size());
         for (const Condition& child : cond.children) {
           c.children.push_back(compile_condition(child, scope, num_slots));
         }
@@ -524,6 +553,7 @@ class Grounder {
         }
         break;
       case Effect::Kind::And:
+        c.children.reserve(eff.children.size());
         for (const Effect& child : eff.children) {
           c.children.push_back(compile_effect(child, scope, num_slots, conditional));
         }
@@ -821,26 +851,158 @@ class Grounder {
       case K::Forall: {
         const bool conjunctive = (c.kind == K::Forall) != negated;
         Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
-        expand_quantifier(c, 0, negated, conjunctive, slots, acc);
-        if (conjunctive) return acc;
+        LongConjunction long_conjunction;
+        expand_quantifier(c, 0, negated, conjunctive, slots, acc, long_conjunction);
+        if (conjunctive) {
+          finish(acc, long_conjunction);
+          return acc;
+        }
         return bounded_disjunction(c, negated, slots, std::move(acc));
       }
     }
     return Dnf::falsity();
   }
 
+  /// A long conjunction of single-disjunct children, as grounded domains have (a precondition of
+  /// hundreds of literals), merged without copying the whole conjunction for every child: the
+  /// literals of such children collect in `pending` (unsorted, distinct, none in `base`, never
+  /// complementary) and are merged into the one disjunct of the accumulated DNF once there are
+  /// kPendingLiterals of them. Exactly what conjoin_into does child by child: the same result,
+  /// a conflict (p and not p) found at the same child, the same limit checks.
+  struct LongConjunction {
+    Conjunction pending;
+    std::uint64_t distinct = 0;  ///< literals of base and pending
+    Conjunction merged;          ///< scratch for the merge
+
+    /// Adds the literals of `lits` (sorted, consistent) to the conjunction `base` ∪ pending.
+    /// False, changing nothing, when one of them contradicts it.
+    bool add(Conjunction& base, std::span<const Lit> lits) {
+      const std::size_t old_size = pending.size();
+      for (const Lit l : lits) {
+        const Lit complement = l ^ 1;
+        if (std::binary_search(base.begin(), base.end(), complement) ||
+            std::find(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(old_size),
+                      complement) != pending.begin() + static_cast<std::ptrdiff_t>(old_size)) {
+          pending.resize(old_size);
+          return false;
+        }
+        if (std::binary_search(base.begin(), base.end(), l) ||
+            std::find(pending.begin(), pending.end(), l) != pending.end()) {
+          continue;
+        }
+        pending.push_back(l);
+      }
+      distinct += pending.size() - old_size;
+      if (pending.size() >= kPendingLiterals) flush(base);
+      return true;
+    }
+
+    void flush(Conjunction& base) {
+      if (pending.empty()) return;
+      std::sort(pending.begin(), pending.end());
+      merged.clear();
+      merged.reserve(base.size() + pending.size());
+      std::merge(base.begin(), base.end(), pending.begin(), pending.end(),
+                 std::back_inserter(merged));
+      base.swap(merged);
+      pending.clear();
+    }
+
+    /// Literals collected before a merge; small enough that the linear scans of `pending` cost
+    /// less than the merges they save.
+    static constexpr std::size_t kPendingLiterals = 32;
+  };
+
+  /// conjoin_bounded(acc, d, node, negated, slots), through `long_conjunction` when both sides
+  /// have one disjunct (then acc's disjunct lacks the pending literals: finish() adds them).
+  void conjoin_step(Dnf& acc, Dnf&& d, const CompiledCondition& node, bool negated,
+                    const std::vector<std::int32_t>& slots, LongConjunction& long_conjunction) {
+    if (options_.max_dnf_disjuncts >= 1 && acc.disjuncts.size() == 1 && d.disjuncts.size() == 1) {
+      // conjoin_into with one disjunct on each side: one step, one conjunction.
+      tick();
+      if (!long_conjunction.add(acc.disjuncts.front(), d.disjuncts.front())) {
+        acc = Dnf::falsity();
+        return;
+      }
+      check_transient(sizeof(Conjunction) + long_conjunction.distinct * sizeof(Lit) +
+                      (long_conjunction.distinct == 0 ? 0 : kMallocOverhead));
+      return;
+    }
+    finish(acc, long_conjunction);
+    conjoin_bounded(acc, std::move(d), node, negated, slots);
+    long_conjunction.distinct = acc.disjuncts.size() == 1 ? acc.disjuncts.front().size() : 0;
+  }
+
+  /// Adds the literals conjoin_step left pending to acc.
+  static void finish(Dnf& acc, LongConjunction& long_conjunction) {
+    if (acc.disjuncts.size() == 1) long_conjunction.flush(acc.disjuncts.front());
+  }
+
+  /// The atom of a literal child (an atom under any number of nots; *negated then says whether
+  /// it is negated, starting from `negated`), or null.
+  static const CompiledCondition* literal_atom(const CompiledCondition* c, bool& negated) {
+    while (c->kind == Condition::Kind::Not) {
+      c = &c->children[0];
+      negated = !negated;
+    }
+    return c->kind == Condition::Kind::Atom ? c : nullptr;
+  }
+
+  enum class LiteralStep { Done, Contradiction, NotALiteral };
+
+  /// conjoin_step(acc, ground_condition(child, negated, slots), …) for a literal child while acc
+  /// has one disjunct, without building the literal's DNF: the same interning, the same checks.
+  LiteralStep conjoin_literal(Dnf& acc, const CompiledCondition& child, bool negated,
+                              const std::vector<std::int32_t>& slots,
+                              LongConjunction& long_conjunction) {
+    if (options_.max_dnf_disjuncts < 1 || acc.disjuncts.size() != 1) {
+      return LiteralStep::NotALiteral;
+    }
+    bool literal_negated = negated;
+    const CompiledCondition* atom = literal_atom(&child, literal_negated);
+    if (atom == nullptr) return LiteralStep::NotALiteral;
+    Lit lit = 0;
+    if (auto v = decided_value(atom->atom, slots)) {
+      if (*v == literal_negated) {  // false: conjoin_into with no disjunct empties acc
+        acc = Dnf::falsity();
+        return LiteralStep::Contradiction;
+      }
+      tick();  // true: one (empty) disjunct to conjoin with
+      check_transient(sizeof(Conjunction) + long_conjunction.distinct * sizeof(Lit) +
+                      (long_conjunction.distinct == 0 ? 0 : kMallocOverhead));
+      return LiteralStep::Done;
+    }
+    bind_key(atom->atom, slots);
+    lit = make_lit(intern_key(), literal_negated);
+    tick();
+    if (!long_conjunction.add(acc.disjuncts.front(), std::span<const Lit>(&lit, 1))) {
+      acc = Dnf::falsity();
+      return LiteralStep::Contradiction;
+    }
+    check_transient(sizeof(Conjunction) + long_conjunction.distinct * sizeof(Lit) +
+                    (long_conjunction.distinct == 0 ? 0 : kMallocOverhead));
+    return LiteralStep::Done;
+  }
+
   Dnf combine(const CompiledCondition& c, bool negated, bool conjunctive,
               std::vector<std::int32_t>& slots) {
     Dnf acc = conjunctive ? Dnf::truth() : Dnf::falsity();
+    LongConjunction long_conjunction;
     for (const CompiledCondition& child : c.children) {
+      if (conjunctive) {
+        const LiteralStep step = conjoin_literal(acc, child, negated, slots, long_conjunction);
+        if (step == LiteralStep::Contradiction) break;
+        if (step == LiteralStep::Done) continue;
+      }
       Dnf d = ground_condition(child, negated, slots);
       if (conjunctive) {
-        conjoin_bounded(acc, std::move(d), child, negated, slots);
+        conjoin_step(acc, std::move(d), child, negated, slots, long_conjunction);
         if (acc.is_false()) break;
       } else {
         disjoin_into(acc, std::move(d));
       }
     }
+    if (conjunctive) finish(acc, long_conjunction);
     return conjunctive ? std::move(acc) : bounded_disjunction(c, negated, slots, std::move(acc));
   }
 
@@ -979,13 +1141,14 @@ class Grounder {
   }
 
   void expand_quantifier(const CompiledCondition& c, std::size_t i, bool negated, bool conjunctive,
-                         std::vector<std::int32_t>& slots, Dnf& acc) {
+                         std::vector<std::int32_t>& slots, Dnf& acc,
+                         LongConjunction& long_conjunction) {
     if (conjunctive && acc.is_false()) return;
     tick();
     if (i == c.slots.size()) {
       Dnf body = ground_condition(c.children[0], negated, slots);
       if (conjunctive) {
-        conjoin_bounded(acc, std::move(body), c.children[0], negated, slots);
+        conjoin_step(acc, std::move(body), c.children[0], negated, slots, long_conjunction);
       } else {
         disjoin_into(acc, std::move(body));
       }
@@ -993,7 +1156,7 @@ class Grounder {
     }
     for (std::int32_t o : type_objects_[c.slot_types[i]]) {
       slots[c.slots[i]] = o;
-      expand_quantifier(c, i + 1, negated, conjunctive, slots, acc);
+      expand_quantifier(c, i + 1, negated, conjunctive, slots, acc, long_conjunction);
     }
   }
 
