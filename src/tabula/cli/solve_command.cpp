@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -14,6 +15,10 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+
+#include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -48,6 +53,18 @@ constexpr double kBytesPerMegabyte = 1e6;
 constexpr double kMillisecondsPerSecond = 1e3;
 /// Significant digits of the size and the throughput on the summary line ("855 KB", "1.9 MB/s").
 constexpr int kSummaryDigits = 3;
+// The heap solve reserves up front and backs with transparent huge pages (see
+// use_huge_page_heap): more than the AST, grounding and search of the grounded 20-object
+// table-clearing problem need together (~30 MB), so that one reservation serves a typical run.
+constexpr std::size_t kHeapReserveBytes = std::size_t{64} << 20;
+// Blocks up to this size come from that heap rather than from their own mmap (glibc's default
+// threshold is 128 KB): the file's text and the large vectors benefit too.
+constexpr std::size_t kHeapMmapThresholdBytes = std::size_t{32} << 20;
+constexpr std::uintptr_t kHugePageBytes = std::uintptr_t{2} << 20;  // x86-64 THP size
+// Inputs from this size on (domain and problem together) get the huge-page heap: their AST is
+// several MB. Smaller runs (the 7-object problem: 74 KB) fit in the first, ordinary pages of the
+// heap anyway, and the empty problem's start-up stays untouched.
+constexpr std::uintmax_t kHugePageInputBytes = 256 * 1024;
 
 using planner::SearchAlgorithm;
 using planner::SearchStatus;
@@ -91,7 +108,7 @@ struct ParseStatistics {
   }
 };
 
-/// The size of a file that was just read; 0 when it has none (a pipe).
+/// The size of a file; 0 when it has none (a pipe) or cannot be read (reading it then says why).
 std::uintmax_t file_bytes(const std::string& path) {
   std::error_code error;
   const std::uintmax_t bytes = std::filesystem::file_size(path, error);
@@ -154,10 +171,54 @@ void print_summary(const planner::PlannerResult& r, const ParseStatistics& parse
             << r.timings.search_ms << " ms [" << args.search << ", " << (r.heuristic.empty() ? args.heuristic : r.heuristic) << "]\n";
 }
 
-int solve(const SolveArguments& args, const common::InputFiles& inputs) {
-  const auto start = std::chrono::steady_clock::now();
+/// Backs the heap with transparent huge pages for this run. Reading a large PDDL file builds an
+/// AST of many small nodes (~12 MB for the 855 KB grounded 20-object domain): faulted in 4 KB
+/// at a time, that is ~3000 page faults, a third of the parse on this kind of VM; with 2 MB
+/// pages it is a handful (glibc's own glibc.malloc.hugetlb=1 tunable does the same, but can
+/// only be set from the environment). So: large blocks stay in the heap, the heap is grown
+/// once by kHeapReserveBytes (virtual: pages are only backed when touched) and not trimmed,
+/// and that range gets MADV_HUGEPAGE. Only a hint: where the kernel has THP off, or the
+/// allocator is not glibc's (sanitizers), nothing changes but the growth policy.
+void use_huge_page_heap() {
+  mallopt(M_MMAP_THRESHOLD, static_cast<int>(kHeapMmapThresholdBytes));
+  mallopt(M_TRIM_THRESHOLD, static_cast<int>(2 * kHeapReserveBytes));
+  // A block of a quarter of the reserve, plus the rest as padding: one growth of the whole.
+  const std::size_t probe_bytes = kHeapReserveBytes / 4;
+  mallopt(M_TOP_PAD, static_cast<int>(kHeapReserveBytes - probe_bytes));
+  void* const probe = std::malloc(probe_bytes);
+  const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  const auto at = reinterpret_cast<std::uintptr_t>(probe);
+  const std::uintptr_t begin = (at + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
+  // The block starts in what was the top of the heap, below the old end, and the heap now ends
+  // past it (not so when the allocator is not glibc's, or the block was mapped on its own).
+  if (probe != nullptr && at + probe_bytes <= end && begin < end) {
+    // A hint: an error (e.g. EINVAL without THP support) changes nothing.
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+  std::free(probe);
+}
+
+/// The domain and problem read by solve().
+struct ReadFiles {
   pddl::Domain domain;
   pddl::Problem problem;
+};
+
+/// The ASTs solve() reads into, deliberately never freed: solve runs once per process, which
+/// ends right after it, and freeing the AST of a large file at exit is pure cost (the grounded
+/// 20-object domain, 855 KB, has ~12 MB of AST nodes: ~15 ms of frees and page faults). Held by a
+/// static pointer, so that leak checkers see it as reachable, not lost. A second call reuses it.
+ReadFiles& files_kept_until_exit() {
+  static ReadFiles* const files = new ReadFiles;
+  return *files;
+}
+
+int solve(const SolveArguments& args, const common::InputFiles& inputs) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::uintmax_t input_bytes = file_bytes(args.domain_file) + file_bytes(args.problem_file);
+  if (input_bytes >= kHugePageInputBytes) use_huge_page_heap();
+  pddl::Domain& domain = files_kept_until_exit().domain;
+  pddl::Problem& problem = files_kept_until_exit().problem;
   // The limits hold from the start: parsing counts against them as grounding and search do.
   pddl::ParseOptions parse_options;
   parse_options.deadline = deadline_after(start, args.time_limit_s);
@@ -180,7 +241,7 @@ int solve(const SolveArguments& args, const common::InputFiles& inputs) {
   }
   ParseStatistics parse;
   parse.ms = elapsed_ms(start);
-  parse.bytes = file_bytes(args.domain_file) + file_bytes(args.problem_file);
+  parse.bytes = input_bytes;
 
   planner::PlannerOptions options;
   options.heuristic = args.heuristic;
