@@ -6,6 +6,9 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <system_error>
+#include <thread>
+#include <utility>
 
 #include "tabula/planner/grounding.hpp"
 #include "tabula/planner/heuristic.hpp"
@@ -28,6 +31,17 @@ std::uint64_t memory_limit_bytes(std::uint64_t megabytes) {
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// A task of a run stopped at a limit is freed on a detached thread: a huge one (agricola-sat18:
+/// 250,000 operators, a million heap blocks) takes a good part of a second to free, more than
+/// the slack the limits promise (as grounding.cpp does with a stopped grounding).
+void free_detached(Task&& task) {
+  try {
+    std::thread([doomed = std::move(task)]() mutable { doomed = Task(); }).detach();
+  } catch (const std::system_error&) {
+    // No thread to be had: the task was freed here, with the callable that held it.
+  }
 }
 
 /// The result of a run stopped at the time limit in `stage`, before any search.
@@ -140,6 +154,9 @@ PlannerResult ground_and_plan(const GroundTask& ground_task, const PlannerOption
       std::max(0.0, options.search.time_limit_s - ground_ms / kMillisecondsPerSecond);
   PlannerResult result = plan(*task, search_options);
   result.timings.ground_ms = ground_ms;
+  if (result.status == SearchStatus::OutOfTime || result.status == SearchStatus::OutOfMemory) {
+    free_detached(std::move(*task));
+  }
   return result;
 }
 

@@ -1,16 +1,21 @@
 #include "tabula/planner/heuristics/lmcut.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 
 namespace tabula::planner {
 namespace {
 
-// The deadline is read once per this many landmarks: each landmark costs at least a goal-zone and
-// a cut search (microseconds even on small tasks), so the clock read (~20 ns) stays below 1%,
-// while on a huge task (250,000 operators, a few ms per landmark) the overrun stays far below
-// the 0.5 s the limits allow.
+// The deadline is read once per this many landmarks on small tasks: each landmark costs a
+// goal-zone and a cut search (about a microsecond at 100 operators), so the clock read (~20 ns)
+// stays near 1%. From kLargeTaskOperators relaxed operators on, a landmark costs milliseconds
+// (agricola-sat18: 250,000 operators) and the deadline is read at every one.
 constexpr int kLandmarksPerDeadlineCheck = 8;
+constexpr int kLargeTaskOperators = 4096;
+// The first exploration reads the deadline every this many queue pops (a pop and its operators
+// cost well under a microsecond, so a check costs little and comes every few milliseconds).
+constexpr std::uint32_t kPopsPerDeadlineCheck = 8192;
 
 bool has_conditional_effect(const Task& task) {
   return std::any_of(task.operators.begin(), task.operators.end(),
@@ -114,7 +119,12 @@ void LmCutHeuristic::first_exploration(StateView s) {
   auto start = [this](FactId f) { enqueue_if_cheaper(f, 0); };
   for_each_start_fact(relaxed_, s, start);
 
+  const bool has_deadline = deadline() != Clock::time_point::max();
+  std::uint32_t pops = 0;
   while (!queue_.empty()) {
+    if (has_deadline && ++pops % kPopsPerDeadlineCheck == 0 && Clock::now() >= deadline()) {
+      throw HeuristicDeadlineReached();
+    }
     const auto [cost, fact] = queue_.pop();
     if (cost > fact_cost_[static_cast<std::size_t>(fact)]) continue;  // stale entry
     for (RelaxedOperatorId op : relaxed_.precondition_of(fact)) {
@@ -212,10 +222,11 @@ Cost LmCutHeuristic::evaluate(StateView s) {
 
   Cost h = 0;
   const bool has_deadline = deadline() != Clock::time_point::max();
+  const int landmarks_per_check =
+      relaxed_.num_operators() >= kLargeTaskOperators ? 1 : kLandmarksPerDeadlineCheck;
   int landmarks = 0;
   while (fact_cost_[goal] != 0) {
-    if (has_deadline && landmarks++ % kLandmarksPerDeadlineCheck == 0 &&
-        Clock::now() >= deadline()) {
+    if (has_deadline && landmarks++ % landmarks_per_check == 0 && Clock::now() >= deadline()) {
       throw HeuristicDeadlineReached();
     }
     mark_goal_zone();

@@ -19,8 +19,8 @@
 // the cut (the cut search walks per-fact lists of the operators each fact supports) plus an
 // incremental h^max update, typically far smaller than a full one. There are at most as many
 // landmarks as operators of positive cost. No allocation once the scratch has grown.
-// The deadline (Heuristic::set_deadline) is checked before the first cut and every few cuts
-// after it: HeuristicDeadlineReached.
+// The deadline (Heuristic::set_deadline) is checked during the first exploration, before the
+// first cut and every few cuts after it (every cut on large tasks): HeuristicDeadlineReached.
 #pragma once
 
 #include <string_view>
