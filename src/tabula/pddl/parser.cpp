@@ -410,35 +410,42 @@ class Parser {
   }
 
   Condition parse_condition(const Node& node) {
-    if (!node.is_list) fail(node, "expected a condition, got " + describe(node));
     Condition condition;
+    parse_condition(node, condition);
+    return condition;
+  }
+
+  /// Parses into `condition`, a default-constructed one (a new element of its parent's children,
+  /// so that no condition is built apart and moved there).
+  void parse_condition(const Node& node, Condition& condition) {
+    if (!node.is_list) fail(node, "expected a condition, got " + describe(node));
     condition.loc = loc(node);
     strict_no_empty(node, "condition");
-    if (node.items.empty()) return condition;  // () is the empty conjunction: true
+    if (node.items.empty()) return;  // () is the empty conjunction: true
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
       const std::string_view word = head.text;
       if (word == "and" || word == "or") {
-        if (word == "and" && node.items.size() == 1) return condition;  // (and) is true
+        if (word == "and" && node.items.size() == 1) return;  // (and) is true
         condition.kind = word == "and" ? Condition::Kind::And : Condition::Kind::Or;
         condition.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
-          condition.children.push_back(parse_condition(node.items[i]));
+          parse_condition(node.items[i], condition.children.emplace_back());
         }
-        return condition;
+        return;
       }
       if (word == "not") {
         expect_arguments(node, 1);
         condition.kind = Condition::Kind::Not;
-        condition.children.push_back(parse_condition(node.items[1]));
-        return condition;
+        parse_condition(node.items[1], condition.children.emplace_back());
+        return;
       }
       if (word == "imply") {
         expect_arguments(node, 2);
         condition.kind = Condition::Kind::Imply;
-        condition.children.push_back(parse_condition(node.items[1]));
-        condition.children.push_back(parse_condition(node.items[2]));
-        return condition;
+        parse_condition(node.items[1], condition.children.emplace_back());
+        parse_condition(node.items[2], condition.children.emplace_back());
+        return;
       }
       if (word == "exists" || word == "forall") {
         expect_arguments(node, 2);
@@ -446,14 +453,14 @@ class Parser {
         const Node& list = expect_list(node.items[1], "a variable list");
         condition.variables = parse_variables(list.items, 0, *symbols_);
         bind(condition.variables);
-        condition.children.push_back(parse_condition(node.items[2]));
+        parse_condition(node.items[2], condition.children.emplace_back());
         unbind(condition.variables);
-        return condition;
+        return;
       }
       if (word == "preference") unsupported(node, "preferences are not supported");
       condition.kind = Condition::Kind::Atom;
       condition.atom = parse_predicate_atom(node);
-      return condition;
+      return;
     }
     if (head.is_symbol("=")) {
       for (std::size_t i = 1; i < node.items.size(); ++i) {
@@ -465,7 +472,7 @@ class Parser {
       condition.atom.predicate = "=";
       condition.atom.args = parse_terms(node, 1);
       condition.atom.loc = loc(node);
-      return condition;
+      return;
     }
     if (head.is_symbol("<") || head.is_symbol(">") || head.is_symbol("<=") ||
         head.is_symbol(">=")) {
@@ -480,11 +487,17 @@ class Parser {
   };
 
   Effect parse_effect(const Node& node, EffectContext& context, bool conditional) {
-    if (!node.is_list) fail(node, "expected an effect, got " + describe(node));
     Effect effect;
+    parse_effect(node, context, conditional, effect);
+    return effect;
+  }
+
+  /// Parses into `effect`, a default-constructed one (as parse_condition does).
+  void parse_effect(const Node& node, EffectContext& context, bool conditional, Effect& effect) {
+    if (!node.is_list) fail(node, "expected an effect, got " + describe(node));
     effect.loc = loc(node);
     strict_no_empty(node, "effect");
-    if (node.items.empty()) return effect;  // () is the empty conjunction
+    if (node.items.empty()) return;  // () is the empty conjunction
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
       const std::string_view word = head.text;
@@ -495,9 +508,9 @@ class Parser {
             strict_check(!has_head(node.items[i], "and"), node.items[i],
                          "an effect conjunction (and ...) inside an effect conjunction");
           }
-          effect.children.push_back(parse_effect(node.items[i], context, conditional));
+          parse_effect(node.items[i], context, conditional, effect.children.emplace_back());
         }
-        return effect;
+        return;
       }
       if (word == "not") {
         expect_arguments(node, 1);
@@ -511,7 +524,7 @@ class Parser {
         }
         effect.kind = Effect::Kind::Delete;
         effect.atom = parse_predicate_atom(inner);
-        return effect;
+        return;
       }
       if (word == "forall") {
         expect_arguments(node, 2);
@@ -519,29 +532,29 @@ class Parser {
         const Node& list = expect_list(node.items[1], "a variable list");
         effect.variables = parse_variables(list.items, 0, *symbols_);
         bind(effect.variables);
-        effect.children.push_back(parse_effect(node.items[2], context, true));
+        parse_effect(node.items[2], context, true, effect.children.emplace_back());
         unbind(effect.variables);
-        return effect;
+        return;
       }
       if (word == "when") {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::When;
-        effect.condition = parse_condition(node.items[1]);
+        parse_condition(node.items[1], effect.condition);
         strict_cond_effect(node.items[2]);
-        effect.children.push_back(parse_effect(node.items[2], context, true));
-        return effect;
+        parse_effect(node.items[2], context, true, effect.children.emplace_back());
+        return;
       }
       if (word == "increase") {
         effect.kind = Effect::Kind::IncreaseCost;
         effect.cost = parse_cost_effect(node, context, conditional);
-        return effect;
+        return;
       }
       if (word == "assign" || word == "decrease" || word == "scale-up" || word == "scale-down") {
         unsupported(node, kNumericError);
       }
       effect.kind = Effect::Kind::Add;
       effect.atom = parse_predicate_atom(node);
-      return effect;
+      return;
     }
     if (head.is_symbol("=")) fail(node, "equality cannot be an effect");
     fail(head, "expected an effect, got " + describe(head));
