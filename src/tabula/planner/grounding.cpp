@@ -761,8 +761,11 @@ class Grounder {
 
   /// Builds the key of a compiled atom under the binding into key_.
   void bind_key(const CompiledAtom& atom, const std::vector<std::int32_t>& slots) {
-    key_.assign(1, atom.predicate);
-    for (Term t : atom.args) key_.push_back(is_slot(t) ? slots[slot_of(t)] : t);
+    // Sized once and written through a pointer: this runs for every literal and effect grounded.
+    key_.resize(1 + atom.args.size());
+    std::int32_t* out = key_.data();
+    *out++ = atom.predicate;
+    for (Term t : atom.args) *out++ = is_slot(t) ? slots[slot_of(t)] : t;
   }
 
   std::int32_t resolve(Term t, const std::vector<std::int32_t>& slots) const {
