@@ -23,7 +23,11 @@ function(tabula_add_tests stage)
       TABULA_BIN="$<TARGET_FILE:tabula>"
       TABULA_FULL_BIN="$<TARGET_FILE:tabula_full>")
     set_target_properties(${stage}_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-    gtest_discover_tests(${stage}_${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+    # The reachability map's disk cache (generate --region reachable) in the build tree, never
+    # the user's ~/.cache: built once per build tree, shared by the tests.
+    gtest_discover_tests(${stage}_${name} PROPERTIES LABELS "${label}"
+                         ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/tests/cache"
+                         DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
 

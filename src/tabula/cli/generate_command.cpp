@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
+#include "reachable_region.hpp"
 #include "tabula/common/output_file.hpp"
 #include "tabula/scene/generate.hpp"
 #include "tabula/scene/scene_io.hpp"
@@ -23,13 +24,16 @@ constexpr double kMaxSpread_m = 10.0;
 
 struct GenerateArguments {
   scene::GenerateOptions options;
+  std::string region = "reachable";
   std::string output;
 };
 
 int run_generate(const GenerateArguments& args) {
   scene::Scene scene;
   try {
-    scene = scene::generate_scene(args.options);
+    scene = scene::generate_scene(args.region == "reachable"
+                                      ? reachable_generate_options(args.options)
+                                      : args.options);
   } catch (const std::invalid_argument& e) {
     std::cerr << "tabula generate: " << e.what() << "\n";
     return kUsageError;
@@ -65,12 +69,19 @@ void register_generate_command(CLI::App& app, SelectedCommand& selected) {
       ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   sub->add_option("--spread", args->options.spread,
-                  "half side of the square around the table centre where objects are placed, m "
+                  "half side of the square around the table centre (--region reachable: the "
+                  "reachable region's centre) where objects are placed, m "
                   "(default: 0.06 * sqrt(objects), at least 0.15)")
       ->check(finite_positive(kMaxSpread_m, "m"));
   sub->add_option("--stack-prob", args->options.stack_probability,
                   "probability that an object is placed on top of another")
       ->check(finite_in(0.0, 1.0))
+      ->capture_default_str();
+  sub->add_option("--region", args->region,
+                  "where objects go: reachable (only where the arm reaches a top-down grasp, from "
+                  "the reachability map cached in ~/.cache/tabula) or table (anywhere on the "
+                  "table, as before)")
+      ->check(CLI::IsMember({"reachable", "table"}))
       ->capture_default_str();
   sub->add_option("-o,--output", args->output, "scene file to write (default: stdout)");
   sub->callback([args, &selected] {

@@ -172,6 +172,8 @@ class Generator {
     const Vec2 centre = kTableCentre_W.head<2>();
     table_outline_ = {centre + Vec2(-half.x(), -half.y()), centre + Vec2(half.x(), -half.y()),
                       centre + Vec2(half.x(), half.y()), centre + Vec2(-half.x(), half.y())};
+    table_min_ = centre - half;
+    table_max_ = centre + half;
   }
 
   Scene run() {
@@ -201,12 +203,19 @@ class Generator {
       std::snprintf(buffer, sizeof buffer, "%g", x);
       return std::string(buffer);
     };
-    const double covering_spread = kTableSize.maxCoeff() / 2;  // the square then holds the table
+    // The square then holds the table (or the region's box).
+    double covering_spread = kTableSize.maxCoeff() / 2;
+    if (options_.region) {
+      const Vec2 lo = options_.region->min.cwiseMax(table_min_) - options_.region->centre;
+      const Vec2 hi = options_.region->max.cwiseMin(table_max_) - options_.region->centre;
+      covering_spread = std::max({-lo.x(), -lo.y(), hi.x(), hi.y(), 0.0});
+    }
     const std::string table = text(kTableSize.x()) + " × " + text(kTableSize.y()) + " m table";
     const std::string head = std::to_string(options_.objects) + " objects do not fit ";
     const std::string tail =
         "; placed " + std::to_string(placed) + ", no room found for the next in " +
-        std::to_string(kAttemptsPerObject) + " tries";
+        std::to_string(kAttemptsPerObject) + " tries" +
+        (options_.region ? " " + options_.region->description : std::string());
     if (options_.spread >= covering_spread) {
       return head + "on the " + table + " (the spread " + text(options_.spread) +
              " m already covers the whole table" + tail +
@@ -217,17 +226,28 @@ class Generator {
            " m covers the whole table), fewer --objects or a higher --stack-prob";
   }
 
-  /// On the table: centre uniform in the spread square, yaw uniform, footprint on the table.
+  /// On the table: centre uniform in the spread square (with a region: around its centre,
+  /// clipped to its box), yaw uniform, footprint on the table (and in the region).
   bool try_on_table(SceneObject& object, const std::vector<Vec2>& local_footprint) {
     const double half_height = shape_height(object.shape) / 2;
+    Vec2 lo = kTableCentre_W.head<2>() - Vec2::Constant(options_.spread);
+    Vec2 hi = kTableCentre_W.head<2>() + Vec2::Constant(options_.spread);
+    if (options_.region) {
+      lo = (options_.region->centre - Vec2::Constant(options_.spread)).cwiseMax(options_.region->min);
+      hi = (options_.region->centre + Vec2::Constant(options_.spread)).cwiseMin(options_.region->max);
+      if (!(lo.x() <= hi.x() && lo.y() <= hi.y())) return false;
+    }
     for (int attempt = 0; attempt < kAttemptsPerObject; ++attempt) {
-      const Vec3 xyz(kTableCentre_W.x() + random_.uniform(-options_.spread, options_.spread),
-                     kTableCentre_W.y() + random_.uniform(-options_.spread, options_.spread),
+      const Vec3 xyz(options_.region ? random_.uniform(lo.x(), hi.x())
+                                     : kTableCentre_W.x() + random_.uniform(-options_.spread, options_.spread),
+                     options_.region ? random_.uniform(lo.y(), hi.y())
+                                     : kTableCentre_W.y() + random_.uniform(-options_.spread, options_.spread),
                      kTableCentre_W.z() + half_height);
       const double yaw = random_.uniform(-std::numbers::pi, std::numbers::pi);
       const Prism prism = make_prism(local_footprint, xyz, yaw, half_height);
       if (!all_inside(table_outline_, prism.footprint)) continue;
       if (!clear_of_others(prism, std::nullopt)) continue;
+      if (!in_region(prism)) continue;
       object.X_WO = geometry::pose_from_xyz_rpy(xyz, Vec3(0, 0, yaw));
       add(std::move(object), Placed{prism, true, false});
       return true;
@@ -259,12 +279,18 @@ class Generator {
       const Prism prism = make_prism(local_footprint, xyz, yaw, half_height);
       if (!all_inside(base.footprint, prism.footprint)) continue;
       if (!clear_of_others(prism, supporter)) continue;
+      if (!in_region(prism)) continue;
       object.X_WO = geometry::pose_from_xyz_rpy(xyz, Vec3(0, 0, yaw));
       placed_[supporter].supports = true;
       add(std::move(object), Placed{prism, false, false});
       return true;
     }
     return false;
+  }
+
+  bool in_region(const Prism& prism) const {
+    return !options_.region ||
+           options_.region->contains(prism.centre.x(), prism.centre.y(), prism.radius_xy);
   }
 
   static Prism make_prism(const std::vector<Vec2>& local_footprint, const Vec3& xyz, double yaw,
@@ -303,6 +329,7 @@ class Generator {
   Scene scene_;
   std::vector<Placed> placed_;
   std::vector<Vec2> table_outline_;
+  Vec2 table_min_ = Vec2::Zero(), table_max_ = Vec2::Zero();
 };
 
 }  // namespace
@@ -320,6 +347,9 @@ Scene generate_scene(const GenerateOptions& requested) {
   if (!(options.spread > 0)) throw std::invalid_argument("the spread must be positive");
   if (!(options.stack_probability >= 0 && options.stack_probability <= 1)) {
     throw std::invalid_argument("the stack probability must be in [0, 1]");
+  }
+  if (options.region && !options.region->contains) {
+    throw std::invalid_argument("the placement region has no test");
   }
   return Generator(options).run();
 }

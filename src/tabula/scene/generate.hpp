@@ -8,6 +8,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
 
 #include "tabula/scene/scene.hpp"
 
@@ -18,11 +21,28 @@ namespace tabula::scene {
 inline constexpr double kAutoSpreadPerSqrtObject = 0.06;
 inline constexpr double kMinAutoSpread = 0.15;
 
+/// Where objects may stand, when not anywhere on the table (e.g. where the arm reaches; scene
+/// does not know the arm: the caller says, see cli/reachable_region.hpp).
+struct PlacementRegion {
+  /// Whether an object whose footprint has this radius about its centre (x, y) (world, m) may
+  /// stand there. Called for every candidate placement that is on the table and clear of others.
+  std::function<bool(double x, double y, double radius)> contains;
+  geometry::Vec2 centre = geometry::Vec2::Zero();  ///< of the placement square, world xy
+  /// The region's bounding box, world xy: candidates are drawn in the square clipped to it.
+  geometry::Vec2 min = geometry::Vec2::Zero();
+  geometry::Vec2 max = geometry::Vec2::Zero();
+  std::string description;  ///< for messages, e.g. "where the arm reaches"
+};
+
 struct GenerateOptions {
   int objects = 10;
   std::uint64_t seed = 1;
   double spread = 0;               ///< half side of the placement square, metres; 0: automatic
   double stack_probability = 0.1;  ///< chance that an object is placed on another one
+  /// Unset (the default): the square is centred on the table and objects go anywhere on it —
+  /// the scenes of earlier versions, bit for bit. Set: the square is centred on region->centre,
+  /// clipped to its box, and every object's placement must satisfy region->contains.
+  std::optional<PlacementRegion> region;
 };
 
 /// The spread actually used: options.spread, or the automatic one when it is 0.
