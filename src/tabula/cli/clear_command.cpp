@@ -19,6 +19,7 @@
 #include "exit_codes.hpp"
 #include "json_values.hpp"
 #include "option_checks.hpp"
+#include "reachable_region.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/common/output_file.hpp"
@@ -228,6 +229,11 @@ int run_clear(const ClearArguments& args) {
     }
   }
 
+  const SceneReach reach = scene_reach(scene);
+  for (const OutOfReach& o : reach.objects) std::cerr << "note: " << one_line(o.note()) << "\n";
+  viz::SvgOptions svg_options;
+  svg_options.workspace = reach.map.get();
+
   clearing::ClearingOptions options;
   options.goal = args.goal_ids;
   options.max_steps = args.max_steps;
@@ -247,7 +253,7 @@ int run_clear(const ClearArguments& args) {
                                 const clearing::ScenePlan& plan, int step) {
       char name[32];
       std::snprintf(name, sizeof name, "step-%03d.svg", step);
-      svgs.emplace_back(name, viz::scene_svg(now, state, &plan));
+      svgs.emplace_back(name, viz::scene_svg(now, state, &plan, svg_options));
     };
   }
   if (!args.json) {
@@ -264,7 +270,8 @@ int run_clear(const ClearArguments& args) {
     std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
     return kInputError;
   }  // anything else is mapped to its exit code in one place (errors.hpp)
-  const nlohmann::json j = result_json(args, scene, result);
+  nlohmann::json j = result_json(args, scene, result);
+  j["out_of_reach"] = out_of_reach_json(reach);
   try {
     if (!args.report_dir.empty()) {
       write_report(args.report_dir, std::move(svgs), json_text(j) + "\n", inputs);

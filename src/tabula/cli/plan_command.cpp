@@ -15,6 +15,7 @@
 #include "errors.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
+#include "reachable_region.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/clearing/scene_planner.hpp"
 #include "tabula/common/output_file.hpp"
@@ -219,6 +220,8 @@ int run_plan(const PlanArguments& args) {
     return kInputError;
   }
   const double load_ms = ms_since(t);
+  const SceneReach reach = scene_reach(scene);
+  for (const OutOfReach& o : reach.objects) std::cerr << "note: " << one_line(o.note()) << "\n";
 
   clearing::ScenePlanOptions options;
   for (const std::string& id : args.goal_ids) {
@@ -282,7 +285,9 @@ int run_plan(const PlanArguments& args) {
       outputs.add_directory(args.pddl_out, std::move(files), is_pddl_out_name);
     }
     if (!args.svg_file.empty()) {
-      outputs.add_file(args.svg_file, viz::scene_svg(scene, state, &plan));
+      viz::SvgOptions svg_options;
+      svg_options.workspace = reach.map.get();
+      outputs.add_file(args.svg_file, viz::scene_svg(scene, state, &plan, svg_options));
     }
     outputs.commit();
   } catch (const common::OutputError& e) {  // anything else (bad_alloc: 22) goes to errors.hpp
@@ -291,7 +296,9 @@ int run_plan(const PlanArguments& args) {
   }
 
   if (args.json) {
-    std::cout << json_text(to_json(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file)) << "\n";
+    nlohmann::json j = to_json(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file);
+    j["out_of_reach"] = out_of_reach_json(reach);
+    std::cout << json_text(j) << "\n";
   } else {
     print_text(scene, state, plan, facts, load_ms, predicates_ms, args.scene_file);
   }

@@ -4,8 +4,15 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
+#include <string>
 #include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tabula/clearing/pddl_problem.hpp"
 
 #include "tabula/reachability/workspace_map.hpp"
 #include "tabula/scene/generate.hpp"
@@ -104,6 +111,50 @@ inline scene::GenerateOptions reachable_generate_options(scene::GenerateOptions 
     options.spread = std::min(std::max(grown, spread), std::max(covering, spread));
   }
   return options;
+}
+
+/// An object whose centre the scene's arm cannot reach with a top-down grasp.
+struct OutOfReach {
+  std::string id;
+  double x = 0, y = 0;  ///< world, m
+  /// "box3 at (0.92, 0.10) is outside the arm's reach" (the id as clearing::id_for_comment
+  /// writes it: quoted when it holds anything unusual).
+  std::string note() const {
+    char at[64];
+    std::snprintf(at, sizeof at, " at (%.2f, %.2f)", x, y);
+    return clearing::id_for_comment(id) + at + " is outside the arm's reach";
+  }
+};
+
+/// A loaded scene's reachability: the map of its robot, base and table, and its objects out of
+/// reach.
+struct SceneReach {
+  std::shared_ptr<const reachability::WorkspaceMap> map;  ///< null when the robot is unreadable
+  std::vector<OutOfReach> objects;  ///< whose centre (world xy) the map says is not reachable
+};
+
+/// The map (cached) and the objects whose centre it says is not reachable. Scene loading notes
+/// them and goes on (Algorithm 1 decides what the arm can do); no map and no objects when the
+/// robot model cannot be read (the command reports that itself).
+inline SceneReach scene_reach(const scene::Scene& scene) {
+  SceneReach reach;
+  try {
+    reach.map = reachability::cached_workspace_map(scene.robot.model, scene.robot.X_WB, scene.table);
+  } catch (const kinematics::RobotModelError&) {
+    return reach;
+  }
+  for (const scene::SceneObject& object : scene.objects) {
+    const geometry::Vec3& p = object.X_WO.translation();
+    if (!reach.map->reachable(p.x(), p.y())) reach.objects.push_back({object.id, p.x(), p.y()});
+  }
+  return reach;
+}
+
+/// The --json form: [{"id", "xy": [x, y]}, ...].
+inline nlohmann::json out_of_reach_json(const SceneReach& reach) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const OutOfReach& o : reach.objects) out.push_back({{"id", o.id}, {"xy", {o.x, o.y}}});
+  return out;
 }
 
 }  // namespace tabula::cli

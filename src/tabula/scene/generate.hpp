@@ -42,7 +42,7 @@ struct GenerateOptions {
   /// Unset (the default): the square is centred on the table and objects go anywhere on it —
   /// the scenes of earlier versions, bit for bit. Set: the square is centred on region->centre,
   /// clipped to its box, and every object's placement must satisfy region->contains.
-  std::optional<PlacementRegion> region;
+  std::optional<PlacementRegion> region = std::nullopt;
 };
 
 /// The spread actually used: options.spread, or the automatic one when it is 0.
