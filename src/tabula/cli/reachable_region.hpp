@@ -53,7 +53,11 @@ inline scene::PlacementRegion reachable_region(std::shared_ptr<const reachabilit
     region.contains = [](double, double, double) { return false; };
     return region;
   }
-  region.centre = sum / (2.0 * count);
+  // The centroid to the centimetre: readable spreads in messages ("0.5 m covers the whole
+  // table"), not 0.500304 for a centroid 0.3 mm off the axis.
+  constexpr double kCentreRounding = 0.01;
+  const geometry::Vec2 centroid = sum / (2.0 * count);
+  region.centre = (centroid / kCentreRounding).array().round() * kCentreRounding;
   region.min = lo;
   region.max = hi;
   region.contains = [map](double x, double y, double radius) {
