@@ -44,14 +44,18 @@ Pose pointing_down(const Vec3& p_W, const Vec3& axis_W, bool flip) {
   return X;
 }
 
+/// m: neighbours at most this far apart seed each other alone (see Builder::seeded_options).
+constexpr double kCloseSeedStep = 0.05;
+constexpr int kFarSeedAttempts = 4;
+
 /// The turn about the gripper's z from orientation 0 to orientation o (rad).
 constexpr std::array<double, kOrientations> kTurn = {0, M_PI, M_PI / 2, 3 * M_PI / 2};
 
 class Builder {
  public:
   Builder(const kinematics::RobotModel& robot, const Pose& X_WB, const scene::Table& table,
-          const WorkspaceMapParameters& parameters, const kinematics::IkOptions& ik)
-      : full_(robot, ik), seeded_(robot, seeded_options(ik)), X_BW_(X_WB.inverse()),
+          const WorkspaceMapParameters& parameters, const kinematics::IkOptions& ik, double step)
+      : full_(robot, ik), seeded_(robot, seeded_options(ik, step)), X_BW_(X_WB.inverse()),
         table_(table), parameters_(parameters) {}
 
   /// Whether a top-down grasp at T-frame point p_T is reachable. `seeds`: a neighbour's
@@ -121,10 +125,12 @@ class Builder {
   int points_checked() const { return points_checked_; }
 
  private:
-  /// A seeded check tries the seed only: where a neighbour's solution does not converge, the
-  /// pose is taken as unreachable (measured: agreement with the full check, see the test).
-  static kinematics::IkOptions seeded_options(kinematics::IkOptions ik) {
-    ik.max_attempts = 1;
+  /// A seeded check tries the seed only where neighbours are close (4 cm blocks: where a
+  /// neighbour's solution does not converge, the pose is taken as unreachable; 299 of 300 random
+  /// points agree with the full check); the coarse cells of a huge table (10 cm and more) are
+  /// far apart for a seed alone, so a few restarts are added.
+  static kinematics::IkOptions seeded_options(kinematics::IkOptions ik, double step) {
+    ik.max_attempts = step <= kCloseSeedStep ? 1 : kFarSeedAttempts;
     return ik;
   }
 
@@ -224,9 +230,14 @@ class Reader {
 constexpr std::int32_t kMaxCellsPerSide = 100000;
 constexpr std::uint64_t kMaxCells = 1ULL << 28;
 constexpr std::size_t kMaxRobotName = 1000;
-/// Blocks nearest the base searched in full for the flood's start: the base's own footprint
-/// may be too close to grasp; beyond a few blocks the table is out of reach.
+/// The most cells a map has (a 1 cm grid of 10 m × 10 m): some 10 MB while it is built.
+constexpr double kMaxBuildCells = 1e6;
+/// Blocks searched in full for the flood's start, those nearest a circle around the base of
+/// kStartReachShare of the arm's reach bound (the sum of its links): nearer the base the arm
+/// cannot bend down to the table (the WAM and the Panda), farther it cannot stretch. The WAM
+/// (bound 1.2 m) and the Panda (1.2 m) reach the table top 0.3–0.85 m from their bases.
 constexpr std::size_t kMaxStarts = 16;
+constexpr double kStartReachShare = 0.45;
 
 std::atomic<std::uint64_t> maps_built{0};
 
@@ -239,11 +250,14 @@ WorkspaceMap WorkspaceMap::build(const kinematics::RobotModel& robot, const Pose
   const auto start = std::chrono::steady_clock::now();
   WorkspaceMap map;
   map.parameters_ = parameters;
-  map.resolution_ = parameters.resolution;
+  // A table far larger than an arm's reach (scenes allow 100 m sides) gets coarser cells, so
+  // that the grid stays within kMaxBuildCells.
+  const double least = std::sqrt(table.size.x() * table.size.y() / kMaxBuildCells);
+  map.resolution_ = std::max(parameters.resolution, least);
   map.X_WT_ = table.X_WT;
   map.table_size_ = table.size;
   map.base_xy_ = X_WB.translation().head<2>();
-  const double h = parameters.resolution;
+  const double h = map.resolution_;
   map.nx_ = std::max(1, static_cast<int>(std::ceil(table.size.x() / h - 1e-9)));
   map.ny_ = std::max(1, static_cast<int>(std::ceil(table.size.y() / h - 1e-9)));
   const int nx = map.nx_;
@@ -253,7 +267,7 @@ WorkspaceMap WorkspaceMap::build(const kinematics::RobotModel& robot, const Pose
   int levels = 0;  // coarse blocks are 2^levels cells wide
   while ((2 << levels) * h <= parameters.coarse_cell * (1 + 1e-9)) ++levels;
 
-  Builder builder(robot, X_WB, table, parameters, ik);
+  Builder builder(robot, X_WB, table, parameters, ik, (1 << levels) * h);
   std::vector<Solution> solutions;
   std::vector<int> solution_of(cells, -1);  // per cell: the check that set it
   std::vector<int> level_of(cells, -1);     // per cell: the block level that set it
@@ -301,8 +315,9 @@ WorkspaceMap WorkspaceMap::build(const kinematics::RobotModel& robot, const Pose
     return reached;
   };
 
-  // Coarse blocks: a flood from the first block found reachable (blocks by distance from the
-  // base, searched in full, at most kMaxStarts), each block checked from its checked
+  // Coarse blocks: a flood from the first block found reachable (blocks nearest the circle of
+  // kStartReachShare of the arm's reach bound around the base, searched in full, at most
+  // kMaxStarts), each block checked from its checked
   // neighbours' solutions; blocks the flood does not reach are unreachable.
   {
     const int s = 1 << levels;
@@ -315,7 +330,9 @@ WorkspaceMap WorkspaceMap::build(const kinematics::RobotModel& robot, const Pose
     std::vector<std::pair<double, int>> by_distance;
     for (int bj = 0; bj < by; ++bj) {
       for (int bi = 0; bi < bx; ++bi) {
-        by_distance.emplace_back((centre_W(bi, bj) - map.base_xy_).norm(), bj * bx + bi);
+        by_distance.emplace_back(
+            std::abs((centre_W(bi, bj) - map.base_xy_).norm() - kStartReachShare * robot.reach_bound()),
+            bj * bx + bi);
       }
     }
     std::sort(by_distance.begin(), by_distance.end());

@@ -36,7 +36,8 @@
 namespace tabula::reachability {
 
 struct WorkspaceMapParameters {
-  /// m: the map's cell side. 1 cm: a nearest-cell lookup is then within 5 mm of the arm's
+  /// m: the map's cell side (coarser for a table of more than 10^6 cells, e.g. 10 cm for a
+  /// 100 m table). 1 cm: a nearest-cell lookup is then within 5 mm of the arm's
   /// boundary (agreement with the grasp check on ≥ 99 % of table points; 5 mm costs twice the
   /// build time for little more).
   double resolution = 0.01;
