@@ -9,12 +9,16 @@
 // straight up) have IK solutions, each seeded from the one before. So "reachable" in the map means
 // what the grasp check means for an object grasped at that height.
 //
-// Built adaptively: blocks of `coarse_cell` are checked at their centres (each seeded from a
-// checked neighbour's solutions); a block with a neighbour of the other value is split into four,
-// down to `resolution`, so that only the boundary is checked finely. A region narrower than a
-// coarse block and wholly inside blocks of the other value can be missed (the arm's workspace has
-// none on a table). Lookups are nearest-cell (no interpolation): reachable(x, y) is the value of
-// the cell containing (x, y), false off the table.
+// Built adaptively: a flood over blocks of `coarse_cell`, checked at their centres, from a
+// reachable block found near a circle around the base (searched in full, as the grasp check
+// does), each further block seeded from its checked neighbours' joint solutions (the seed alone:
+// a pose whose neighbour's solution does not converge counts as unreachable); blocks the flood
+// does not reach are unreachable. A block with a neighbour of the other value is split into
+// four, down to `resolution`, so that only the boundary is checked finely. So the map is the
+// reachable region connected to the start; a reachable island apart from it, or a region
+// narrower than a coarse block inside blocks of the other value, can be missed (none seen for the WAM
+// and the Panda over the bundled tables). Lookups are nearest-cell (no interpolation): reachable(x, y)
+// is the value of the cell containing (x, y), false off the table.
 //
 // Maps are cached per robot (a hash of its URDF text), base pose, table and parameters: in memory
 // for the process and on disk in $XDG_CACHE_HOME/tabula/ (or ~/.cache/tabula/), one file per key,
