@@ -141,6 +141,23 @@ TEST_F(GenerateRegionCli, PlanAndClearNoteObjectsOutOfReachAndGoOn) {
   EXPECT_TRUE(noted) << c.at("out_of_reach");
 }
 
+TEST_F(GenerateRegionCli, ManyNotesAreSummedUpOnStderrAndListedInJson) {
+  ASSERT_EQ(run("generate --objects 60 --seed 1 --region table -o many.json").exit_code, 0);
+  const CommandRun plan = run("plan --json many.json");
+  const std::size_t far = nlohmann::json::parse(plan.out).at("out_of_reach").size();
+  ASSERT_GT(far, 20u);  // the whole table: a third of it is beyond the WAM
+  std::size_t lines = 0;
+  for (std::size_t at = plan.err.find(") is outside the arm's reach\n"); at != std::string::npos;
+       at = plan.err.find(") is outside the arm's reach\n", at + 1)) {
+    ++lines;
+  }
+  EXPECT_EQ(lines, 20u) << plan.err;
+  EXPECT_NE(plan.err.find("note: and " + std::to_string(far - 20) +
+                          " more objects are outside the arm's reach\n"),
+            std::string::npos)
+      << plan.err;
+}
+
 TEST_F(GenerateRegionCli, NoCacheLeavesTheCacheDirectoryAlone) {
   const fs::path other = dir_ / "xdg";
   const CommandRun r = run("generate --objects 3 --seed 4 -o s.json");  // the suite's cache

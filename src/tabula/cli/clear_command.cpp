@@ -230,7 +230,7 @@ int run_clear(const ClearArguments& args) {
   }
 
   const SceneReach reach = scene_reach(scene);
-  for (const OutOfReach& o : reach.objects) std::cerr << "note: " << one_line(o.note()) << "\n";
+  print_reach_notes(std::cerr, reach);
   viz::SvgOptions svg_options;
   svg_options.workspace = reach.map.get();
 

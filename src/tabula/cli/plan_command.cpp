@@ -221,7 +221,7 @@ int run_plan(const PlanArguments& args) {
   }
   const double load_ms = ms_since(t);
   const SceneReach reach = scene_reach(scene);
-  for (const OutOfReach& o : reach.objects) std::cerr << "note: " << one_line(o.note()) << "\n";
+  print_reach_notes(std::cerr, reach);
 
   clearing::ScenePlanOptions options;
   for (const std::string& id : args.goal_ids) {

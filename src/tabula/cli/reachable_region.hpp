@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -152,6 +153,21 @@ inline SceneReach scene_reach(const scene::Scene& scene) {
     if (!reach.map->reachable(p.x(), p.y())) reach.objects.push_back({object.id, p.x(), p.y()});
   }
   return reach;
+}
+
+/// Notes on stderr beyond this many are summed up in one line (--json lists every object).
+inline constexpr std::size_t kMaxReachNotes = 20;
+
+/// "note: box3 at (0.92, 0.10) is outside the arm's reach", one line per object (at most
+/// kMaxReachNotes, then "note: and N more objects are outside the arm's reach").
+inline void print_reach_notes(std::ostream& err, const SceneReach& reach) {
+  for (std::size_t k = 0; k < reach.objects.size() && k < kMaxReachNotes; ++k) {
+    err << "note: " << reach.objects[k].note() << "\n";
+  }
+  if (reach.objects.size() > kMaxReachNotes) {
+    err << "note: and " << reach.objects.size() - kMaxReachNotes
+        << " more objects are outside the arm's reach\n";
+  }
 }
 
 /// The --json form: [{"id", "xy": [x, y]}, ...].
