@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "clearing_options.hpp"
@@ -22,6 +23,7 @@
 #include "json_text.hpp"
 #include "option_checks.hpp"
 #include "progress.hpp"
+#include "reachable_region.hpp"
 #include "tabula/clearing/bench.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/scene/generate.hpp"
@@ -48,6 +50,7 @@ struct BenchClearArguments {
   int scenes = kDefaultScenes;
   std::uint64_t seed = kDefaultSeed;
   ClearingArguments loop;
+  std::string region = "reachable";
   int jobs = 1;
   bool json = false;
   bool csv = false;
@@ -101,7 +104,8 @@ nlohmann::json bench_json(const BenchClearArguments& args, const clearing::Bench
                           double wall_s) {
   nlohmann::json source;
   if (args.scene_files.empty()) {
-    source = {{"generated", {{"objects", args.objects}, {"seed", args.seed}}}};
+    source = {{"generated",
+               {{"objects", args.objects}, {"seed", args.seed}, {"region", args.region}}}};
   } else {
     source = {{"files", args.scene_files}};
   }
@@ -252,13 +256,12 @@ class GenerationError : public std::runtime_error {
 };
 
 /// Generated table `index`: seed S + index. Throws GenerationError.
-clearing::BenchTable generated_table(const BenchClearArguments& args, std::size_t index) {
-  // TODO(issue 8, item 1): `--region reachable|table` (generate's reachable region, the new
-  // default there) once scene::GenerateOptions has it; tables are generated on the whole
-  // placement square until then.
-  scene::GenerateOptions options;
-  options.objects = args.objects;
-  options.seed = args.seed + index;
+clearing::BenchTable generated_table(const BenchClearArguments& args,
+                                     const scene::GenerateOptions& base, std::size_t index) {
+  // The region (and the automatic spread that goes with it) is the same for every table:
+  // worked out once (reachable_generate_options reads the cached map) and copied.
+  static_assert(std::is_copy_constructible_v<scene::GenerateOptions>);
+  scene::GenerateOptions options = base;
   clearing::BenchTable table;
   try {
     table.scene = scene::generate_scene(options);
@@ -316,9 +319,16 @@ int run_bench_clear(const BenchClearArguments& args) {
   const auto start = std::chrono::steady_clock::now();
   clearing::BenchStatistics stats;
   try {
+    scene::GenerateOptions base;
+    base.objects = args.objects;
+    if (args.scene_files.empty() && args.region == "reachable") {
+      base = reachable_generate_options(base);
+    }
     stats = args.scene_files.empty()
                 ? clearing::run_bench(
-                      count, [&args](std::size_t i) { return generated_table(args, i); }, options)
+                      count,
+                      [&args, &base](std::size_t i) { return generated_table(args, base, i); },
+                      options)
                 : clearing::run_bench(tables, options);
   } catch (const GenerationError& e) {
     bar.finish();
@@ -382,6 +392,13 @@ void register_bench_command(CLI::App& app, SelectedCommand& selected) {
                   "integer in [0, 2^64 - 1]")
       ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
+  CLI::Option* region =
+      sub->add_option("--region", args->region,
+                      "where generated tables have their objects: reachable (only where the arm "
+                      "reaches a top-down grasp, as `tabula generate` does by default) or table "
+                      "(anywhere in the placement square)")
+          ->check(CLI::IsMember({"reachable", "table"}))
+          ->capture_default_str();
   add_clearing_options(*sub, args->loop);
   sub->add_option("--jobs", args->jobs,
                   "tables cleared in parallel, J in [0, " + std::to_string(kMaxJobs) +
@@ -392,9 +409,11 @@ void register_bench_command(CLI::App& app, SelectedCommand& selected) {
       sub->add_flag("--json", args->json, "print JSON (format tabula-bench/1) instead of a table");
   CLI::Option* csv = sub->add_flag("--csv", args->csv, "print CSV, one row per table");
   json->excludes(csv);
-  sub->callback([args, objects, scenes, &selected] {
-    if (!args->scene_files.empty() && (objects->count() > 0 || scenes->count() > 0)) {
-      throw CLI::ValidationError("--objects and --scenes generate tables: not with scene files");
+  sub->callback([args, objects, scenes, region, &selected] {
+    if (!args->scene_files.empty() &&
+        (objects->count() > 0 || scenes->count() > 0 || region->count() > 0)) {
+      throw CLI::ValidationError(
+          "--objects, --scenes and --region generate tables: not with scene files");
     }
     selected = {"bench clear", [args] { return run_bench_clear(*args); }};
   });

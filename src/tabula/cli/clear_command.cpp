@@ -20,6 +20,7 @@
 #include "exit_codes.hpp"
 #include "json_values.hpp"
 #include "option_checks.hpp"
+#include "reachable_region.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/common/output_file.hpp"
@@ -223,6 +224,11 @@ int run_clear(const ClearArguments& args) {
     }
   }
 
+  const SceneReach reach = scene_reach(scene);
+  print_reach_notes(std::cerr, reach);
+  viz::SvgOptions svg_options;
+  svg_options.workspace = reach.map.get();
+
   clearing::ClearingOptions options = clearing_options(args.loop);
   options.goal = args.goal_ids;
   sim::KinematicOptions sim_options;
@@ -239,7 +245,7 @@ int run_clear(const ClearArguments& args) {
                                 const clearing::ScenePlan& plan, int step) {
       char name[32];
       std::snprintf(name, sizeof name, "step-%03d.svg", step);
-      svgs.emplace_back(name, viz::scene_svg(now, state, &plan));
+      svgs.emplace_back(name, viz::scene_svg(now, state, &plan, svg_options));
     };
   }
   if (!args.json) {
@@ -257,7 +263,8 @@ int run_clear(const ClearArguments& args) {
     std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
     return kInputError;
   }  // anything else is mapped to its exit code in one place (errors.hpp)
-  const nlohmann::json j = result_json(args, scene, result);
+  nlohmann::json j = result_json(args, scene, result);
+  j["out_of_reach"] = out_of_reach_json(reach);
   try {
     if (!args.report_dir.empty()) {
       write_report(args.report_dir, std::move(svgs), json_text(j) + "\n", inputs);
