@@ -262,6 +262,7 @@ clearing::BenchTable generated_table(const BenchClearArguments& args,
   // worked out once (reachable_generate_options reads the cached map) and copied.
   static_assert(std::is_copy_constructible_v<scene::GenerateOptions>);
   scene::GenerateOptions options = base;
+  options.seed = args.seed + index;
   clearing::BenchTable table;
   try {
     table.scene = scene::generate_scene(options);
