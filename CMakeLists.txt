@@ -72,6 +72,7 @@ add_subdirectory(src/tabula/reachability)
 add_subdirectory(src/tabula/sim)
 add_subdirectory(src/tabula/clearing)
 add_subdirectory(src/tabula/viz)
+add_subdirectory(src/tabula/perception)  # PCL: the full program only
 add_subdirectory(src/tabula/cli)
 
 if(TABULA_BUILD_TESTS)

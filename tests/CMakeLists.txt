@@ -39,3 +39,6 @@ tabula_add_tests(sim LABEL unit DEPS tabula::sim tabula::scene)
 tabula_add_tests(clearing LABEL unit DEPS tabula::clearing tabula::viz tabula::sim)
 tabula_add_tests(viz LABEL unit DEPS tabula::viz tabula::predicates tabula::scene)
 tabula_add_tests(cli LABEL system DEPS tabula_cli tabula::planner nlohmann_json::nlohmann_json)
+tabula_add_tests(perception LABEL unit DEPS tabula::perception tabula::scene)
+# The cloud reading tests write PCL's own flavours (binary_compressed, packed rgb) with PCL.
+target_link_libraries(perception_cloud_io_test PRIVATE tabula_pcl)
