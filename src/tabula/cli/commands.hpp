@@ -35,6 +35,12 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected);
 /// `tabula generate ...`: random cluttered scenes.
 void register_generate_command(CLI::App& app, SelectedCommand& selected);
 
+/// `tabula render SCENE -o cloud.pcd`: the virtual depth camera (perception stage).
+void register_render_command(CLI::App& app, SelectedCommand& selected);
+
+/// `tabula perceive CLOUD`: the perceived scene of a point cloud (perception stage).
+void register_perceive_command(CLI::App& app, SelectedCommand& selected);
+
 /// What both programs' command lines share: the application's description, --version, and
 /// exactly one command.
 void describe_application(CLI::App& app);

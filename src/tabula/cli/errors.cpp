@@ -3,6 +3,7 @@
 #include "exit_codes.hpp"
 #include "tabula/clearing/scene_planner.hpp"
 #include "tabula/kinematics/robot_model.hpp"
+#include "tabula/perception/point_cloud.hpp"
 #include "tabula/scene/scene_io.hpp"
 
 namespace tabula::cli {
@@ -15,6 +16,8 @@ std::optional<MappedError> map_geometry_exception(const std::exception_ptr& erro
   } catch (const scene::SceneError& e) {
     return MappedError{kInputError, e.what()};
   } catch (const kinematics::RobotModelError& e) {
+    return MappedError{kInputError, e.what()};
+  } catch (const perception::CloudError& e) {  // unreadable, empty or all-NaN clouds
     return MappedError{kInputError, e.what()};
   } catch (...) {
     return std::nullopt;  // mapped in error_mapping.cpp

@@ -17,7 +17,7 @@ foreach(component io io_ply segmentation sample_consensus search kdtree octree f
 endforeach()
 target_link_libraries(tabula_pcl INTERFACE Boost::headers Eigen3::Eigen)
 
-tabula_add_library(perception SOURCES point_cloud.cpp cloud_io.cpp
+tabula_add_library(perception SOURCES point_cloud.cpp cloud_io.cpp depth_camera.cpp
   DEPS tabula::scene tabula::geometry tabula::common
   PRIVATE_DEPS $<BUILD_INTERFACE:tabula_pcl>)
 if(NOT BUILD_SHARED_LIBS)  # a static library's users link PCL too

@@ -45,6 +45,10 @@ constexpr Range kRadiusRange{kMinLength, kMaxObjectDimension / 2, kMetres};
 constexpr Range kVertexRange{-kMaxObjectDimension, kMaxObjectDimension, kMetres};
 constexpr Range kCoordinateRange{-kMaxCoordinate, kMaxCoordinate, kMetres};
 constexpr Range kAngleRange{-kMaxAngle, kMaxAngle, "rad"};
+/// A camera image: beyond 8192 pixels a side is a typing mistake (and a huge render).
+constexpr Range kImageSizeRange{1, 8192, "px"};
+/// Focal lengths in pixels: a Kinect has 525-580; 1 to 1e5 covers every real lens.
+constexpr Range kFocalRange{1, 1e5, "px"};
 constexpr Range kTableSideRange{kMinTableSide, kMaxTableSide, kMetres};
 constexpr Range kGripperRange{kMinLength, kMaxGripperDimension, kMetres};
 constexpr Range kGripperMarginRange{0, kMaxGripperDimension, kMetres};
@@ -181,6 +185,8 @@ class SceneReader {
         scene.objects = read_objects(value, key);
       } else if (key == "robot") {
         scene.robot = read_robot(value, key);
+      } else if (key == "camera") {
+        (void)read_camera(value, key);  // validated here; parse_scene_camera returns it
       } else if (key != "gripper" && key != "planning") {
         fail(member_path("", key), "unknown field");
       }
@@ -192,6 +198,22 @@ class SceneReader {
       scene.planning = read_planning(root.at("planning"), "planning", scene.table);
     }
     return scene;
+  }
+
+  SceneCamera read_camera(const Json& value, const std::string& path) const {
+    expect_object(value, path);
+    SceneCamera camera;
+    for (const auto& [key, element] : value.items()) {
+      const std::string field = member_path(path, key);
+      if (key == "pose") {
+        camera.X_WC = read_pose(element, field);
+      } else if (key == "intrinsics") {
+        camera.intrinsics = read_intrinsics(element, field);
+      } else {
+        fail(field, "unknown field");
+      }
+    }
+    return camera;
   }
 
   [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
@@ -288,6 +310,40 @@ class SceneReader {
     const Vec3 rpy = read_vec3(value.at("rpy"), path + ".rpy", false);
     check_ranges(rpy, path + ".rpy", kAngleRange);
     return geometry::pose_from_xyz_rpy(xyz, rpy);
+  }
+
+  CameraIntrinsics read_intrinsics(const Json& value, const std::string& path) const {
+    expect_object(value, path);
+    CameraIntrinsics k;
+    auto image_size = [&](const Json& v, const std::string& field) {
+      if (!v.is_number_integer() && !v.is_number_unsigned()) fail(field, "expected an integer");
+      const double x = v.get<double>();
+      check_range(x, field, kImageSizeRange);
+      return static_cast<int>(x);
+    };
+    for (const auto& [key, element] : value.items()) {
+      const std::string field = member_path(path, key);
+      if (key == "width") {
+        k.width = image_size(element, field);
+      } else if (key == "height") {
+        k.height = image_size(element, field);
+      } else if (key != "fx" && key != "fy" && key != "cx" && key != "cy") {
+        fail(field, "unknown field");
+      }
+    }
+    // The principal point's range depends on the size, whatever the key order.
+    for (const auto& [key, element] : value.items()) {
+      const std::string field = member_path(path, key);
+      if (key == "fx") k.fx = read_number(element, field, Bound::Positive, kFocalRange);
+      if (key == "fy") k.fy = read_number(element, field, Bound::Positive, kFocalRange);
+      if (key == "cx") {
+        k.cx = read_number(element, field, Bound::NonNegative, {0, double(k.width), "px"});
+      }
+      if (key == "cy") {
+        k.cy = read_number(element, field, Bound::NonNegative, {0, double(k.height), "px"});
+      }
+    }
+    return k;
   }
 
   Table read_table(const Json& value, const std::string& path) const {
@@ -1125,6 +1181,22 @@ Scene read_scene_file(const std::filesystem::path& path) {
     throw SceneError(e.what());
   }
   return parse_scene(text, path.string());
+}
+
+std::optional<SceneCamera> parse_scene_camera(std::string_view json_text, const std::string& file) {
+  const Json root = parse_json(json_text, file);
+  if (!root.is_object() || !root.contains("camera")) return std::nullopt;
+  return SceneReader(file).read_camera(root.at("camera"), "camera");
+}
+
+std::optional<SceneCamera> read_scene_camera(const std::filesystem::path& path) {
+  std::string text;
+  try {
+    text = common::read_text_file(path);
+  } catch (const common::FileReadError& e) {
+    throw SceneError(e.what());
+  }
+  return parse_scene_camera(text, path.string());
 }
 
 std::string write_scene(const Scene& scene) {

@@ -6,7 +6,10 @@
 //                  {"id": "can", "shape": "cylinder", "radius": 0.03, "height": 0.05, "pose": {...}},
 //                  {"id": "part", "shape": "convex", "vertices": [[x, y, z], ...], "pose": {...}} ],
 //     "robot": {"model": "wam", "base": {"xyz": [...], "rpy": [...]}},
-//     "gripper": {"preset": "default", ...overrides}, "planning": {...overrides} }
+//     "gripper": {"preset": "default", ...overrides}, "planning": {...overrides},
+//     "camera": {"pose": {"xyz": [...], "rpy": [...]},                       (optional, rendering)
+//                "intrinsics": {"width": 640, "height": 480, "fx": 525, "fy": 525,
+//                               "cx": 319.5, "cy": 239.5}} }
 //
 // Validation errors are one line naming the file and the field:
 //   scene.json: objects[2].size: expected 3 positive numbers
@@ -23,6 +26,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -40,6 +44,33 @@ class SceneError : public std::runtime_error {
 
 Scene parse_scene(std::string_view json_text, const std::string& file = "scene.json");
 Scene read_scene_file(const std::filesystem::path& path);
+
+/// A pinhole depth camera's image size (pixels) and intrinsics (pixels), Kinect/OpenNI's by
+/// default (as in real Kinect clouds). Pixel (u, v) sees the ray (u − cx)/fx, (v − cy)/fy, 1.
+struct CameraIntrinsics {
+  int width = 640;
+  int height = 480;
+  double fx = 525.0;
+  double fy = 525.0;
+  double cx = 319.5;
+  double cy = 239.5;
+};
+
+/// A scene file's optional "camera" field, used by `tabula render`. The pose is X_WC of the
+/// camera's optical frame (x right, y down, z forward): a camera looking horizontally along the
+/// world's +x has rpy [-pi/2, 0, -pi/2]. Without a pose, the renderer places its default camera.
+/// Each intrinsic is optional (the default above otherwise); width and height are integers in
+/// [1, 8192], fx and fy in [1, 100000] px, cx in [0, width], cy in [0, height].
+struct SceneCamera {
+  std::optional<geometry::Pose> X_WC;
+  CameraIntrinsics intrinsics;
+};
+
+/// The "camera" field of a scene file (std::nullopt when it has none), validated as
+/// parse_scene validates it: SceneError "FILE: camera.intrinsics.fx: ..." on a bad one.
+std::optional<SceneCamera> parse_scene_camera(std::string_view json_text,
+                                              const std::string& file = "scene.json");
+std::optional<SceneCamera> read_scene_camera(const std::filesystem::path& path);
 
 /// The scene as JSON text in the same format (parse_scene(write_scene(s)) == s up to notes).
 std::string write_scene(const Scene& scene);
