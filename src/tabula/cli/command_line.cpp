@@ -11,7 +11,7 @@
 namespace tabula::cli {
 
 const std::vector<std::string>& command_names() {
-  static const std::vector<std::string> names = {"clear", "plan", "generate", "solve", "render"};
+  static const std::vector<std::string> names = {"clear", "plan", "generate", "solve", "render", "perceive"};
   return names;
 }
 

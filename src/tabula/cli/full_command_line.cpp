@@ -17,8 +17,9 @@ void build_command_line(CLI::App& app, SelectedCommand& selected) {
   register_clear_command(app, selected);
   register_plan_command(app, selected);
   register_generate_command(app, selected);
-  register_render_command(app, selected);
   register_solve_command(app, selected);
+  register_render_command(app, selected);
+  register_perceive_command(app, selected);
 }
 
 namespace {

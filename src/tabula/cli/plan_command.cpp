@@ -15,6 +15,7 @@
 #include "errors.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
+#include "perceived_input.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/clearing/scene_planner.hpp"
 #include "tabula/common/output_file.hpp"
@@ -44,6 +45,8 @@ struct PlanArguments {
   std::string svg_file;
   std::vector<std::string> goal_ids;
   std::string planner_command;
+  std::string setup_file;  ///< for a cloud
+  perception::SegmentationMethod segmentation = perception::SegmentationMethod::Euclidean;
 };
 
 double ms_since(std::chrono::steady_clock::time_point t) {
@@ -204,8 +207,16 @@ int run_plan(const PlanArguments& args) {
   auto t = std::chrono::steady_clock::now();
   scene::Scene scene;
   try {
-    scene = scene::read_scene_file(args.scene_file);
+    if (perception::is_cloud_file(args.scene_file)) {  // a cloud: plan on what perception finds
+      if (!args.setup_file.empty()) inputs.add(args.setup_file);
+      scene = perceive_file(args.scene_file, args.setup_file, args.segmentation).perceived.scene;
+    } else {
+      scene = scene::read_scene_file(args.scene_file);
+    }
   } catch (const scene::SceneError& e) {
+    std::cerr << "tabula plan: " << e.what() << "\n";
+    return kInputError;
+  } catch (const perception::CloudError& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
   }
@@ -309,7 +320,10 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
       "default, --json for machines. Exit codes: 0 plan found, 11 no plan, 30 bad command line,\n"
       "31 bad scene file (the message names the field), 33 cannot write an output file,\n"
       "36 the external planner (--planner-cmd) failed.");
-  sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")->required();
+  sub->add_option("scene", args->scene_file,
+                  "scene file (JSON, format tabula-scene/1), or a point cloud (.pcd, .ply) to "
+                  "perceive the scene from (as tabula perceive)")
+      ->required();
   sub->add_flag("--json", args->json,
                 "print objects (push directions, lengths, d_min, costs, blockers), facts, the plan "
                 "and timings as JSON (format tabula-plan/1)");
@@ -328,6 +342,9 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("--planner-cmd", args->planner_command,
                   "plan with an external planner: CMD DOMAIN PROBLEM PLANFILE (IPC convention), "
                   "e.g. \"tabula solve\"; its plan is validated");
+  sub->add_option("--setup", args->setup_file,
+                  "with a point cloud: setup file (format tabula-setup/1: camera pose, robot, ...)");
+  add_segmentation_option(sub, args->segmentation);
   sub->callback([args, &selected] {
     selected = {"plan", [args] { return run_plan(*args); }};
   });

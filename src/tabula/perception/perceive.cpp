@@ -1,0 +1,301 @@
+// From segments to a scene: the world frame, the table, the object models (perceive.hpp).
+#include "tabula/perception/perceive.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <unordered_set>
+
+#include "tabula/common/input_file.hpp"
+#include "tabula/geometry/convex_solid.hpp"
+
+namespace tabula::perception {
+namespace {
+
+using geometry::Vec2;
+using geometry::Vec3;
+using Json = nlohmann::ordered_json;
+
+/// The robot relative to the table edge nearest the camera, as in data/scenes/paper_fig1.json
+/// (table centre x 0.8, half length 0.45, base at x 0.1 and 0.331 m above the 0.74 m top).
+constexpr double kRobotBehindEdge_m = 0.25;
+constexpr double kRobotAboveTable_m = 0.331;
+/// An object whose lowest visible point is this far above the table may stand on another.
+constexpr double kStackGap_m = 0.02;
+/// A supporting object's top may be this far above the supported one's lowest point (noise).
+constexpr double kStackTolerance_m = 0.01;
+/// The hull's input is thinned to one point per cell of this size (the hull is the same to
+/// within it, and 10^4 points become 10^2: fewer hull vertices keep the predicates fast).
+constexpr double kHullCell_m = 0.01;
+/// Objects' lowest extent: the hull needs thickness; anything flatter than this is dropped.
+constexpr double kMinObjectHeight_m = 0.005;
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+[[noreturn]] void fail(const std::string& file, const std::string& problem) {
+  throw CloudError(file + ": " + problem);
+}
+
+/// One point per cell (the first in order), deterministic.
+std::vector<Vec3> thinned(const std::vector<Vec3>& points) {
+  std::unordered_set<std::int64_t> seen;
+  std::vector<Vec3> out;
+  constexpr std::int64_t kSpan = 1 << 20;
+  for (const Vec3& p : points) {
+    const std::int64_t ix = static_cast<std::int64_t>(std::floor(p.x() / kHullCell_m)) + kSpan;
+    const std::int64_t iy = static_cast<std::int64_t>(std::floor(p.y() / kHullCell_m)) + kSpan;
+    const std::int64_t iz = static_cast<std::int64_t>(std::floor(p.z() / kHullCell_m)) + kSpan;
+    if (seen.insert((ix * 2 * kSpan + iy) * 2 * kSpan + iz).second) out.push_back(p);
+  }
+  return out;
+}
+
+struct Segment {
+  std::vector<Vec3> points_W;
+  std::vector<Vec2> footprint;  ///< 2-D hull of the points' xy
+  double lowest = 0;
+  double top = 0;
+};
+
+/// The model of segments[k] (perceive.hpp), or nothing for a flat sliver.
+std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments, std::size_t k,
+                                           double table_top) {
+  const Segment& g = segments[k];
+  double bottom = table_top;
+  if (g.lowest - table_top > kStackGap_m && g.footprint.size() >= 3) {
+    for (std::size_t j = 0; j < segments.size(); ++j) {
+      const Segment& below = segments[j];
+      if (j == k || below.footprint.size() < 3 || below.top > g.lowest + kStackTolerance_m) continue;
+      if (geometry::convex_intersection_area(g.footprint, below.footprint) > 0) {
+        bottom = std::max(bottom, below.top);  // the points below it are clamped up to it
+      }
+    }
+  }
+  if (g.top - bottom < kMinObjectHeight_m || g.footprint.size() < 3) return std::nullopt;
+  // Principal axes on the table plane.
+  Vec2 mean = Vec2::Zero();
+  for (const Vec3& p : g.points_W) mean += p.head<2>();
+  mean /= static_cast<double>(g.points_W.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const Vec3& p : g.points_W) cov += (p.head<2>() - mean) * (p.head<2>() - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  const Vec2 major = eig.eigenvectors().col(1).normalized();
+  const double yaw = std::atan2(major.y(), major.x());
+  const Vec2 minor(-major.y(), major.x());
+  double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
+  for (const Vec2& q : g.footprint) {
+    alo = std::min(alo, major.dot(q));
+    ahi = std::max(ahi, major.dot(q));
+    blo = std::min(blo, minor.dot(q));
+    bhi = std::max(bhi, minor.dot(q));
+  }
+  const Vec2 c = major * (alo + ahi) / 2 + minor * (blo + bhi) / 2;
+  scene::SceneObject object;
+  object.X_WO = geometry::pose_from_xyz_rpy(Vec3(c.x(), c.y(), (g.top + bottom) / 2), Vec3(0, 0, yaw));
+  std::vector<Vec3> hull_input = thinned(g.points_W);
+  const std::size_t visible = hull_input.size();
+  for (std::size_t i = 0; i < visible; ++i) hull_input.emplace_back(hull_input[i].x(), hull_input[i].y(), bottom);
+  for (Vec3& p : hull_input) p.z() = std::clamp(p.z(), bottom, g.top);  // nothing below the support
+  geometry::ConvexSolid solid;
+  try {
+    solid = geometry::ConvexSolid::hull_of(hull_input);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // a flat sliver: not an object
+  }
+  object.shape.kind = scene::ShapeKind::Convex;
+  const geometry::Pose X_OW = object.X_WO.inverse();
+  for (const Vec3& v : solid.vertices()) object.shape.vertices_O.push_back(X_OW * v);
+  return object;
+}
+
+}  // namespace
+
+Setup read_setup_file(const std::filesystem::path& path) {
+  std::string text;
+  try {
+    text = common::read_text_file(path);
+  } catch (const common::FileReadError& e) {
+    throw scene::SceneError(e.what());
+  }
+  Setup setup;
+  setup.file = path.string();
+  // The camera field with the scene files' checks (and their JSON checks: duplicates, UTF-8).
+  setup.camera = scene::parse_scene_camera(text, setup.file);
+  const Json root = Json::parse(text);  // parse_scene_camera has accepted it as JSON
+  if (!root.is_object()) throw scene::SceneError(setup.file + ": expected a JSON object");
+  if (!root.contains("format") || root.at("format") != kSetupFormat) {
+    throw scene::SceneError(setup.file + ": format: expected \"" + kSetupFormat + "\"");
+  }
+  for (const auto& [key, value] : root.items()) {
+    if (key == "robot") setup.robot_json = value.dump();
+    else if (key == "gripper") setup.gripper_json = value.dump();
+    else if (key == "planning") setup.planning_json = value.dump();
+    else if (key != "format" && key != "camera") {
+      throw scene::SceneError(setup.file + ": " + key.substr(0, 40) + ": unknown field");
+    }
+  }
+  // Robot, gripper and planning checked now, as a scene file would have them (naming this file).
+  Json probe = {{"format", scene::kSceneFormat},
+                {"table", {{"pose", {{"xyz", {0, 0, 0}}, {"rpy", {0, 0, 0}}}}, {"size", {1, 1}}}},
+                {"objects", Json::array()},
+                {"robot", {{"model", "wam"}, {"base", {{"xyz", {0, 0, 0}}, {"rpy", {0, 0, 0}}}}}}};
+  if (!setup.robot_json.empty()) probe["robot"] = Json::parse(setup.robot_json);
+  if (!setup.gripper_json.empty()) probe["gripper"] = Json::parse(setup.gripper_json);
+  if (!setup.planning_json.empty()) probe["planning"] = Json::parse(setup.planning_json);
+  (void)scene::parse_scene(probe.dump(), setup.file);
+  return setup;
+}
+
+PointCloud labelled_cloud(const PointCloud& cloud, const Segmentation& segmentation) {
+  PointCloud out = cloud;
+  out.label = segmentation.labels;
+  return out;
+}
+
+PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options, const std::string& file) {
+  PerceivedScene result;
+  std::optional<geometry::Pose> X_WC;
+  if (options.setup && options.setup->camera && options.setup->camera->X_WC) {
+    X_WC = *options.setup->camera->X_WC;
+    result.frame_source = "setup";
+  } else if (cloud.has_pose()) {
+    X_WC = cloud.X_WC;
+    result.frame_source = "viewpoint";
+  } else {
+    result.frame_source = "table plane";
+  }
+  SegmentationOptions seg_options;
+  seg_options.method = options.method;
+  if (X_WC) seg_options.up_C = X_WC->linear().transpose() * Vec3::UnitZ();
+  result.segmentation = segment(cloud, seg_options, file);
+  const Segmentation& seg = result.segmentation;
+  const auto t = std::chrono::steady_clock::now();
+
+  // The table's hull on the plane, in the camera frame.
+  const auto [e1, e2] = plane_basis(seg.normal_C);
+  std::vector<Vec3> hull_C;
+  for (const Vec2& q : seg.table_hull) hull_C.push_back(q.x() * e1 + q.y() * e2 - seg.offset * seg.normal_C);
+  if (hull_C.size() < 3) fail(file, "the table plane has no extent");
+
+  if (!X_WC) {
+    // World from the plane: z = normal, x from the camera's foot towards the table, origin at
+    // the centre of the table's extent in those axes.
+    const Vec3 z = seg.normal_C;
+    const Vec3 foot = -seg.offset * seg.normal_C;
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& p : hull_C) centre += p;
+    centre /= static_cast<double>(hull_C.size());
+    Vec3 x = centre - foot;
+    x -= x.dot(z) * z;
+    if (x.norm() < 1e-6) x = e1;
+    x.normalize();
+    const Vec3 y = z.cross(x);
+    Eigen::Matrix3d R_CW;
+    R_CW << x, y, z;
+    double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
+    for (const Vec3& p : hull_C) {
+      xlo = std::min(xlo, x.dot(p - centre));
+      xhi = std::max(xhi, x.dot(p - centre));
+      ylo = std::min(ylo, y.dot(p - centre));
+      yhi = std::max(yhi, y.dot(p - centre));
+    }
+    geometry::Pose X_CW = geometry::Pose::Identity();
+    X_CW.linear() = R_CW;
+    X_CW.translation() = centre + x * (xlo + xhi) / 2 + y * (ylo + yhi) / 2;
+    X_WC = X_CW.inverse();
+  }
+  result.X_WC = *X_WC;
+
+  scene::Scene& s = result.scene;
+  double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300, top = 0;
+  for (const Vec3& p_C : hull_C) {
+    const Vec3 p = *X_WC * p_C;
+    xlo = std::min(xlo, p.x());
+    xhi = std::max(xhi, p.x());
+    ylo = std::min(ylo, p.y());
+    yhi = std::max(yhi, p.y());
+    top += p.z();
+  }
+  top /= static_cast<double>(hull_C.size());
+  s.table.X_WT = geometry::Pose::Identity();
+  s.table.X_WT.translation() = Vec3((xlo + xhi) / 2, (ylo + yhi) / 2, top);
+  s.table.size = Vec2(std::max(xhi - xlo, scene::kMinTableSide), std::max(yhi - ylo, scene::kMinTableSide));
+
+  // The robot behind the table edge nearest the camera, facing the table.
+  Vec2 towards_camera = X_WC->translation().head<2>() - s.table.X_WT.translation().head<2>();
+  if (towards_camera.norm() < 1e-6) towards_camera = Vec2(-1, 0);
+  towards_camera.normalize();
+  const double reach = std::abs(towards_camera.x()) * s.table.size.x() / 2 +
+                       std::abs(towards_camera.y()) * s.table.size.y() / 2 + kRobotBehindEdge_m;
+  const Vec2 base = s.table.X_WT.translation().head<2>() + towards_camera * reach;
+  s.robot.X_WB = geometry::pose_from_xyz_rpy(
+      Vec3(base.x(), base.y(), top + kRobotAboveTable_m),
+      Vec3(0, 0, std::atan2(-towards_camera.y(), -towards_camera.x())));
+
+  // Segments in the world.
+  std::vector<Segment> segments(static_cast<std::size_t>(seg.object_count));
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (seg.labels[i] < 2) continue;
+    segments[seg.labels[i] - 2].points_W.push_back(*X_WC * cloud.points[i].cast<double>());
+  }
+  auto summarize = [](Segment& g) {
+    std::vector<Vec2> xy;
+    g.lowest = 1e300;
+    g.top = -1e300;
+    for (const Vec3& p : g.points_W) {
+      xy.push_back(p.head<2>());
+      g.lowest = std::min(g.lowest, p.z());
+      g.top = std::max(g.top, p.z());
+    }
+    g.footprint = geometry::convex_hull_2d(xy);
+  };
+  for (Segment& g : segments) summarize(g);
+
+  // Models; two whose solids interpenetrate (touching objects that segmentation split in a
+  // way their hulls cannot respect, or one object in two segments) become one, until none do.
+  std::vector<std::optional<scene::SceneObject>> models;
+  for (;;) {
+    models.clear();
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      models.push_back(model_of(segments, k, top));
+    }
+    bool merged = false;
+    for (std::size_t a = 0; a < models.size() && !merged; ++a) {
+      for (std::size_t b = a + 1; b < models.size() && !merged; ++b) {
+        if (!models[a] || !models[b]) continue;
+        if (geometry::penetrates(scene::solid_of(*models[a]), scene::solid_of(*models[b]),
+                                 s.planning.contact_tolerance)) {
+          segments[a].points_W.insert(segments[a].points_W.end(), segments[b].points_W.begin(),
+                                      segments[b].points_W.end());
+          segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(b));
+          summarize(segments[a]);
+          merged = true;
+        }
+      }
+    }
+    if (!merged) break;
+  }
+  for (std::optional<scene::SceneObject>& m : models) {
+    if (!m) continue;
+    m->id = "obj" + std::to_string(s.objects.size());
+    s.objects.push_back(std::move(*m));
+  }
+
+  // Through the scene files' checks and settling, with the setup's robot, gripper and planning.
+  Json j = Json::parse(scene::write_scene(s));
+  if (options.setup) {
+    if (!options.setup->robot_json.empty()) j["robot"] = Json::parse(options.setup->robot_json);
+    if (!options.setup->gripper_json.empty()) j["gripper"] = Json::parse(options.setup->gripper_json);
+    if (!options.setup->planning_json.empty()) j["planning"] = Json::parse(options.setup->planning_json);
+  }
+  s = scene::parse_scene(j.dump(), file);
+  result.model_ms = ms_since(t);
+  return result;
+}
+
+}  // namespace tabula::perception

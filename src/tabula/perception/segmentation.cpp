@@ -1,0 +1,389 @@
+// Table plane (RANSAC, PCL), candidates above it, Euclidean clusters (organized grid or PCL's
+// k-d tree); LCCP in lccp.cpp.
+#include "tabula/perception/segmentation.hpp"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "tabula/geometry/convex_solid.hpp"
+#include "tabula/perception/lccp.hpp"
+
+namespace tabula::perception {
+namespace {
+
+constexpr double kPlaneThreshold_m = 0.01;     // the original's RANSAC distance threshold
+constexpr int kPlaneSubsample = 4;             // every 4th pixel: 19,200 of 307,200
+constexpr std::size_t kMaxPlaneSamples = 20000;
+constexpr int kRansacIterations = 300;         // a table is > 20 % of the points: ample
+constexpr double kMaxTableTilt_deg = 10.0;
+constexpr double kMinHeight_m = 0.012;         // above noise (σ ≈ 2-4 mm) and disparity steps
+constexpr double kMaxHeight_m = 2.0;           // the original's prism height
+constexpr double kClusterTolerance_m = 0.008;  // objects 1 cm apart stay apart
+constexpr std::size_t kMinClusterPoints = 200;  // the original's smallest segment
+constexpr std::size_t kMinPartPoints = 20;    // smaller fragments are not compared (merge_parts)
+constexpr double kMergeOverlap = 0.5;
+constexpr double kPartFraction = 0.15;      // a part has under 15 % of its object's points
+constexpr double kFloatingHeight_m = 0.02;  // lowest point this far above the table: floating
+constexpr double kPartGap_m = 0.03;         // a part is within 3 cm of the rest of its object
+constexpr double kOccluderStep_m = 0.02;    // an occluder is at least 2 cm nearer
+constexpr std::uint32_t kTableLabel = 1;
+constexpr std::uint32_t kFirstObjectLabel = 2;
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// Least-squares plane through points: (normal, offset), normal the smallest principal axis.
+std::pair<Eigen::Vector3d, double> fit_plane(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Eigen::Vector3d n = eig.eigenvectors().col(0).normalized();
+  return {n, -n.dot(mean)};
+}
+
+bool inside_convex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& q) {
+  const std::size_t n = hull.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % n];
+    const Eigen::Vector2d e = b - a, w = q - a;
+    if (e.x() * w.y() - e.y() * w.x() < 0) return false;
+  }
+  return true;
+}
+
+struct UnionFind {
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  std::size_t find(std::size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<std::size_t> parent;
+};
+
+/// Clusters (lists of point indices) of the candidates.
+std::vector<std::vector<std::size_t>> euclidean_clusters(const PointCloud& cloud,
+                                                         const std::vector<std::size_t>& candidates) {
+  std::vector<std::vector<std::size_t>> clusters;
+  const float tol2 = static_cast<float>(kClusterTolerance_m * kClusterTolerance_m);
+  if (cloud.organized()) {
+    std::vector<char> is_candidate(cloud.size(), 0);
+    for (std::size_t i : candidates) is_candidate[i] = 1;
+    UnionFind uf(cloud.size());
+    const std::size_t w = static_cast<std::size_t>(cloud.width);
+    for (std::size_t i : candidates) {
+      const std::size_t u = i % w;
+      const std::size_t right = i + 1, down = i + w;
+      if (u + 1 < w && is_candidate[right] && (cloud.points[i] - cloud.points[right]).squaredNorm() < tol2) {
+        uf.unite(i, right);
+      }
+      if (down < cloud.size() && is_candidate[down] &&
+          (cloud.points[i] - cloud.points[down]).squaredNorm() < tol2) {
+        uf.unite(i, down);
+      }
+    }
+    std::vector<int> cluster_of(cloud.size(), -1);
+    for (std::size_t i : candidates) {  // in index order: clusters ordered by their first point
+      const std::size_t root = uf.find(i);
+      if (cluster_of[root] < 0) {
+        cluster_of[root] = static_cast<int>(clusters.size());
+        clusters.emplace_back();
+      }
+      clusters[static_cast<std::size_t>(cluster_of[root])].push_back(i);
+    }
+    return clusters;
+  }
+  pcl::PointCloud<pcl::PointXYZ>::Ptr pc(new pcl::PointCloud<pcl::PointXYZ>);
+  pc->reserve(candidates.size());
+  for (std::size_t i : candidates) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    pc->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  }
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+  tree->setInputCloud(pc);
+  std::vector<pcl::PointIndices> found;
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(kClusterTolerance_m);
+  ec.setMinClusterSize(1);
+  ec.setMaxClusterSize(std::numeric_limits<int>::max());
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(pc);
+  ec.extract(found);
+  for (const pcl::PointIndices& c : found) {
+    std::vector<std::size_t> cluster;
+    for (int j : c.indices) cluster.push_back(candidates[static_cast<std::size_t>(j)]);
+    std::sort(cluster.begin(), cluster.end());
+    clusters.push_back(std::move(cluster));
+  }
+  std::sort(clusters.begin(), clusters.end(),
+            [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  return clusters;
+}
+
+/// Whether some point of a is within `gap` of some point of b (bounding boxes first).
+bool near_each_other(const PointCloud& cloud, const std::vector<std::size_t>& a,
+                     const std::vector<std::size_t>& b, double gap) {
+  auto box = [&](const std::vector<std::size_t>& c) {
+    Eigen::AlignedBox3f bounds;
+    for (std::size_t i : c) bounds.extend(cloud.points[i]);
+    return bounds;
+  };
+  const Eigen::AlignedBox3f ba = box(a), bb = box(b);
+  if (ba.exteriorDistance(bb) > static_cast<float>(gap)) return false;
+  const float gap2 = static_cast<float>(gap * gap);
+  for (std::size_t i : a) {
+    if (bb.squaredExteriorDistance(cloud.points[i]) > gap2) continue;
+    for (std::size_t j : b) {
+      if ((cloud.points[i] - cloud.points[j]).squaredNorm() < gap2) return true;
+    }
+  }
+  return false;
+}
+
+/// Whether a segment's bottom edge in the image is mostly hidden by nearer surfaces: then it is
+/// an object seen over another (its lower part occluded), not a part of one. For each pixel of
+/// the segment whose pixel below is not in it, that pixel is checked: valid, more than
+/// kOccluderStep_m nearer to the camera, and not of `other` (the segment it may be part of: a
+/// handle is seen over its own bottle's shoulder).
+bool occluded_from_below(const PointCloud& cloud, const std::vector<std::size_t>& segment,
+                         const std::vector<std::size_t>& other) {
+  const std::size_t w = static_cast<std::size_t>(cloud.width);
+  std::vector<std::size_t> sorted = segment;  // sorted already; kept for binary search
+  std::size_t edge = 0, hidden = 0;
+  for (std::size_t i : segment) {
+    const std::size_t below = i + w;
+    if (below >= cloud.size() || std::binary_search(sorted.begin(), sorted.end(), below)) continue;
+    ++edge;
+    const Eigen::Vector3f& q = cloud.points[below];
+    if (is_valid(q) && q.norm() < cloud.points[i].norm() - static_cast<float>(kOccluderStep_m) &&
+        !std::binary_search(other.begin(), other.end(), below)) {
+      ++hidden;
+    }
+  }
+  return edge > 0 && 2 * hidden > edge;
+}
+
+/// Parts of one object that the clustering split (a bottle's handle seen apart from its body
+/// behind a depth step): a segment whose footprint on the table lies mostly (kMergeOverlap of
+/// the smaller one's area) in another's, at overlapping heights (kMergeOverlap of the shorter
+/// one's height range), joins it. Side-by-side objects have disjoint footprints; a stacked one
+/// sits above its support's height range; both stay apart.
+std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const Segmentation& seg,
+                                                  std::vector<std::vector<std::size_t>> clusters) {
+  struct Extent {
+    std::vector<Eigen::Vector2d> footprint;
+    double area = 0, low = 0, high = 0;
+  };
+  const auto [e1, e2] = plane_basis(seg.normal_C);
+  std::vector<std::size_t> big;  // the clusters worth comparing
+  std::vector<Extent> extents(clusters.size());
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    if (clusters[k].size() < kMinPartPoints) continue;
+    Extent& e = extents[k];
+    std::vector<Eigen::Vector2d> flat;
+    e.low = 1e300;
+    e.high = -1e300;
+    for (std::size_t i : clusters[k]) {
+      const Eigen::Vector3d p = cloud.points[i].cast<double>();
+      flat.emplace_back(e1.dot(p), e2.dot(p));
+      const double h = seg.height(cloud.points[i]);
+      e.low = std::min(e.low, h);
+      e.high = std::max(e.high, h);
+    }
+    e.footprint = geometry::convex_hull_2d(flat);
+    if (e.footprint.size() < 3) continue;
+    e.area = geometry::polygon_area(e.footprint);
+    big.push_back(k);
+  }
+  UnionFind uf(clusters.size());
+  for (std::size_t a = 0; a < big.size(); ++a) {
+    for (std::size_t b = a + 1; b < big.size(); ++b) {
+      const Extent& x = extents[big[a]];
+      const Extent& y = extents[big[b]];
+      const double shorter = std::min(x.high - x.low, y.high - y.low);
+      const double common_height = std::min(x.high, y.high) - std::max(x.low, y.low);
+      if (common_height < kMergeOverlap * shorter) continue;
+      const double overlap = geometry::convex_intersection_area(x.footprint, y.footprint);
+      if (overlap >= kMergeOverlap * std::min(x.area, y.area)) {
+        uf.unite(big[a], big[b]);
+        continue;
+      }
+      // A small floating piece (not reaching the table) within a larger segment's heights and
+      // close to it: a part seen apart (a bottle's handle through its hole), not an object.
+      const std::size_t small = clusters[big[a]].size() < clusters[big[b]].size() ? big[a] : big[b];
+      const std::size_t large = small == big[a] ? big[b] : big[a];
+      const Extent& s = extents[small];
+      const Extent& l = extents[large];
+      if (static_cast<double>(clusters[small].size()) > kPartFraction * static_cast<double>(clusters[large].size()) ||
+          s.low < kFloatingHeight_m || s.low < l.low || s.high > l.high + kPlaneThreshold_m) {
+        continue;
+      }
+      if (cloud.organized() && !occluded_from_below(cloud, clusters[small], clusters[large]) &&
+          near_each_other(cloud, clusters[small], clusters[large], kPartGap_m)) {
+        uf.unite(small, large);
+      }
+    }
+  }
+  std::vector<std::vector<std::size_t>> out;
+  std::vector<int> index(clusters.size(), -1);
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    const std::size_t root = uf.find(k);
+    if (index[root] < 0) {
+      index[root] = static_cast<int>(out.size());
+      out.emplace_back();
+    }
+    auto& target = out[static_cast<std::size_t>(index[root])];
+    target.insert(target.end(), clusters[k].begin(), clusters[k].end());
+  }
+  for (auto& c : out) std::sort(c.begin(), c.end());
+  return out;
+}
+
+}  // namespace
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> plane_basis(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d helper =
+      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d e1 = (helper - helper.dot(n) * n).normalized();
+  return {e1, n.cross(e1)};
+}
+
+Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options,
+                     const std::string& file) {
+  auto t = std::chrono::steady_clock::now();
+  Segmentation seg;
+  seg.labels.assign(cloud.size(), 0);
+
+  // 1. The plane, on a subsample.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr sample(new pcl::PointCloud<pcl::PointXYZ>);
+  auto add = [&](std::size_t i) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    if (is_valid(p)) sample->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  };
+  if (cloud.organized()) {
+    for (int v = 0; v < cloud.height; v += kPlaneSubsample) {
+      for (int u = 0; u < cloud.width; u += kPlaneSubsample) {
+        add(static_cast<std::size_t>(v) * static_cast<std::size_t>(cloud.width) + static_cast<std::size_t>(u));
+      }
+    }
+  } else {
+    const std::size_t step = std::max<std::size_t>(1, cloud.size() / kMaxPlaneSamples);
+    for (std::size_t i = 0; i < cloud.size(); i += step) add(i);
+  }
+  if (sample->size() < 3) throw CloudError(file + ": too few valid points to find a table plane");
+  pcl::SACSegmentation<pcl::PointXYZ> sac;
+  sac.setOptimizeCoefficients(false);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setDistanceThreshold(kPlaneThreshold_m);
+  sac.setMaxIterations(kRansacIterations);
+  sac.setInputCloud(sample);
+  if (options.up_C) {
+    sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+    sac.setAxis(options.up_C->cast<float>());
+    sac.setEpsAngle(kMaxTableTilt_deg * std::numbers::pi / 180.0);
+  } else {
+    sac.setModelType(pcl::SACMODEL_PLANE);
+  }
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  sac.segment(inliers, coefficients);
+  if (inliers.indices.size() < 3 || coefficients.values.size() != 4) {
+    throw CloudError(file + ": no table plane found");
+  }
+  Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+  double d = coefficients.values[3];
+  d /= n.norm();
+  n.normalize();
+  // Refine on every point near the plane (twice: the first pass tightens the inlier set).
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<Eigen::Vector3d> near;
+    for (const Eigen::Vector3f& p : cloud.points) {
+      if (is_valid(p) && std::abs(n.dot(p.cast<double>()) + d) < kPlaneThreshold_m) {
+        near.push_back(p.cast<double>());
+      }
+    }
+    if (near.size() < 3) break;
+    const Eigen::Vector3d old = n;
+    std::tie(n, d) = fit_plane(near);
+    if (n.dot(old) < 0) {
+      n = -n;
+      d = -d;
+    }
+  }
+  if (d < 0) {  // the camera (the origin) on the positive side
+    n = -n;
+    d = -d;
+  }
+  seg.normal_C = n;
+  seg.offset = d;
+
+  // The table's hull (in the plane's basis) from the subsample's inliers.
+  const auto [e1, e2] = plane_basis(n);
+  std::vector<Eigen::Vector2d> flat;
+  for (const pcl::PointXYZ& q : sample->points) {
+    const Eigen::Vector3d p(q.x, q.y, q.z);
+    if (std::abs(n.dot(p) + d) < kPlaneThreshold_m) flat.emplace_back(e1.dot(p), e2.dot(p));
+  }
+  seg.table_hull = geometry::convex_hull_2d(flat);
+  seg.plane_ms = ms_since(t);
+
+  // 2. Table points and candidates.
+  t = std::chrono::steady_clock::now();
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    if (!is_valid(p)) continue;
+    const double h = seg.height(p);
+    if (std::abs(h) < kPlaneThreshold_m) {
+      seg.labels[i] = kTableLabel;
+      continue;
+    }
+    if (h < kMinHeight_m || h > kMaxHeight_m) continue;
+    const Eigen::Vector3d q = p.cast<double>();
+    if (!inside_convex(seg.table_hull, {e1.dot(q), e2.dot(q)})) continue;
+    candidates.push_back(i);
+  }
+
+  // 3. Objects.
+  const std::vector<std::vector<std::size_t>> clusters =
+      options.method == SegmentationMethod::Lccp ? lccp_segments(cloud, candidates)
+                                                 : euclidean_clusters(cloud, candidates);
+  const std::vector<std::vector<std::size_t>> merged = merge_parts(cloud, seg, clusters);
+  std::uint32_t next = kFirstObjectLabel;
+  for (const std::vector<std::size_t>& c : merged) {
+    if (c.size() < kMinClusterPoints) continue;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (std::size_t i : c) centroid += cloud.points[i].cast<double>();
+    centroid /= static_cast<double>(c.size());
+    if (centroid.norm() > options.max_range_m) continue;
+    for (std::size_t i : c) seg.labels[i] = next;
+    ++next;
+  }
+  seg.object_count = static_cast<int>(next - kFirstObjectLabel);
+  seg.segmentation_ms = ms_since(t);
+  return seg;
+}
+
+}  // namespace tabula::perception
