@@ -25,6 +25,10 @@ PACKAGES=(
   libeigen3-dev libfcl-dev
   # kinematics: URDF parsing and KDL chains, FK, Jacobians, IK
   liburdfdom-dev liborocos-kdl-dev
+  # perception: PCD/PLY, RANSAC, clustering, supervoxels + LCCP (its hard dependencies include
+  # Boost's headers, FLANN and VTK; src/tabula/perception/CMakeLists.txt says why we do not use
+  # PCL's CMake config)
+  libpcl-dev
 )
 
 missing=()
