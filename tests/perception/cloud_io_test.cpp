@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -121,6 +122,21 @@ TEST_F(CloudIo, ReadsBinaryCompressedRgbaOrganized) {
   ASSERT_EQ(r.rgb.size(), 8u);
   EXPECT_EQ(r.rgb[5], 5u);
   EXPECT_FLOAT_EQ(r.points[6].x(), 0.06f);
+}
+
+// Found by fuzzing: PCL copies what the header implies out of a buffer of the stated size.
+TEST_F(CloudIo, CompressedDataOfTheWrongSizeIsAnError) {
+  pcl::PointCloud<pcl::PointXYZRGBA> pc(4, 2);
+  for (std::size_t i = 0; i < pc.size(); ++i) pc[i].z = 1.0f;
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed((dir_ / "c.pcd").string(), pc), 0);
+  std::ifstream in(dir_ / "c.pcd", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t count = text.find("COUNT 1 1 1 1");
+  ASSERT_NE(count, std::string::npos);
+  text.replace(count, 13, "COUNT 1 1 1 2");
+  const fs::path p = write("bad.pcd", text);
+  EXPECT_EQ(error_of(p),
+            p.string() + ": malformed: the compressed data holds 128 bytes, the header announces 160");
 }
 
 TEST_F(CloudIo, ReadsPackedFloatRgb) {

@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 constexpr std::uint64_t kMaxPoints = 50'000'000;
 /// PCDReader::readHeader's data_type for DATA binary (0 ascii, 2 binary_compressed).
 constexpr int kBinary = 1;
+constexpr int kBinaryCompressed = 2;
 
 std::string lower_extension(const fs::path& path) {
   std::string ext = path.extension().string();
@@ -178,12 +179,26 @@ PointCloud read_cloud(const fs::path& path) {
       if (!find_field(header, "x") || !find_field(header, "y") || !find_field(header, "z")) {
         fail(path, "no x, y and z fields");
       }
-      if (data_type == kBinary) {
-        std::error_code ec;
-        const std::uint64_t size = fs::file_size(path, ec);
-        if (ec || size < data_idx + points * header.point_step) {
-          fail(path, "truncated: the header announces " + std::to_string(points) +
-                         " points, the file holds fewer");
+      std::error_code ec;
+      const std::uint64_t size = fs::file_size(path, ec);
+      const std::uint64_t bytes = points * header.point_step;
+      if (data_type == kBinary && (ec || size < data_idx + bytes)) {
+        fail(path, "truncated: the header announces " + std::to_string(points) +
+                       " points, the file holds fewer");
+      }
+      if (data_type == kBinaryCompressed) {
+        // PCL decompresses into a buffer of the file's stated size, then copies what the header
+        // implies (found by fuzzing: COUNT 2 for one field overflows it): both must agree.
+        std::uint32_t sizes[2] = {0, 0};  // compressed, uncompressed
+        std::ifstream in(path, std::ios::binary);
+        in.seekg(static_cast<std::streamoff>(data_idx));
+        in.read(reinterpret_cast<char*>(sizes), sizeof sizes);
+        if (ec || !in || size < data_idx + sizeof sizes + sizes[0]) {
+          fail(path, "truncated: the compressed data is shorter than its stated size");
+        }
+        if (sizes[1] != bytes) {
+          fail(path, "malformed: the compressed data holds " + std::to_string(sizes[1]) +
+                         " bytes, the header announces " + std::to_string(bytes));
         }
       }
       result = reader.read(path.string(), blob, origin, orientation, version);
