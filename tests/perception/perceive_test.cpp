@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "support/bundled_scenes.hpp"
+#include "tabula/geometry/convex_solid.hpp"
 #include "tabula/perception/depth_camera.hpp"
 
 namespace tabula::perception {
@@ -57,6 +58,7 @@ TEST_P(RenderedScenes, PerceivedObjectsMatchTheTrueOnes) {
   ASSERT_EQ(p.scene.objects.size(), truth.objects.size());
   const auto matches = nearest(truth, p.scene);
   std::vector<int> used;
+  double worst_iou = 1;
   for (std::size_t i = 0; i < truth.objects.size(); ++i) {
     const std::string& id = truth.objects[i].id;
     used.push_back(matches[i].first);
@@ -64,8 +66,17 @@ TEST_P(RenderedScenes, PerceivedObjectsMatchTheTrueOnes) {
       EXPECT_LT(matches[i].second, 0.04) << id;
     } else {
       EXPECT_LT(matches[i].second, 0.01) << id;
+      // Footprint IoU of the model with the true object (the issue asks ≥ 0.7).
+      const auto a = geometry::footprint(scene::solid_of(truth.objects[i]));
+      const auto b = geometry::footprint(
+          scene::solid_of(p.scene.objects[static_cast<std::size_t>(matches[i].first)]));
+      const double common = geometry::convex_intersection_area(a, b);
+      const double iou = common / (geometry::polygon_area(a) + geometry::polygon_area(b) - common);
+      EXPECT_GE(iou, 0.7) << id;
+      worst_iou = std::min(worst_iou, iou);
     }
   }
+  RecordProperty("worst_footprint_iou", std::to_string(worst_iou));
   std::sort(used.begin(), used.end());
   EXPECT_EQ(std::unique(used.begin(), used.end()), used.end()) << "one perceived object for two";
   // The table plane within 1° and 5 mm.
