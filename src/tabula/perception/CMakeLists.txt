@@ -10,10 +10,12 @@ find_package(Boost REQUIRED)  # PCL's public headers include Boost (no compiled 
 find_path(TABULA_PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 REQUIRED)
 add_library(tabula_pcl INTERFACE IMPORTED GLOBAL)
 target_include_directories(tabula_pcl SYSTEM INTERFACE ${TABULA_PCL_INCLUDE_DIR})
+set(tabula_pcl_libraries)
 foreach(component io io_ply segmentation sample_consensus search kdtree octree features filters
                   common)
   find_library(TABULA_PCL_${component}_LIBRARY pcl_${component} REQUIRED)
   target_link_libraries(tabula_pcl INTERFACE ${TABULA_PCL_${component}_LIBRARY})
+  list(APPEND tabula_pcl_libraries ${TABULA_PCL_${component}_LIBRARY})
 endforeach()
 target_link_libraries(tabula_pcl INTERFACE Boost::headers Eigen3::Eigen)
 
@@ -21,6 +23,8 @@ tabula_add_library(perception SOURCES point_cloud.cpp cloud_io.cpp depth_camera.
   segmentation.cpp lccp.cpp perceive.cpp
   DEPS tabula::scene tabula::geometry tabula::common
   PRIVATE_DEPS $<BUILD_INTERFACE:tabula_pcl> nlohmann_json::nlohmann_json)
-if(NOT BUILD_SHARED_LIBS)  # a static library's users link PCL too
-  target_link_libraries(tabula_perception INTERFACE $<INSTALL_INTERFACE:pcl_io>)
+if(NOT BUILD_SHARED_LIBS)  # an installed static library's users link PCL too
+  foreach(library ${tabula_pcl_libraries})
+    target_link_libraries(tabula_perception INTERFACE $<INSTALL_INTERFACE:${library}>)
+  endforeach()
 endif()

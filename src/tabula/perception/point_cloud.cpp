@@ -13,9 +13,8 @@ constexpr double kIdentityTolerance = 1e-9;
 }  // namespace
 
 bool PointCloud::has_pose() const {
-  return !X_WC.isApprox(geometry::Pose::Identity(), kIdentityTolerance) &&
-         (X_WC.matrix() - geometry::Pose::Identity().matrix()).cwiseAbs().maxCoeff() >
-             kIdentityTolerance;
+  return (X_WC.matrix() - geometry::Pose::Identity().matrix()).cwiseAbs().maxCoeff() >
+         kIdentityTolerance;
 }
 
 std::size_t count_valid(const PointCloud& cloud) {
