@@ -35,7 +35,7 @@ tabula_add_tests(scene LABEL unit DEPS tabula::scene nlohmann_json::nlohmann_jso
 tabula_add_tests(predicates LABEL unit DEPS tabula::predicates)
 tabula_add_tests(kinematics LABEL unit DEPS tabula::kinematics orocos-kdl)
 tabula_add_tests(reachability LABEL unit DEPS tabula::reachability tabula::scene)
-tabula_add_tests(sim LABEL unit DEPS tabula::sim tabula::scene)
+tabula_add_tests(sim LABEL unit DEPS tabula::sim tabula::sim_mujoco tabula::scene)
 tabula_add_tests(clearing LABEL unit DEPS tabula::clearing tabula::viz tabula::sim)
 tabula_add_tests(viz LABEL unit DEPS tabula::viz tabula::predicates tabula::scene)
 tabula_add_tests(cli LABEL system DEPS tabula_cli tabula::planner nlohmann_json::nlohmann_json)

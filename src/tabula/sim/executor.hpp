@@ -14,6 +14,23 @@ namespace tabula::sim {
 
 enum class ActionKind { Grasp, Push };
 
+/// What a waypoint of an action is for (a physical executor moves between phases differently:
+/// fast in free space, slowly in contact).
+enum class Phase {
+  Approach,  ///< free space, towards the object (grasp approach, above the push start)
+  Contact,   ///< moving in contact or about to be: down to the grasp or push start, the push line
+  Close,     ///< the fingers close here (the grasp pose)
+  Lift,      ///< away from the table (grasp lift, above the push end)
+};
+const char* to_string(Phase phase);
+
+/// One pose of the gripper (frame G of predicates/gripper.hpp) along an action.
+struct ToolWaypoint {
+  std::string label;  ///< "approach", "grasp", "lift", "above start", "push 0.030", ...
+  geometry::Pose X_WG = geometry::Pose::Identity();
+  Phase phase = Phase::Approach;
+};
+
 /// What the planner decided, in world terms (frame W, metres).
 struct ActionCommand {
   ActionKind kind = ActionKind::Grasp;
@@ -22,11 +39,40 @@ struct ActionCommand {
   double push_length = 0;                                    ///< m (push)
   /// The arm's joint path through the action's waypoints (what a controller is sent).
   std::vector<Eigen::VectorXd> joint_waypoints;
+  // ---- for a physical executor (each may be left empty; the executor derives it then) ----
+  /// The tool poses of the action, in order, with labels and phases. Empty: from the joint
+  /// waypoints through forward kinematics, or without those from the action's geometry.
+  std::vector<ToolWaypoint> tool_waypoints;
+  /// The inner distance between the open fingers before a grasp (m); 0: the scene's
+  /// gripper.opening.
+  double gripper_opening = 0;
+};
+
+/// What an action did to one object.
+enum class ObjectResult {
+  Removed,      ///< in the bin (a grasp that worked), gone from the table
+  Moved,        ///< on the table, somewhere else (a push, or a neighbour pushed along)
+  Dropped,      ///< was lifted, but fell back onto the table or a neighbour
+  FellOff,      ///< left the table other than into the bin: lost
+  GraspFailed,  ///< the gripper closed but did not lift it
+  Unmoved,      ///< a pushed or grasped object that stayed where it was
+};
+const char* to_string(ObjectResult result);
+
+struct ObjectOutcome {
+  std::string id;
+  ObjectResult result = ObjectResult::Moved;
+  double moved = 0;   ///< m, how far its centre moved (horizontally and vertically)
+  double turned = 0;  ///< rad, the angle of its rotation from before to after
 };
 
 struct ExecutionOutcome {
   bool changed = false;             ///< the world differs from before
   std::vector<std::string> events;  ///< "obj3 fell off the table", "obj3 stopped 0.021 m short"
+  /// Per object that the action changed (the acted-on object always, when the executor reports
+  /// per object; the kinematic executor leaves this empty).
+  std::vector<ObjectOutcome> objects;
+  double simulated_s = 0;           ///< simulated time the action took (physical executors)
 };
 
 class Executor {

@@ -1,0 +1,347 @@
+#include "tabula/sim/mujoco/mujoco_world.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "tabula/predicates/gripper.hpp"
+
+namespace tabula::sim {
+
+namespace {
+
+using geometry::Pose;
+using geometry::Vec3;
+
+/// The model's name in the virtual file system (never a file on disk).
+constexpr const char* kModelName = "tabula_world.xml";
+/// The hand: its mass (kg; a parallel gripper weighs 0.5–1.5 kg) and how softly it follows its
+/// mocap target (MuJoCo solref time constant, s: at least twice the step for stability; 10 ms
+/// keeps it within a fraction of a millimetre under pushing forces of a few newtons).
+constexpr double kHandMass = 1.0;
+constexpr double kHandWeldTimeConstant = 0.01;
+/// Standard gravity (m/s²), MuJoCo's default.
+constexpr double kGravity = 9.81;
+/// A parked object is kept this far below the floor, apart from the others (m).
+constexpr double kParkDepth = 10.0;
+constexpr double kParkSpacing = 1.0;
+/// The bin's walls (m): thin boards.
+constexpr double kBinWall = 0.01;
+/// Error messages of MuJoCo's XML compiler (bytes).
+constexpr int kErrorSize = 1000;
+
+std::string num(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+
+std::string quat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+}
+
+std::string pose_attributes(const Pose& X) {
+  return "pos=\"" + vec(X.translation()) + "\" quat=\"" + quat(X.linear()) + "\"";
+}
+
+std::string box_geom(const Vec3& size, const Pose& X, const std::string& extra) {
+  return "<geom type=\"box\" size=\"" + vec(size / 2) + "\" " + pose_attributes(X) + " " + extra +
+         "/>\n";
+}
+
+// MuJoCo reports warnings through a global hook; without one it prints them and appends them
+// to MUJOCO_LOG.TXT in the working directory. tabula checks mjData's warning counters instead
+// and leaves no file behind. Errors (only on exhausted memory here) become exceptions.
+void quiet_warning(const char*) {}
+void throwing_error(const char* message) {
+  throw std::runtime_error(std::string("MuJoCo: ") + message);
+}
+void install_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = quiet_warning;
+    mju_user_error = throwing_error;
+  });
+}
+
+}  // namespace
+
+Bin bin_for(const scene::Scene& scene, const PhysicsParameters& p) {
+  Bin bin;
+  bin.size = Vec3(p.bin_size_x, p.bin_size_y, p.bin_depth);
+  // In the table frame T: at the robot's end of the table (−x), beside its −y edge.
+  const Vec3 p_T(-scene.table.size.x() / 2 + p.bin_size_x / 2 + p.bin_gap,
+                 -(scene.table.size.y() / 2 + p.bin_gap + kBinWall + p.bin_size_y / 2),
+                 -p.bin_depth);
+  bin.X_WB = scene.table.X_WT * Eigen::Translation3d(p_T);
+  return bin;
+}
+
+std::string world_mjcf(const scene::Scene& scene, const PhysicsParameters& p, const Pose& X_WG) {
+  const std::string friction = num(p.object_friction) + " " + num(p.torsional_friction) + " " +
+                               num(p.rolling_friction);
+  const std::string finger_friction = num(p.finger_friction) + " " + num(p.torsional_friction) +
+                                      " " + num(p.rolling_friction);
+  std::string xml = "<mujoco model=\"tabula\">\n<compiler angle=\"radian\"/>\n";
+  xml += "<option timestep=\"" + num(p.timestep) + "\" cone=\"elliptic\" impratio=\"" +
+         num(p.impratio) + "\" gravity=\"0 0 " + num(-kGravity) + "\"/>\n";
+  xml += "<size nconmax=\"500\" njmax=\"2000\"/>\n";
+  xml += "<default><geom condim=\"4\" friction=\"" + friction + "\" density=\"" + num(p.density) +
+         "\"/></default>\n";
+  std::string assets;
+  std::string bodies;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const scene::SceneObject& object = scene.objects[i];
+    const std::string name = "o" + std::to_string(i);
+    std::string geom;
+    switch (object.shape.kind) {
+      case scene::ShapeKind::Box:
+        geom = "<geom type=\"box\" size=\"" + vec(object.shape.size / 2) + "\"/>";
+        break;
+      case scene::ShapeKind::Cylinder:
+        geom = "<geom type=\"cylinder\" size=\"" + num(object.shape.radius) + " " +
+               num(object.shape.height / 2) + "\"/>";
+        break;
+      case scene::ShapeKind::Convex: {
+        std::string vertices;
+        for (const Vec3& v : object.shape.vertices_O) vertices += vec(v) + " ";
+        assets += "<mesh name=\"m" + name + "\" vertex=\"" + vertices + "\"/>\n";
+        geom = "<geom type=\"mesh\" mesh=\"m" + name + "\"/>";
+        break;
+      }
+    }
+    bodies += "<body name=\"" + name + "\" " + pose_attributes(object.X_WO) + "><freejoint/>" +
+              geom + "</body>\n";
+  }
+  if (!assets.empty()) xml += "<asset>\n" + assets + "</asset>\n";
+  xml += "<worldbody>\n";
+  // The table top: its top face at X_WT, the floor far below (what falls off lands there).
+  const Pose X_W_table = scene.table.X_WT * Eigen::Translation3d(0, 0, -p.table_thickness / 2);
+  xml += box_geom(Vec3(scene.table.size.x(), scene.table.size.y(), p.table_thickness), X_W_table,
+                  "friction=\"" + num(p.table_friction) + " " + num(p.torsional_friction) + " " +
+                      num(p.rolling_friction) + "\"");
+  xml += "<geom type=\"plane\" size=\"0 0 1\" pos=\"0 0 0\"/>\n";
+  // The bin: floor and four walls around its inner box.
+  const Bin bin = bin_for(scene, p);
+  const Vec3 s = bin.size;
+  const double w = kBinWall;
+  const auto at = [&](double x, double y, double z) {
+    return bin.X_WB * Pose(Eigen::Translation3d(x, y, z));
+  };
+  xml += box_geom(Vec3(s.x() + 2 * w, s.y() + 2 * w, w), at(0, 0, -w / 2), "");
+  xml += box_geom(Vec3(w, s.y() + 2 * w, s.z()), at(-(s.x() + w) / 2, 0, s.z() / 2), "");
+  xml += box_geom(Vec3(w, s.y() + 2 * w, s.z()), at((s.x() + w) / 2, 0, s.z() / 2), "");
+  xml += box_geom(Vec3(s.x(), w, s.z()), at(0, -(s.y() + w) / 2, s.z() / 2), "");
+  xml += box_geom(Vec3(s.x(), w, s.z()), at(0, (s.y() + w) / 2, s.z() / 2), "");
+  xml += bodies;
+  // The hand: a mocap target and a free body welded to it (so that the hand has a velocity and
+  // friction carries what it holds), palm and two fingers as predicates/gripper.hpp defines.
+  const scene::GripperParameters& g = scene.gripper;
+  const predicates::GripperParts parts =
+      predicates::gripper_parts(g, Pose::Identity(), g.opening);
+  xml += "<body name=\"hand_target\" mocap=\"true\" " + pose_attributes(X_WG) + "/>\n";
+  xml += "<body name=\"hand\" " + pose_attributes(X_WG) + "><freejoint/>\n";
+  xml += "<inertial pos=\"" + vec(parts[2].X_WP.translation()) + "\" mass=\"" + num(kHandMass) +
+         "\" diaginertia=\"0.002 0.002 0.002\"/>\n";
+  xml += box_geom(parts[2].size, parts[2].X_WP, "friction=\"" + finger_friction + "\"");
+  const double travel = g.opening / 2;
+  for (int f = 0; f < 2; ++f) {
+    const std::string name = f == 0 ? "finger_l" : "finger_r";
+    xml += "<body name=\"" + name + "\" " + pose_attributes(parts[f].X_WP) + ">\n";
+    xml += "<joint name=\"j" + name + "\" type=\"slide\" axis=\"" + (f == 0 ? "1 0 0" : "-1 0 0") +
+           "\" limited=\"true\" range=\"0 " + num(travel) + "\" damping=\"" +
+           num(p.finger_damping) + "\"/>\n";
+    xml += "<geom type=\"box\" size=\"" + vec(parts[f].size / 2) + "\" mass=\"" +
+           num(p.finger_mass) + "\" friction=\"" + finger_friction + "\"/>\n</body>\n";
+  }
+  xml += "</body>\n</worldbody>\n";
+  xml += "<equality><weld body1=\"hand_target\" body2=\"hand\" solref=\"" +
+         num(kHandWeldTimeConstant) + " 1\"/></equality>\n";
+  xml += "<actuator>\n";
+  for (const char* name : {"finger_l", "finger_r"}) {
+    xml += std::string("<position name=\"a") + name + "\" joint=\"j" + name + "\" kp=\"" +
+           num(p.finger_gain) + "\" ctrllimited=\"true\" ctrlrange=\"0 " + num(travel) +
+           "\" forcelimited=\"true\" forcerange=\"" + num(-p.grasp_force) + " " +
+           num(p.grasp_force) + "\"/>\n";
+  }
+  xml += "</actuator>\n</mujoco>\n";
+  return xml;
+}
+
+struct MujocoWorld::Model {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  int hand_body = -1;
+  int hand_mocap = -1;
+  int first_object_body = -1;
+  std::vector<int> object_qpos;  // qpos address of each object's free joint
+  std::vector<int> object_qvel;
+  int finger_qpos[2] = {-1, -1};
+  ~Model() {
+    if (d != nullptr) mj_deleteData(d);
+    if (m != nullptr) mj_deleteModel(m);
+  }
+};
+
+MujocoWorld::MujocoWorld(const scene::Scene& scene, const PhysicsParameters& parameters,
+                         const Pose& X_WG_hand)
+    : model_(std::make_unique<Model>()),
+      parameters_(parameters),
+      bin_(bin_for(scene, parameters)),
+      X_WG_hand_(X_WG_hand),
+      open_opening_(scene.gripper.opening),
+      parked_(scene.objects.size(), false),
+      parked_pose_(scene.objects.size(), Pose::Identity()) {
+  install_handlers();
+  const std::string xml = world_mjcf(scene, parameters, X_WG_hand);
+  // mjVFS holds 2000 file names of 1000 bytes: about 2 MB, so never on the stack.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kModelName, static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error("MuJoCo: cannot hold the model in memory");
+  }
+  const int file = mj_findFileVFS(vfs.get(), kModelName);
+  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
+  char error[kErrorSize] = "";
+  model_->m = mj_loadXML(kModelName, vfs.get(), error, kErrorSize);
+  mj_deleteVFS(vfs.get());
+  if (model_->m == nullptr) throw std::runtime_error(std::string("MuJoCo model: ") + error);
+  model_->d = mj_makeData(model_->m);
+  if (model_->d == nullptr) throw std::runtime_error("MuJoCo: cannot allocate the simulation");
+  mjModel* m = model_->m;
+  model_->hand_body = mj_name2id(m, mjOBJ_BODY, "hand");
+  model_->hand_mocap = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "hand_target")];
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const int body = mj_name2id(m, mjOBJ_BODY, ("o" + std::to_string(i)).c_str());
+    const int joint = m->body_jntadr[body];
+    model_->object_qpos.push_back(m->jnt_qposadr[joint]);
+    model_->object_qvel.push_back(m->jnt_dofadr[joint]);
+    if (i == 0) model_->first_object_body = body;
+  }
+  for (int f = 0; f < 2; ++f) {
+    const int joint = mj_name2id(m, mjOBJ_JOINT, f == 0 ? "jfinger_l" : "jfinger_r");
+    model_->finger_qpos[f] = m->jnt_qposadr[joint];
+  }
+  // Gravity compensation of the hand and fingers (an arm's controller holds them up): a constant
+  // upward force on the hand body equal to their weight.
+  model_->d->xfrc_applied[6 * model_->hand_body + 2] = kGravity * m->body_subtreemass[model_->hand_body];
+  set_fingers(open_opening_, parameters_.grasp_force);
+  mj_forward(m, model_->d);
+}
+
+MujocoWorld::~MujocoWorld() = default;
+
+int MujocoWorld::object_count() const { return static_cast<int>(parked_.size()); }
+
+Pose MujocoWorld::object_pose(int i) const {
+  if (parked_[i]) return parked_pose_[i];
+  const mjtNum* q = model_->d->qpos + model_->object_qpos[i];
+  Pose X = Pose::Identity();
+  X.translation() = Vec3(q[0], q[1], q[2]);
+  X.linear() = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  return X;
+}
+
+double MujocoWorld::object_speed(int i) const {
+  if (parked_[i]) return 0;
+  const mjtNum* v = model_->d->qvel + model_->object_qvel[i];
+  return Vec3(v[0], v[1], v[2]).norm();
+}
+
+double MujocoWorld::object_angular_speed(int i) const {
+  if (parked_[i]) return 0;
+  const mjtNum* v = model_->d->qvel + model_->object_qvel[i];
+  return Vec3(v[3], v[4], v[5]).norm();
+}
+
+double MujocoWorld::max_object_speed() const {
+  // An angular speed counts as the speed of a point 0.1 m from the centre (an object's size).
+  constexpr double kLever = 0.1;
+  double fastest = 0;
+  for (int i = 0; i < object_count(); ++i) {
+    fastest = std::max({fastest, object_speed(i), kLever * object_angular_speed(i)});
+  }
+  return fastest;
+}
+
+void MujocoWorld::park(int i) {
+  if (parked_[i]) return;
+  parked_pose_[i] = object_pose(i);
+  parked_[i] = true;
+  mjModel* m = model_->m;
+  const int body = model_->first_object_body + i;
+  for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
+    m->geom_contype[g] = 0;
+    m->geom_conaffinity[g] = 0;
+  }
+  step(0);
+}
+
+bool MujocoWorld::parked(int i) const { return parked_[i]; }
+
+void MujocoWorld::set_hand(const Pose& X_WG) {
+  X_WG_hand_ = X_WG;
+  mjData* d = model_->d;
+  const Vec3 p = X_WG.translation();
+  const Eigen::Quaterniond q(X_WG.linear());
+  mjtNum* pos = d->mocap_pos + 3 * model_->hand_mocap;
+  mjtNum* quat = d->mocap_quat + 4 * model_->hand_mocap;
+  pos[0] = p.x();
+  pos[1] = p.y();
+  pos[2] = p.z();
+  quat[0] = q.w();
+  quat[1] = q.x();
+  quat[2] = q.y();
+  quat[3] = q.z();
+}
+
+void MujocoWorld::set_fingers(double opening, double force_limit) {
+  const double target = std::clamp((open_opening_ - opening) / 2, 0.0, open_opening_ / 2);
+  for (int a = 0; a < 2; ++a) {
+    model_->d->ctrl[a] = target;
+    model_->m->actuator_forcerange[2 * a] = -force_limit;
+    model_->m->actuator_forcerange[2 * a + 1] = force_limit;
+  }
+}
+
+double MujocoWorld::finger_opening() const {
+  const mjtNum* q = model_->d->qpos;
+  return open_opening_ - q[model_->finger_qpos[0]] - q[model_->finger_qpos[1]];
+}
+
+void MujocoWorld::step(int n) {
+  mjModel* m = model_->m;
+  mjData* d = model_->d;
+  for (int k = 0; k <= n; ++k) {
+    // Parked objects stay where they were put, at rest, far below everything.
+    for (int i = 0; i < object_count(); ++i) {
+      if (!parked_[i]) continue;
+      mjtNum* q = d->qpos + model_->object_qpos[i];
+      q[0] = kParkSpacing * i;
+      q[1] = 0;
+      q[2] = -kParkDepth;
+      q[3] = 1;
+      q[4] = q[5] = q[6] = 0;
+      std::fill(d->qvel + model_->object_qvel[i], d->qvel + model_->object_qvel[i] + 6, 0.0);
+    }
+    if (k == n) break;
+    mj_step(m, d);
+    if (d->warning[mjWARN_BADQACC].number > 0) {
+      throw std::runtime_error("MuJoCo: the simulation became unstable at t = " +
+                               num(d->time) + " s");
+    }
+  }
+}
+
+double MujocoWorld::time() const { return model_->d->time; }
+
+}  // namespace tabula::sim
