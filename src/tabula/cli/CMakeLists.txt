@@ -14,6 +14,7 @@ target_link_libraries(tabula_cli_core PUBLIC tabula::planner tabula::common
 add_library(tabula_cli STATIC full_command_line.cpp errors.cpp plan_command.cpp clear_command.cpp
             generate_command.cpp)
 target_link_libraries(tabula_cli PUBLIC tabula_cli_core tabula::viz tabula::clearing tabula::sim
+                      tabula::sim_mujoco
                       tabula::kinematics tabula::scene PRIVATE tabula_warnings)
 
 # Where the core finds the full program, relative to its own directory: the installed layout

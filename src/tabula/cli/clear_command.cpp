@@ -24,6 +24,8 @@
 #include "tabula/common/output_file.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/scene/scene_io.hpp"
+#include "settle_option.hpp"
+#include "tabula/sim/executor_factory.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
 #include "tabula/viz/scene_svg.hpp"
 
@@ -43,6 +45,7 @@ struct ClearArguments {
   std::vector<std::string> goal_ids;
   double budget_ms = 200;
   bool no_ik = false;
+  bool settle = false;
 };
 
 constexpr const char* kClearFormat = "tabula-clear/1";
@@ -214,7 +217,7 @@ int run_clear(const ClearArguments& args) {
   common::InputFiles inputs{args.scene_file};
   scene::Scene scene;
   try {
-    scene = scene::read_scene_file(args.scene_file);
+    scene = load_scene(args.scene_file, args.settle);
   } catch (const scene::SceneError& e) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kInputError;
@@ -236,7 +239,9 @@ int run_clear(const ClearArguments& args) {
   sim::KinematicOptions sim_options;
   sim_options.push_noise = args.push_noise;
   sim_options.seed = args.seed;
-  sim::KinematicExecutor executor(scene, sim_options);
+  const std::unique_ptr<sim::Executor> executor_owner =
+      sim::make_executor(args.sim, scene, sim_options);
+  sim::Executor& executor = *executor_owner;
 
   std::ostream& progress = args.json ? std::cerr : std::cout;
   std::vector<std::pair<std::string, std::string>> svgs;  // written at the end, all or nothing
@@ -316,8 +321,10 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
       "33 cannot write; 35 internal error.");
   sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")
       ->required();
-  sub->add_option("--sim", args->sim, "executor: kinematic (a grasp removes, a push slides)")
-      ->check(CLI::IsMember({"kinematic"}))
+  sub->add_option("--sim", args->sim,
+                  "executor: kinematic (a grasp removes, a push slides) or mujoco (physics: the "
+                  "gripper pushes and grasps simulated objects, grasped ones go to a bin)")
+      ->check(CLI::IsMember(sim::executor_names()))
       ->capture_default_str();
   CLI::Option* push_noise =
       sub->add_option("--push-noise", args->push_noise,
@@ -345,6 +352,7 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
                   "write DIR/clear.json and DIR/step-NNN.svg (the scene before each step)");
   sub->add_option("--goal", args->goal_ids, "clear only these object ids (comma-separated)")
       ->delimiter(',');
+  sub->add_flag("--settle", args->settle, kSettleHelp);
   sub->callback([args, &selected] {
     selected = {"clear", [args] { return run_clear(*args); }};
   });

@@ -15,6 +15,7 @@
 #include "errors.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
+#include "settle_option.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/clearing/scene_planner.hpp"
 #include "tabula/common/output_file.hpp"
@@ -44,6 +45,7 @@ struct PlanArguments {
   std::string svg_file;
   std::vector<std::string> goal_ids;
   std::string planner_command;
+  bool settle = false;
 };
 
 double ms_since(std::chrono::steady_clock::time_point t) {
@@ -204,7 +206,7 @@ int run_plan(const PlanArguments& args) {
   auto t = std::chrono::steady_clock::now();
   scene::Scene scene;
   try {
-    scene = scene::read_scene_file(args.scene_file);
+    scene = load_scene(args.scene_file, args.settle);
   } catch (const scene::SceneError& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
@@ -328,6 +330,7 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("--planner-cmd", args->planner_command,
                   "plan with an external planner: CMD DOMAIN PROBLEM PLANFILE (IPC convention), "
                   "e.g. \"tabula solve\"; its plan is validated");
+  sub->add_flag("--settle", args->settle, kSettleHelp);
   sub->callback([args, &selected] {
     selected = {"plan", [args] { return run_plan(*args); }};
   });

@@ -892,7 +892,7 @@ void check_interpenetration(const Scene& scene, const std::vector<Body>& bodies,
   }
 }
 
-void settle(Scene& scene, const SceneReader& reader) {
+void settle(Scene& scene, const SceneReader& reader, const SceneLoadOptions& options) {
   std::vector<Body> bodies;
   bodies.reserve(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -912,6 +912,7 @@ void settle(Scene& scene, const SceneReader& reader) {
     bodies.push_back(std::move(body));
   }
   check_on_table(scene, bodies, reader);
+  if (options.leave_to_physics) return;
   const geometry::SpatialGrid grid = footprint_grid(bodies);
   snap_onto_supports(scene, bodies, grid, reader);
   check_interpenetration(scene, bodies, grid, reader);
@@ -1110,21 +1111,30 @@ Json planning_json(const PlanningParameters& planning) {
 }  // namespace
 
 Scene parse_scene(std::string_view json_text, const std::string& file) {
+  return parse_scene(json_text, file, SceneLoadOptions{});
+}
+
+Scene parse_scene(std::string_view json_text, const std::string& file,
+                  const SceneLoadOptions& options) {
   const Json root = parse_json(json_text, file);
   const SceneReader reader(file);
   Scene scene = reader.read(root);
-  settle(scene, reader);
+  settle(scene, reader, options);
   return scene;
 }
 
 Scene read_scene_file(const std::filesystem::path& path) {
+  return read_scene_file(path, SceneLoadOptions{});
+}
+
+Scene read_scene_file(const std::filesystem::path& path, const SceneLoadOptions& options) {
   std::string text;
   try {
     text = common::read_text_file(path);
   } catch (const common::FileReadError& e) {
     throw SceneError(e.what());
   }
-  return parse_scene(text, path.string());
+  return parse_scene(text, path.string(), options);
 }
 
 std::string write_scene(const Scene& scene) {

@@ -41,6 +41,16 @@ class SceneError : public std::runtime_error {
 Scene parse_scene(std::string_view json_text, const std::string& file = "scene.json");
 Scene read_scene_file(const std::filesystem::path& path);
 
+struct SceneLoadOptions {
+  /// Neither snap objects onto their supports nor refuse floating, sinking or interpenetrating
+  /// ones (objects must still stand over the table): a physics simulation settles them
+  /// (`--settle`, sim/mujoco/settle.hpp).
+  bool leave_to_physics = false;
+};
+Scene parse_scene(std::string_view json_text, const std::string& file,
+                  const SceneLoadOptions& options);
+Scene read_scene_file(const std::filesystem::path& path, const SceneLoadOptions& options);
+
 /// The scene as JSON text in the same format (parse_scene(write_scene(s)) == s up to notes).
 std::string write_scene(const Scene& scene);
 

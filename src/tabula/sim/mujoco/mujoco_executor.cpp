@@ -264,9 +264,17 @@ ExecutionOutcome MujocoExecutor::execute(const ActionCommand& action) {
     world_->set_fingers(g.closed_opening, options_.physics.push_finger_force);
     free_move_to(path[0].X_WG);
     move_to(path[1].X_WG, options_.approach_speed);
-    // Along the straight push line from its start to its end (the points between lie on it).
-    move_to(path[path.size() - 2].X_WG, options_.push_speed);
-    move_to(path.back().X_WG, options_.approach_speed);
+    // Along the straight push line from its start, by the push length plus the gap (the points
+    // between lie on the line; a path whose end falls short of that, as the reachability check's
+    // does, which stops at the length, is extended along d).
+    const Vec3 d = action.push_direction_W.normalized();
+    Pose end = path[path.size() - 2].X_WG;
+    const double travel = predicates::push_travel(action.push_length, scene_.planning);
+    const Vec3 along = end.translation() - path[1].X_WG.translation();
+    if (along.dot(d) < travel) end.translation() += (travel - along.dot(d)) * d;
+    move_to(end, options_.push_speed);
+    move_to(raised(end, path.back().X_WG.translation().z() - end.translation().z()),
+            options_.approach_speed);
   }
   settle();
 

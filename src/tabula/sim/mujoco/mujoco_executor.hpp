@@ -54,7 +54,7 @@ struct MujocoOptions {
   /// Height (m) above the highest object's top at which the gripper's fingertips travel in free
   /// space, and the release height of the fingertips above the bin's rim.
   double safe_clearance = 0.05;
-  double release_height = 0.10;
+  double release_height = 0.05;
   /// The waypoints' offsets when they come from the geometry (reachability's defaults).
   double grasp_approach = 0.10;
   double grasp_lift = 0.30;

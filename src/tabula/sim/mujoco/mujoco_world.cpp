@@ -26,6 +26,11 @@ constexpr const char* kModelName = "tabula_world.xml";
 /// keeps it within a fraction of a millimetre under pushing forces of a few newtons).
 constexpr double kHandMass = 1.0;
 constexpr double kHandWeldTimeConstant = 0.01;
+/// The gripper's contacts: stiffer than MuJoCo's default (solref time constant 0.02 s), so that
+/// the fingers pressing with the grasp force sink well under a millimetre into what they hold
+/// (at the default, a 0.05 kg finger at 15 N sinks 4 mm); 0.004 s is the least that is stable
+/// at the 2 ms step. priority 1: these contacts use the gripper's friction and stiffness.
+constexpr const char* kGripperContact = "priority=\"1\" solref=\"0.004 1\"";
 /// Standard gravity (m/s²), MuJoCo's default.
 constexpr double kGravity = 9.81;
 /// A parked object is kept this far below the floor, apart from the others (m).
@@ -152,7 +157,8 @@ std::string world_mjcf(const scene::Scene& scene, const PhysicsParameters& p, co
   xml += "<body name=\"hand\" " + pose_attributes(X_WG) + "><freejoint/>\n";
   xml += "<inertial pos=\"" + vec(parts[2].X_WP.translation()) + "\" mass=\"" + num(kHandMass) +
          "\" diaginertia=\"0.002 0.002 0.002\"/>\n";
-  xml += box_geom(parts[2].size, parts[2].X_WP, "friction=\"" + finger_friction + "\"");
+  xml += box_geom(parts[2].size, parts[2].X_WP,
+                  "friction=\"" + finger_friction + "\" " + kGripperContact);
   const double travel = g.opening / 2;
   for (int f = 0; f < 2; ++f) {
     const std::string name = f == 0 ? "finger_l" : "finger_r";
@@ -161,7 +167,8 @@ std::string world_mjcf(const scene::Scene& scene, const PhysicsParameters& p, co
            "\" limited=\"true\" range=\"0 " + num(travel) + "\" damping=\"" +
            num(p.finger_damping) + "\"/>\n";
     xml += "<geom type=\"box\" size=\"" + vec(parts[f].size / 2) + "\" mass=\"" +
-           num(p.finger_mass) + "\" friction=\"" + finger_friction + "\"/>\n</body>\n";
+           num(p.finger_mass) + "\" friction=\"" + finger_friction + "\" " + kGripperContact +
+           "/>\n</body>\n";
   }
   xml += "</body>\n</worldbody>\n";
   xml += "<equality><weld body1=\"hand_target\" body2=\"hand\" solref=\"" +
