@@ -93,6 +93,27 @@ TEST(MujocoExecutor, AGraspOfAFreeBoxPutsItInTheBin) {
   EXPECT_THROW(executor.execute(grasp), std::invalid_argument);  // a is gone
 }
 
+TEST(MujocoExecutor, ASmallCylinderOnABoxIsGraspedIntoTheBin) {
+  // simple5_1's 5 × 2 cm cylinder (radius 0.02, height 0.05) resting on a 5 cm cube.
+  scene::SceneObject can;
+  can.id = "can";
+  can.shape.kind = scene::ShapeKind::Cylinder;
+  can.shape.radius = 0.02;
+  can.shape.height = 0.05;
+  can.X_WO = geometry::pose_from_xyz_rpy(Vec3(0.62, 0.07, kTableTop + 0.05 + 0.025), Vec3::Zero());
+  MujocoExecutor executor(table_with({box("cube", 0.62, 0.07, Vec3(0.05, 0.05, 0.05)), can}));
+  ActionCommand grasp;
+  grasp.object_id = "can";
+  const ExecutionOutcome outcome = executor.execute(grasp);
+  const ObjectOutcome* c = outcome_of(outcome, "can");
+  ASSERT_NE(c, nullptr);
+  const Bin& bin = executor.world().bin();
+  EXPECT_EQ(c->result, ObjectResult::Removed)
+      << to_string(c->result) << " at " << executor.world().object_pose(1).translation().transpose()
+      << ", bin at " << bin.X_WB.translation().transpose();
+  EXPECT_EQ(outcome_of(outcome, "cube"), nullptr);  // the cube under it stays
+}
+
 TEST(MujocoExecutor, APushIntoANeighbourMovesTheNeighbour) {
   // b stands 5 mm in front of a along the push (+y): a push of a by 0.1 m drags b along.
   MujocoExecutor executor(table_with({box("a", 0.7, 0.0, Vec3(0.10, 0.05, 0.06)),

@@ -36,8 +36,11 @@ constexpr double kGravity = 9.81;
 /// A parked object is kept this far below the floor, apart from the others (m).
 constexpr double kParkDepth = 10.0;
 constexpr double kParkSpacing = 1.0;
-/// The bin's walls (m): thin boards.
-constexpr double kBinWall = 0.01;
+/// The bin's walls (m). Its floor is the floor of the whole world, a plane at the bin's bottom:
+/// MuJoCo 2.2 collides a cylinder with a box through its general convex test (MPR, one contact
+/// point), and a cylinder landing flat on a box at 2 m/s was kicked sideways through the bin's
+/// wall; cylinder–plane contacts are exact. What falls off the table lands on the same floor.
+constexpr double kBinWall = 0.02;
 /// Error messages of MuJoCo's XML compiler (bytes).
 constexpr int kErrorSize = 1000;
 
@@ -129,20 +132,19 @@ std::string world_mjcf(const scene::Scene& scene, const PhysicsParameters& p, co
   }
   if (!assets.empty()) xml += "<asset>\n" + assets + "</asset>\n";
   xml += "<worldbody>\n";
-  // The table top: its top face at X_WT, the floor far below (what falls off lands there).
+  // The table top: its top face at X_WT.
   const Pose X_W_table = scene.table.X_WT * Eigen::Translation3d(0, 0, -p.table_thickness / 2);
   xml += box_geom(Vec3(scene.table.size.x(), scene.table.size.y(), p.table_thickness), X_W_table,
                   "friction=\"" + num(p.table_friction) + " " + num(p.torsional_friction) + " " +
                       num(p.rolling_friction) + "\"");
-  xml += "<geom type=\"plane\" size=\"0 0 1\" pos=\"0 0 0\"/>\n";
-  // The bin: floor and four walls around its inner box.
+  // The bin: the floor (a plane through its bottom) and four walls around its inner box.
   const Bin bin = bin_for(scene, p);
+  xml += "<geom type=\"plane\" size=\"0 0 1\" " + pose_attributes(bin.X_WB) + "/>\n";
   const Vec3 s = bin.size;
   const double w = kBinWall;
   const auto at = [&](double x, double y, double z) {
     return bin.X_WB * Pose(Eigen::Translation3d(x, y, z));
   };
-  xml += box_geom(Vec3(s.x() + 2 * w, s.y() + 2 * w, w), at(0, 0, -w / 2), "");
   xml += box_geom(Vec3(w, s.y() + 2 * w, s.z()), at(-(s.x() + w) / 2, 0, s.z() / 2), "");
   xml += box_geom(Vec3(w, s.y() + 2 * w, s.z()), at((s.x() + w) / 2, 0, s.z() / 2), "");
   xml += box_geom(Vec3(s.x(), w, s.z()), at(0, -(s.y() + w) / 2, s.z() / 2), "");

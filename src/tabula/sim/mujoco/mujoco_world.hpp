@@ -57,7 +57,7 @@ struct PhysicsParameters {
   double grasp_force = 15;
   double push_finger_force = 100;
   double finger_gain = 2000;
-  double finger_damping = 20;
+  double finger_damping = 150;
   double finger_mass = 0.05;  ///< kg each
 };
 
