@@ -117,7 +117,7 @@ TEST_F(ClearCli, GoalAndBadInput) {
       << r.err;
   r = run("clear --push-noise -1 '" + scene_path("paper_fig1.json") + "'");
   EXPECT_EQ(r.exit_code, 30);
-  r = run("clear --sim mujoco '" + scene_path("paper_fig1.json") + "'");
+  r = run("clear --sim bullet '" + scene_path("paper_fig1.json") + "'");
   EXPECT_EQ(r.exit_code, 30);
 }
 

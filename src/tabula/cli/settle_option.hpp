@@ -23,7 +23,7 @@ inline scene::Scene load_scene(const std::string& path, bool settle) {
   const sim::SettleResult settled = sim::settle_scene(scene::read_scene_file(path, options));
   scene::Scene scene = settled.scene;
   char text[160];
-  std::snprintf(text, sizeof text, "settled in MuJoCo: %.2f s simulated, %d objects moved, %d lost",
+  std::snprintf(text, sizeof text, "settled in MuJoCo: %.2f s simulated; objects moved: %d, lost: %d",
                 settled.simulated_s, settled.moved, settled.lost);
   scene.notes.insert(scene.notes.begin(), text);
   return scene;
