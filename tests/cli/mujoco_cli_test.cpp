@@ -50,6 +50,7 @@ TEST_F(MujocoCli, ClearThePapersTableInMujoco) {
   EXPECT_NE(r.out.find("cleared: 7 of 7 objects removed"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("fell off"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("grasp failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nsimulated: "), std::string::npos) << r.out;
   EXPECT_EQ(files(), std::set<std::string>{"stderr.txt"});  // no MUJOCO_LOG.TXT, no model file
 }
 
@@ -59,6 +60,7 @@ TEST_F(MujocoCli, ClearAnOriginalWorldInMujocoAsJson) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["sim"]["executor"], "mujoco");
+  EXPECT_GT(j["sim"]["simulated_s"].get<double>(), 5.0);  // 7 actions of seconds each
   EXPECT_EQ(j["status"], "cleared");
   EXPECT_TRUE(j["fell_off"].empty()) << j["fell_off"].dump();
 }

@@ -27,6 +27,7 @@
 #include "settle_option.hpp"
 #include "tabula/sim/executor_factory.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
+#include "tabula/sim/mujoco/mujoco_executor.hpp"
 #include "tabula/viz/scene_svg.hpp"
 
 namespace tabula::cli {
@@ -269,7 +270,10 @@ int run_clear(const ClearArguments& args) {
     std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
     return kInputError;
   }  // anything else is mapped to its exit code in one place (errors.hpp)
-  const nlohmann::json j = result_json(args, scene, result);
+  nlohmann::json j = result_json(args, scene, result);
+  // A physical executor's simulated time (the wall time is the run's own).
+  const auto* physics = dynamic_cast<const sim::MujocoExecutor*>(&executor);
+  if (physics != nullptr) j["sim"]["simulated_s"] = physics->simulated_time();
   try {
     if (!args.report_dir.empty()) {
       write_report(args.report_dir, std::move(svgs), json_text(j) + "\n", inputs);
@@ -292,6 +296,11 @@ int run_clear(const ClearArguments& args) {
               << " keeping results as the lazy one does, " << result.eager_checks_all
               << " from scratch at every step), replans " << result.replans << "\n";
     std::cout << time_line(result) << "\n";
+    if (physics != nullptr) {
+      char text[64];
+      std::snprintf(text, sizeof text, "simulated: %.1f s", physics->simulated_time());
+      std::cout << text << "\n";
+    }
     if (result.status != clearing::ClearingStatus::Cleared) {
       std::cout << "stopped: " << one_line(result.stop_reason) << "\n";
     }

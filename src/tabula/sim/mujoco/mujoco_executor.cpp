@@ -254,11 +254,11 @@ ExecutionOutcome MujocoExecutor::execute(const ActionCommand& action) {
       move_to(over, options_.lift_speed);
       Pose above_release = release;
       above_release.translation().z() = over.translation().z();
-      move_to(above_release, options_.lift_speed);
-      move_to(release, options_.lift_speed);
+      move_to(above_release, options_.carry_speed);
+      move_to(release, options_.carry_speed);
       world_->set_fingers(opening, options_.physics.grasp_force);
       wait(options_.open_time);
-      move_to(raised(world_->hand(), kRetreat), options_.approach_speed);
+      move_to(raised(world_->hand(), kRetreat), options_.free_speed);
     }
   } else {
     world_->set_fingers(g.closed_opening, options_.physics.push_finger_force);

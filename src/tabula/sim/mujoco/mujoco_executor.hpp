@@ -45,7 +45,10 @@ struct MujocoOptions {
   double free_speed = 0.5;      ///< free space (over the table, to the bin): a tabletop arm's pace
   double approach_speed = 0.1;  ///< down to a grasp or push start, up after it
   double push_speed = 0.05;     ///< along the push: a few cm/s, so that the object does not skid
-  double lift_speed = 0.2;      ///< lifting and carrying a grasped object
+  double lift_speed = 0.2;      ///< lifting a grasped object off its support
+  /// Carrying a grasped object to the bin: the cosine profile's peak acceleration over a 0.8 m
+  /// carry is then 2.4 m/s², which 15 N per finger at μ = 1 holds for a block of a kilogram.
+  double carry_speed = 0.4;
   double close_time = 0.5;      ///< fingers closing on an object
   double open_time = 0.4;       ///< fingers opening over the bin (the object falls in)
   double rest_speed = 0.005;    ///< m/s: the world is at rest when every object is slower
