@@ -41,6 +41,15 @@ constexpr double kParkSpacing = 1.0;
 /// point), and a cylinder landing flat on a box at 2 m/s was kicked sideways through the bin's
 /// wall; cylinder–plane contacts are exact. What falls off the table lands on the same floor.
 constexpr double kBinWall = 0.02;
+/// Contact "feet" of cylinders and convex objects: MuJoCo 2.2 collides a cylinder or a mesh with
+/// a box through its general convex test (MPR), one contact point per pair, so a cylinder
+/// standing on the table rocks, spins and walks (seen: 13° turns and a cylinder walking off the
+/// table while its neighbour was grasped). Small massless spheres inside the solid, touching its
+/// surface at the rims of a cylinder's end faces (kRimSpheres on each) and at a convex object's
+/// vertices, give the several contact points a resting face needs (sphere–box is exact) and do
+/// not change the shape: radius kFootRadius (at most a quarter of the radius or height).
+constexpr int kRimSpheres = 8;
+constexpr double kFootRadius = 0.002;
 /// Error messages of MuJoCo's XML compiler (bytes).
 constexpr int kErrorSize = 1000;
 
@@ -64,6 +73,11 @@ std::string pose_attributes(const Pose& X) {
 std::string box_geom(const Vec3& size, const Pose& X, const std::string& extra) {
   return "<geom type=\"box\" size=\"" + vec(size / 2) + "\" " + pose_attributes(X) + " " + extra +
          "/>\n";
+}
+
+std::string foot_geom(const Vec3& centre, double radius) {
+  return "<geom type=\"sphere\" size=\"" + num(radius) + "\" pos=\"" + vec(centre) +
+         "\" density=\"0\"/>";
 }
 
 // MuJoCo reports warnings through a global hook; without one it prints them and appends them
@@ -115,15 +129,34 @@ std::string world_mjcf(const scene::Scene& scene, const PhysicsParameters& p, co
       case scene::ShapeKind::Box:
         geom = "<geom type=\"box\" size=\"" + vec(object.shape.size / 2) + "\"/>";
         break;
-      case scene::ShapeKind::Cylinder:
-        geom = "<geom type=\"cylinder\" size=\"" + num(object.shape.radius) + " " +
-               num(object.shape.height / 2) + "\"/>";
+      case scene::ShapeKind::Cylinder: {
+        const double r = object.shape.radius;
+        const double h = object.shape.height / 2;
+        geom = "<geom type=\"cylinder\" size=\"" + num(r) + " " + num(h) + "\"/>";
+        const double foot = std::min({kFootRadius, r / 4, h / 2});
+        for (int k = 0; k < kRimSpheres; ++k) {
+          const double a = 2 * M_PI * k / kRimSpheres;
+          for (const double z : {-(h - foot), h - foot}) {
+            geom += foot_geom(Vec3((r - foot) * std::cos(a), (r - foot) * std::sin(a), z), foot);
+          }
+        }
         break;
+      }
       case scene::ShapeKind::Convex: {
         std::string vertices;
         for (const Vec3& v : object.shape.vertices_O) vertices += vec(v) + " ";
         assets += "<mesh name=\"m" + name + "\" vertex=\"" + vertices + "\"/>\n";
         geom = "<geom type=\"mesh\" mesh=\"m" + name + "\"/>";
+        // Feet at the vertices, pulled towards the vertices' mean by the foot's radius.
+        Vec3 mean = Vec3::Zero();
+        for (const Vec3& v : object.shape.vertices_O) mean += v;
+        mean /= static_cast<double>(object.shape.vertices_O.size());
+        for (const Vec3& v : object.shape.vertices_O) {
+          const double distance = (v - mean).norm();
+          const double foot = std::min(kFootRadius, distance / 4);
+          if (foot <= 0) continue;
+          geom += foot_geom(v + (mean - v) * (foot / distance), foot);
+        }
         break;
       }
     }
