@@ -25,6 +25,10 @@ PACKAGES=(
   libeigen3-dev libfcl-dev
   # kinematics: URDF parsing and KDL chains, FK, Jacobians, IK
   liburdfdom-dev liborocos-kdl-dev
+  # physics (clear --sim mujoco, --settle): MuJoCo 2.2; its CMake target names
+  # /usr/include/libqhull_r as an include directory, which only libqhull-dev provides (not a
+  # dependency of libmujoco-dev)
+  libmujoco-dev libqhull-dev
 )
 
 missing=()
