@@ -80,11 +80,24 @@ TEST_F(MujocoCli, PlanSettleLoadsABoardLeaningOnACube) {
   EXPECT_EQ(files(), (std::set<std::string>{"lean.json", "stderr.txt"}));
 }
 
-TEST_F(MujocoCli, AnUnknownExecutorIsABadCommandLine) {
-  const CommandRun r = run("clear --sim bullet '" + scene_path("paper_fig1.json") + "'");
+TEST_F(MujocoCli, AnUnknownExecutorAndPushNoiseInPhysicsAreBadCommandLines) {
+  CommandRun r = run("clear --sim bullet '" + scene_path("paper_fig1.json") + "'");
   EXPECT_EQ(r.exit_code, 30);
   EXPECT_NE(r.err.find("--sim"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bullet"), std::string::npos) << r.err;
+  r = run("clear --sim mujoco --push-noise 0.1 '" + scene_path("paper_fig1.json") + "'");
+  EXPECT_EQ(r.exit_code, 30);
+  EXPECT_EQ(r.err, "tabula clear: --push-noise: only the kinematic executor adds noise (--sim "
+                   "mujoco is physical)\n");
+}
+
+TEST_F(MujocoCli, ClearSettleSaysWhatMoved) {
+  // The block alone is cleared (--goal), after the board and cube were settled.
+  write("lean.json", kLeaningBoard);
+  const CommandRun r = run("clear --settle --sim mujoco --no-ik --goal block lean.json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("\n  note: board: settled "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cleared: 1 of 1 objects removed"), std::string::npos) << r.out;
 }
 
 }  // namespace

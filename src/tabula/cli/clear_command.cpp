@@ -215,6 +215,11 @@ void write_report(const fs::path& dir, std::vector<std::pair<std::string, std::s
 }
 
 int run_clear(const ClearArguments& args) {
+  if (args.push_noise > 0 && args.sim != "kinematic") {
+    std::cerr << "tabula clear: --push-noise: only the kinematic executor adds noise (--sim "
+              << args.sim << " is physical)\n";
+    return kUsageError;
+  }
   common::InputFiles inputs{args.scene_file};
   scene::Scene scene;
   try {
@@ -262,6 +267,9 @@ int run_clear(const ClearArguments& args) {
               << args.sim << " executor"
               << (args.push_noise > 0 ? ", push noise " + std::to_string(args.push_noise) : "")
               << "\n";
+    if (args.settle) {  // what settling moved
+      for (const std::string& note : scene.notes) std::cout << "  note: " << one_line(note) << "\n";
+    }
   }
   clearing::ClearingResult result;
   try {

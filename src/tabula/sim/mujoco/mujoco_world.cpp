@@ -50,6 +50,10 @@ constexpr double kBinWall = 0.02;
 /// not change the shape: radius kFootRadius (at most a quarter of the radius or height).
 constexpr int kRimSpheres = 8;
 constexpr double kFootRadius = 0.002;
+/// Contact buffers (see world_mjcf): enough for every object touching several others.
+constexpr std::size_t kMinContacts = 100;
+constexpr std::size_t kContactsPerObject = 40;
+constexpr std::size_t kRowsPerContact = 6;
 /// Error messages of MuJoCo's XML compiler (bytes).
 constexpr int kErrorSize = 1000;
 
@@ -116,7 +120,11 @@ std::string world_mjcf(const scene::Scene& scene, const PhysicsParameters& p, co
   std::string xml = "<mujoco model=\"tabula\">\n<compiler angle=\"radian\"/>\n";
   xml += "<option timestep=\"" + num(p.timestep) + "\" cone=\"elliptic\" impratio=\"" +
          num(p.impratio) + "\" gravity=\"0 0 " + num(-kGravity) + "\"/>\n";
-  xml += "<size nconmax=\"500\" njmax=\"2000\"/>\n";
+  // Room for contacts and constraint rows: kContactsPerObject per object (a box on the table
+  // has 4–8, feet add some), kRowsPerContact rows each (elliptic cones, condim 4).
+  const std::size_t contacts = kMinContacts + kContactsPerObject * scene.objects.size();
+  xml += "<size nconmax=\"" + std::to_string(contacts) + "\" njmax=\"" +
+         std::to_string(kRowsPerContact * contacts) + "\"/>\n";
   xml += "<default><geom condim=\"4\" friction=\"" + friction + "\" density=\"" + num(p.density) +
          "\"/></default>\n";
   std::string assets;
@@ -377,6 +385,10 @@ void MujocoWorld::step(int n) {
     }
     if (k == n) break;
     mj_step(m, d);
+    if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0) {
+      throw std::runtime_error("MuJoCo: more contacts than the model has room for at t = " +
+                               num(d->time) + " s");
+    }
     if (d->warning[mjWARN_BADQACC].number > 0) {
       throw std::runtime_error("MuJoCo: the simulation became unstable at t = " +
                                num(d->time) + " s");
