@@ -88,5 +88,29 @@ TEST(MujocoSettle, InterpenetratingBoxesArePushedApartAndFloatingOnesFall) {
   EXPECT_TRUE(r.at_rest);
 }
 
+TEST(MujocoSettle, ConvexObjectsRestOnTheirFacesWhereTheyAre) {
+  // A 6 cm cube and a thin 6 × 6 × 0.4 cm sheet given as convex vertices, resting on the table:
+  // settling leaves them there (their contact feet stay inside them).
+  const auto convex = [](const std::string& id, double x, double half_height) {
+    scene::SceneObject o;
+    o.id = id;
+    o.shape.kind = scene::ShapeKind::Convex;
+    for (const double sx : {-0.03, 0.03}) {
+      for (const double sy : {-0.03, 0.03}) {
+        for (const double sz : {-half_height, half_height}) o.shape.vertices_O.emplace_back(sx, sy, sz);
+      }
+    }
+    o.X_WO = geometry::pose_from_xyz_rpy(Vec3(x, 0, kTableTop + half_height), Vec3::Zero());
+    return o;
+  };
+  const SettleResult r = settle_scene(table_with({convex("cube", 0.6, 0.03), convex("sheet", 0.8, 0.002)}));
+  ASSERT_EQ(r.scene.objects.size(), 2u);
+  EXPECT_NEAR(r.scene.objects[0].X_WO.translation().z(), kTableTop + 0.03, 0.0005);
+  EXPECT_NEAR(r.scene.objects[1].X_WO.translation().z(), kTableTop + 0.002, 0.0005);
+  EXPECT_LT(tilt(r.scene.objects[0].X_WO), 0.01);
+  EXPECT_LT(tilt(r.scene.objects[1].X_WO), 0.01);
+  EXPECT_EQ(r.moved, 0) << (r.scene.notes.empty() ? "" : r.scene.notes[0]);
+}
+
 }  // namespace
 }  // namespace tabula::sim

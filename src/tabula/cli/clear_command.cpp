@@ -227,6 +227,9 @@ int run_clear(const ClearArguments& args) {
   } catch (const scene::SceneError& e) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kInputError;
+  } catch (const sim::SimulationError& e) {
+    std::cerr << "tabula clear: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
   }
   add_bundled_inputs(inputs, scene);
   for (const std::string& id : args.goal_ids) {
@@ -245,8 +248,13 @@ int run_clear(const ClearArguments& args) {
   sim::KinematicOptions sim_options;
   sim_options.push_noise = args.push_noise;
   sim_options.seed = args.seed;
-  const std::unique_ptr<sim::Executor> executor_owner =
-      sim::make_executor(args.sim, scene, sim_options);
+  std::unique_ptr<sim::Executor> executor_owner;
+  try {
+    executor_owner = sim::make_executor(args.sim, scene, sim_options);
+  } catch (const sim::SimulationError& e) {  // a world MuJoCo cannot build or run
+    std::cerr << "tabula clear: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
+  }
   sim::Executor& executor = *executor_owner;
 
   std::ostream& progress = args.json ? std::cerr : std::cout;
@@ -277,6 +285,9 @@ int run_clear(const ClearArguments& args) {
   } catch (const kinematics::RobotModelError& e) {
     std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
     return kInputError;
+  } catch (const sim::SimulationError& e) {
+    std::cerr << "tabula clear: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
   }  // anything else is mapped to its exit code in one place (errors.hpp)
   nlohmann::json j = result_json(args, scene, result);
   // A physical executor's simulated time (the wall time is the run's own).

@@ -210,6 +210,9 @@ int run_plan(const PlanArguments& args) {
   } catch (const scene::SceneError& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
+  } catch (const sim::SimulationError& e) {  // --settle: a world MuJoCo cannot build or run
+    std::cerr << "tabula plan: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
   }
   add_bundled_inputs(inputs, scene);
   // The robot is not needed for the facts, but a scene that names an unknown robot is as bad

@@ -15,7 +15,7 @@ inline constexpr const char* kSettleHelp =
     "leaning objects load as physics leaves them; the notes say what moved and how far)";
 
 /// The scene of `path`, settled when `settle`. Throws scene::SceneError for a bad file and
-/// std::runtime_error when MuJoCo cannot simulate it.
+/// sim::SimulationError when MuJoCo cannot simulate it (the commands exit 32).
 inline scene::Scene load_scene(const std::string& path, bool settle) {
   if (!settle) return scene::read_scene_file(path);
   scene::SceneLoadOptions options;

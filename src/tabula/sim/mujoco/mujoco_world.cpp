@@ -9,7 +9,10 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "tabula/geometry/convex_solid.hpp"
 #include "tabula/predicates/gripper.hpp"
 
 namespace tabula::sim {
@@ -50,6 +53,10 @@ constexpr double kBinWall = 0.02;
 /// not change the shape: radius kFootRadius (at most a quarter of the radius or height).
 constexpr int kRimSpheres = 8;
 constexpr double kFootRadius = 0.002;
+/// The least mass (kg) and principal inertia (kg·m²) of a body: 1 mg, and that of a 1 mg cube
+/// of 0.1 mm.
+constexpr double kMinMass = 1e-6;
+constexpr double kMinInertia = 1e-15;
 /// Contact buffers (see world_mjcf): enough for every object touching several others.
 constexpr std::size_t kMinContacts = 100;
 constexpr std::size_t kContactsPerObject = 40;
@@ -84,12 +91,51 @@ std::string foot_geom(const Vec3& centre, double radius) {
          "\" density=\"0\"/>";
 }
 
+/// Feet of a convex object: at each hull vertex a sphere inside the hull, touching the faces
+/// that meet there (its centre moved from the vertex towards the hull's centroid until it is
+/// its radius inside every face plane); a vertex too sharp for even a small foot gets none.
+std::vector<std::pair<Vec3, double>> convex_feet(const std::vector<Vec3>& vertices_O) {
+  constexpr int kShrinks = 4;             // radius halvings tried at a sharp vertex
+  constexpr double kMaxInset = 0.5;       // at most half-way to the centroid
+  const geometry::ConvexSolid hull = geometry::ConvexSolid::hull_of(vertices_O);
+  const Vec3 centroid = hull.centroid();
+  std::vector<std::pair<Vec3, double>> planes;  // outward unit normal n, offset: n·p ≤ offset
+  for (const auto& t : hull.triangles()) {
+    const Vec3& a = hull.vertices()[t[0]];
+    Vec3 n = (hull.vertices()[t[1]] - a).cross(hull.vertices()[t[2]] - a);
+    if (n.norm() == 0) continue;
+    n.normalize();
+    if (n.dot(centroid - a) > 0) n = -n;
+    planes.emplace_back(n, n.dot(a));
+  }
+  std::vector<std::pair<Vec3, double>> feet;
+  for (const Vec3& v : hull.vertices()) {
+    const double reach = (centroid - v).norm();
+    if (reach == 0) continue;
+    const Vec3 u = (centroid - v) / reach;
+    for (double radius = kFootRadius, k = 0; k <= kShrinks; radius /= 2, ++k) {
+      double t = 0;
+      for (const auto& [n, offset] : planes) {
+        const double slack = offset - n.dot(v);  // ≥ 0: v is inside
+        if (slack >= radius) continue;
+        const double approach = -n.dot(u);       // how fast moving along u goes inside
+        t = approach > 0 ? std::max(t, (radius - slack) / approach) : reach;
+      }
+      if (t <= kMaxInset * reach) {
+        feet.emplace_back(v + t * u, radius);
+        break;
+      }
+    }
+  }
+  return feet;
+}
+
 // MuJoCo reports warnings through a global hook; without one it prints them and appends them
 // to MUJOCO_LOG.TXT in the working directory. tabula checks mjData's warning counters instead
 // and leaves no file behind. Errors (only on exhausted memory here) become exceptions.
 void quiet_warning(const char*) {}
 void throwing_error(const char* message) {
-  throw std::runtime_error(std::string("MuJoCo: ") + message);
+  throw SimulationError(std::string("MuJoCo: ") + message);
 }
 void install_handlers() {
   static std::once_flag once;
@@ -117,7 +163,11 @@ std::string world_mjcf(const scene::Scene& scene, const PhysicsParameters& p, co
                                num(p.rolling_friction);
   const std::string finger_friction = num(p.finger_friction) + " " + num(p.torsional_friction) +
                                       " " + num(p.rolling_friction);
-  std::string xml = "<mujoco model=\"tabula\">\n<compiler angle=\"radian\"/>\n";
+  // Bounds on mass and inertia: the smallest objects a scene may hold (0.1 mm) weigh 1e-9 kg,
+  // less than MuJoCo accepts for a moving body; they are simulated as 1 mg (they still do
+  // nothing that matters to their neighbours).
+  std::string xml = "<mujoco model=\"tabula\">\n<compiler angle=\"radian\" boundmass=\"" +
+                    num(kMinMass) + "\" boundinertia=\"" + num(kMinInertia) + "\"/>\n";
   xml += "<option timestep=\"" + num(p.timestep) + "\" cone=\"elliptic\" impratio=\"" +
          num(p.impratio) + "\" gravity=\"0 0 " + num(-kGravity) + "\"/>\n";
   // Room for contacts and constraint rows: kContactsPerObject per object (a box on the table
@@ -155,15 +205,8 @@ std::string world_mjcf(const scene::Scene& scene, const PhysicsParameters& p, co
         for (const Vec3& v : object.shape.vertices_O) vertices += vec(v) + " ";
         assets += "<mesh name=\"m" + name + "\" vertex=\"" + vertices + "\"/>\n";
         geom = "<geom type=\"mesh\" mesh=\"m" + name + "\"/>";
-        // Feet at the vertices, pulled towards the vertices' mean by the foot's radius.
-        Vec3 mean = Vec3::Zero();
-        for (const Vec3& v : object.shape.vertices_O) mean += v;
-        mean /= static_cast<double>(object.shape.vertices_O.size());
-        for (const Vec3& v : object.shape.vertices_O) {
-          const double distance = (v - mean).norm();
-          const double foot = std::min(kFootRadius, distance / 4);
-          if (foot <= 0) continue;
-          geom += foot_geom(v + (mean - v) * (foot / distance), foot);
+        for (const auto& [centre, radius] : convex_feet(object.shape.vertices_O)) {
+          geom += foot_geom(centre, radius);
         }
         break;
       }
@@ -257,16 +300,20 @@ MujocoWorld::MujocoWorld(const scene::Scene& scene, const PhysicsParameters& par
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), kModelName, static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error("MuJoCo: cannot hold the model in memory");
+    throw SimulationError("MuJoCo: cannot hold the model in memory");
   }
   const int file = mj_findFileVFS(vfs.get(), kModelName);
   std::memcpy(vfs->filedata[file], xml.data(), xml.size());
   char error[kErrorSize] = "";
   model_->m = mj_loadXML(kModelName, vfs.get(), error, kErrorSize);
   mj_deleteVFS(vfs.get());
-  if (model_->m == nullptr) throw std::runtime_error(std::string("MuJoCo model: ") + error);
+  if (model_->m == nullptr) {
+    std::string message = error;  // one line: MuJoCo's has "\nObject name = ..."
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    throw SimulationError("MuJoCo cannot build the world: " + message);
+  }
   model_->d = mj_makeData(model_->m);
-  if (model_->d == nullptr) throw std::runtime_error("MuJoCo: cannot allocate the simulation");
+  if (model_->d == nullptr) throw SimulationError("MuJoCo: cannot allocate the simulation");
   mjModel* m = model_->m;
   model_->hand_body = mj_name2id(m, mjOBJ_BODY, "hand");
   model_->hand_mocap = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "hand_target")];
@@ -386,11 +433,11 @@ void MujocoWorld::step(int n) {
     if (k == n) break;
     mj_step(m, d);
     if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0) {
-      throw std::runtime_error("MuJoCo: more contacts than the model has room for at t = " +
+      throw SimulationError("MuJoCo: more contacts than the model has room for at t = " +
                                num(d->time) + " s");
     }
     if (d->warning[mjWARN_BADQACC].number > 0) {
-      throw std::runtime_error("MuJoCo: the simulation became unstable at t = " +
+      throw SimulationError("MuJoCo: the simulation became unstable at t = " +
                                num(d->time) + " s");
     }
   }

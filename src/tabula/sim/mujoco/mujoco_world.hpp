@@ -13,6 +13,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@
 #include "tabula/scene/scene.hpp"
 
 namespace tabula::sim {
+
+/// MuJoCo cannot build or run the world of a scene (one line, "MuJoCo ...: why").
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// The physical parameters of the world and of the executor's motions.
 struct PhysicsParameters {
@@ -70,7 +77,7 @@ struct Bin {
 class MujocoWorld {
  public:
   /// Builds the world: objects at their scene poses, at rest, the hand at `X_WG_hand` with the
-  /// fingers at the scene's gripper.opening. Throws std::runtime_error when MuJoCo cannot
+  /// fingers at the scene's gripper.opening. Throws SimulationError when MuJoCo cannot
   /// compile the model (the message says why).
   MujocoWorld(const scene::Scene& scene, const PhysicsParameters& parameters,
               const geometry::Pose& X_WG_hand);
@@ -102,7 +109,7 @@ class MujocoWorld {
   /// The fingers' inner distance now (m).
   double finger_opening() const;
 
-  /// Advances by n steps. Throws std::runtime_error when the simulation became unstable
+  /// Advances by n steps. Throws SimulationError when the simulation became unstable
   /// (MuJoCo's bad-acceleration warning).
   void step(int n = 1);
   double time() const;

@@ -27,7 +27,7 @@ struct SettleResult {
   int lost = 0;             ///< objects that fell off the table
 };
 
-/// The scene at rest. Throws std::runtime_error when MuJoCo cannot build or run the world.
+/// The scene at rest. Throws SimulationError when MuJoCo cannot build or run the world.
 SettleResult settle_scene(const scene::Scene& scene, const SettleOptions& options = {});
 
 }  // namespace tabula::sim
