@@ -346,7 +346,8 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
       "Exit codes: 0 cleared; 12 partially cleared (the objects left cannot be removed, each\n"
       "with its reason); 13 stopped before clearing (step limit, or a step changed nothing);\n"
       "22/23 the planner ran out of memory/time; 30 bad command line; 31 bad scene;\n"
-      "33 cannot write; 35 internal error.");
+      "32 MuJoCo cannot simulate the scene (--sim mujoco, --settle); 33 cannot write;\n"
+      "35 internal error.");
   sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")
       ->required();
   sub->add_option("--sim", args->sim,

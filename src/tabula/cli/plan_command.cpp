@@ -312,7 +312,8 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
       "Compute the facts of a scene (on, block_grasp, block_push, push lengths and costs) and\n"
       "the cheapest plan of pushes and grasps that removes the objects. Text for people by\n"
       "default, --json for machines. Exit codes: 0 plan found, 11 no plan, 30 bad command line,\n"
-      "31 bad scene file (the message names the field), 33 cannot write an output file,\n"
+      "31 bad scene file (the message names the field), 32 MuJoCo cannot simulate the scene\n"
+      "(--settle), 33 cannot write an output file,\n"
       "36 the external planner (--planner-cmd) failed.");
   sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")->required();
   sub->add_flag("--json", args->json,
