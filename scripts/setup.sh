@@ -29,6 +29,10 @@ PACKAGES=(
   # Boost's headers, FLANN and VTK; src/tabula/perception/CMakeLists.txt says why we do not use
   # PCL's CMake config)
   libpcl-dev
+  # physics (clear --sim mujoco, --settle): MuJoCo 2.2; its CMake target names
+  # /usr/include/libqhull_r as an include directory, which only libqhull-dev provides (not a
+  # dependency of libmujoco-dev)
+  libmujoco-dev libqhull-dev
 )
 
 missing=()

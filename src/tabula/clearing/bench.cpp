@@ -145,8 +145,11 @@ BenchStatistics run_bench(std::size_t count,
         sim::KinematicOptions sim_options;
         sim_options.push_noise = options.push_noise;
         sim_options.seed = options.noise_seed + i;
-        sim::KinematicExecutor executor(table.scene, sim_options);
-        const ClearingResult result = run_clearing(executor, options.clearing);
+        const std::unique_ptr<sim::Executor> executor =
+            options.make_executor
+                ? options.make_executor(table.scene, sim_options)
+                : std::make_unique<sim::KinematicExecutor>(table.scene, sim_options);
+        const ClearingResult result = run_clearing(*executor, options.clearing);
         std::vector<std::string> ids;
         for (const scene::SceneObject& o : table.scene.objects) ids.push_back(o.id);
         runs[i] = summarize_run(result, ids);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,12 @@ struct BenchOptions {
   /// Push noise σ of the kinematic executor; table i's noise is seeded with noise_seed + i.
   double push_noise = 0;
   std::uint64_t noise_seed = 0;
+  /// The executor of each table, given its world and the kinematic executor's options (push
+  /// noise and its seed, as above); empty: sim::KinematicExecutor. Called from the worker
+  /// threads: it must be safe to call concurrently (sim::make_executor is).
+  std::function<std::unique_ptr<sim::Executor>(const scene::Scene& world,
+                                               const sim::KinematicOptions& kinematic)>
+      make_executor;
   /// Tables cleared at the same time (threads); at least 1.
   int jobs = 1;
   /// Called after each table, with the tables finished and the total; serialised (never two

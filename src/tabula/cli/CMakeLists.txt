@@ -15,7 +15,8 @@ add_library(tabula_cli STATIC full_command_line.cpp errors.cpp plan_command.cpp 
             generate_command.cpp bench_command.cpp clearing_options.cpp progress.cpp
             render_command.cpp perceive_command.cpp)
 target_link_libraries(tabula_cli PUBLIC tabula_cli_core tabula::viz tabula::clearing tabula::sim
-                      tabula::kinematics tabula::scene tabula::perception PRIVATE tabula_warnings)
+                      tabula::sim_mujoco tabula::kinematics tabula::scene tabula::perception
+                      PRIVATE tabula_warnings)
 
 # Where the core finds the full program, relative to its own directory: the installed layout
 # (bin/tabula and libexec/tabula/tabula-full by default), which the build tree mirrors.

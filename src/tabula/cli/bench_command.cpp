@@ -25,6 +25,8 @@
 #include "progress.hpp"
 #include "reachable_region.hpp"
 #include "tabula/clearing/bench.hpp"
+#include "tabula/sim/executor_factory.hpp"
+#include "tabula/sim/mujoco/mujoco_world.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/scene/generate.hpp"
 #include "tabula/scene/scene_io.hpp"
@@ -306,8 +308,17 @@ int run_bench_clear(const BenchClearArguments& args) {
   const std::size_t count = args.scene_files.empty() ? static_cast<std::size_t>(args.scenes)
                                                      : tables.size();
 
+  if (args.loop.push_noise > 0 && args.loop.sim != "kinematic") {
+    std::cerr << "tabula bench clear: --push-noise: only the kinematic executor adds noise (--sim "
+              << args.loop.sim << " is physical)\n";
+    return kUsageError;
+  }
   clearing::BenchOptions options;
   options.clearing = clearing_options(args.loop);
+  options.make_executor = [sim = args.loop.sim](const scene::Scene& world,
+                                                const sim::KinematicOptions& kinematic) {
+    return sim::make_executor(sim, world, kinematic);
+  };
   options.push_noise = args.loop.push_noise;
   options.noise_seed = args.seed;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -334,6 +345,10 @@ int run_bench_clear(const BenchClearArguments& args) {
     bar.finish();
     std::cerr << "tabula bench clear: " << e.what() << "\n";
     return kUsageError;
+  } catch (const sim::SimulationError& e) {  // a world MuJoCo cannot build or run
+    bar.finish();
+    std::cerr << "tabula bench clear: " << e.what() << "\n";
+    return kUnsupported;
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -373,7 +388,7 @@ void register_bench_command(CLI::App& app, SelectedCommand& selected) {
       "`runs`); --csv (a header line, then one row per table).\n"
       "Exit codes: 0 the benchmark ran (whatever the tables' outcomes); 30 bad command line\n"
       "(or tables that cannot be generated); 31 bad scene file; 33 cannot write;\n"
-      "22 out of memory; 35 internal error.");
+      "32 MuJoCo cannot simulate a table (--sim mujoco); 22 out of memory; 35 internal error.");
   sub->add_option("scene", args->scene_files,
                   "scene files (JSON, format tabula-scene/1) instead of generated tables");
   CLI::Option* objects =

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "option_checks.hpp"
+#include "tabula/sim/executor_factory.hpp"
 
 namespace tabula::cli {
 namespace {
@@ -17,8 +18,11 @@ constexpr double kMaxBudget_ms = 1e9;
 
 void add_clearing_options(CLI::App& command, ClearingArguments& args,
                           const std::function<void(CLI::Option* push_noise)>& after_push_noise) {
-  command.add_option("--sim", args.sim, "executor: kinematic (a grasp removes, a push slides)")
-      ->check(CLI::IsMember({"kinematic"}))
+  command
+      .add_option("--sim", args.sim,
+                  "executor: kinematic (a grasp removes, a push slides) or mujoco (physics: the "
+                  "gripper pushes and grasps simulated objects, grasped ones go to a bin)")
+      ->check(CLI::IsMember(sim::executor_names()))
       ->capture_default_str();
   CLI::Option* push_noise =
       command

@@ -17,6 +17,7 @@
 #include "json_values.hpp"
 #include "reachable_region.hpp"
 #include "perceived_input.hpp"
+#include "settle_option.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/clearing/scene_planner.hpp"
 #include "tabula/common/output_file.hpp"
@@ -48,6 +49,7 @@ struct PlanArguments {
   std::string planner_command;
   std::string setup_file;  ///< for a cloud
   perception::SegmentationMethod segmentation = perception::SegmentationMethod::Euclidean;
+  bool settle = false;
 };
 
 double ms_since(std::chrono::steady_clock::time_point t) {
@@ -212,7 +214,7 @@ int run_plan(const PlanArguments& args) {
       if (!args.setup_file.empty()) inputs.add(args.setup_file);
       scene = perceive_file(args.scene_file, args.setup_file, args.segmentation).perceived.scene;
     } else {
-      scene = scene::read_scene_file(args.scene_file);
+      scene = load_scene(args.scene_file, args.settle);
     }
   } catch (const scene::SceneError& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";
@@ -220,6 +222,9 @@ int run_plan(const PlanArguments& args) {
   } catch (const perception::CloudError& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
+  } catch (const sim::SimulationError& e) {  // --settle: a world MuJoCo cannot build or run
+    std::cerr << "tabula plan: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
   }
   add_bundled_inputs(inputs, scene);
   // The robot is not needed for the facts, but a scene that names an unknown robot is as bad
@@ -325,7 +330,8 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
       "Compute the facts of a scene (on, block_grasp, block_push, push lengths and costs) and\n"
       "the cheapest plan of pushes and grasps that removes the objects. Text for people by\n"
       "default, --json for machines. Exit codes: 0 plan found, 11 no plan, 30 bad command line,\n"
-      "31 bad scene file (the message names the field), 33 cannot write an output file,\n"
+      "31 bad scene file (the message names the field), 32 MuJoCo cannot simulate the scene\n"
+      "(--settle), 33 cannot write an output file,\n"
       "36 the external planner (--planner-cmd) failed.");
   sub->add_option("scene", args->scene_file,
                   "scene file (JSON, format tabula-scene/1), or a point cloud (.pcd, .ply) to "
@@ -352,6 +358,7 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("--setup", args->setup_file,
                   "with a point cloud: setup file (format tabula-setup/1: camera pose, robot, ...)");
   add_segmentation_option(sub, args->segmentation);
+  sub->add_flag("--settle", args->settle, kSettleHelp);
   sub->callback([args, &selected] {
     selected = {"plan", [args] { return run_plan(*args); }};
   });
