@@ -23,7 +23,7 @@ std::string scene_path(const std::string& name) { return tabula::test::bundled_s
 class PlanCli : public tabula::test::CliTest {};
 
 TEST_F(PlanCli, JsonHasObjectsFactsPlanAndTimings) {
-  const CommandRun r = run("plan --json '" + scene_path("paper_fig1.json") + "'");
+  const CommandRun r = run("plan --json --actions paper '" + scene_path("paper_fig1.json") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("format"), "tabula-plan/1");

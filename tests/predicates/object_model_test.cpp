@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -159,6 +160,69 @@ TEST(RestsOn, NeighboursAndEdgeContactAreNotSupport) {
   EXPECT_FALSE(rests_on(model_of(scene, 0), model_of(scene, 1), planning));
   EXPECT_FALSE(rests_on(model_of(scene, 1), model_of(scene, 0), planning));
   EXPECT_FALSE(rests_on(model_of(scene, 2), model_of(scene, 1), planning));
+}
+
+// ---- K push directions (action_model.hpp) ----------------------------------------------
+
+TEST(PushDirections, TheFirstFourAreThePapersInThePapersOrder) {
+  scene::Scene scene = empty_table();
+  add_box(scene, "box", {0.15, 0.06, 0.05}, 0.7, 0.1, 0.3);
+  const ObjectModel paper = make_object_model(scene.objects[0]);
+  ASSERT_EQ(paper.push_directions_W.size(), 4u);
+  for (const int k : {8, 12, 32}) {
+    const ObjectModel extended = make_object_model(scene.objects[0], k);
+    ASSERT_EQ(extended.push_directions_W.size(), static_cast<std::size_t>(k));
+    for (int i = 0; i < 4; ++i) {
+      // Bit for bit: the paper's model is contained.
+      EXPECT_TRUE(extended.push_directions_W[i] == paper.push_directions_W[i]) << k << " " << i;
+    }
+  }
+}
+
+TEST(PushDirections, EightAddTheDiagonalsInOppositePairs) {
+  const Vec2 a(1, 0);
+  const std::vector<Vec3> d = push_directions_for(a, 8);
+  ASSERT_EQ(d.size(), 8u);
+  const double h = std::sqrt(0.5);
+  EXPECT_NEAR((d[4] - Vec3(h, h, 0)).norm(), 0, kTight);     // 45°
+  EXPECT_NEAR((d[5] - Vec3(-h, -h, 0)).norm(), 0, kTight);   // 225°
+  EXPECT_NEAR((d[6] - Vec3(-h, h, 0)).norm(), 0, kTight);    // 135°
+  EXPECT_NEAR((d[7] - Vec3(h, -h, 0)).norm(), 0, kTight);    // 315°
+}
+
+TEST(PushDirections, KAreEvenlySpacedUnitVectorsEachWithItsOpposite) {
+  const Vec2 a(std::cos(0.3), std::sin(0.3));
+  for (const int k : {4, 8, 12, 16, 32}) {
+    const std::vector<Vec3> d = push_directions_for(a, k);
+    ASSERT_EQ(d.size(), static_cast<std::size_t>(k));
+    std::vector<int> steps;
+    for (int i = 0; i < k; ++i) {
+      EXPECT_NEAR(d[i].norm(), 1, kTight);
+      EXPECT_EQ(d[i].z(), 0);
+      if (i % 2 == 1) {
+        EXPECT_TRUE(d[i] == Vec3(-d[i - 1])) << k << " " << i;
+      }
+      // The angle from a, in steps of 360°/k.
+      const double angle = std::atan2(d[i].y(), d[i].x()) - 0.3;
+      double step = angle / (2 * std::numbers::pi / k);
+      step = std::fmod(std::fmod(step, k) + k, k);
+      EXPECT_NEAR(step, std::round(step), 1e-9) << k << " " << i;
+      steps.push_back(static_cast<int>(std::lround(step)) % k);
+    }
+    std::sort(steps.begin(), steps.end());
+    EXPECT_EQ(std::unique(steps.begin(), steps.end()), steps.end()) << k;
+  }
+}
+
+TEST(PushDirections, AModelWithAnUnsupportedCountIsRefused) {
+  ActionModel model;
+  EXPECT_EQ(validate(model), "");
+  EXPECT_EQ(validate(ActionModel::paper()), "");
+  model.push_directions = 6;
+  EXPECT_EQ(validate(model), "push directions: 6 is not a multiple of 4 in [4, 32]");
+  model.push_directions = 36;
+  EXPECT_NE(validate(model), "");
+  EXPECT_THROW(compute_predicates(empty_table(), model), std::invalid_argument);
 }
 
 }  // namespace

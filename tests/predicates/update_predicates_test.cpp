@@ -68,7 +68,10 @@ std::string first_difference(const SymbolicState& expected, const SymbolicState&
     if (!same_matrices(x.footprint, y.footprint)) return at + "footprint";
     if (!same_bits(x.top_z, y.top_z)) return at + "top_z";
     if (!same_bits(x.bottom_z, y.bottom_z)) return at + "bottom_z";
-    for (int k = 0; k < kPushDirections; ++k) {
+    if (x.push_directions_W.size() != y.push_directions_W.size()) {
+      return at + "push_directions_W.size()";
+    }
+    for (std::size_t k = 0; k < x.push_directions_W.size(); ++k) {
       if (!same_matrix(x.push_directions_W[k], y.push_directions_W[k])) {
         return at + "push_directions_W[" + std::to_string(k) + "]";
       }
@@ -84,8 +87,12 @@ std::string first_difference(const SymbolicState& expected, const SymbolicState&
     if (!same_bits(x.width, y.width)) return at + "width";
     if (x.blockers != y.blockers) return at + "blockers";
   }
+  if (!(expected.actions == actual.actions)) return "actions";
   for (std::size_t i = 0; i < expected.pushes.size(); ++i) {
-    for (int k = 0; k < kPushDirections; ++k) {
+    if (expected.pushes[i].size() != actual.pushes[i].size()) {
+      return "pushes[" + std::to_string(i) + "].size()";
+    }
+    for (std::size_t k = 0; k < expected.pushes[i].size(); ++k) {
       const std::string at = "pushes[" + std::to_string(i) + "][" + std::to_string(k) + "].";
       const PushOption& x = expected.pushes[i][k];
       const PushOption& y = actual.pushes[i][k];
@@ -325,22 +332,24 @@ struct Totals {
 };
 
 // `steps` random changes of the scene, each checked.
-void check_random_changes(const scene::Scene& start, unsigned seed, int steps, Totals& totals) {
+void check_random_changes(const scene::Scene& start, unsigned seed, int steps, Totals& totals,
+                          const ActionModel& actions = ActionModel::paper()) {
   SceneChanger changer(start, seed);
   scene::Scene scene = start;
-  SymbolicState state = compute_predicates(scene);
+  SymbolicState state = compute_predicates(scene, actions);
   for (int step = 0; step < steps; ++step) {
     std::optional<Change> change = changer.next(scene, state);
     if (!change) break;
     SCOPED_TRACE("step " + std::to_string(step) + ": " + change->description);
     UpdateStatistics statistics;
-    SymbolicState updated = update_predicates(change->scene, scene, state, &statistics);
-    const SymbolicState expected = compute_predicates(change->scene);
+    SymbolicState updated =
+        update_predicates(change->scene, scene, state, actions, &statistics);
+    const SymbolicState expected = compute_predicates(change->scene, actions);
     ASSERT_EQ(first_difference(expected, updated), "");
     const int n = static_cast<int>(change->scene.objects.size());
     ++totals.updates;
     ++totals.changes[change->kind];
-    totals.pushes += kPushDirections * n;
+    totals.pushes += actions.push_directions * n;
     totals.pushes_recomputed += statistics.pushes_recomputed;
     totals.clearances_recomputed += statistics.clearances_recomputed;
     totals.grasps += n;
@@ -392,6 +401,41 @@ TEST(UpdatePredicates, EqualsComputePredicatesAfterRandomChangesOfGeneratedScene
   EXPECT_GT(totals.clearances_recomputed, 0);
   EXPECT_LT(totals.pushes_recomputed + totals.clearances_recomputed, totals.pushes);
   EXPECT_LT(totals.grasps_recomputed, totals.grasps);
+}
+
+TEST(UpdatePredicates, EqualsComputePredicatesWithTheExtendedModel) {
+  Totals totals;
+  for (const int directions : {kExtendedPushDirections, 12}) {
+    for (const std::uint64_t seed : {1, 2}) {
+      SCOPED_TRACE("K " + std::to_string(directions) + " seed " + std::to_string(seed));
+      scene::GenerateOptions options;
+      options.objects = 15;
+      options.seed = seed;
+      options.stack_probability = 0.2;
+      ActionModel actions = ActionModel::extended();
+      actions.push_directions = directions;
+      check_random_changes(scene::generate_scene(options), static_cast<unsigned>(seed),
+                           kStepsPerScene, totals, actions);
+    }
+  }
+  EXPECT_EQ(totals.updates, 4 * kStepsPerScene);
+  EXPECT_EQ(totals.from_scratch, 0);
+  EXPECT_LT(totals.pushes_recomputed + totals.clearances_recomputed, totals.pushes);
+}
+
+TEST(UpdatePredicates, ADifferentActionModelIsComputedFromScratch) {
+  scene::GenerateOptions options;
+  options.objects = 8;
+  options.seed = 3;
+  const scene::Scene scene = scene::generate_scene(options);
+  const SymbolicState paper = compute_predicates(scene);
+  UpdateStatistics statistics;
+  const SymbolicState updated =
+      update_predicates(scene, scene, paper, ActionModel::extended(), &statistics);
+  EXPECT_TRUE(statistics.from_scratch);
+  EXPECT_EQ(statistics.pushes_recomputed, kExtendedPushDirections * 8);
+  EXPECT_EQ(first_difference(compute_predicates(scene, ActionModel::extended()), updated), "");
+  EXPECT_EQ(updated.push_directions(), kExtendedPushDirections);
 }
 
 TEST(UpdatePredicates, EqualsComputePredicatesWithFixedLengthPushes) {

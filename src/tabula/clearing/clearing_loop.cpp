@@ -55,7 +55,7 @@ ReachabilityFacts known_facts(const SymbolicState& state,
       ++known;
       if (!r->reachable) facts.grasp_unfeasible.insert(o);
     }
-    for (int k = 0; k < predicates::kPushDirections; ++k) {
+    for (int k = 0; k < state.push_directions(); ++k) {
       if (!state.pushes[o][k].offered) continue;
       if (const auto* r = checker->cached_push(state, o, k)) {
         ++known;
@@ -78,7 +78,7 @@ void count_eager(const SymbolicState& state,
   };
   for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
     if (state.grasps[o].graspable) count(Checker::grasp_key(state, o));
-    for (int k = 0; k < predicates::kPushDirections; ++k) {
+    for (int k = 0; k < state.push_directions(); ++k) {
       if (state.pushes[o][k].offered) count(Checker::push_key(state, o, k));
     }
   }
@@ -148,7 +148,7 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
   Decision decision;
   // Each round adds a reachability fact or drops an object, so this bounds the rounds.
   const int max_rounds =
-      static_cast<int>(state.objects.size()) * (1 + predicates::kPushDirections + 1) + 2;
+      static_cast<int>(state.objects.size()) * (1 + state.push_directions() + 1) + 2;
   for (int round = 0;; ++round) {
     if (round > max_rounds) throw std::logic_error("clearing loop: a decision did not converge");
     if (goal.empty()) {
@@ -253,8 +253,8 @@ ClearingResult ClearingLoop::run() {
   bool first = true;
   for (int step = 1;; ++step) {
     const Clock::time_point start = Clock::now();
-    state = first ? predicates::compute_predicates(scene)
-                  : predicates::update_predicates(scene, previous, state);
+    state = first ? predicates::compute_predicates(scene, options_.actions)
+                  : predicates::update_predicates(scene, previous, state, options_.actions);
     first = false;
     const double predicates_ms = ms_since(start);
     std::vector<int> goal;

@@ -45,6 +45,9 @@ struct ClearingOptions {
   bool check_reachability = true;
   reachability::ReachabilityParameters reachability;
   kinematics::IkOptions ik;
+  /// The action model the facts are computed with (the paper's by default; the CLI's default is
+  /// the extended one).
+  predicates::ActionModel actions = predicates::ActionModel::paper();
 };
 
 /// An object left out of the goal (or left on the table) and why.

@@ -80,7 +80,7 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
     in[static_cast<std::size_t>(o)] = true;
     p.objects.push_back({object_name(o), kObjectType, {}});
   }
-  for (int d = 0; d < predicates::kPushDirections; ++d) {
+  for (int d = 0; d < state.push_directions(); ++d) {
     p.objects.push_back({direction_name(d), kDirectionType, {}});
   }
   auto inside = [&](int o) { return in[static_cast<std::size_t>(o)]; };
@@ -93,7 +93,7 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
     }
   }
   for (int o : objects) {
-    for (int d = 0; d < predicates::kPushDirections; ++d) {
+    for (int d = 0; d < state.push_directions(); ++d) {
       for (int b : state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)].blockers) {
         if (inside(b)) {
           p.init.push_back(atom("block_push", {object_name(b), object_name(o), direction_name(d)}));
@@ -108,7 +108,7 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
     if (reachability.grasp_unfeasible.count(o) != 0) {
       p.init.push_back(atom("ik_unfeasible_grasp", {object_name(o)}));
     }
-    for (int d = 0; d < predicates::kPushDirections; ++d) {
+    for (int d = 0; d < state.push_directions(); ++d) {
       if (!state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)].offered) {
         p.init.push_back(atom("push_unavailable", {object_name(o), direction_name(d)}));
       }
@@ -118,7 +118,7 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
     }
   }
   for (int o : objects) {
-    for (int d = 0; d < predicates::kPushDirections; ++d) {
+    for (int d = 0; d < state.push_directions(); ++d) {
       const predicates::PushOption& push =
           state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)];
       pddl::FunctionValue v;

@@ -25,7 +25,7 @@ Removability removability(const predicates::SymbolicState& state,
     changed = false;
     for (int o = 0; o < n; ++o) {
       if (!r.pushable[o] && !rests[o] && unloaded(o)) {
-        for (int k = 0; k < predicates::kPushDirections; ++k) {
+        for (int k = 0; k < state.push_directions(); ++k) {
           const predicates::PushOption& push = state.pushes[o][k];
           if (!push.offered || facts.push_unfeasible.count({o, k}) != 0) continue;
           bool clear = true;

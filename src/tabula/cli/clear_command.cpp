@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "action_options.hpp"
 #include "bundled_inputs.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
@@ -43,6 +44,7 @@ struct ClearArguments {
   std::vector<std::string> goal_ids;
   double budget_ms = 200;
   bool no_ik = false;
+  ActionArguments actions;
 };
 
 constexpr const char* kClearFormat = "tabula-clear/1";
@@ -233,6 +235,7 @@ int run_clear(const ClearArguments& args) {
   options.max_steps = args.max_steps;
   options.decision_budget_s = args.budget_ms / 1000.0;
   options.check_reachability = !args.no_ik;
+  options.actions = action_model_of(args.actions);
   sim::KinematicOptions sim_options;
   sim_options.push_noise = args.push_noise;
   sim_options.seed = args.seed;
@@ -345,6 +348,7 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
                   "write DIR/clear.json and DIR/step-NNN.svg (the scene before each step)");
   sub->add_option("--goal", args->goal_ids, "clear only these object ids (comma-separated)")
       ->delimiter(',');
+  add_action_options(sub, args->actions);
   sub->callback([args, &selected] {
     selected = {"clear", [args] { return run_clear(*args); }};
   });

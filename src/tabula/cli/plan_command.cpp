@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "action_options.hpp"
 #include "bundled_inputs.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
@@ -44,6 +45,7 @@ struct PlanArguments {
   std::string svg_file;
   std::vector<std::string> goal_ids;
   std::string planner_command;
+  ActionArguments actions;
 };
 
 double ms_since(std::chrono::steady_clock::time_point t) {
@@ -81,7 +83,7 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
     out << "  " << object_name(i) << " = " << clearing::id_for_comment(state.objects[o].id);
     if (!g.graspable) out << "  (ungraspable: " << one_line(g.reason) << ")";
     out << "\n";
-    for (int d = 0; d < predicates::kPushDirections; ++d) {
+    for (int d = 0; d < state.push_directions(); ++d) {
       const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
       out << "      push " << direction_name(d) << ": ";
       if (!p.offered) {
@@ -145,7 +147,7 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
     obj["grasp_width"] = g.width;
     obj["grasp_blockers"] = names(g.blockers);
     nlohmann::json pushes = nlohmann::json::array();
-    for (int d = 0; d < predicates::kPushDirections; ++d) {
+    for (int d = 0; d < state.push_directions(); ++d) {
       const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
       nlohmann::json push;
       push["direction"] = direction_name(d);
@@ -233,7 +235,7 @@ int run_plan(const PlanArguments& args) {
   options.planner_command = args.planner_command;
 
   t = std::chrono::steady_clock::now();
-  const predicates::SymbolicState state = predicates::compute_predicates(scene);
+  const predicates::SymbolicState state = predicates::compute_predicates(scene, action_model_of(args.actions));
   const double predicates_ms = ms_since(t);
 
   clearing::ScenePlan plan;
@@ -328,6 +330,7 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("--planner-cmd", args->planner_command,
                   "plan with an external planner: CMD DOMAIN PROBLEM PLANFILE (IPC convention), "
                   "e.g. \"tabula solve\"; its plan is validated");
+  add_action_options(sub, args->actions);
   sub->callback([args, &selected] {
     selected = {"plan", [args] { return run_plan(*args); }};
   });

@@ -1,9 +1,11 @@
 #include "tabula/predicates/object_model.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
 
 namespace tabula::predicates {
 
@@ -109,7 +111,32 @@ double extent_along(const std::vector<Vec2>& footprint, const Vec2& u) {
   return support(footprint, u) + support(footprint, -u);
 }
 
-ObjectModel make_object_model(const scene::SceneObject& object) {
+std::string validate(const ActionModel& model) {
+  const int k = model.push_directions;
+  if (k >= kMinPushDirections && k <= kMaxPushDirections && k % kPaperPushDirections == 0) {
+    return "";
+  }
+  return "push directions: " + std::to_string(k) + " is not a multiple of 4 in [" +
+         std::to_string(kMinPushDirections) + ", " + std::to_string(kMaxPushDirections) + "]";
+}
+
+std::vector<Vec3> push_directions_for(const Vec2& a, int k) {
+  const Vec3 d1(a.x(), a.y(), 0);
+  const Vec3 d3 = Vec3::UnitZ().cross(d1);
+  std::vector<Vec3> directions = {d1, Vec3(-d1), d3, Vec3(-d3)};
+  // The other evenly spaced angles j·360°/k, j in (0, k/2), skipping 90°, each with its opposite.
+  for (int j = 1; 2 * j < k; ++j) {
+    if (4 * j == k) continue;  // 90°: d3
+    const double theta = 2 * std::numbers::pi * j / k;
+    const Vec3 d = std::cos(theta) * d1 + std::sin(theta) * d3;
+    directions.push_back(d);
+    directions.push_back(-d);
+  }
+  if (k < kPaperPushDirections) directions.resize(static_cast<std::size_t>(std::max(k, 0)));
+  return directions;
+}
+
+ObjectModel make_object_model(const scene::SceneObject& object, int push_directions) {
   ObjectModel model;
   model.id = object.id;
   model.solid = scene::solid_of(object);
@@ -117,9 +144,9 @@ ObjectModel make_object_model(const scene::SceneObject& object) {
   model.top_z = model.solid.max_z();
   model.bottom_z = model.solid.min_z();
   const Vec2 a = footprint_principal_axis(model.footprint);
-  const Vec3 d1(a.x(), a.y(), 0);
-  const Vec3 d3 = Vec3::UnitZ().cross(d1);
-  model.push_directions_W = {d1, Vec3(-d1), d3, Vec3(-d3)};
+  const std::vector<Vec3> directions = push_directions_for(a, push_directions);
+  model.push_directions_W = PerDirection<Vec3>(directions.size());
+  std::copy(directions.begin(), directions.end(), model.push_directions_W.begin());
   return model;
 }
 

@@ -3,7 +3,8 @@
 //
 // Push directions: a = the footprint's principal axis (the eigenvector of the larger eigenvalue
 // of its area second moments, i.e. along the long side), sign fixed so that a points towards
-// +x (towards +y when a is along y); d1 = a, d2 = −a, d3 = z × a, d4 = −d3. When the two
+// +x (towards +y when a is along y); d1 = a, d2 = −a, d3 = z × a, d4 = −d3 (then, for more than
+// four, the others of push_directions_for, action_model.hpp). When the two
 // eigenvalues are within kIsotropyTolerance of each other (squares, circles, regular polygons)
 // the principal axis is ill-defined and a is the footprint edge direction closest to world +x,
 // folded into [−45°, 45°] (ties at ±45° go to +45°).
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "tabula/geometry/convex_solid.hpp"
+#include "tabula/predicates/action_model.hpp"
 #include "tabula/predicates/predicates.hpp"
 #include "tabula/scene/parameters.hpp"
 #include "tabula/scene/scene.hpp"
@@ -23,7 +25,9 @@ inline constexpr double kIsotropyTolerance = 0.01;
 /// on(a, b) needs footprints overlapping by more than this area (m²): touching sides do not count.
 inline constexpr double kMinSupportOverlapArea = 1e-6;
 
-ObjectModel make_object_model(const scene::SceneObject& object);
+/// The model with `push_directions` directions (ActionModel::push_directions; 4: the paper's).
+ObjectModel make_object_model(const scene::SceneObject& object,
+                              int push_directions = kPaperPushDirections);
 
 /// The area centroid of a counter-clockwise convex polygon (its vertex mean if it has no area).
 geometry::Vec2 footprint_centroid(const std::vector<geometry::Vec2>& footprint);

@@ -65,14 +65,17 @@ std::vector<int> World::stack_partners(int o) const {
   return partners;
 }
 
-World build_world(const scene::Scene& scene, const std::vector<const ObjectModel*>& known_models) {
+World build_world(const scene::Scene& scene, const ActionModel& actions,
+                  const std::vector<const ObjectModel*>& known_models) {
   World world;
   world.scene = &scene;
+  world.actions = actions;
   const int n = static_cast<int>(scene.objects.size());
   world.objects.reserve(n);
   for (int i = 0; i < n; ++i) {
     const bool known = i < static_cast<int>(known_models.size()) && known_models[i] != nullptr;
-    world.objects.push_back(known ? *known_models[i] : make_object_model(scene.objects[i]));
+    world.objects.push_back(known ? *known_models[i]
+                                  : make_object_model(scene.objects[i], actions.push_directions));
     world.bounds.push_back(Aabb::of(world.objects.back().solid));
   }
   for (int o = 0; o < n; ++o) {
@@ -107,12 +110,13 @@ World build_world(const scene::Scene& scene, const std::vector<const ObjectModel
 GripperShapes gripper_shapes_of(const ObjectModel& object,
                                 const scene::GripperParameters& gripper) {
   GripperShapes shapes;
-  for (int axis = 0; axis < 2; ++axis) {
+  const int axes = static_cast<int>(object.push_directions_W.size()) / kDirectionsPerAxis;
+  for (int axis = 0; axis < axes; ++axis) {
     const geometry::Pose X_WG = pointing_down_pose(
         object.solid.centroid(), object.push_directions_W[kDirectionsPerAxis * axis]);
     const GripperParts closed = gripper_parts(gripper, X_WG, gripper.closed_opening);
-    shapes.finger[axis] = ReferenceBox::of(closed[0]);
-    shapes.closed_palm[axis] = ReferenceBox::of(closed[2]);
+    shapes.finger.push_back(ReferenceBox::of(closed[0]));
+    shapes.closed_palm.push_back(ReferenceBox::of(closed[2]));
   }
   return shapes;
 }
@@ -149,10 +153,11 @@ namespace {
 
 // The state of a world whose grasp blockers and pushes are known.
 SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp_blockers,
-                     std::vector<std::array<PushOption, kPushDirections>> pushes) {
+                     std::vector<PerDirection<PushOption>> pushes) {
   const int n = static_cast<int>(world.objects.size());
   for (int o = 0; o < n; ++o) world.grasps[o].blockers = std::move(grasp_blockers[o]);
   SymbolicState state;
+  state.actions = world.actions;
   state.pushes = std::move(pushes);
   for (int a = 0; a < n; ++a) {
     for (const int b : world.supports[a]) state.on.emplace_back(a, b);
@@ -164,14 +169,18 @@ SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp
 
 }  // namespace
 
-SymbolicState compute_predicates(const scene::Scene& scene) {
-  internal::World world = internal::build_world(scene);
+SymbolicState compute_predicates(const scene::Scene& scene, const ActionModel& actions) {
+  if (const std::string problem = validate(actions); !problem.empty()) {
+    throw std::invalid_argument("action model: " + problem);
+  }
+  internal::World world = internal::build_world(scene, actions);
   const int n = static_cast<int>(world.objects.size());
+  const int directions = actions.push_directions;
   std::vector<std::vector<int>> grasp_blockers(n);
   for (int o = 0; o < n; ++o) grasp_blockers[o] = internal::grasp_blockers(world, o);
-  std::vector<std::array<PushOption, kPushDirections>> pushes(n);
+  std::vector<PerDirection<PushOption>> pushes(n, PerDirection<PushOption>(directions));
   for (int o = 0; o < n; ++o) {
-    for (int k = 0; k < kPushDirections; ++k) pushes[o][k] = internal::compute_push(world, o, k);
+    for (int k = 0; k < directions; ++k) pushes[o][k] = internal::compute_push(world, o, k);
   }
   return finish(world, std::move(grasp_blockers), std::move(pushes));
 }
@@ -246,6 +255,13 @@ std::optional<std::map<std::string, int>> index_by_id(const scene::Scene& scene)
 
 SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
                                 const SymbolicState& previous, UpdateStatistics* statistics) {
+  return update_predicates(scene, previous_scene, previous, ActionModel::paper(), statistics);
+}
+
+SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
+                                const SymbolicState& previous, const ActionModel& actions,
+                                UpdateStatistics* statistics) {
+  const int directions = actions.push_directions;
   const int n = static_cast<int>(scene.objects.size());
   const int m = static_cast<int>(previous_scene.objects.size());
   const std::size_t previous_size = previous.objects.size();
@@ -265,13 +281,16 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   }
   UpdateStatistics counts;
   auto from_scratch = [&] {
-    counts = UpdateStatistics{n, kPushDirections * n, 0, true};
+    counts = UpdateStatistics{n, directions * n, 0, true};
     if (statistics) *statistics = counts;
-    return compute_predicates(scene);
+    return compute_predicates(scene, actions);
   };
   const auto new_index = index_by_id(scene);
   const auto old_index = index_by_id(previous_scene);
-  if (!same_parameters(scene, previous_scene) || !new_index || !old_index) return from_scratch();
+  if (!(previous.actions == actions) || !same_parameters(scene, previous_scene) || !new_index ||
+      !old_index) {
+    return from_scratch();
+  }
 
   // Match by id. Reuse relies on the unchanged objects keeping their relative order: ties
   // between them are broken by index in the scan, as in the previous computation.
@@ -299,7 +318,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   for (int i = 0; i < n; ++i) {
     if (unchanged[i]) known_models[i] = &previous.objects[old_of[i]];
   }
-  internal::World world = internal::build_world(scene, known_models);
+  internal::World world = internal::build_world(scene, actions, known_models);
 
   // Every changed object, as it was (gone or moved) and as it is (new or moved).
   std::vector<internal::GripperBody> old_grippers;
@@ -355,7 +374,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
   }
 
-  std::vector<std::array<PushOption, kPushDirections>> pushes(n);
+  std::vector<PerDirection<PushOption>> pushes(n, PerDirection<PushOption>(directions));
   for (int o = 0; o < n; ++o) {
     bool rescan = !unchanged[o];
     if (!rescan) {
@@ -366,7 +385,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
       }
       rescan = partners_before != old_partners[old_of[o]];
     }
-    for (int k = 0; k < kPushDirections; ++k) {
+    for (int k = 0; k < directions; ++k) {
       using internal::PushReuse;
       internal::ReusedPush reused{PushReuse::Rescan, {}};
       if (!rescan) {

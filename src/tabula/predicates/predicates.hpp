@@ -1,7 +1,8 @@
 // tabula::predicates — the paper's relational facts computed from a scene's geometry.
 //
 // For every object o (index i = PDDL name "o<i>"):
-// - its model: convex solid, footprint, top, and 4 horizontal push directions d1..d4 (the
+// - its model: convex solid, footprint, top, and K horizontal push directions d1..dK (K of the
+//   ActionModel, action_model.hpp; the paper's K = 4: the
 //   footprint's principal axis a, −a, z × a, −(z × a); where the principal axis is ill-defined —
 //   squares, circles, regular polygons: eigenvalues within 1% — the footprint edge closest to the
 //   world x axis is used, so the choice is stable);
@@ -32,17 +33,30 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "tabula/geometry/convex_solid.hpp"
 #include "tabula/geometry/pose.hpp"
+#include "tabula/predicates/action_model.hpp"
 #include "tabula/scene/scene.hpp"
 
 namespace tabula::predicates {
 
-inline constexpr int kPushDirections = 4;
+/// The paper's number of push directions (a state's own is objects[i].push_directions_W.size(),
+/// SymbolicState::actions.push_directions).
+inline constexpr int kPushDirections = kPaperPushDirections;
 using Cost = std::int64_t;
+
+/// One entry per push direction: a vector that, made empty, holds the paper's four (as the
+/// fixed-size array it replaces did, so that a state built by hand and resized keeps four).
+template <class T>
+struct PerDirection : std::vector<T> {
+  PerDirection() : std::vector<T>(kPaperPushDirections) {}
+  explicit PerDirection(std::size_t directions) : std::vector<T>(directions) {}
+  PerDirection(std::initializer_list<T> items) : std::vector<T>(items) {}
+};
 
 struct ObjectModel {
   std::string id;
@@ -50,7 +64,7 @@ struct ObjectModel {
   std::vector<geometry::Vec2> footprint;       ///< CCW, world xy
   double top_z = 0;
   double bottom_z = 0;
-  std::array<geometry::Vec3, kPushDirections> push_directions_W;  ///< unit, horizontal
+  PerDirection<geometry::Vec3> push_directions_W;  ///< K, unit, horizontal
 };
 
 struct GraspOption {
@@ -75,8 +89,11 @@ struct PushOption {
 struct SymbolicState {
   std::vector<ObjectModel> objects;                         ///< index i is PDDL object o<i>
   std::vector<GraspOption> grasps;                          ///< per object
-  std::vector<std::array<PushOption, kPushDirections>> pushes;  ///< per object and direction
+  std::vector<PerDirection<PushOption>> pushes;  ///< per object and direction (K each)
   std::vector<std::pair<int, int>> on;                      ///< (a, b): a rests on b, sorted
+  ActionModel actions = ActionModel::paper();   ///< the model the facts are of
+
+  int push_directions() const { return actions.push_directions; }
 };
 
 /// ⌈e^(k(n − d_min))⌉, or 1 when d_min ≥ n (the paper's push cost).
@@ -87,8 +104,10 @@ Cost push_cost(double d_min, const scene::PlanningParameters& parameters);
 /// cost_gain · safe_distance ≤ scene::kMaxCostExponent, so that no cost is clipped.
 inline constexpr Cost kMaxPushCost = (Cost{1} << 31) - 1;
 
-/// All facts of a scene. Deterministic.
-SymbolicState compute_predicates(const scene::Scene& scene);
+/// All facts of a scene under an action model (the paper's by default). Deterministic. Throws
+/// std::invalid_argument when the model is not valid (validate()).
+SymbolicState compute_predicates(const scene::Scene& scene,
+                                 const ActionModel& actions = ActionModel::paper());
 
 /// How much update_predicates computed again (the rest it kept from the previous state).
 struct UpdateStatistics {
@@ -107,8 +126,13 @@ struct UpdateStatistics {
 /// a changed object met at its length joins or leaves its blockers, and d_min is measured again
 /// when a changed non-blocker comes within safe_distance of the gripper's path. Everything is
 /// computed again when the table, gripper or planning parameters differ, an id repeats, or the
-/// unchanged objects are not in the same relative order. Throws std::invalid_argument when
-/// `previous` does not have previous_scene's objects (by count and id, in order).
+/// unchanged objects are not in the same relative order, or `actions` is not previous.actions.
+/// Throws std::invalid_argument when `previous` does not have previous_scene's objects (by count
+/// and id, in order).
+SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
+                                const SymbolicState& previous, const ActionModel& actions,
+                                UpdateStatistics* statistics = nullptr);
+/// The same with the paper's model.
 SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
                                 const SymbolicState& previous,
                                 UpdateStatistics* statistics = nullptr);

@@ -151,7 +151,7 @@ std::string scene_svg(const scene::Scene& scene, const predicates::SymbolicState
   }
   if (options.show_pushes) {
     for (int o = 0; o < n; ++o) {
-      for (int d = 0; d < predicates::kPushDirections; ++d) {
+      for (int d = 0; d < state.push_directions(); ++d) {
         const predicates::PushOption& push = state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)];
         if (!push.offered) continue;
         const Vec2 from = canvas.map(centre[static_cast<std::size_t>(o)]);
@@ -179,7 +179,7 @@ std::string scene_svg(const scene::Scene& scene, const predicates::SymbolicState
               "(block_grasp " + clearing::object_name(b) + " " + clearing::object_name(o) + ")");
       }
       std::map<int, std::string> push_blocks;  // blocker → directions
-      for (int d = 0; d < predicates::kPushDirections; ++d) {
+      for (int d = 0; d < state.push_directions(); ++d) {
         for (int b : state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)].blockers) {
           push_blocks[b] += " " + clearing::direction_name(d);
         }

@@ -60,14 +60,16 @@ struct ReferenceBox {
   }
 };
 
-/// An object's reference boxes, per closing axis: index 0 along d1 (and d2), 1 along d3 (and d4).
+/// An object's reference boxes, per closing axis: index p along d(2p + 1) and d(2p + 2) (0: d1
+/// and d2, 1: d3 and d4, then the other pairs of opposite directions).
 struct GripperShapes {
-  std::array<ReferenceBox, 2> finger;
-  std::array<ReferenceBox, 2> closed_palm;
+  std::vector<ReferenceBox> finger;
+  std::vector<ReferenceBox> closed_palm;
 };
 
 struct World {
   const scene::Scene* scene = nullptr;
+  ActionModel actions = ActionModel::paper();
   std::vector<ObjectModel> objects;
   std::vector<Aabb> bounds;                 ///< of each object's solid
   std::vector<std::vector<int>> supports;   ///< supports[a]: every b with on(a, b), ascending
@@ -94,7 +96,7 @@ struct World {
   std::vector<int> stack_partners(int o) const;
 };
 
-/// Push directions d(2·axis + 1) and d(2·axis + 2) (d1, d2 | d3, d4) share closing axis `axis`.
+/// Push directions d(2·axis + 1) and d(2·axis + 2) (d1, d2 | d3, d4 | …) share closing axis `axis`.
 inline constexpr int kDirectionsPerAxis = 2;
 /// Which of the object's two axes (0: d1, 1: d3) the closing axis of a gripper at X_WG is along.
 int closing_axis_index(const ObjectModel& object, const geometry::Pose& X_WG);
@@ -102,7 +104,7 @@ int closing_axis_index(const ObjectModel& object, const geometry::Pose& X_WG);
 /// World with models, bounds, stack relations and grasp poses (blockers not yet computed).
 /// known_models[i], when given and not null, is object i's model, already made (it must equal
 /// make_object_model(scene.objects[i])).
-World build_world(const scene::Scene& scene,
+World build_world(const scene::Scene& scene, const ActionModel& actions,
                   const std::vector<const ObjectModel*>& known_models = {});
 
 /// "Meets": penetration deeper than tolerance.
@@ -118,7 +120,7 @@ std::vector<int> grasp_blockers(const World& world, int o);
 /// block_grasp(b, o) for one b ≠ o, o graspable.
 bool blocks_grasp(const World& world, int o, int b);
 
-/// The push of object o along its direction index k (0..3).
+/// The push of object o along its direction index k (0..K−1).
 PushOption compute_push(const World& world, int o, int k);
 
 /// An object that changed, as one world sees it: as it was (in the previous world: gone, or

@@ -1,0 +1,26 @@
+// The action-model options of `tabula plan` and `tabula clear` (predicates/action_model.hpp):
+//   --actions paper|extended   the paper's model bit for bit, or the extended one (default);
+//   --push-directions K        push directions per object (a multiple of 4 in [4, 32]; default:
+//                              4 with the paper's model, 8 with the extended one).
+// Bad values are exit 30 while the command line is parsed.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "tabula/predicates/action_model.hpp"
+
+namespace tabula::cli {
+
+struct ActionArguments {
+  std::string actions = "extended";
+  int push_directions = 0;  ///< 0: the model's default
+};
+
+/// Adds --actions and --push-directions to `sub`, stored into `args` (which must outlive it).
+void add_action_options(CLI::App* sub, ActionArguments& args);
+
+/// The model the options select.
+predicates::ActionModel action_model_of(const ActionArguments& args);
+
+}  // namespace tabula::cli

@@ -1,0 +1,57 @@
+// tabula::predicates — which actions the symbolic model offers: the paper's, or an extended
+// model whose parts can be switched separately (so that the effect of each can be measured).
+//
+// The paper's model (ActionModel::paper()): one grasp per object, from above, across its narrow
+// side, at the footprint centroid; K = 4 push directions (the principal axis a, −a, z × a,
+// −(z × a)). With it every fact, cost and plan is exactly the one of the paper's model.
+//
+// Push directions, for K = push_directions: d1..d4 are the paper's four, in the paper's order;
+// then the other angles of the K evenly spaced ones, θ_j = j·360°/K measured counter-clockwise
+// from a, in opposite pairs (θ, θ + 180°) by increasing θ in (0°, 180°): for K = 8, d5 = 45°,
+// d6 = 225°, d7 = 135°, d8 = 315°. K is a multiple of 4 (so that the paper's four are among the
+// evenly spaced angles) in [kMinPushDirections, kMaxPushDirections]. Directions 2p and 2p + 1
+// (0-based) are always opposite: they share the gripper's closing axis.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tabula/geometry/pose.hpp"
+
+namespace tabula::predicates {
+
+/// The paper's number of push directions.
+inline constexpr int kPaperPushDirections = 4;
+/// The extended model's default: the paper's four and the diagonals.
+inline constexpr int kExtendedPushDirections = 8;
+/// Bounds of ActionModel::push_directions: below 4 the paper's model is not contained; above 32
+/// directions are less than 11.25° apart, finer than the push-length scan resolves on a table
+/// (and the grounded task grows linearly in K).
+inline constexpr int kMinPushDirections = 4;
+inline constexpr int kMaxPushDirections = 32;
+
+struct ActionModel {
+  /// K: push directions per object (a multiple of 4 in [4, 32]).
+  int push_directions = kExtendedPushDirections;
+
+  /// The paper's model, bit for bit.
+  static ActionModel paper() {
+    ActionModel model;
+    model.push_directions = kPaperPushDirections;
+    return model;
+  }
+  /// The extended model with every part on (the CLI's default).
+  static ActionModel extended() { return ActionModel{}; }
+
+  bool operator==(const ActionModel&) const = default;
+};
+
+/// "" when the model is valid, else what is wrong ("push directions: 6 is not a multiple of 4
+/// in [4, 32]").
+std::string validate(const ActionModel& model);
+
+/// The K unit horizontal push directions of the rule above for principal axis a (unit, in the
+/// table plane).
+std::vector<geometry::Vec3> push_directions_for(const geometry::Vec2& a, int k);
+
+}  // namespace tabula::predicates

@@ -1,0 +1,89 @@
+// System tests of the action-model options of `tabula plan` and `tabula clear` (--actions,
+// --push-directions): the paper's model reproduces the demo exactly, the extended one offers
+// more push directions, bad values are exit 30.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/bundled_scenes.hpp"
+#include "support/cli_run.hpp"
+
+namespace {
+
+using tabula::test::CommandRun;
+using tabula::test::slurp;
+
+std::string demo() { return "'" + tabula::test::bundled_scene_path("paper_fig1.json") + "'"; }
+
+class ActionsCli : public tabula::test::CliTest {};
+
+TEST_F(ActionsCli, ThePapersModelClearsTheDemoInTenActionsAtCost109) {
+  const CommandRun r = run("clear --json --actions paper " + demo());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("status"), "cleared");
+  EXPECT_EQ(j.at("steps").size(), 10u);
+  EXPECT_EQ(j.at("executed_cost"), 109);
+}
+
+TEST_F(ActionsCli, ThePapersModelPlansTheDemoWithFourDirectionsAtCost130) {
+  const CommandRun r = run("plan --json --actions paper " + demo());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("plan").at("cost"), 130);
+  EXPECT_EQ(j.at("plan").at("steps").size(), 10u);
+  for (const auto& object : j.at("objects")) EXPECT_EQ(object.at("pushes").size(), 4u);
+}
+
+TEST_F(ActionsCli, TheExtendedModelIsTheDefaultWithEightDirections) {
+  const CommandRun r = run("plan --json " + demo());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& object : j.at("objects")) {
+    ASSERT_EQ(object.at("pushes").size(), 8u);
+    EXPECT_EQ(object.at("pushes")[7].at("direction"), "dir8");
+  }
+  // The paper's plan is still available: the extended plan is no dearer.
+  EXPECT_LE(j.at("plan").at("cost").get<long>(), 130);
+  const CommandRun twelve = run("plan --json --push-directions 12 " + demo());
+  ASSERT_EQ(twelve.exit_code, 0) << twelve.err;
+  EXPECT_EQ(nlohmann::json::parse(twelve.out).at("objects")[0].at("pushes").size(), 12u);
+}
+
+TEST_F(ActionsCli, TheProblemFileDeclaresTheModelsDirections) {
+  ASSERT_EQ(run("plan --actions paper --pddl-out paper " + demo()).exit_code, 0);
+  ASSERT_EQ(run("plan --pddl-out extended " + demo()).exit_code, 0);
+  const std::string paper = slurp(dir_ / "paper" / "problem.pddl");
+  const std::string extended = slurp(dir_ / "extended" / "problem.pddl");
+  EXPECT_NE(paper.find("dir4"), std::string::npos);
+  EXPECT_EQ(paper.find("dir5"), std::string::npos);
+  EXPECT_NE(extended.find("dir8"), std::string::npos);
+  EXPECT_EQ(extended.find("dir9"), std::string::npos);
+}
+
+TEST_F(ActionsCli, BadValuesAreACommandLineError) {
+  CommandRun r = run("plan --push-directions 6 " + demo());
+  EXPECT_EQ(r.exit_code, 30);
+  EXPECT_NE(r.err.find("--push-directions: expected a multiple of 4, got 6"), std::string::npos)
+      << r.err;
+  r = run("clear --push-directions 40 " + demo());
+  EXPECT_EQ(r.exit_code, 30);
+  EXPECT_NE(r.err.find("--push-directions"), std::string::npos) << r.err;
+  r = run("clear --actions fancy " + demo());
+  EXPECT_EQ(r.exit_code, 30);
+  EXPECT_NE(r.err.find("--actions"), std::string::npos) << r.err;
+}
+
+TEST_F(ActionsCli, HelpSaysWhatEachOptionIs) {
+  for (const char* command : {"plan", "clear"}) {
+    const CommandRun r = run(std::string(command) + " --help");
+    ASSERT_EQ(r.exit_code, 0) << command;
+    EXPECT_NE(r.out.find("--actions"), std::string::npos) << command;
+    EXPECT_NE(r.out.find("paper"), std::string::npos) << command;
+    EXPECT_NE(r.out.find("--push-directions"), std::string::npos) << command;
+  }
+}
+
+}  // namespace
