@@ -86,4 +86,27 @@ TEST_F(ActionsCli, HelpSaysWhatEachOptionIs) {
   }
 }
 
+TEST_F(ActionsCli, TheExtendedModelHasGraspCandidatesAndNamesThoseThatFailed) {
+  CommandRun r = run("plan --json " + demo());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  const auto& o0 = j.at("objects")[0];
+  ASSERT_GE(o0.at("grasp_candidates").size(), 1u);
+  EXPECT_EQ(o0.at("grasp_candidates")[0].at("name"), "g1");
+  EXPECT_EQ(o0.at("grasp_candidates")[0].at("blockers"), o0.at("grasp_blockers"));
+  r = run("plan --json --grasp-poses one " + demo());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j.at("objects")[0].contains("grasp_candidates"));
+  EXPECT_EQ(j.at("objects")[0].at("pushes").size(), 8u);
+  ASSERT_EQ(run("plan --pddl-out extended " + demo()).exit_code, 0);
+  EXPECT_NE(slurp(dir_ / "extended" / "domain.pddl").find("gpose"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "extended" / "problem.pddl").find("- gpose"), std::string::npos);
+  r = run("clear '" + tabula::test::bundled_scene_path("beyond_reach.json") + "'");
+  EXPECT_EQ(r.exit_code, 12) << r.err;
+  EXPECT_NE(r.out.find("left: far_top (grasp unreachable in every candidate (g1, g2))"),
+            std::string::npos)
+      << r.out;
+}
+
 }  // namespace

@@ -21,7 +21,7 @@ std::string scene_path(const std::string& name) { return tabula::test::bundled_s
 class ClearCli : public tabula::test::CliTest {};
 
 TEST_F(ClearCli, ClearsTheDemoWithOneLinePerStep) {
-  const CommandRun r = run("clear '" + scene_path("paper_fig1.json") + "'");
+  const CommandRun r = run("clear --actions paper '" + scene_path("paper_fig1.json") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("step  1  grasp obj4 "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\ncleared: 7 of 7 objects removed in "), std::string::npos) << r.out;
@@ -56,7 +56,7 @@ TEST_F(ClearCli, JsonDocumentsEveryStepWithJointWaypoints) {
 }
 
 TEST_F(ClearCli, PartiallyClearedExitsTwelveAndSaysWhy) {
-  const CommandRun r = run("clear '" + scene_path("beyond_reach.json") + "'");
+  const CommandRun r = run("clear --actions paper '" + scene_path("beyond_reach.json") + "'");
   EXPECT_EQ(r.exit_code, 12) << r.err;
   EXPECT_NE(r.out.find("partially cleared: 3 of 5 objects removed"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("left: far_top (grasp unreachable)\n"), std::string::npos) << r.out;

@@ -88,6 +88,21 @@ std::string first_difference(const SymbolicState& expected, const SymbolicState&
     if (x.blockers != y.blockers) return at + "blockers";
   }
   if (!(expected.actions == actual.actions)) return "actions";
+  if (expected.more_grasps.size() != actual.more_grasps.size()) return "more_grasps.size()";
+  for (std::size_t i = 0; i < expected.more_grasps.size(); ++i) {
+    if (expected.more_grasps[i].size() != actual.more_grasps[i].size()) {
+      return "more_grasps[" + std::to_string(i) + "].size()";
+    }
+    for (std::size_t g = 0; g < expected.more_grasps[i].size(); ++g) {
+      const std::string at = "more_grasps[" + std::to_string(i) + "][" + std::to_string(g) + "].";
+      const GraspOption& x = expected.more_grasps[i][g];
+      const GraspOption& y = actual.more_grasps[i][g];
+      if (x.graspable != y.graspable) return at + "graspable";
+      if (!same_matrix(x.X_WG.matrix(), y.X_WG.matrix())) return at + "X_WG";
+      if (!same_bits(x.width, y.width)) return at + "width";
+      if (x.blockers != y.blockers) return at + "blockers";
+    }
+  }
   for (std::size_t i = 0; i < expected.pushes.size(); ++i) {
     if (expected.pushes[i].size() != actual.pushes[i].size()) {
       return "pushes[" + std::to_string(i) + "].size()";

@@ -51,7 +51,15 @@ ReachabilityFacts known_facts(const SymbolicState& state,
   ReachabilityFacts facts;
   if (checker == nullptr) return facts;
   for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
-    if (const auto* r = checker->cached_grasp(state, o)) {
+    if (state.actions.several_grasps()) {
+      for (int g = 0; g < state.grasp_candidates(o); ++g) {
+        if (!state.grasps[o].graspable) break;
+        if (const auto* r = checker->cached_grasp(state, o, g)) {
+          ++known;
+          if (!r->reachable) facts.candidate_unfeasible.emplace(o, g);
+        }
+      }
+    } else if (const auto* r = checker->cached_grasp(state, o)) {
       ++known;
       if (!r->reachable) facts.grasp_unfeasible.insert(o);
     }
@@ -77,7 +85,9 @@ void count_eager(const SymbolicState& state,
     if (seen.insert(std::move(key)).second) ++unseen;
   };
   for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
-    if (state.grasps[o].graspable) count(Checker::grasp_key(state, o));
+    if (state.grasps[o].graspable) {
+      for (int g = 0; g < state.grasp_candidates(o); ++g) count(Checker::grasp_key(state, o, g));
+    }
     for (int k = 0; k < state.push_directions(); ++k) {
       if (state.pushes[o][k].offered) count(Checker::push_key(state, o, k));
     }
@@ -97,7 +107,7 @@ class ClearingLoop {
  public:
   ClearingLoop(sim::Executor& executor, const ClearingOptions& options,
                const ClearingCallbacks& callbacks)
-      : executor_(executor), options_(options), callbacks_(callbacks) {}
+      : executor_(executor), options_(options), callbacks_(callbacks), planning_(options.actions) {}
 
   ClearingResult run();
 
@@ -148,7 +158,9 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
   Decision decision;
   // Each round adds a reachability fact or drops an object, so this bounds the rounds.
   const int max_rounds =
-      static_cast<int>(state.objects.size()) * (1 + state.push_directions() + 1) + 2;
+      static_cast<int>(state.objects.size()) *
+          (state.max_grasp_candidates() + state.push_directions() + 1) + 2;
+  const bool several = state.actions.several_grasps();
   for (int round = 0;; ++round) {
     if (round > max_rounds) throw std::logic_error("clearing loop: a decision did not converge");
     if (goal.empty()) {
@@ -168,8 +180,9 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
       const PlannedStep& first = plan.steps.front();
       const reachability::ActionReachability* reach = nullptr;
       if (checker != nullptr) {
-        reach = first.action == "grasp" ? &checker->grasp(state, first.object)
-                                        : &checker->push(state, first.object, first.direction);
+        reach = first.action != "grasp" ? &checker->push(state, first.object, first.direction)
+                : several              ? &checker->grasp(state, first.object, first.grasp)
+                                       : &checker->grasp(state, first.object);
       }
       if (reach == nullptr || reach->reachable) {
         decision.first = first;
@@ -178,7 +191,21 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
         break;
       }
       // Algorithm 1: the first action is unreachable; add the fact, replan, same geometry.
-      if (first.action == "grasp") {
+      if (first.action == "grasp" && several) {
+        // The chosen candidate, and at once every other candidate of the object that is not
+        // reachable either (one replan instead of one per candidate; each is an IK check).
+        const int o = first.object;
+        for (int g = 0; g < state.grasp_candidates(o); ++g) {
+          if (facts.candidate_unfeasible.count({o, g}) != 0) continue;
+          const reachability::ActionReachability& r =
+              g == first.grasp ? *reach : checker->grasp(state, o, g);
+          if (r.reachable) continue;
+          facts.candidate_unfeasible.emplace(o, g);
+          record.facts_added.push_back("ik_unfeasible_grasp " + object_name(o) + " " +
+                                       grasp_pose_name(g) + " (" + state.objects[o].id +
+                                       "): " + r.reason);
+        }
+      } else if (first.action == "grasp") {
         facts.grasp_unfeasible.insert(first.object);
         record.facts_added.push_back("ik_unfeasible_grasp " + object_name(first.object) + " (" +
                                      state.objects[first.object].id + "): " + reach->reason);
@@ -320,6 +347,10 @@ ClearingResult ClearingLoop::run() {
     for (const PlannedStep& s : decision.plan.steps) record.plan.push_back(pddl_text(s));
     sim::ActionCommand command;
     command.object_id = record.object_id;
+    if (chosen.action == "grasp") {
+      command.grasp_candidate = std::max(chosen.grasp, 0);
+      command.X_WG_grasp = state.grasp_candidate(o, command.grasp_candidate).X_WG;
+    }
     if (chosen.action == "push") {
       const predicates::PushOption& push = state.pushes[o][chosen.direction];
       command.kind = sim::ActionKind::Push;

@@ -14,7 +14,9 @@ namespace {
 
 constexpr const char* kObjectType = "obj";
 constexpr const char* kDirectionType = "dir";
+constexpr const char* kGraspPoseType = "gpose";
 constexpr const char* kDomainFile = "pddl/table-clearing.pddl";
+constexpr const char* kExtendedDomainFile = "pddl/table-clearing-extended.pddl";
 /// push-cost of a push that is not offered (any value: push_unavailable forbids it).
 constexpr predicates::Cost kUnavailablePushCost = 1;
 
@@ -29,6 +31,7 @@ pddl::Atom atom(const std::string& predicate, std::vector<std::string> args) {
 
 std::string object_name(int object) { return "o" + std::to_string(object); }
 std::string direction_name(int direction) { return "dir" + std::to_string(direction + 1); }
+std::string grasp_pose_name(int candidate) { return "g" + std::to_string(candidate + 1); }
 
 std::string id_for_comment(std::string_view text) {
   // C0 controls, DEL, C1 controls, and the two characters some readers take for line breaks.
@@ -68,11 +71,20 @@ std::filesystem::path domain_path() { return common::data_file(kDomainFile); }
 
 pddl::Domain load_domain() { return pddl::read_domain_file(domain_path()); }
 
+std::filesystem::path domain_path(const predicates::ActionModel& actions) {
+  return actions.several_grasps() ? common::data_file(kExtendedDomainFile) : domain_path();
+}
+
+pddl::Domain load_domain(const predicates::ActionModel& actions) {
+  return pddl::read_domain_file(domain_path(actions));
+}
+
 pddl::Problem make_problem(const predicates::SymbolicState& state, const std::vector<int>& objects,
                            const std::vector<int>& goal, const ReachabilityFacts& reachability) {
   pddl::Problem p;
   p.name = "clear";
-  p.domain_name = "table-clearing";
+  const bool several = state.actions.several_grasps();
+  p.domain_name = several ? "table-clearing-extended" : "table-clearing";
   p.file = "problem.pddl";
   p.metric_minimize_total_cost = true;
   std::vector<bool> in(state.objects.size(), false);
@@ -83,11 +95,27 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
   for (int d = 0; d < state.push_directions(); ++d) {
     p.objects.push_back({direction_name(d), kDirectionType, {}});
   }
+  int candidates = 1;  // M: the most candidates of the problem's objects
+  for (int o : objects) candidates = std::max(candidates, state.grasp_candidates(o));
+  if (several) {
+    for (int g = 0; g < candidates; ++g) p.objects.push_back({grasp_pose_name(g), kGraspPoseType, {}});
+  }
   auto inside = [&](int o) { return in[static_cast<std::size_t>(o)]; };
   for (const auto& [a, b] : state.on) {
     if (inside(a) && inside(b)) p.init.push_back(atom("on", {object_name(a), object_name(b)}));
   }
   for (int o : objects) {
+    if (several) {
+      for (int g = 0; g < state.grasp_candidates(o); ++g) {
+        for (int b : state.grasp_candidate(o, g).blockers) {
+          if (inside(b)) {
+            p.init.push_back(
+                atom("block_grasp", {object_name(b), object_name(o), grasp_pose_name(g)}));
+          }
+        }
+      }
+      continue;
+    }
     for (int b : state.grasps[static_cast<std::size_t>(o)].blockers) {
       if (inside(b)) p.init.push_back(atom("block_grasp", {object_name(b), object_name(o)}));
     }
@@ -102,11 +130,21 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
     }
   }
   for (int o : objects) {
-    if (!state.grasps[static_cast<std::size_t>(o)].graspable) {
-      p.init.push_back(atom("ungraspable", {object_name(o)}));
-    }
-    if (reachability.grasp_unfeasible.count(o) != 0) {
-      p.init.push_back(atom("ik_unfeasible_grasp", {object_name(o)}));
+    const bool graspable = state.grasps[static_cast<std::size_t>(o)].graspable;
+    if (several) {
+      for (int g = 0; g < candidates; ++g) {
+        if (!graspable || g >= state.grasp_candidates(o)) {
+          p.init.push_back(atom("grasp_unavailable", {object_name(o), grasp_pose_name(g)}));
+        }
+        if (reachability.candidate_unfeasible.count({o, g}) != 0) {
+          p.init.push_back(atom("ik_unfeasible_grasp", {object_name(o), grasp_pose_name(g)}));
+        }
+      }
+    } else {
+      if (!graspable) p.init.push_back(atom("ungraspable", {object_name(o)}));
+      if (reachability.grasp_unfeasible.count(o) != 0) {
+        p.init.push_back(atom("ik_unfeasible_grasp", {object_name(o)}));
+      }
     }
     for (int d = 0; d < state.push_directions(); ++d) {
       if (!state.pushes[static_cast<std::size_t>(o)][static_cast<std::size_t>(d)].offered) {
@@ -159,7 +197,9 @@ std::vector<std::vector<int>> independent_groups(const predicates::SymbolicState
   };
   for (const auto& [a, b] : state.on) unite(a, b);
   for (int o = 0; o < n; ++o) {
-    for (int b : state.grasps[static_cast<std::size_t>(o)].blockers) unite(o, b);
+    for (int g = 0; g < state.grasp_candidates(o); ++g) {
+      for (int b : state.grasp_candidate(o, g).blockers) unite(o, b);
+    }
     for (const predicates::PushOption& push : state.pushes[static_cast<std::size_t>(o)]) {
       for (int b : push.blockers) unite(o, b);
     }

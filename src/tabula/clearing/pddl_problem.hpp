@@ -1,7 +1,12 @@
 // tabula::clearing — the symbolic state of a scene as a PDDL problem of the table-clearing
-// domain (data/pddl/table-clearing.pddl).
+// domain (data/pddl/table-clearing.pddl), or, when the state's action model has several grasp
+// poses, of the extended domain (data/pddl/table-clearing-extended.pddl: grasp candidates g1..gM,
+// M the most candidates of any object of the problem; block_grasp and ik_unfeasible_grasp per
+// candidate; grasp_unavailable for the candidates an object does not have, and for every
+// candidate of an object too wide to grasp, in place of ungraspable).
 //
-// Names: object i of the scene is "o<i>", push direction k (0-based) is "dir<k+1>". Scene ids are
+// Names: object i of the scene is "o<i>", push direction k (0-based) is "dir<k+1>", grasp
+// candidate g (0-based) is "g<g+1>". Scene ids are
 // never PDDL names: an id may hold any text (spaces, parentheses, newlines, bytes that are not
 // UTF-8), while "o<i>" is always a valid PDDL name, and the mapping is reversible by the index
 // (o<i> ↔ scene.objects[i], parsed back by the number). Every output that shows PDDL names also
@@ -22,12 +27,21 @@ namespace tabula::clearing {
 
 /// Reachability facts found by IK checks (Algorithm 1): ik_unfeasible_grasp / _push.
 struct ReachabilityFacts {
-  std::set<int> grasp_unfeasible;                 ///< objects
+  std::set<int> grasp_unfeasible;                 ///< objects (the paper's one grasp)
   std::set<std::pair<int, int>> push_unfeasible;  ///< (object, direction)
+  /// (object, grasp candidate), with several grasp poses (grasp_unfeasible is then unused).
+  std::set<std::pair<int, int>> candidate_unfeasible;
+
+  /// Whether candidate g of o is known unreachable (`several`: the state has several grasp
+  /// poses; else g is 0 and grasp_unfeasible answers).
+  bool grasp_unreachable(int o, int g, bool several) const {
+    return several ? candidate_unfeasible.count({o, g}) != 0 : grasp_unfeasible.count(o) != 0;
+  }
 };
 
 std::string object_name(int object);      ///< "o3"
 std::string direction_name(int direction);  ///< "dir1" for 0
+std::string grasp_pose_name(int candidate);  ///< "g1" for 0
 
 /// An id (or any text) as one line that no text can break, for the comments "; o3 = ID": as it
 /// is when it is plain (not empty; printable characters only, none of " and \; no space at
@@ -39,9 +53,12 @@ std::string id_for_comment(std::string_view text);
 /// The domain file's path (found through common::data_file; throws std::runtime_error when it
 /// is not installed).
 std::filesystem::path domain_path();
+/// The domain of the action model: the extended one when it has several grasp poses.
+std::filesystem::path domain_path(const predicates::ActionModel& actions);
 
 /// The domain file, parsed (found through common::data_file).
 pddl::Domain load_domain();
+pddl::Domain load_domain(const predicates::ActionModel& actions);
 
 /// The problem over `objects` (scene indices, ascending) with goal "removed" for each of `goal`:
 /// on, block_grasp, block_push among those objects; ungraspable and push_unavailable from the

@@ -14,6 +14,7 @@ Removability removability(const predicates::SymbolicState& state,
     rests[a] = true;
   }
   Removability r{std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  const bool several = state.actions.several_grasps();
   const auto neutral = [&](int b) { return r.removable[b] || r.pushable[b]; };
   const auto unloaded = [&](int o) {
     for (const int a : loads[o]) {
@@ -39,9 +40,11 @@ Removability removability(const predicates::SymbolicState& state,
       }
       if (!r.removable[o] && state.grasps[o].graspable) {
         bool can = r.pushable[o];
-        if (!can && facts.grasp_unfeasible.count(o) == 0 && unloaded(o)) {
+        // Some candidate reachable and free (the paper's model: the one grasp).
+        for (int g = 0; !can && unloaded(o) && g < state.grasp_candidates(o); ++g) {
+          if (facts.grasp_unreachable(o, g, several)) continue;
           can = true;
-          for (const int b : state.grasps[o].blockers) can = can && neutral(b);
+          for (const int b : state.grasp_candidate(o, g).blockers) can = can && neutral(b);
         }
         if (can) {
           r.removable[o] = true;
@@ -58,10 +61,32 @@ std::string why_not_removable(const predicates::SymbolicState& state, int o,
   const predicates::GraspOption& grasp = state.grasps[o];
   if (!grasp.graspable) return "ungraspable: " + grasp.reason;
   std::vector<std::string> parts;
-  if (facts.grasp_unfeasible.count(o) != 0) parts.emplace_back("grasp unreachable");
+  const bool several = state.actions.several_grasps();
+  const int candidates = state.grasp_candidates(o);
+  if (!several) {
+    if (facts.grasp_unfeasible.count(o) != 0) parts.emplace_back("grasp unreachable");
+  } else {
+    std::string failed;
+    int unreachable = 0;
+    for (int g = 0; g < candidates; ++g) {
+      if (!facts.grasp_unreachable(o, g, true)) continue;
+      ++unreachable;
+      failed += (failed.empty() ? "" : ", ") + grasp_pose_name(g);
+    }
+    if (unreachable == candidates) {
+      parts.push_back("grasp unreachable in every candidate (" + failed + ")");
+    } else if (unreachable > 0) {
+      parts.push_back("grasp unreachable in " + failed + " of " + std::to_string(candidates) +
+                      " candidates");
+    }
+  }
+  // The blockers of the candidates still reachable that nothing can move.
   std::set<int> blockers;
-  for (const int b : grasp.blockers) {
-    if (!removability.removable[b] && !removability.pushable[b]) blockers.insert(b);
+  for (int g = 0; g < candidates; ++g) {
+    if (several && facts.grasp_unreachable(o, g, true)) continue;
+    for (const int b : state.grasp_candidate(o, g).blockers) {
+      if (!removability.removable[b] && !removability.pushable[b]) blockers.insert(b);
+    }
   }
   for (const auto& [a, b] : state.on) {
     if (b == o && !removability.removable[a]) blockers.insert(a);

@@ -61,7 +61,10 @@ PlannedStep to_planned_step(const planner::PlanStep& step, const predicates::Sym
   PlannedStep out;
   out.action = step.action;
   if (!step.args.empty()) out.object = parse_index(step.args[0]);
-  if (step.action == "push" && step.args.size() == 2) {
+  if (step.action == "grasp" && step.args.size() == 2) {
+    out.grasp = parse_index(step.args[1]) - 1;
+    out.cost = 1;
+  } else if (step.action == "push" && step.args.size() == 2) {
     out.direction = parse_index(step.args[1]) - 1;
     out.cost = state.pushes[static_cast<std::size_t>(out.object)]
                            [static_cast<std::size_t>(out.direction)].cost;
@@ -109,6 +112,9 @@ pddl::Problem canonical_singleton(pddl::Problem problem, const std::string& name
 }  // namespace
 
 std::string pddl_text(const PlannedStep& step) {
+  if (step.action == "grasp" && step.grasp >= 0) {
+    return "(grasp " + object_name(step.object) + " " + grasp_pose_name(step.grasp) + ")";
+  }
   return step.action == "grasp"
              ? "(grasp " + object_name(step.object) + ")"
              : "(push " + object_name(step.object) + " " + direction_name(step.direction) + ")";
@@ -193,13 +199,15 @@ planner::PlannerResult run_external_planner(const std::string& command, const pd
   return result;
 }
 
+PlanningContext::PlanningContext(const predicates::ActionModel& actions) : actions_(actions) {}
+
 PlanningContext::PlanningContext(pddl::Domain domain)
     : domain_(std::make_unique<pddl::Domain>(std::move(domain))) {}
 
 const pddl::Domain& PlanningContext::domain(double* parse_ms) {
   if (domain_ == nullptr) {
     const auto start = std::chrono::steady_clock::now();
-    domain_ = std::make_unique<pddl::Domain>(load_domain());
+    domain_ = std::make_unique<pddl::Domain>(load_domain(actions_));
     if (parse_ms != nullptr) {
       *parse_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
                                                              start).count();
@@ -228,7 +236,7 @@ void PlanningContext::keep_only(const std::vector<std::vector<int>>& groups) {
 }
 
 ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOptions& options) {
-  PlanningContext context;
+  PlanningContext context(state.actions);
   return plan_scene(state, options, context);
 }
 

@@ -40,11 +40,13 @@ struct ScenePlanOptions {
 struct PlannedStep {
   std::string action;  ///< "grasp" or "push"
   int object = -1;
-  int direction = -1;  ///< push direction 0..3; -1 for a grasp
+  int direction = -1;  ///< push direction 0..K−1; -1 for a grasp
+  int grasp = -1;      ///< grasp candidate (0-based) of the extended domain; -1: the paper's grasp
   planner::Cost cost = 0;
 };
 
-/// The step in PDDL, names as in pddl_problem.hpp: "(grasp o3)", "(push o3 dir2)".
+/// The step in PDDL, names as in pddl_problem.hpp: "(grasp o3)", "(grasp o3 g2)",
+/// "(push o3 dir2)".
 std::string pddl_text(const PlannedStep& step);
 
 struct ScenePlan {
@@ -78,6 +80,8 @@ class PlanningContext {
  public:
   /// The bundled domain (load_domain), read at the first domain() call.
   PlanningContext() = default;
+  /// The bundled domain of the action model (load_domain(actions)), read at the first domain().
+  explicit PlanningContext(const predicates::ActionModel& actions);
   explicit PlanningContext(pddl::Domain domain);
   PlanningContext(const PlanningContext&) = delete;
   PlanningContext& operator=(const PlanningContext&) = delete;
@@ -100,6 +104,7 @@ class PlanningContext {
 
  private:
   std::unique_ptr<pddl::Domain> domain_;
+  predicates::ActionModel actions_ = predicates::ActionModel::paper();
   std::map<std::vector<int>, planner::ReusableGrounder> grounders_;
   std::unique_ptr<planner::ReusableGrounder> singleton_grounder_;
 };

@@ -7,7 +7,8 @@ namespace tabula::cli {
 void add_action_options(CLI::App* sub, ActionArguments& args) {
   sub->add_option("--actions", args.actions,
                   "action model: paper (one grasp per object, 4 push directions: the paper's "
-                  "facts, costs and plans exactly) or extended (more push directions)")
+                  "facts, costs and plans exactly) or extended (8 push directions, several grasp poses "
+                  "per object)")
       ->check(CLI::IsMember({"paper", "extended"}))
       ->capture_default_str();
   sub->add_option("--push-directions", args.push_directions,
@@ -25,12 +26,19 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                        : "expected a multiple of 4, got " + text;
           },
           "MULTIPLE OF 4"));
+  sub->add_option("--grasp-poses", args.grasp_poses,
+                  "grasp poses per object: one (the paper's: across the narrow side, at the "
+                  "centroid) or all (across either axis where it fits, at the centroid and off "
+                  "centre along the side; default: one with --actions paper, all with extended)")
+      ->check(CLI::IsMember({"one", "all"}));
 }
 
 predicates::ActionModel action_model_of(const ActionArguments& args) {
   predicates::ActionModel model =
       args.actions == "paper" ? predicates::ActionModel::paper() : predicates::ActionModel::extended();
   if (args.push_directions > 0) model.push_directions = args.push_directions;
+  if (args.grasp_poses == "one") model.grasp_poses = predicates::GraspPoses::One;
+  if (args.grasp_poses == "all") model.grasp_poses = predicates::GraspPoses::All;
   return model;
 }
 

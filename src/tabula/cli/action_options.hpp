@@ -1,7 +1,9 @@
 // The action-model options of `tabula plan` and `tabula clear` (predicates/action_model.hpp):
 //   --actions paper|extended   the paper's model bit for bit, or the extended one (default);
 //   --push-directions K        push directions per object (a multiple of 4 in [4, 32]; default:
-//                              4 with the paper's model, 8 with the extended one).
+//                              4 with the paper's model, 8 with the extended one);
+//   --grasp-poses one|all      the paper's one grasp per object, or every candidate (default:
+//                              one with the paper's model, all with the extended one).
 // Bad values are exit 30 while the command line is parsed.
 #pragma once
 
@@ -15,6 +17,7 @@ namespace tabula::cli {
 struct ActionArguments {
   std::string actions = "extended";
   int push_directions = 0;  ///< 0: the model's default
+  std::string grasp_poses;  ///< "": the model's default
 };
 
 /// Adds --actions and --push-directions to `sub`, stored into `args` (which must outlive it).

@@ -15,6 +15,10 @@ inline void add_bundled_inputs(common::InputFiles& inputs, const scene::Scene& s
   } catch (const std::runtime_error&) {  // not installed: reading it reports that
   }
   try {
+    inputs.add(clearing::domain_path(predicates::ActionModel::extended()));
+  } catch (const std::runtime_error&) {
+  }
+  try {
     inputs.add(kinematics::robot_file(scene.robot.model));
   } catch (const kinematics::RobotModelError&) {  // loading the robot reports that
   }

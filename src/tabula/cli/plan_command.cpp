@@ -66,6 +66,9 @@ std::vector<std::string> fact_lines(const pddl::Problem& problem) {
 }
 
 std::string grounded_step_text(const clearing::PlannedStep& s) {
+  if (s.action == "grasp" && s.grasp >= 0) {
+    return "(grasp-" + object_name(s.object) + "-" + clearing::grasp_pose_name(s.grasp) + ")";
+  }
   return s.action == "grasp" ? "(grasp-" + object_name(s.object) + ")"
                              : "(push-" + object_name(s.object) + "-" + direction_name(s.direction) + ")";
 }
@@ -83,6 +86,19 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
     out << "  " << object_name(i) << " = " << clearing::id_for_comment(state.objects[o].id);
     if (!g.graspable) out << "  (ungraspable: " << one_line(g.reason) << ")";
     out << "\n";
+    if (state.actions.several_grasps() && g.graspable) {
+      for (int c = 0; c < state.grasp_candidates(i); ++c) {
+        const predicates::GraspOption& candidate = state.grasp_candidate(i, c);
+        const geometry::Vec3 p = candidate.X_WG.translation();
+        out << "      grasp " << clearing::grasp_pose_name(c) << ": at (" << p.x() << ", " << p.y()
+            << "), width " << candidate.width << " m";
+        if (!candidate.blockers.empty()) {
+          out << ", blocked by";
+          for (int b : candidate.blockers) out << " " << object_name(b);
+        }
+        out << "\n";
+      }
+    }
     for (int d = 0; d < state.push_directions(); ++d) {
       const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
       out << "      push " << direction_name(d) << ": ";
@@ -146,6 +162,18 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
     if (!g.graspable) obj["ungraspable_reason"] = g.reason;
     obj["grasp_width"] = g.width;
     obj["grasp_blockers"] = names(g.blockers);
+    if (state.actions.several_grasps()) {
+      nlohmann::json candidates = nlohmann::json::array();
+      for (int c = 0; c < state.grasp_candidates(static_cast<int>(o)); ++c) {
+        const predicates::GraspOption& candidate = state.grasp_candidate(static_cast<int>(o), c);
+        candidates.push_back({{"name", clearing::grasp_pose_name(c)},
+                              {"position", vec(candidate.X_WG.translation())},
+                              {"closing_axis", vec(candidate.X_WG.linear().col(0))},
+                              {"width", candidate.width},
+                              {"blockers", names(candidate.blockers)}});
+      }
+      obj["grasp_candidates"] = candidates;
+    }
     nlohmann::json pushes = nlohmann::json::array();
     for (int d = 0; d < state.push_directions(); ++d) {
       const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
@@ -183,6 +211,7 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
                            {"cost", s.cost},
                            {"pddl", pddl_text(s)}};
     if (s.direction >= 0) step["direction"] = direction_name(s.direction);
+    if (s.grasp >= 0) step["grasp"] = clearing::grasp_pose_name(s.grasp);
     steps.push_back(step);
   }
   j["plan"] = {{"status", planner::to_string(plan.status)},
@@ -239,7 +268,7 @@ int run_plan(const PlanArguments& args) {
   const double predicates_ms = ms_since(t);
 
   clearing::ScenePlan plan;
-  clearing::PlanningContext context;  // the domain, read once for the plan and the output
+  clearing::PlanningContext context(state.actions);  // the domain, read once for the plan and the output
   pddl::Problem full_problem;
   try {
     plan = clearing::plan_scene(state, options, context);

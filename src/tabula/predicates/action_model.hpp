@@ -5,6 +5,11 @@
 // side, at the footprint centroid; K = 4 push directions (the principal axis a, −a, z × a,
 // −(z × a)). With it every fact, cost and plan is exactly the one of the paper's model.
 //
+// Grasp poses (grasp.hpp, grasp_candidates_of): the paper's one, or with GraspPoses::All every
+// candidate: across either principal axis where the width fits, at the centroid and at offsets
+// of ±1/4 and ±1/3 of the object's extent along the fingers' depth axis (where the fingers still
+// fit on the object), the paper's grasp first.
+//
 // Push directions, for K = push_directions: d1..d4 are the paper's four, in the paper's order;
 // then the other angles of the K evenly spaced ones, θ_j = j·360°/K measured counter-clockwise
 // from a, in opposite pairs (θ, θ + 180°) by increasing θ in (0°, 180°): for K = 8, d5 = 45°,
@@ -30,18 +35,30 @@ inline constexpr int kExtendedPushDirections = 8;
 inline constexpr int kMinPushDirections = 4;
 inline constexpr int kMaxPushDirections = 32;
 
+/// Which grasp poses an object offers.
+enum class GraspPoses {
+  One,  ///< the paper's: across the narrow side, at the footprint centroid
+  All,  ///< every candidate of the rule above
+};
+
 struct ActionModel {
   /// K: push directions per object (a multiple of 4 in [4, 32]).
   int push_directions = kExtendedPushDirections;
+  GraspPoses grasp_poses = GraspPoses::All;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {
     ActionModel model;
     model.push_directions = kPaperPushDirections;
+    model.grasp_poses = GraspPoses::One;
     return model;
   }
   /// The extended model with every part on (the CLI's default).
   static ActionModel extended() { return ActionModel{}; }
+
+  /// Whether objects may have more than one grasp candidate: the facts are then those of the
+  /// extended domain (data/pddl/table-clearing-extended.pddl), with a gpose per grasp.
+  bool several_grasps() const { return grasp_poses != GraspPoses::One; }
 
   bool operator==(const ActionModel&) const = default;
 };

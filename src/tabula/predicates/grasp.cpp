@@ -1,6 +1,7 @@
 #include "tabula/predicates/grasp.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -65,28 +66,77 @@ GraspOption grasp_of(const ObjectModel& object, const scene::GripperParameters& 
   return grasp;
 }
 
+std::vector<GraspOption> grasp_candidates_of(const ObjectModel& object,
+                                             const scene::GripperParameters& gripper,
+                                             const scene::PlanningParameters& planning,
+                                             const ActionModel& actions) {
+  std::vector<GraspOption> candidates = {grasp_of(object, gripper, planning)};
+  const GraspOption& paper = candidates.front();
+  if (!actions.several_grasps() || !paper.graspable) return candidates;
+  const double fits = max_grasp_width(gripper);
+  const Vec2 centroid = footprint_centroid(object.footprint);
+  const double fingertip_z = paper.X_WG.translation().z();
+  const int paper_axis = internal::closing_axis_index(object, paper.X_WG);
+  for (const int axis : {paper_axis, 1 - paper_axis}) {
+    const Vec3& closing_W = object.push_directions_W[internal::kDirectionsPerAxis * axis];
+    const double width = extent_along(object.footprint, Vec2(closing_W.x(), closing_W.y()));
+    if (axis != paper_axis && width > fits) continue;
+    const geometry::Pose centred =
+        pointing_down_pose(Vec3(centroid.x(), centroid.y(), fingertip_z), closing_W);
+    const Vec3 depth_W = centred.linear().col(1);  // G y: along the fingers' depth
+    const Vec2 depth(depth_W.x(), depth_W.y());
+    const double ahead = support(object.footprint, depth) - centroid.dot(depth);
+    const double behind = support(object.footprint, -depth) + centroid.dot(depth);
+    auto add = [&](double offset) {
+      GraspOption candidate;
+      candidate.graspable = true;
+      candidate.width = width;
+      const Vec2 p = centroid + offset * depth;
+      candidate.X_WG = pointing_down_pose(Vec3(p.x(), p.y(), fingertip_z), closing_W);
+      candidates.push_back(std::move(candidate));
+    };
+    if (axis != paper_axis) add(0);
+    for (const double fraction : kGraspOffsetFractions) {
+      const double offset = fraction * (ahead + behind);
+      const double room = offset > 0 ? ahead : behind;
+      if (std::abs(offset) + gripper.finger_depth / 2 <= room) add(offset);
+    }
+  }
+  return candidates;
+}
+
 namespace internal {
 
 bool blocks_grasp(const World& world, int o, int b) {
+  return blocks_grasp_at(world, o, world.grasps[o], world.grasp_grippers[o], b);
+}
+
+bool blocks_grasp_at(const World& world, int o, const GraspOption& grasp,
+                     const GripperBody& gripper, int b) {
   const scene::PlanningParameters& planning = world.planning();
   // The object o rests on is no blocker while the fingers stay above its top.
   const std::vector<int>& supports = world.supports[o];
   const bool is_support = std::binary_search(supports.begin(), supports.end(), b);
-  if (is_support && world.grasps[o].X_WG.translation().z() >= world.objects[b].top_z) return false;
-  return blocks_gripper(world.body(b), world.grasp_grippers[o], planning.grasp_clearance,
+  if (is_support && grasp.X_WG.translation().z() >= world.objects[b].top_z) return false;
+  return blocks_gripper(world.body(b), gripper, planning.grasp_clearance,
                         planning.contact_tolerance);
 }
 
 std::vector<int> grasp_blockers(const World& world, int o) {
+  return grasp_blockers_at(world, o, world.grasps[o], world.grasp_grippers[o]);
+}
+
+std::vector<int> grasp_blockers_at(const World& world, int o, const GraspOption& grasp,
+                                   const GripperBody& gripper) {
   std::vector<int> blockers;
-  if (!world.grasps[o].graspable) return blockers;
+  if (!grasp.graspable) return blockers;
   // Only objects whose bounds come within the clearance (or, when it is ≤ 0, a negative
   // tolerance) of the open gripper's can block it (see blocks_part): the grid's, ascending.
   const scene::PlanningParameters& planning = world.planning();
   const double margin =
       std::max(planning.grasp_clearance, 0.0) + std::max(-planning.contact_tolerance, 0.0);
-  for (const int b : world.near(world.grasp_grippers[o].bounds, margin)) {
-    if (b != o && blocks_grasp(world, o, b)) blockers.push_back(b);
+  for (const int b : world.near(gripper.bounds, margin)) {
+    if (b != o && blocks_grasp_at(world, o, grasp, gripper, b)) blockers.push_back(b);
   }
   return blockers;
 }

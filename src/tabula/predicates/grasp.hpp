@@ -7,6 +7,9 @@
 // object is ungraspable (the pose is still the narrow one, for drawing).
 #pragma once
 
+#include <array>
+#include <vector>
+
 #include "tabula/predicates/predicates.hpp"
 #include "tabula/scene/parameters.hpp"
 
@@ -18,8 +21,25 @@ double max_grasp_width(const scene::GripperParameters& gripper);
 /// How far below the object's top the fingertips go: min(grasp_depth, height/2).
 double grasp_fingertip_depth(const ObjectModel& object, const scene::PlanningParameters& planning);
 
+/// Offsets of the grasp candidates along the fingers' depth axis (G y) from the centroid, as
+/// fractions of the object's extent along that axis: a quarter and a third either way (an
+/// offset grasp reaches past a neighbour that blocks the centre; beyond a third the fingers
+/// would hold a thin rim). Offered only where the fingers, finger_depth deep, stay on the
+/// object: |offset| + finger_depth/2 ≤ the extent on that side.
+inline constexpr std::array<double, 4> kGraspOffsetFractions = {0.25, -0.25, 1.0 / 3, -1.0 / 3};
+
 /// The grasp pose, the width across the fingers, and whether (or why not) it fits; no blockers.
 GraspOption grasp_of(const ObjectModel& object, const scene::GripperParameters& gripper,
                      const scene::PlanningParameters& planning);
+
+/// Every grasp candidate of the object under `actions` (action_model.hpp), no blockers:
+/// [0] = grasp_of (the paper's). With several grasp poses and a graspable object, then the
+/// offsets of kGraspOffsetFractions across the same axis, then across the other principal axis
+/// (when its width fits too) at the centroid and the offsets. All from above, fingertips at the
+/// same depth as [0]'s.
+std::vector<GraspOption> grasp_candidates_of(const ObjectModel& object,
+                                             const scene::GripperParameters& gripper,
+                                             const scene::PlanningParameters& planning,
+                                             const ActionModel& actions);
 
 }  // namespace tabula::predicates

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <iterator>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -81,9 +82,18 @@ World build_world(const scene::Scene& scene, const ActionModel& actions,
   for (int o = 0; o < n; ++o) {
     const ObjectModel& object = world.objects[o];
     GripperShapes shapes = gripper_shapes_of(object, scene.gripper);
-    world.grasps.push_back(grasp_of(object, scene.gripper, scene.planning));
+    std::vector<GraspOption> candidates =
+        grasp_candidates_of(object, scene.gripper, scene.planning, actions);
+    world.grasps.push_back(std::move(candidates.front()));
     world.grasp_grippers.push_back(
         open_gripper_of(object, world.grasps.back(), shapes, scene.gripper));
+    world.more_grasps.emplace_back(std::make_move_iterator(candidates.begin() + 1),
+                                   std::make_move_iterator(candidates.end()));
+    world.more_grasp_grippers.emplace_back();
+    for (const GraspOption& candidate : world.more_grasps.back()) {
+      world.more_grasp_grippers.back().push_back(
+          open_gripper_of(object, candidate, shapes, scene.gripper));
+    }
     world.gripper_shapes.push_back(std::move(shapes));
     world.reach_bounds.push_back(world.grasps.back().graspable
                                      ? world.bounds[o].merged(world.grasp_grippers.back().bounds)
@@ -152,10 +162,30 @@ bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double cleara
 namespace {
 
 // The state of a world whose grasp blockers and pushes are known.
+// Blockers of each object's grasp candidates after the first, per object and candidate.
+using MoreBlockers = std::vector<std::vector<std::vector<int>>>;
+
+MoreBlockers more_grasp_blockers(const internal::World& world) {
+  const int n = static_cast<int>(world.objects.size());
+  MoreBlockers blockers(n);
+  for (int o = 0; o < n; ++o) {
+    for (std::size_t g = 0; g < world.more_grasps[o].size(); ++g) {
+      blockers[o].push_back(internal::grasp_blockers_at(world, o, world.more_grasps[o][g],
+                                                        world.more_grasp_grippers[o][g]));
+    }
+  }
+  return blockers;
+}
+
 SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp_blockers,
-                     std::vector<PerDirection<PushOption>> pushes) {
+                     MoreBlockers more_blockers, std::vector<PerDirection<PushOption>> pushes) {
   const int n = static_cast<int>(world.objects.size());
   for (int o = 0; o < n; ++o) world.grasps[o].blockers = std::move(grasp_blockers[o]);
+  for (int o = 0; o < n; ++o) {
+    for (std::size_t g = 0; g < world.more_grasps[o].size(); ++g) {
+      world.more_grasps[o][g].blockers = std::move(more_blockers[o][g]);
+    }
+  }
   SymbolicState state;
   state.actions = world.actions;
   state.pushes = std::move(pushes);
@@ -164,6 +194,7 @@ SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp
   }
   state.objects = std::move(world.objects);
   state.grasps = std::move(world.grasps);
+  state.more_grasps = std::move(world.more_grasps);
   return state;
 }
 
@@ -182,7 +213,8 @@ SymbolicState compute_predicates(const scene::Scene& scene, const ActionModel& a
   for (int o = 0; o < n; ++o) {
     for (int k = 0; k < directions; ++k) pushes[o][k] = internal::compute_push(world, o, k);
   }
-  return finish(world, std::move(grasp_blockers), std::move(pushes));
+  MoreBlockers more_blockers = more_grasp_blockers(world);
+  return finish(world, std::move(grasp_blockers), std::move(more_blockers), std::move(pushes));
 }
 
 namespace {
@@ -266,7 +298,8 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   const int m = static_cast<int>(previous_scene.objects.size());
   const std::size_t previous_size = previous.objects.size();
   if (static_cast<int>(previous_size) != m || previous.grasps.size() != previous_size ||
-      previous.pushes.size() != previous_size) {
+      previous.pushes.size() != previous_size ||
+      (previous.actions == actions && previous.more_grasps.size() != previous_size)) {
     throw std::invalid_argument("update_predicates: the previous state has " +
                                 std::to_string(previous.objects.size()) +
                                 " objects, the previous scene " + std::to_string(m));
@@ -362,6 +395,27 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     }
     std::sort(blockers.begin(), blockers.end());
   }
+  // The same for the other grasp candidates (an unchanged object has the same candidates).
+  MoreBlockers more_blockers(n);
+  for (int o = 0; o < n; ++o) {
+    const std::vector<GraspOption>& candidates = world.more_grasps[o];
+    for (std::size_t g = 0; g < candidates.size(); ++g) {
+      const internal::GripperBody& gripper = world.more_grasp_grippers[o][g];
+      if (!unchanged[o]) {
+        more_blockers[o].push_back(internal::grasp_blockers_at(world, o, candidates[g], gripper));
+        continue;
+      }
+      std::vector<int> blockers;
+      for (const int old : previous.more_grasps[old_of[o]][g].blockers) {
+        if (kept(old)) blockers.push_back(new_of[old]);
+      }
+      for (const int c : changed_now) {
+        if (internal::blocks_grasp_at(world, o, candidates[g], gripper, c)) blockers.push_back(c);
+      }
+      std::sort(blockers.begin(), blockers.end());
+      more_blockers[o].push_back(std::move(blockers));
+    }
+  }
 
   // The previous stack partners, to see whether an unchanged object's have changed.
   std::vector<std::vector<int>> old_partners(m);
@@ -402,7 +456,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     }
   }
   if (statistics) *statistics = counts;
-  return finish(world, std::move(grasp_blockers), std::move(pushes));
+  return finish(world, std::move(grasp_blockers), std::move(more_blockers), std::move(pushes));
 }
 
 }  // namespace tabula::predicates

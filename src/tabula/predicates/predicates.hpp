@@ -6,7 +6,9 @@
 //   footprint's principal axis a, −a, z × a, −(z × a); where the principal axis is ill-defined —
 //   squares, circles, regular polygons: eigenvalues within 1% — the footprint edge closest to the
 //   world x axis is used, so the choice is stable);
-// - its grasp: from above, fingers across its narrower horizontal side, fingertips
+// - its grasp (with several grasp poses, its grasp candidates, grasp.hpp, each with its own
+//   blockers; pushes still aim at the first, the paper's): from above, fingers across its
+//   narrower horizontal side, fingertips
 //   min(grasp_depth, height/2) below the top; ungraspable when wider than
 //   opening − 2·width_margin across the fingers in every grasp orientation; the grasp's blockers
 //   are the objects b the open gripper at the grasp pose meets or comes closer to than
@@ -31,6 +33,7 @@
 // beyond, compute_predicates throws std::invalid_argument ("planning.max_push: …").
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <initializer_list>
@@ -90,10 +93,32 @@ struct SymbolicState {
   std::vector<ObjectModel> objects;                         ///< index i is PDDL object o<i>
   std::vector<GraspOption> grasps;                          ///< per object
   std::vector<PerDirection<PushOption>> pushes;  ///< per object and direction (K each)
+  /// Per object, its grasp candidates after grasps[i] (grasps[i] is candidate g1, the paper's
+  /// grasp), with their blockers: empty with one grasp pose (ActionModel::GraspPoses::One) and
+  /// for an object too wide to grasp. An object is grasp-blocked only when every candidate is.
+  std::vector<std::vector<GraspOption>> more_grasps;
   std::vector<std::pair<int, int>> on;                      ///< (a, b): a rests on b, sorted
   ActionModel actions = ActionModel::paper();   ///< the model the facts are of
 
   int push_directions() const { return actions.push_directions; }
+  /// How many grasp candidates object o has (≥ 1; candidate 0 is grasps[o]).
+  int grasp_candidates(int o) const {
+    const auto i = static_cast<std::size_t>(o);
+    return 1 + (i < more_grasps.size() ? static_cast<int>(more_grasps[i].size()) : 0);
+  }
+  /// Candidate g (0-based, < grasp_candidates(o)) of object o.
+  const GraspOption& grasp_candidate(int o, int g) const {
+    const auto i = static_cast<std::size_t>(o);
+    return g == 0 ? grasps[i] : more_grasps[i][static_cast<std::size_t>(g - 1)];
+  }
+  /// The most candidates of any object (1 with one grasp pose).
+  int max_grasp_candidates() const {
+    int most = 1;
+    for (int o = 0; o < static_cast<int>(grasps.size()); ++o) {
+      most = std::max(most, grasp_candidates(o));
+    }
+    return most;
+  }
 };
 
 /// ⌈e^(k(n − d_min))⌉, or 1 when d_min ≥ n (the paper's push cost).

@@ -163,6 +163,11 @@ ReachabilityChecker::ActionKey ReachabilityChecker::grasp_key(
   return {state.objects[o].id, -1, grasp_geometry(state.grasps[o])};
 }
 
+ReachabilityChecker::ActionKey ReachabilityChecker::grasp_key(
+    const predicates::SymbolicState& state, int o, int g) {
+  return {state.objects[o].id, -1, grasp_geometry(state.grasp_candidate(o, g))};
+}
+
 ReachabilityChecker::ActionKey ReachabilityChecker::push_key(
     const predicates::SymbolicState& state, int o, int k) {
   return {state.objects[o].id, k, push_geometry(state, o, k)};
@@ -171,6 +176,12 @@ ReachabilityChecker::ActionKey ReachabilityChecker::push_key(
 const ActionReachability* ReachabilityChecker::cached_grasp(const predicates::SymbolicState& state,
                                                             int o) const {
   const auto it = cache_.find(grasp_key(state, o));
+  return it == cache_.end() ? nullptr : &it->second;
+}
+
+const ActionReachability* ReachabilityChecker::cached_grasp(const predicates::SymbolicState& state,
+                                                            int o, int g) const {
+  const auto it = cache_.find(grasp_key(state, o, g));
   return it == cache_.end() ? nullptr : &it->second;
 }
 
@@ -198,6 +209,16 @@ const ActionReachability& ReachabilityChecker::grasp(const predicates::SymbolicS
   }
   const predicates::GraspOption& option = state.grasps[o];
   return remember(grasp_key(state, o), check_legs({grasp_leg(option.X_WG, parameters_)}));
+}
+
+const ActionReachability& ReachabilityChecker::grasp(const predicates::SymbolicState& state,
+                                                     int o, int g) {
+  if (const ActionReachability* hit = cached_grasp(state, o, g)) {
+    ++counters_.cache_hits;
+    return *hit;
+  }
+  const predicates::GraspOption& option = state.grasp_candidate(o, g);
+  return remember(grasp_key(state, o, g), check_legs({grasp_leg(option.X_WG, parameters_)}));
 }
 
 const ActionReachability& ReachabilityChecker::push(const predicates::SymbolicState& state, int o,

@@ -66,10 +66,14 @@ class ReachabilityChecker {
 
   /// Grasp of object o of `state` (its GraspOption, graspable or not).
   const ActionReachability& grasp(const predicates::SymbolicState& state, int o);
+  /// Grasp candidate g of object o (SymbolicState::grasp_candidate; g = 0 is grasp()).
+  const ActionReachability& grasp(const predicates::SymbolicState& state, int o, int g);
   /// Push of object o along direction k (an offered PushOption), with the grasp that follows.
   const ActionReachability& push(const predicates::SymbolicState& state, int o, int k);
   /// The cached result for this action and geometry, or nullptr when it was never checked.
   const ActionReachability* cached_grasp(const predicates::SymbolicState& state, int o) const;
+  const ActionReachability* cached_grasp(const predicates::SymbolicState& state, int o,
+                                         int g) const;
   const ActionReachability* cached_push(const predicates::SymbolicState& state, int o,
                                         int k) const;
 
@@ -77,6 +81,8 @@ class ReachabilityChecker {
   /// the geometry the check depends on (exact doubles).
   using ActionKey = std::tuple<std::string, int, std::vector<double>>;
   static ActionKey grasp_key(const predicates::SymbolicState& state, int o);
+  /// A candidate's key: its pose tells it apart (the same pose is the same check).
+  static ActionKey grasp_key(const predicates::SymbolicState& state, int o, int g);
   static ActionKey push_key(const predicates::SymbolicState& state, int o, int k);
 
   struct Counters {

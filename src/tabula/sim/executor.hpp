@@ -20,6 +20,9 @@ struct ActionCommand {
   std::string object_id;
   geometry::Vec3 push_direction_W = geometry::Vec3::Zero();  ///< unit, horizontal (push)
   double push_length = 0;                                    ///< m (push)
+  /// The grasp candidate used (0-based; 0 with the paper's model) and its pose (grasp).
+  int grasp_candidate = 0;
+  geometry::Pose X_WG_grasp = geometry::Pose::Identity();
   /// The arm's joint path through the action's waypoints (what a controller is sent).
   std::vector<Eigen::VectorXd> joint_waypoints;
 };

@@ -135,12 +135,40 @@ std::string scene_svg(const scene::Scene& scene, const predicates::SymbolicState
     const predicates::ObjectModel& m = state.objects[static_cast<std::size_t>(o)];
     centre[static_cast<std::size_t>(o)] = centroid(m.footprint);
     const bool graspable = state.grasps[static_cast<std::size_t>(o)].graspable;
-    const bool blocked = !state.grasps[static_cast<std::size_t>(o)].blockers.empty();
+    bool blocked = !state.grasps[static_cast<std::size_t>(o)].blockers.empty();
+    // With several grasp candidates an object is grasp-blocked only when every candidate is.
+    for (int g = 1; g < state.grasp_candidates(o); ++g) {
+      blocked = blocked && !state.grasp_candidate(o, g).blockers.empty();
+    }
     const char* fill = !graspable ? "#bdbdbd" : (blocked ? "#ffd59e" : "#c7e9c0");
     out << "<polygon points=\"" << points(canvas, m.footprint) << "\" fill=\"" << fill
         << "\" fill-opacity=\"0.85\" stroke=\"#333\" stroke-width=\"1\"><title>"
         << clearing::object_name(o) << " = " << xml_escape(m.id) << ", top " << std::setprecision(3) << m.top_z
         << " m" << std::setprecision(1) << "</title></polygon>\n";
+  }
+  if (state.actions.several_grasps()) {
+    // Each grasp candidate: a line across the fingers' closing axis, green when free.
+    for (int o = 0; o < n; ++o) {
+      if (!state.grasps[static_cast<std::size_t>(o)].graspable) continue;
+      for (int g = 0; g < state.grasp_candidates(o); ++g) {
+        const predicates::GraspOption& grasp = state.grasp_candidate(o, g);
+        const Vec2 at = grasp.X_WG.translation().head<2>();
+        const Vec2 half = grasp.X_WG.linear().col(0).head<2>() * (grasp.width / 2);
+        const Vec2 from = canvas.map(at - half);
+        const Vec2 to = canvas.map(at + half);
+        std::string title = "(grasp " + clearing::object_name(o) + " " +
+                            clearing::grasp_pose_name(g) + ")";
+        if (grasp.blockers.empty()) title += ": free";
+        for (std::size_t i = 0; i < grasp.blockers.size(); ++i) {
+          title += (i == 0 ? ": blocked by " : ", ") + clearing::object_name(grasp.blockers[i]);
+        }
+        out << "<line x1=\"" << from.x() << "\" y1=\"" << from.y() << "\" x2=\"" << to.x()
+            << "\" y2=\"" << to.y() << "\" stroke=\""
+            << (grasp.blockers.empty() ? kPushColour : kGraspBlockColour)
+            << "\" stroke-width=\"2\" stroke-linecap=\"round\"><title>" << xml_escape(title)
+            << "</title></line>\n";
+      }
+    }
   }
   for (const auto& [a, b] : state.on) {
     const Vec2 p = canvas.map(centre[static_cast<std::size_t>(a)]);

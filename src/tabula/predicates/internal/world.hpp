@@ -77,6 +77,11 @@ struct World {
   std::vector<GraspOption> grasps;          ///< without blockers until grasp_blockers() ran
   std::vector<GripperBody> grasp_grippers;  ///< the open gripper at each grasp pose
   std::vector<GripperShapes> gripper_shapes;
+  /// Each object's grasp candidates after grasps[i] (empty with one grasp pose), without
+  /// blockers until computed, and the open gripper at each. Not in reach_bounds: only grasp
+  /// queries of their own object consult them (pushes keep to the paper's grasps).
+  std::vector<std::vector<GraspOption>> more_grasps;
+  std::vector<std::vector<GripperBody>> more_grasp_grippers;
   /// bounds[i], merged with grasp_grippers[i].bounds when i is graspable: everything of i that
   /// another object's grasp or push tests against.
   std::vector<Aabb> reach_bounds;
@@ -119,6 +124,11 @@ bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double cleara
 std::vector<int> grasp_blockers(const World& world, int o);
 /// block_grasp(b, o) for one b ≠ o, o graspable.
 bool blocks_grasp(const World& world, int o, int b);
+/// The same for a grasp candidate of o with its open gripper.
+std::vector<int> grasp_blockers_at(const World& world, int o, const GraspOption& grasp,
+                                   const GripperBody& gripper);
+bool blocks_grasp_at(const World& world, int o, const GraspOption& grasp,
+                     const GripperBody& gripper, int b);
 
 /// The push of object o along its direction index k (0..K−1).
 PushOption compute_push(const World& world, int o, int k);
