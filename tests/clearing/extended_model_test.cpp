@@ -107,6 +107,15 @@ TEST(ExtendedModel, AnObjectLeftNamesTheCandidatesThatFailed) {
   // Some candidates reachable: only the others are named.
   const std::string why = why_not_removable(state, 0, removability(state, facts), facts);
   EXPECT_THAT(why, HasSubstr("grasp unreachable in g2, g3 of 5 candidates"));
+  // A blocker that cannot be moved says why: the wide box, with its pushes unreachable.
+  for (int k = 0; k < state.push_directions(); ++k) facts.push_unfeasible.emplace(1, k);
+  facts.candidate_unfeasible.emplace(0, 3);
+  facts.candidate_unfeasible.emplace(0, 4);
+  facts.candidate_unfeasible.erase({0, 0});
+  facts.candidate_unfeasible.erase({0, 1});
+  facts.candidate_unfeasible.erase({0, 2});
+  EXPECT_EQ(why_not_removable(state, 0, removability(state, facts), facts),
+            "grasp unreachable in g4, g5 of 5 candidates, blocked by wide (too wide to grasp)");
 }
 
 }  // namespace

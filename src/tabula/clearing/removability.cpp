@@ -93,7 +93,20 @@ std::string why_not_removable(const predicates::SymbolicState& state, int o,
   }
   if (!blockers.empty()) {
     std::string ids;
-    for (const int b : blockers) ids += (ids.empty() ? "" : ", ") + state.objects[b].id;
+    for (const int b : blockers) {
+      ids += (ids.empty() ? "" : ", ") + state.objects[b].id;
+      if (!several) continue;  // the paper's model: the ids alone, as ever
+      // Say why the blocker stays, where its own facts tell: what the user can act on.
+      bool out_of_reach = state.grasps[b].graspable;
+      for (int g = 0; out_of_reach && g < state.grasp_candidates(b); ++g) {
+        out_of_reach = facts.grasp_unreachable(b, g, true);
+      }
+      if (!state.grasps[b].graspable) {
+        ids += " (too wide to grasp)";
+      } else if (out_of_reach) {
+        ids += " (out of reach)";
+      }
+    }
     parts.push_back("blocked by " + ids);
   }
   if (parts.empty()) parts.emplace_back("no plan removes it");
