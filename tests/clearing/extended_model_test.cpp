@@ -44,12 +44,19 @@ TEST(ExtendedModel, TheProblemHasGraspCandidates) {
   EXPECT_THAT(text, Not(HasSubstr("(block_grasp o1 o0 g4)")));
   EXPECT_THAT(text, HasSubstr("(grasp_unavailable o1 g1)"));  // too wide: every candidate
   EXPECT_THAT(text, HasSubstr("(grasp_unavailable o1 g5)"));
-  EXPECT_THAT(text, Not(HasSubstr("(grasp_unavailable o0")));
+  // g4 (free) dominates g1..g3 (blocked) and g5 (free too, a later index): only g4 is offered.
+  for (const char* g : {"g1", "g2", "g3", "g5"}) {
+    EXPECT_THAT(text, HasSubstr("(grasp_unavailable o0 " + std::string(g) + ")"));
+  }
+  EXPECT_THAT(text, Not(HasSubstr("(grasp_unavailable o0 g4)")));
   EXPECT_THAT(text, HasSubstr("dir8 - dir"));
+  // g4 unreachable: g5 is offered in its place.
   ReachabilityFacts facts;
   facts.candidate_unfeasible = {{0, 3}};
-  EXPECT_THAT(pddl::write_problem(make_problem(state, {0, 1}, {0}, facts)),
-              HasSubstr("(ik_unfeasible_grasp o0 g4)"));
+  const std::string replan = pddl::write_problem(make_problem(state, {0, 1}, {0}, facts));
+  EXPECT_THAT(replan, HasSubstr("(ik_unfeasible_grasp o0 g4)"));
+  EXPECT_THAT(replan, Not(HasSubstr("(grasp_unavailable o0 g5)")));
+  EXPECT_THAT(replan, HasSubstr("(grasp_unavailable o0 g1)"));
 }
 
 TEST(ExtendedModel, ALongObjectIsGraspedOffCentreWhereThePapersModelMustPushFirst) {
@@ -62,7 +69,7 @@ TEST(ExtendedModel, ALongObjectIsGraspedOffCentreWhereThePapersModelMustPushFirs
   EXPECT_EQ(extended.cost, 1);
   ASSERT_EQ(extended.steps.size(), 1u);
   EXPECT_EQ(extended.steps[0].action, "grasp");
-  EXPECT_TRUE(extended.steps[0].grasp == 3 || extended.steps[0].grasp == 4)
+  EXPECT_EQ(extended.steps[0].grasp, 3)
       << pddl_text(extended.steps[0]);
   const ScenePlan paper = plan_scene(predicates::compute_predicates(scene), options);
   ASSERT_EQ(paper.status, planner::SearchStatus::Solved);
@@ -79,7 +86,7 @@ TEST(ExtendedModel, TheLoopExecutesTheCandidateThePlanChose) {
   sim::KinematicExecutor executor(scene, {});
   const ClearingResult r = run_clearing(executor, options);
   ASSERT_EQ(r.steps.size(), 1u);
-  EXPECT_THAT(r.steps[0].pddl, ::testing::AnyOf("(grasp o0 g4)", "(grasp o0 g5)"));
+  EXPECT_EQ(r.steps[0].pddl, "(grasp o0 g4)");
   ASSERT_EQ(r.left.size(), 1u);
   EXPECT_EQ(r.left[0].id, "wide");
   EXPECT_THAT(r.left[0].reason, HasSubstr("ungraspable"));

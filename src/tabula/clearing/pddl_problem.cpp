@@ -27,6 +27,31 @@ pddl::Atom atom(const std::string& predicate, std::vector<std::string> args) {
   return a;
 }
 
+// Which of o's grasp candidates the problem offers: those not dominated by another candidate
+// not known unreachable whose blockers are a subset of theirs (a strict subset, or the same set
+// and a lower index). Every grasp costs 1, needs the same (nothing on o) and does the same, so a
+// plan grasping with a dominated candidate is no cheaper than the one grasping with the other:
+// leaving it out keeps the plans optimal and the search small. When the dominating candidate
+// is found unreachable (ik_unfeasible_grasp), the candidates it dominated are offered again.
+std::vector<bool> offered_candidates(const predicates::SymbolicState& state, int o,
+                                     const ReachabilityFacts& reachability) {
+  const int count = state.grasp_candidates(o);
+  std::vector<bool> offered(static_cast<std::size_t>(count), true);
+  auto subset = [](const std::vector<int>& a, const std::vector<int>& b) {  // both ascending
+    return std::includes(b.begin(), b.end(), a.begin(), a.end());
+  };
+  for (int g = 0; g < count; ++g) {
+    const std::vector<int>& mine = state.grasp_candidate(o, g).blockers;
+    for (int h = 0; h < count && offered[static_cast<std::size_t>(g)]; ++h) {
+      if (h == g || reachability.candidate_unfeasible.count({o, h}) != 0) continue;
+      const std::vector<int>& theirs = state.grasp_candidate(o, h).blockers;
+      if (!subset(theirs, mine)) continue;
+      if (theirs.size() < mine.size() || h < g) offered[static_cast<std::size_t>(g)] = false;
+    }
+  }
+  return offered;
+}
+
 }  // namespace
 
 std::string object_name(int object) { return "o" + std::to_string(object); }
@@ -132,8 +157,9 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
   for (int o : objects) {
     const bool graspable = state.grasps[static_cast<std::size_t>(o)].graspable;
     if (several) {
+      const std::vector<bool> offered = offered_candidates(state, o, reachability);
       for (int g = 0; g < candidates; ++g) {
-        if (!graspable || g >= state.grasp_candidates(o)) {
+        if (!graspable || g >= state.grasp_candidates(o) || !offered[static_cast<std::size_t>(g)]) {
           p.init.push_back(atom("grasp_unavailable", {object_name(o), grasp_pose_name(g)}));
         }
         if (reachability.candidate_unfeasible.count({o, g}) != 0) {

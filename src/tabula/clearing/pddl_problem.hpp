@@ -2,8 +2,10 @@
 // domain (data/pddl/table-clearing.pddl), or, when the state's action model has several grasp
 // poses, of the extended domain (data/pddl/table-clearing-extended.pddl: grasp candidates g1..gM,
 // M the most candidates of any object of the problem; block_grasp and ik_unfeasible_grasp per
-// candidate; grasp_unavailable for the candidates an object does not have, and for every
-// candidate of an object too wide to grasp, in place of ungraspable).
+// candidate; grasp_unavailable for the candidates an object does not have, for every
+// candidate of an object too wide to grasp, in place of ungraspable, and for a candidate
+// dominated by another one not known unreachable whose blockers are a subset of its own: the
+// same grasp at the same cost with fewer preconditions, so the plans stay optimal).
 //
 // Names: object i of the scene is "o<i>", push direction k (0-based) is "dir<k+1>", grasp
 // candidate g (0-based) is "g<g+1>". Scene ids are
