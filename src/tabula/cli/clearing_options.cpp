@@ -44,6 +44,7 @@ void add_clearing_options(CLI::App& command, ClearingArguments& args,
       ->check(finite_positive(kMaxBudget_ms, "ms"))
       ->capture_default_str();
   command.add_flag("--no-ik", args.no_ik, "skip reachability checks (every action reachable)");
+  add_action_options(&command, args.actions);
 }
 
 clearing::ClearingOptions clearing_options(const ClearingArguments& args) {
@@ -51,6 +52,7 @@ clearing::ClearingOptions clearing_options(const ClearingArguments& args) {
   options.max_steps = args.max_steps;
   options.decision_budget_s = args.budget_ms / 1000.0;
   options.check_reachability = !args.no_ik;
+  options.actions = action_model_of(args.actions);
   return options;
 }
 

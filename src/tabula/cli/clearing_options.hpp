@@ -1,12 +1,14 @@
 // The options of the closed loop that `tabula clear` and `tabula bench clear` share (--sim,
-// --push-noise, --max-steps, --budget-ms, --no-ik), registered in one place so that both
-// commands offer the same ones with the same words, limits and defaults.
+// --push-noise, --max-steps, --budget-ms, --no-ik, and the action model: action_options.hpp),
+// registered in one place so that both commands offer the same ones with the same words,
+// limits and defaults.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 
+#include "action_options.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
 
 namespace tabula::cli {
@@ -17,6 +19,7 @@ struct ClearingArguments {
   int max_steps = 0;              ///< 0: the loop's default (4 × objects + 10)
   double budget_ms = 200;         ///< planning time per decision
   bool no_ik = false;
+  ActionArguments actions;  ///< --actions, --push-directions, --grasp-poses
 };
 
 /// Adds the shared options to `command`, writing into `args` (which must outlive the parse).
@@ -27,7 +30,8 @@ void add_clearing_options(
     CLI::App& command, ClearingArguments& args,
     const std::function<void(CLI::Option* push_noise)>& after_push_noise = {});
 
-/// The loop's options for `args` (max steps, the decision budget, reachability checks).
+/// The loop's options for `args` (max steps, the decision budget, reachability checks, the
+/// action model).
 clearing::ClearingOptions clearing_options(const ClearingArguments& args);
 
 }  // namespace tabula::cli

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <iterator>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -65,22 +66,34 @@ std::vector<int> World::stack_partners(int o) const {
   return partners;
 }
 
-World build_world(const scene::Scene& scene, const std::vector<const ObjectModel*>& known_models) {
+World build_world(const scene::Scene& scene, const ActionModel& actions,
+                  const std::vector<const ObjectModel*>& known_models) {
   World world;
   world.scene = &scene;
+  world.actions = actions;
   const int n = static_cast<int>(scene.objects.size());
   world.objects.reserve(n);
   for (int i = 0; i < n; ++i) {
     const bool known = i < static_cast<int>(known_models.size()) && known_models[i] != nullptr;
-    world.objects.push_back(known ? *known_models[i] : make_object_model(scene.objects[i]));
+    world.objects.push_back(known ? *known_models[i]
+                                  : make_object_model(scene.objects[i], actions.push_directions));
     world.bounds.push_back(Aabb::of(world.objects.back().solid));
   }
   for (int o = 0; o < n; ++o) {
     const ObjectModel& object = world.objects[o];
     GripperShapes shapes = gripper_shapes_of(object, scene.gripper);
-    world.grasps.push_back(grasp_of(object, scene.gripper, scene.planning));
+    std::vector<GraspOption> candidates =
+        grasp_candidates_of(object, scene.gripper, scene.planning, actions);
+    world.grasps.push_back(std::move(candidates.front()));
     world.grasp_grippers.push_back(
         open_gripper_of(object, world.grasps.back(), shapes, scene.gripper));
+    world.more_grasps.emplace_back(std::make_move_iterator(candidates.begin() + 1),
+                                   std::make_move_iterator(candidates.end()));
+    world.more_grasp_grippers.emplace_back();
+    for (const GraspOption& candidate : world.more_grasps.back()) {
+      world.more_grasp_grippers.back().push_back(
+          open_gripper_of(object, candidate, shapes, scene.gripper));
+    }
     world.gripper_shapes.push_back(std::move(shapes));
     world.reach_bounds.push_back(world.grasps.back().graspable
                                      ? world.bounds[o].merged(world.grasp_grippers.back().bounds)
@@ -107,12 +120,13 @@ World build_world(const scene::Scene& scene, const std::vector<const ObjectModel
 GripperShapes gripper_shapes_of(const ObjectModel& object,
                                 const scene::GripperParameters& gripper) {
   GripperShapes shapes;
-  for (int axis = 0; axis < 2; ++axis) {
+  const int axes = static_cast<int>(object.push_directions_W.size()) / kDirectionsPerAxis;
+  for (int axis = 0; axis < axes; ++axis) {
     const geometry::Pose X_WG = pointing_down_pose(
         object.solid.centroid(), object.push_directions_W[kDirectionsPerAxis * axis]);
     const GripperParts closed = gripper_parts(gripper, X_WG, gripper.closed_opening);
-    shapes.finger[axis] = ReferenceBox::of(closed[0]);
-    shapes.closed_palm[axis] = ReferenceBox::of(closed[2]);
+    shapes.finger.push_back(ReferenceBox::of(closed[0]));
+    shapes.closed_palm.push_back(ReferenceBox::of(closed[2]));
   }
   return shapes;
 }
@@ -148,32 +162,59 @@ bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double cleara
 namespace {
 
 // The state of a world whose grasp blockers and pushes are known.
+// Blockers of each object's grasp candidates after the first, per object and candidate.
+using MoreBlockers = std::vector<std::vector<std::vector<int>>>;
+
+MoreBlockers more_grasp_blockers(const internal::World& world) {
+  const int n = static_cast<int>(world.objects.size());
+  MoreBlockers blockers(n);
+  for (int o = 0; o < n; ++o) {
+    for (std::size_t g = 0; g < world.more_grasps[o].size(); ++g) {
+      blockers[o].push_back(internal::grasp_blockers_at(world, o, world.more_grasps[o][g],
+                                                        world.more_grasp_grippers[o][g]));
+    }
+  }
+  return blockers;
+}
+
 SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp_blockers,
-                     std::vector<std::array<PushOption, kPushDirections>> pushes) {
+                     MoreBlockers more_blockers, std::vector<PerDirection<PushOption>> pushes) {
   const int n = static_cast<int>(world.objects.size());
   for (int o = 0; o < n; ++o) world.grasps[o].blockers = std::move(grasp_blockers[o]);
+  for (int o = 0; o < n; ++o) {
+    for (std::size_t g = 0; g < world.more_grasps[o].size(); ++g) {
+      world.more_grasps[o][g].blockers = std::move(more_blockers[o][g]);
+    }
+  }
   SymbolicState state;
+  state.actions = world.actions;
   state.pushes = std::move(pushes);
   for (int a = 0; a < n; ++a) {
     for (const int b : world.supports[a]) state.on.emplace_back(a, b);
   }
   state.objects = std::move(world.objects);
   state.grasps = std::move(world.grasps);
+  state.more_grasps = std::move(world.more_grasps);
   return state;
 }
 
 }  // namespace
 
-SymbolicState compute_predicates(const scene::Scene& scene) {
-  internal::World world = internal::build_world(scene);
+SymbolicState compute_predicates(const scene::Scene& scene, const ActionModel& actions) {
+  if (const std::string problem = validate(actions); !problem.empty()) {
+    throw std::invalid_argument("action model: " + problem);
+  }
+  internal::World world = internal::build_world(scene, actions);
   const int n = static_cast<int>(world.objects.size());
+  const int directions = actions.push_directions;
   std::vector<std::vector<int>> grasp_blockers(n);
   for (int o = 0; o < n; ++o) grasp_blockers[o] = internal::grasp_blockers(world, o);
-  std::vector<std::array<PushOption, kPushDirections>> pushes(n);
+  std::vector<PerDirection<PushOption>> pushes(n, PerDirection<PushOption>(directions));
   for (int o = 0; o < n; ++o) {
-    for (int k = 0; k < kPushDirections; ++k) pushes[o][k] = internal::compute_push(world, o, k);
+    for (int k = 0; k < directions; ++k) pushes[o][k] = internal::compute_push(world, o, k);
   }
-  return finish(world, std::move(grasp_blockers), std::move(pushes));
+  MoreBlockers more_blockers = more_grasp_blockers(world);
+  return finish(world, std::move(grasp_blockers), std::move(more_blockers), std::move(pushes));
 }
 
 namespace {
@@ -246,11 +287,19 @@ std::optional<std::map<std::string, int>> index_by_id(const scene::Scene& scene)
 
 SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
                                 const SymbolicState& previous, UpdateStatistics* statistics) {
+  return update_predicates(scene, previous_scene, previous, ActionModel::paper(), statistics);
+}
+
+SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& previous_scene,
+                                const SymbolicState& previous, const ActionModel& actions,
+                                UpdateStatistics* statistics) {
+  const int directions = actions.push_directions;
   const int n = static_cast<int>(scene.objects.size());
   const int m = static_cast<int>(previous_scene.objects.size());
   const std::size_t previous_size = previous.objects.size();
   if (static_cast<int>(previous_size) != m || previous.grasps.size() != previous_size ||
-      previous.pushes.size() != previous_size) {
+      previous.pushes.size() != previous_size ||
+      (previous.actions == actions && previous.more_grasps.size() != previous_size)) {
     throw std::invalid_argument("update_predicates: the previous state has " +
                                 std::to_string(previous.objects.size()) +
                                 " objects, the previous scene " + std::to_string(m));
@@ -265,13 +314,16 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   }
   UpdateStatistics counts;
   auto from_scratch = [&] {
-    counts = UpdateStatistics{n, kPushDirections * n, 0, true};
+    counts = UpdateStatistics{n, directions * n, 0, true};
     if (statistics) *statistics = counts;
-    return compute_predicates(scene);
+    return compute_predicates(scene, actions);
   };
   const auto new_index = index_by_id(scene);
   const auto old_index = index_by_id(previous_scene);
-  if (!same_parameters(scene, previous_scene) || !new_index || !old_index) return from_scratch();
+  if (!(previous.actions == actions) || !same_parameters(scene, previous_scene) || !new_index ||
+      !old_index) {
+    return from_scratch();
+  }
 
   // Match by id. Reuse relies on the unchanged objects keeping their relative order: ties
   // between them are broken by index in the scan, as in the previous computation.
@@ -299,7 +351,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   for (int i = 0; i < n; ++i) {
     if (unchanged[i]) known_models[i] = &previous.objects[old_of[i]];
   }
-  internal::World world = internal::build_world(scene, known_models);
+  internal::World world = internal::build_world(scene, actions, known_models);
 
   // Every changed object, as it was (gone or moved) and as it is (new or moved).
   std::vector<internal::GripperBody> old_grippers;
@@ -343,6 +395,27 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     }
     std::sort(blockers.begin(), blockers.end());
   }
+  // The same for the other grasp candidates (an unchanged object has the same candidates).
+  MoreBlockers more_blockers(n);
+  for (int o = 0; o < n; ++o) {
+    const std::vector<GraspOption>& candidates = world.more_grasps[o];
+    for (std::size_t g = 0; g < candidates.size(); ++g) {
+      const internal::GripperBody& gripper = world.more_grasp_grippers[o][g];
+      if (!unchanged[o]) {
+        more_blockers[o].push_back(internal::grasp_blockers_at(world, o, candidates[g], gripper));
+        continue;
+      }
+      std::vector<int> blockers;
+      for (const int old : previous.more_grasps[old_of[o]][g].blockers) {
+        if (kept(old)) blockers.push_back(new_of[old]);
+      }
+      for (const int c : changed_now) {
+        if (internal::blocks_grasp_at(world, o, candidates[g], gripper, c)) blockers.push_back(c);
+      }
+      std::sort(blockers.begin(), blockers.end());
+      more_blockers[o].push_back(std::move(blockers));
+    }
+  }
 
   // The previous stack partners, to see whether an unchanged object's have changed.
   std::vector<std::vector<int>> old_partners(m);
@@ -355,7 +428,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     partners.erase(std::unique(partners.begin(), partners.end()), partners.end());
   }
 
-  std::vector<std::array<PushOption, kPushDirections>> pushes(n);
+  std::vector<PerDirection<PushOption>> pushes(n, PerDirection<PushOption>(directions));
   for (int o = 0; o < n; ++o) {
     bool rescan = !unchanged[o];
     if (!rescan) {
@@ -366,7 +439,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
       }
       rescan = partners_before != old_partners[old_of[o]];
     }
-    for (int k = 0; k < kPushDirections; ++k) {
+    for (int k = 0; k < directions; ++k) {
       using internal::PushReuse;
       internal::ReusedPush reused{PushReuse::Rescan, {}};
       if (!rescan) {
@@ -383,7 +456,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     }
   }
   if (statistics) *statistics = counts;
-  return finish(world, std::move(grasp_blockers), std::move(pushes));
+  return finish(world, std::move(grasp_blockers), std::move(more_blockers), std::move(pushes));
 }
 
 }  // namespace tabula::predicates

@@ -60,14 +60,16 @@ struct ReferenceBox {
   }
 };
 
-/// An object's reference boxes, per closing axis: index 0 along d1 (and d2), 1 along d3 (and d4).
+/// An object's reference boxes, per closing axis: index p along d(2p + 1) and d(2p + 2) (0: d1
+/// and d2, 1: d3 and d4, then the other pairs of opposite directions).
 struct GripperShapes {
-  std::array<ReferenceBox, 2> finger;
-  std::array<ReferenceBox, 2> closed_palm;
+  std::vector<ReferenceBox> finger;
+  std::vector<ReferenceBox> closed_palm;
 };
 
 struct World {
   const scene::Scene* scene = nullptr;
+  ActionModel actions = ActionModel::paper();
   std::vector<ObjectModel> objects;
   std::vector<Aabb> bounds;                 ///< of each object's solid
   std::vector<std::vector<int>> supports;   ///< supports[a]: every b with on(a, b), ascending
@@ -75,6 +77,11 @@ struct World {
   std::vector<GraspOption> grasps;          ///< without blockers until grasp_blockers() ran
   std::vector<GripperBody> grasp_grippers;  ///< the open gripper at each grasp pose
   std::vector<GripperShapes> gripper_shapes;
+  /// Each object's grasp candidates after grasps[i] (empty with one grasp pose), without
+  /// blockers until computed, and the open gripper at each. Not in reach_bounds: only grasp
+  /// queries of their own object consult them (pushes keep to the paper's grasps).
+  std::vector<std::vector<GraspOption>> more_grasps;
+  std::vector<std::vector<GripperBody>> more_grasp_grippers;
   /// bounds[i], merged with grasp_grippers[i].bounds when i is graspable: everything of i that
   /// another object's grasp or push tests against.
   std::vector<Aabb> reach_bounds;
@@ -94,7 +101,7 @@ struct World {
   std::vector<int> stack_partners(int o) const;
 };
 
-/// Push directions d(2·axis + 1) and d(2·axis + 2) (d1, d2 | d3, d4) share closing axis `axis`.
+/// Push directions d(2·axis + 1) and d(2·axis + 2) (d1, d2 | d3, d4 | …) share closing axis `axis`.
 inline constexpr int kDirectionsPerAxis = 2;
 /// Which of the object's two axes (0: d1, 1: d3) the closing axis of a gripper at X_WG is along.
 int closing_axis_index(const ObjectModel& object, const geometry::Pose& X_WG);
@@ -102,7 +109,7 @@ int closing_axis_index(const ObjectModel& object, const geometry::Pose& X_WG);
 /// World with models, bounds, stack relations and grasp poses (blockers not yet computed).
 /// known_models[i], when given and not null, is object i's model, already made (it must equal
 /// make_object_model(scene.objects[i])).
-World build_world(const scene::Scene& scene,
+World build_world(const scene::Scene& scene, const ActionModel& actions,
                   const std::vector<const ObjectModel*>& known_models = {});
 
 /// "Meets": penetration deeper than tolerance.
@@ -117,8 +124,13 @@ bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double cleara
 std::vector<int> grasp_blockers(const World& world, int o);
 /// block_grasp(b, o) for one b ≠ o, o graspable.
 bool blocks_grasp(const World& world, int o, int b);
+/// The same for a grasp candidate of o with its open gripper.
+std::vector<int> grasp_blockers_at(const World& world, int o, const GraspOption& grasp,
+                                   const GripperBody& gripper);
+bool blocks_grasp_at(const World& world, int o, const GraspOption& grasp,
+                     const GripperBody& gripper, int b);
 
-/// The push of object o along its direction index k (0..3).
+/// The push of object o along its direction index k (0..K−1).
 PushOption compute_push(const World& world, int o, int k);
 
 /// An object that changed, as one world sees it: as it was (in the previous world: gone, or
