@@ -25,6 +25,14 @@ PACKAGES=(
   libeigen3-dev libfcl-dev
   # kinematics: URDF parsing and KDL chains, FK, Jacobians, IK
   liburdfdom-dev liborocos-kdl-dev
+  # perception: PCD/PLY, RANSAC, clustering, supervoxels + LCCP (its hard dependencies include
+  # Boost's headers, FLANN and VTK; src/tabula/perception/CMakeLists.txt says why we do not use
+  # PCL's CMake config)
+  libpcl-dev
+  # physics (clear --sim mujoco, --settle): MuJoCo 2.2; its CMake target names
+  # /usr/include/libqhull_r as an include directory, which only libqhull-dev provides (not a
+  # dependency of libmujoco-dev)
+  libmujoco-dev libqhull-dev
 )
 
 missing=()

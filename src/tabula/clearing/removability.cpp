@@ -14,6 +14,7 @@ Removability removability(const predicates::SymbolicState& state,
     rests[a] = true;
   }
   Removability r{std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  const bool several = state.actions.several_grasps();
   const auto neutral = [&](int b) { return r.removable[b] || r.pushable[b]; };
   const auto unloaded = [&](int o) {
     for (const int a : loads[o]) {
@@ -25,7 +26,7 @@ Removability removability(const predicates::SymbolicState& state,
     changed = false;
     for (int o = 0; o < n; ++o) {
       if (!r.pushable[o] && !rests[o] && unloaded(o)) {
-        for (int k = 0; k < predicates::kPushDirections; ++k) {
+        for (int k = 0; k < state.push_directions(); ++k) {
           const predicates::PushOption& push = state.pushes[o][k];
           if (!push.offered || facts.push_unfeasible.count({o, k}) != 0) continue;
           bool clear = true;
@@ -39,9 +40,11 @@ Removability removability(const predicates::SymbolicState& state,
       }
       if (!r.removable[o] && state.grasps[o].graspable) {
         bool can = r.pushable[o];
-        if (!can && facts.grasp_unfeasible.count(o) == 0 && unloaded(o)) {
+        // Some candidate reachable and free (the paper's model: the one grasp).
+        for (int g = 0; !can && unloaded(o) && g < state.grasp_candidates(o); ++g) {
+          if (facts.grasp_unreachable(o, g, several)) continue;
           can = true;
-          for (const int b : state.grasps[o].blockers) can = can && neutral(b);
+          for (const int b : state.grasp_candidate(o, g).blockers) can = can && neutral(b);
         }
         if (can) {
           r.removable[o] = true;
@@ -58,17 +61,52 @@ std::string why_not_removable(const predicates::SymbolicState& state, int o,
   const predicates::GraspOption& grasp = state.grasps[o];
   if (!grasp.graspable) return "ungraspable: " + grasp.reason;
   std::vector<std::string> parts;
-  if (facts.grasp_unfeasible.count(o) != 0) parts.emplace_back("grasp unreachable");
+  const bool several = state.actions.several_grasps();
+  const int candidates = state.grasp_candidates(o);
+  if (!several) {
+    if (facts.grasp_unfeasible.count(o) != 0) parts.emplace_back("grasp unreachable");
+  } else {
+    std::string failed;
+    int unreachable = 0;
+    for (int g = 0; g < candidates; ++g) {
+      if (!facts.grasp_unreachable(o, g, true)) continue;
+      ++unreachable;
+      failed += (failed.empty() ? "" : ", ") + grasp_pose_name(g);
+    }
+    if (unreachable == candidates) {
+      parts.push_back("grasp unreachable in every candidate (" + failed + ")");
+    } else if (unreachable > 0) {
+      parts.push_back("grasp unreachable in " + failed + " of " + std::to_string(candidates) +
+                      " candidates");
+    }
+  }
+  // The blockers of the candidates still reachable that nothing can move.
   std::set<int> blockers;
-  for (const int b : grasp.blockers) {
-    if (!removability.removable[b] && !removability.pushable[b]) blockers.insert(b);
+  for (int g = 0; g < candidates; ++g) {
+    if (several && facts.grasp_unreachable(o, g, true)) continue;
+    for (const int b : state.grasp_candidate(o, g).blockers) {
+      if (!removability.removable[b] && !removability.pushable[b]) blockers.insert(b);
+    }
   }
   for (const auto& [a, b] : state.on) {
     if (b == o && !removability.removable[a]) blockers.insert(a);
   }
   if (!blockers.empty()) {
     std::string ids;
-    for (const int b : blockers) ids += (ids.empty() ? "" : ", ") + state.objects[b].id;
+    for (const int b : blockers) {
+      ids += (ids.empty() ? "" : ", ") + state.objects[b].id;
+      if (!several) continue;  // the paper's model: the ids alone, as ever
+      // Say why the blocker stays, where its own facts tell: what the user can act on.
+      bool out_of_reach = state.grasps[b].graspable;
+      for (int g = 0; out_of_reach && g < state.grasp_candidates(b); ++g) {
+        out_of_reach = facts.grasp_unreachable(b, g, true);
+      }
+      if (!state.grasps[b].graspable) {
+        ids += " (too wide to grasp)";
+      } else if (out_of_reach) {
+        ids += " (out of reach)";
+      }
+    }
     parts.push_back("blocked by " + ids);
   }
   if (parts.empty()) parts.emplace_back("no plan removes it");

@@ -26,7 +26,10 @@
 #include "tabula/common/output_file.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/scene/scene_io.hpp"
+#include "settle_option.hpp"
+#include "tabula/sim/executor_factory.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
+#include "tabula/sim/mujoco/mujoco_executor.hpp"
 #include "tabula/viz/scene_svg.hpp"
 
 namespace tabula::cli {
@@ -41,6 +44,7 @@ struct ClearArguments {
   bool json = false;
   std::string report_dir;
   std::vector<std::string> goal_ids;
+  bool settle = false;
 };
 
 constexpr const char* kClearFormat = "tabula-clear/1";
@@ -207,13 +211,21 @@ void write_report(const fs::path& dir, std::vector<std::pair<std::string, std::s
 }
 
 int run_clear(const ClearArguments& args) {
+  if (args.loop.push_noise > 0 && args.loop.sim != "kinematic") {
+    std::cerr << "tabula clear: --push-noise: only the kinematic executor adds noise (--sim "
+              << args.loop.sim << " is physical)\n";
+    return kUsageError;
+  }
   common::InputFiles inputs{args.scene_file};
   scene::Scene scene;
   try {
-    scene = scene::read_scene_file(args.scene_file);
+    scene = load_scene(args.scene_file, args.settle);
   } catch (const scene::SceneError& e) {
     std::cerr << "tabula clear: " << e.what() << "\n";
     return kInputError;
+  } catch (const sim::SimulationError& e) {
+    std::cerr << "tabula clear: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
   }
   add_bundled_inputs(inputs, scene);
   for (const std::string& id : args.goal_ids) {
@@ -234,7 +246,14 @@ int run_clear(const ClearArguments& args) {
   sim::KinematicOptions sim_options;
   sim_options.push_noise = args.loop.push_noise;
   sim_options.seed = args.seed;
-  sim::KinematicExecutor executor(scene, sim_options);
+  std::unique_ptr<sim::Executor> executor_owner;
+  try {
+    executor_owner = sim::make_executor(args.loop.sim, scene, sim_options);
+  } catch (const sim::SimulationError& e) {  // a world MuJoCo cannot build or run
+    std::cerr << "tabula clear: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
+  }
+  sim::Executor& executor = *executor_owner;
 
   std::ostream& progress = args.json ? std::cerr : std::cout;
   std::vector<std::pair<std::string, std::string>> svgs;  // written at the end, all or nothing
@@ -255,6 +274,9 @@ int run_clear(const ClearArguments& args) {
               << (args.loop.push_noise > 0 ? ", push noise " + std::to_string(args.loop.push_noise)
                                            : "")
               << "\n";
+    if (args.settle) {  // what settling moved
+      for (const std::string& note : scene.notes) std::cout << "  note: " << one_line(note) << "\n";
+    }
   }
   clearing::ClearingResult result;
   try {
@@ -262,9 +284,15 @@ int run_clear(const ClearArguments& args) {
   } catch (const kinematics::RobotModelError& e) {
     std::cerr << "tabula clear: " << args.scene_file << ": robot.model: " << e.what() << "\n";
     return kInputError;
+  } catch (const sim::SimulationError& e) {
+    std::cerr << "tabula clear: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
   }  // anything else is mapped to its exit code in one place (errors.hpp)
   nlohmann::json j = result_json(args, scene, result);
   j["out_of_reach"] = out_of_reach_json(reach);
+  // A physical executor's simulated time (the wall time is the run's own).
+  const auto* physics = dynamic_cast<const sim::MujocoExecutor*>(&executor);
+  if (physics != nullptr) j["sim"]["simulated_s"] = physics->simulated_time();
   try {
     if (!args.report_dir.empty()) {
       write_report(args.report_dir, std::move(svgs), json_text(j) + "\n", inputs);
@@ -287,6 +315,11 @@ int run_clear(const ClearArguments& args) {
               << " keeping results as the lazy one does, " << result.eager_checks_all
               << " from scratch at every step), replans " << result.replans << "\n";
     std::cout << time_line(result) << "\n";
+    if (physics != nullptr) {
+      char text[64];
+      std::snprintf(text, sizeof text, "simulated: %.1f s", physics->simulated_time());
+      std::cout << text << "\n";
+    }
     if (result.status != clearing::ClearingStatus::Cleared) {
       std::cout << "stopped: " << one_line(result.stop_reason) << "\n";
     }
@@ -313,7 +346,8 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
       "Exit codes: 0 cleared; 12 partially cleared (the objects left cannot be removed, each\n"
       "with its reason); 13 stopped before clearing (step limit, or a step changed nothing);\n"
       "22/23 the planner ran out of memory/time; 30 bad command line; 31 bad scene;\n"
-      "33 cannot write; 35 internal error.");
+      "32 MuJoCo cannot simulate the scene (--sim mujoco, --settle); 33 cannot write;\n"
+      "35 internal error.");
   sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")
       ->required();
   add_clearing_options(*sub, args->loop, [&](CLI::Option* push_noise) {
@@ -328,6 +362,7 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
                   "write DIR/clear.json and DIR/step-NNN.svg (the scene before each step)");
   sub->add_option("--goal", args->goal_ids, "clear only these object ids (comma-separated)")
       ->delimiter(',');
+  sub->add_flag("--settle", args->settle, kSettleHelp);
   sub->callback([args, &selected] {
     selected = {"clear", [args] { return run_clear(*args); }};
   });

@@ -11,7 +11,8 @@
 namespace tabula::cli {
 
 const std::vector<std::string>& command_names() {
-  static const std::vector<std::string> names = {"clear", "plan", "generate", "solve", "bench"};
+  static const std::vector<std::string> names = {"clear",  "plan",   "generate", "solve",
+                                                 "bench",  "render", "perceive"};
   return names;
 }
 

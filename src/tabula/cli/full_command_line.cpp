@@ -19,6 +19,8 @@ void build_command_line(CLI::App& app, SelectedCommand& selected) {
   register_generate_command(app, selected);
   register_solve_command(app, selected);
   register_bench_command(app, selected);
+  register_render_command(app, selected);
+  register_perceive_command(app, selected);
 }
 
 namespace {

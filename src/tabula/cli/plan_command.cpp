@@ -10,12 +10,15 @@
 #include <string>
 #include <string_view>
 
+#include "action_options.hpp"
 #include "bundled_inputs.hpp"
 #include "commands.hpp"
 #include "errors.hpp"
 #include "exit_codes.hpp"
 #include "json_values.hpp"
 #include "reachable_region.hpp"
+#include "perceived_input.hpp"
+#include "settle_option.hpp"
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/clearing/scene_planner.hpp"
 #include "tabula/common/output_file.hpp"
@@ -45,6 +48,10 @@ struct PlanArguments {
   std::string svg_file;
   std::vector<std::string> goal_ids;
   std::string planner_command;
+  std::string setup_file;  ///< for a cloud
+  perception::SegmentationMethod segmentation = perception::SegmentationMethod::Euclidean;
+  bool settle = false;
+  ActionArguments actions;
 };
 
 double ms_since(std::chrono::steady_clock::time_point t) {
@@ -65,6 +72,9 @@ std::vector<std::string> fact_lines(const pddl::Problem& problem) {
 }
 
 std::string grounded_step_text(const clearing::PlannedStep& s) {
+  if (s.action == "grasp" && s.grasp >= 0) {
+    return "(grasp-" + object_name(s.object) + "-" + clearing::grasp_pose_name(s.grasp) + ")";
+  }
   return s.action == "grasp" ? "(grasp-" + object_name(s.object) + ")"
                              : "(push-" + object_name(s.object) + "-" + direction_name(s.direction) + ")";
 }
@@ -82,7 +92,20 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
     out << "  " << object_name(i) << " = " << clearing::id_for_comment(state.objects[o].id);
     if (!g.graspable) out << "  (ungraspable: " << one_line(g.reason) << ")";
     out << "\n";
-    for (int d = 0; d < predicates::kPushDirections; ++d) {
+    if (state.actions.several_grasps() && g.graspable) {
+      for (int c = 0; c < state.grasp_candidates(i); ++c) {
+        const predicates::GraspOption& candidate = state.grasp_candidate(i, c);
+        const geometry::Vec3 p = candidate.X_WG.translation();
+        out << "      grasp " << clearing::grasp_pose_name(c) << ": at (" << p.x() << ", " << p.y()
+            << "), width " << candidate.width << " m";
+        if (!candidate.blockers.empty()) {
+          out << ", blocked by";
+          for (int b : candidate.blockers) out << " " << object_name(b);
+        }
+        out << "\n";
+      }
+    }
+    for (int d = 0; d < state.push_directions(); ++d) {
       const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
       out << "      push " << direction_name(d) << ": ";
       if (!p.offered) {
@@ -145,8 +168,20 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
     if (!g.graspable) obj["ungraspable_reason"] = g.reason;
     obj["grasp_width"] = g.width;
     obj["grasp_blockers"] = names(g.blockers);
+    if (state.actions.several_grasps()) {
+      nlohmann::json candidates = nlohmann::json::array();
+      for (int c = 0; c < state.grasp_candidates(static_cast<int>(o)); ++c) {
+        const predicates::GraspOption& candidate = state.grasp_candidate(static_cast<int>(o), c);
+        candidates.push_back({{"name", clearing::grasp_pose_name(c)},
+                              {"position", vec(candidate.X_WG.translation())},
+                              {"closing_axis", vec(candidate.X_WG.linear().col(0))},
+                              {"width", candidate.width},
+                              {"blockers", names(candidate.blockers)}});
+      }
+      obj["grasp_candidates"] = candidates;
+    }
     nlohmann::json pushes = nlohmann::json::array();
-    for (int d = 0; d < predicates::kPushDirections; ++d) {
+    for (int d = 0; d < state.push_directions(); ++d) {
       const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
       nlohmann::json push;
       push["direction"] = direction_name(d);
@@ -182,6 +217,7 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
                            {"cost", s.cost},
                            {"pddl", pddl_text(s)}};
     if (s.direction >= 0) step["direction"] = direction_name(s.direction);
+    if (s.grasp >= 0) step["grasp"] = clearing::grasp_pose_name(s.grasp);
     steps.push_back(step);
   }
   j["plan"] = {{"status", planner::to_string(plan.status)},
@@ -205,10 +241,21 @@ int run_plan(const PlanArguments& args) {
   auto t = std::chrono::steady_clock::now();
   scene::Scene scene;
   try {
-    scene = scene::read_scene_file(args.scene_file);
+    if (perception::is_cloud_file(args.scene_file)) {  // a cloud: plan on what perception finds
+      if (!args.setup_file.empty()) inputs.add(args.setup_file);
+      scene = perceive_file(args.scene_file, args.setup_file, args.segmentation).perceived.scene;
+    } else {
+      scene = load_scene(args.scene_file, args.settle);
+    }
   } catch (const scene::SceneError& e) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
+  } catch (const perception::CloudError& e) {
+    std::cerr << "tabula plan: " << e.what() << "\n";
+    return kInputError;
+  } catch (const sim::SimulationError& e) {  // --settle: a world MuJoCo cannot build or run
+    std::cerr << "tabula plan: " << args.scene_file << ": " << e.what() << "\n";
+    return kUnsupported;
   }
   add_bundled_inputs(inputs, scene);
   // The robot is not needed for the facts, but a scene that names an unknown robot is as bad
@@ -236,11 +283,11 @@ int run_plan(const PlanArguments& args) {
   options.planner_command = args.planner_command;
 
   t = std::chrono::steady_clock::now();
-  const predicates::SymbolicState state = predicates::compute_predicates(scene);
+  const predicates::SymbolicState state = predicates::compute_predicates(scene, action_model_of(args.actions));
   const double predicates_ms = ms_since(t);
 
   clearing::ScenePlan plan;
-  clearing::PlanningContext context;  // the domain, read once for the plan and the output
+  clearing::PlanningContext context(state.actions);  // the domain, read once for the plan and the output
   pddl::Problem full_problem;
   try {
     plan = clearing::plan_scene(state, options, context);
@@ -314,9 +361,13 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
       "Compute the facts of a scene (on, block_grasp, block_push, push lengths and costs) and\n"
       "the cheapest plan of pushes and grasps that removes the objects. Text for people by\n"
       "default, --json for machines. Exit codes: 0 plan found, 11 no plan, 30 bad command line,\n"
-      "31 bad scene file (the message names the field), 33 cannot write an output file,\n"
+      "31 bad scene file (the message names the field), 32 MuJoCo cannot simulate the scene\n"
+      "(--settle), 33 cannot write an output file,\n"
       "36 the external planner (--planner-cmd) failed.");
-  sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")->required();
+  sub->add_option("scene", args->scene_file,
+                  "scene file (JSON, format tabula-scene/1), or a point cloud (.pcd, .ply) to "
+                  "perceive the scene from (as tabula perceive)")
+      ->required();
   sub->add_flag("--json", args->json,
                 "print objects (push directions, lengths, d_min, costs, blockers), facts, the plan "
                 "and timings as JSON (format tabula-plan/1)");
@@ -335,6 +386,11 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("--planner-cmd", args->planner_command,
                   "plan with an external planner: CMD DOMAIN PROBLEM PLANFILE (IPC convention), "
                   "e.g. \"tabula solve\"; its plan is validated");
+  sub->add_option("--setup", args->setup_file,
+                  "with a point cloud: setup file (format tabula-setup/1: camera pose, robot, ...)");
+  add_segmentation_option(sub, args->segmentation);
+  sub->add_flag("--settle", args->settle, kSettleHelp);
+  add_action_options(sub, args->actions);
   sub->callback([args, &selected] {
     selected = {"plan", [args] { return run_plan(*args); }};
   });

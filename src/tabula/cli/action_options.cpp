@@ -1,0 +1,45 @@
+#include "action_options.hpp"
+
+#include "option_checks.hpp"
+
+namespace tabula::cli {
+
+void add_action_options(CLI::App* sub, ActionArguments& args) {
+  sub->add_option("--actions", args.actions,
+                  "action model: paper (one grasp per object, 4 push directions: the paper's "
+                  "facts, costs and plans exactly) or extended (8 push directions, several grasp poses "
+                  "per object)")
+      ->check(CLI::IsMember({"paper", "extended"}))
+      ->capture_default_str();
+  sub->add_option("--push-directions", args.push_directions,
+                  "push directions per object, a multiple of 4 in [" +
+                      std::to_string(predicates::kMinPushDirections) + ", " +
+                      std::to_string(predicates::kMaxPushDirections) +
+                      "]: the principal axes, then evenly spaced angles (default: 4 with "
+                      "--actions paper, 8 with extended)")
+      ->check(integer_in(predicates::kMinPushDirections, predicates::kMaxPushDirections))
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            // integer_in ran first: the text is a decimal integer in range.
+            return std::stoi(text) % predicates::kPaperPushDirections == 0
+                       ? ""
+                       : "expected a multiple of 4, got " + text;
+          },
+          "MULTIPLE OF 4"));
+  sub->add_option("--grasp-poses", args.grasp_poses,
+                  "grasp poses per object: one (the paper's: across the narrow side, at the "
+                  "centroid) or all (across either axis where it fits, at the centroid and off "
+                  "centre along the side; default: one with --actions paper, all with extended)")
+      ->check(CLI::IsMember({"one", "all"}));
+}
+
+predicates::ActionModel action_model_of(const ActionArguments& args) {
+  predicates::ActionModel model =
+      args.actions == "paper" ? predicates::ActionModel::paper() : predicates::ActionModel::extended();
+  if (args.push_directions > 0) model.push_directions = args.push_directions;
+  if (args.grasp_poses == "one") model.grasp_poses = predicates::GraspPoses::One;
+  if (args.grasp_poses == "all") model.grasp_poses = predicates::GraspPoses::All;
+  return model;
+}
+
+}  // namespace tabula::cli
