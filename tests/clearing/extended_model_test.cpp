@@ -24,6 +24,14 @@ using predicates::testing::empty_table;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
+// The extended model without its tilted grasps (tilted_grasp_test.cpp tests those): the
+// vertical candidates' numbering and facts pinned here.
+ActionModel vertical_grasps() {
+  ActionModel model = ActionModel::extended();
+  model.tilted_grasps = false;
+  return model;
+}
+
 // A long box whose centre is blocked by an ungraspable box beside it (grasp_candidates_test):
 // only its candidates g4 and g5, a third of its length off centre, are free.
 scene::Scene long_box_blocked_in_the_middle() {
@@ -35,7 +43,7 @@ scene::Scene long_box_blocked_in_the_middle() {
 
 TEST(ExtendedModel, TheProblemHasGraspCandidates) {
   const predicates::SymbolicState state =
-      predicates::compute_predicates(long_box_blocked_in_the_middle(), ActionModel::extended());
+      predicates::compute_predicates(long_box_blocked_in_the_middle(), vertical_grasps());
   const std::string text = pddl::write_problem(make_problem(state, {0, 1}, {0}, {}));
   EXPECT_THAT(text, HasSubstr("(:domain table-clearing-extended)"));
   EXPECT_THAT(text, HasSubstr("g5 - gpose"));
@@ -97,7 +105,7 @@ TEST(ExtendedModel, TheLoopExecutesTheCandidateThePlanChose) {
 
 TEST(ExtendedModel, AnObjectLeftNamesTheCandidatesThatFailed) {
   const predicates::SymbolicState state =
-      predicates::compute_predicates(long_box_blocked_in_the_middle(), ActionModel::extended());
+      predicates::compute_predicates(long_box_blocked_in_the_middle(), vertical_grasps());
   ReachabilityFacts facts;
   for (int g = 0; g < 5; ++g) facts.candidate_unfeasible.emplace(0, g);
   // Still removable: a push moves it, and its reachability facts no longer hold.

@@ -94,7 +94,7 @@ TEST_F(ActionsCli, TheExtendedModelHasGraspCandidatesAndNamesThoseThatFailed) {
   ASSERT_GE(o0.at("grasp_candidates").size(), 1u);
   EXPECT_EQ(o0.at("grasp_candidates")[0].at("name"), "g1");
   EXPECT_EQ(o0.at("grasp_candidates")[0].at("blockers"), o0.at("grasp_blockers"));
-  r = run("plan --json --grasp-poses one " + demo());
+  r = run("plan --json --grasp-poses one --tilted-grasps off " + demo());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j.at("objects")[0].contains("grasp_candidates"));
@@ -102,11 +102,41 @@ TEST_F(ActionsCli, TheExtendedModelHasGraspCandidatesAndNamesThoseThatFailed) {
   ASSERT_EQ(run("plan --pddl-out extended " + demo()).exit_code, 0);
   EXPECT_NE(slurp(dir_ / "extended" / "domain.pddl").find("gpose"), std::string::npos);
   EXPECT_NE(slurp(dir_ / "extended" / "problem.pddl").find("- gpose"), std::string::npos);
-  r = run("clear '" + tabula::test::bundled_scene_path("beyond_reach.json") + "'");
+  r = run("clear --tilted-grasps off '" + tabula::test::bundled_scene_path("beyond_reach.json") +
+          "'");
   EXPECT_EQ(r.exit_code, 12) << r.err;
   EXPECT_NE(r.out.find("left: far_top (grasp unreachable in every candidate (g1, g2))"),
             std::string::npos)
       << r.out;
+}
+
+TEST_F(ActionsCli, TiltedGraspsReachABoxBeyondVerticalReach) {
+  // A lone box 0.9 m from the WAM's base: beyond a vertical grasp (ends at about 0.82 m here),
+  // within the tilted ones' (about 0.96 m; both measured along this line, 2.5 cm steps).
+  const std::string scene = write("far.json", R"({"format": "tabula-scene/1",
+    "table": {"pose": {"xyz": [1.0, 0.0, 0.74], "rpy": [0, 0, 0]}, "size": [1.6, 1.0]},
+    "objects": [{"id": "box", "shape": "box", "size": [0.05, 0.05, 0.1],
+                 "pose": {"xyz": [1.0, 0.0, 0.79], "rpy": [0, 0, 0]}}],
+    "robot": {"model": "wam", "base": {"xyz": [0.1, 0.0, 1.071], "rpy": [0, 0, 0]}},
+    "gripper": {"preset": "default"}})");
+  CommandRun r = run("clear far.json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  r = run("clear --actions paper far.json");
+  EXPECT_EQ(r.exit_code, 12) << r.err;
+  EXPECT_NE(r.out.find("left: box (grasp unreachable)"), std::string::npos) << r.out;
+  r = run("clear --tilted-grasps off far.json");
+  EXPECT_EQ(r.exit_code, 12) << r.err;
+  EXPECT_NE(r.out.find("left: box (grasp unreachable in every candidate"), std::string::npos)
+      << r.out;
+  // The paper's model with every candidate and tilted grasps (4 push directions) reaches it too.
+  // (The paper's one grasp of this square box closes along x, towards the base: no tilt.)
+  r = run("clear --actions paper --grasp-poses all --tilted-grasps on far.json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  r = run("clear --tilted-grasps sideways far.json");
+  EXPECT_EQ(r.exit_code, 30);
+  EXPECT_NE(r.err.find("--tilted-grasps"), std::string::npos) << r.err;
+  r = run("plan --help");
+  EXPECT_NE(r.out.find("--tilted-grasps"), std::string::npos);
 }
 
 }  // namespace

@@ -20,6 +20,14 @@ using ::testing::IsEmpty;
 
 constexpr double kTight = 1e-9;
 
+// The extended model without its tilted grasps (tilted_grasp_test.cpp tests those): the
+// vertical candidates' numbering and facts pinned here.
+ActionModel vertical_grasps() {
+  ActionModel model = ActionModel::extended();
+  model.tilted_grasps = false;
+  return model;
+}
+
 std::vector<GraspOption> candidates_of(const scene::Scene& scene, int i, const ActionModel& m) {
   return grasp_candidates_of(make_object_model(scene.objects[i]), scene.gripper, scene.planning, m);
 }
@@ -87,7 +95,7 @@ scene::Scene long_box_blocked_in_the_middle() {
 
 TEST(GraspCandidates, EachCandidateHasItsOwnBlockers) {
   const scene::Scene scene = long_box_blocked_in_the_middle();
-  const SymbolicState state = compute_predicates(scene, ActionModel::extended());
+  const SymbolicState state = compute_predicates(scene, vertical_grasps());
   ASSERT_EQ(state.grasp_candidates(0), 5);
   EXPECT_THAT(state.grasp_candidate(0, 0).blockers, ElementsAre(1));  // the paper's
   EXPECT_THAT(state.grasp_candidate(0, 1).blockers, ElementsAre(1));  // +¼: 1 cm away

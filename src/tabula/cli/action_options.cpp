@@ -31,6 +31,12 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "centroid) or all (across either axis where it fits, at the centroid and off "
                   "centre along the side; default: one with --actions paper, all with extended)")
       ->check(CLI::IsMember({"one", "all"}));
+  sub->add_option("--tilted-grasps", args.tilted_grasps,
+                  "on: also offer each grasp candidate pitched 22.5 and 45 degrees towards the "
+                  "robot base (reaches objects farther out; where the gripper stays clear of the "
+                  "table and the object's support), after the vertical ones; off: vertical "
+                  "grasps only (default: off with --actions paper, on with extended)")
+      ->check(CLI::IsMember({"on", "off"}));
 }
 
 predicates::ActionModel action_model_of(const ActionArguments& args) {
@@ -39,6 +45,8 @@ predicates::ActionModel action_model_of(const ActionArguments& args) {
   if (args.push_directions > 0) model.push_directions = args.push_directions;
   if (args.grasp_poses == "one") model.grasp_poses = predicates::GraspPoses::One;
   if (args.grasp_poses == "all") model.grasp_poses = predicates::GraspPoses::All;
+  if (args.tilted_grasps == "on") model.tilted_grasps = true;
+  if (args.tilted_grasps == "off") model.tilted_grasps = false;
   return model;
 }
 

@@ -3,7 +3,9 @@
 //   --push-directions K        push directions per object (a multiple of 4 in [4, 32]; default:
 //                              4 with the paper's model, 8 with the extended one);
 //   --grasp-poses one|all      the paper's one grasp per object, or every candidate (default:
-//                              one with the paper's model, all with the extended one).
+//                              one with the paper's model, all with the extended one);
+//   --tilted-grasps on|off     also each grasp candidate pitched towards the robot base
+//                              (default: off with the paper's model, on with the extended one).
 // Bad values are exit 30 while the command line is parsed.
 #pragma once
 
@@ -18,6 +20,7 @@ struct ActionArguments {
   std::string actions = "extended";
   int push_directions = 0;  ///< 0: the model's default
   std::string grasp_poses;  ///< "": the model's default
+  std::string tilted_grasps;  ///< "": the model's default
 };
 
 /// Adds --actions and --push-directions to `sub`, stored into `args` (which must outlive it).

@@ -8,7 +8,8 @@
 // Grasp poses (grasp.hpp, grasp_candidates_of): the paper's one, or with GraspPoses::All every
 // candidate: across either principal axis where the width fits, at the centroid and at offsets
 // of ±1/4 and ±1/3 of the object's extent along the fingers' depth axis (where the fingers still
-// fit on the object), the paper's grasp first.
+// fit on the object), the paper's grasp first. With tilted_grasps, each vertical candidate is
+// also offered pitched towards the robot base (grasp.hpp, kTiltAngles), after the vertical ones.
 //
 // Push directions, for K = push_directions: d1..d4 are the paper's four, in the paper's order;
 // then the other angles of the K evenly spaced ones, θ_j = j·360°/K measured counter-clockwise
@@ -45,12 +46,16 @@ struct ActionModel {
   /// K: push directions per object (a multiple of 4 in [4, 32]).
   int push_directions = kExtendedPushDirections;
   GraspPoses grasp_poses = GraspPoses::All;
+  /// Tilted grasp candidates (grasp.hpp, tilted_pose): the approach pitched towards the robot
+  /// base, to reach objects beyond a vertical grasp's reach.
+  bool tilted_grasps = true;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {
     ActionModel model;
     model.push_directions = kPaperPushDirections;
     model.grasp_poses = GraspPoses::One;
+    model.tilted_grasps = false;
     return model;
   }
   /// The extended model with every part on (the CLI's default).
@@ -58,7 +63,7 @@ struct ActionModel {
 
   /// Whether objects may have more than one grasp candidate: the facts are then those of the
   /// extended domain (data/pddl/table-clearing-extended.pddl), with a gpose per grasp.
-  bool several_grasps() const { return grasp_poses != GraspPoses::One; }
+  bool several_grasps() const { return grasp_poses != GraspPoses::One || tilted_grasps; }
 
   bool operator==(const ActionModel&) const = default;
 };

@@ -72,7 +72,7 @@ std::vector<GraspOption> grasp_candidates_of(const ObjectModel& object,
                                              const ActionModel& actions) {
   std::vector<GraspOption> candidates = {grasp_of(object, gripper, planning)};
   const GraspOption& paper = candidates.front();
-  if (!actions.several_grasps() || !paper.graspable) return candidates;
+  if (actions.grasp_poses == GraspPoses::One || !paper.graspable) return candidates;
   const double fits = max_grasp_width(gripper);
   const Vec2 centroid = footprint_centroid(object.footprint);
   const double fingertip_z = paper.X_WG.translation().z();
@@ -103,6 +103,23 @@ std::vector<GraspOption> grasp_candidates_of(const ObjectModel& object,
     }
   }
   return candidates;
+}
+
+std::optional<geometry::Pose> tilted_pose(const geometry::Pose& X_WG, const Vec3& p_WB,
+                                          double angle) {
+  const Vec3 towards = X_WG.translation() - p_WB;
+  const Vec2 u(towards.x(), towards.y());
+  if (u.norm() == 0) return std::nullopt;
+  const Vec2 unit = u.normalized();
+  const Vec3 x_W = X_WG.linear().col(0);
+  const Vec3 y_W = X_WG.linear().col(1);
+  if (std::abs(x_W.head<2>().dot(unit)) > kTiltMaxClosingAxisCosine) return std::nullopt;
+  // R · Rx(φ) turns G z into cos φ · z − sin φ · y: away from the base when sin φ · (y · u) < 0.
+  const double along = y_W.head<2>().dot(unit);
+  const double phi = along > 0 ? -angle : angle;
+  geometry::Pose tilted = X_WG;
+  tilted.linear() = X_WG.linear() * Eigen::AngleAxisd(phi, Vec3::UnitX()).toRotationMatrix();
+  return tilted;
 }
 
 namespace internal {

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <array>
+#include <numbers>
+#include <optional>
 #include <vector>
 
 #include "tabula/predicates/predicates.hpp"
@@ -36,10 +38,29 @@ GraspOption grasp_of(const ObjectModel& object, const scene::GripperParameters& 
 /// [0] = grasp_of (the paper's). With several grasp poses and a graspable object, then the
 /// offsets of kGraspOffsetFractions across the same axis, then across the other principal axis
 /// (when its width fits too) at the centroid and the offsets. All from above, fingertips at the
-/// same depth as [0]'s.
+/// same depth as [0]'s. The tilted candidates (ActionModel::tilted_grasps) need the table and the
+/// object's supports: compute_predicates adds them after these (predicates.cpp).
 std::vector<GraspOption> grasp_candidates_of(const ObjectModel& object,
                                              const scene::GripperParameters& gripper,
                                              const scene::PlanningParameters& planning,
                                              const ActionModel& actions);
+
+/// Pitch angles (radians) of the tilted grasp candidates, in the order they are offered: 22.5°
+/// and 45° (an eighth and a quarter turn of the wrist's reach; the arm's last links lean
+/// towards the base instead of standing vertical over the object, which reaches farther out).
+inline constexpr std::array<double, 2> kTiltAngles = {std::numbers::pi / 8, std::numbers::pi / 4};
+/// A vertical candidate is tilted only when the horizontal direction from the robot base to it is
+/// within 30° of perpendicular to its closing axis (|G x · u| ≤ sin 30°): the rotation about
+/// G x then points the approach (G z) roughly away from the base, the arm leaning over from its
+/// side; across the other axis the tilt would swing the hand sideways.
+inline constexpr double kTiltMaxClosingAxisCosine = 0.5;
+
+/// The vertical grasp pose X_WG pitched by `angle` (radians, > 0) about its closing axis G x
+/// (which stays horizontal), so that the approach G z leans away from the base at p_WB (the
+/// gripper comes from the base's side); the fingertip-plane centre stays where it is. nullopt
+/// when the base direction is not within the tolerance of perpendicular to G x (or the base is
+/// right above the point).
+std::optional<geometry::Pose> tilted_pose(const geometry::Pose& X_WG, const geometry::Vec3& p_WB,
+                                          double angle);
 
 }  // namespace tabula::predicates

@@ -114,7 +114,49 @@ World build_world(const scene::Scene& scene, const ActionModel& actions,
       }
     }
   }
+  if (actions.tilted_grasps) {
+    for (int o = 0; o < n; ++o) add_tilted_grasps(world, o);
+  }
   return world;
+}
+
+void add_tilted_grasps(World& world, int o) {
+  if (!world.grasps[o].graspable) return;
+  const scene::Scene& scene = *world.scene;
+  const scene::PlanningParameters& planning = scene.planning;
+  const geometry::Vec3 p_WB = scene.robot.X_WB.translation();
+  // Lower than this a gripper part would meet the table (the brief's contact margin above it).
+  const double lowest_z = scene.table.top_z() + planning.contact_tolerance;
+  std::vector<const GraspOption*> vertical = {&world.grasps[o]};
+  for (const GraspOption& candidate : world.more_grasps[o]) vertical.push_back(&candidate);
+  std::vector<GraspOption> tilted;
+  std::vector<GripperBody> grippers;
+  for (const GraspOption* candidate : vertical) {
+    for (const double angle : kTiltAngles) {
+      const std::optional<geometry::Pose> X_WG = tilted_pose(candidate->X_WG, p_WB, angle);
+      if (!X_WG) continue;
+      GripperBody gripper = GripperBody::of(gripper_solids(scene.gripper, *X_WG,
+                                                           scene.gripper.opening));
+      if (gripper.bounds.min_W.z() < lowest_z) continue;
+      const bool meets_support =
+          std::any_of(world.supports[o].begin(), world.supports[o].end(), [&](int b) {
+            return std::any_of(gripper.parts.begin(), gripper.parts.end(), [&](const Body& part) {
+              return meets(world.body(b), part, planning.contact_tolerance);
+            });
+          });
+      if (meets_support) continue;
+      GraspOption option;
+      option.graspable = true;
+      option.width = candidate->width;
+      option.X_WG = *X_WG;
+      tilted.push_back(std::move(option));
+      grippers.push_back(std::move(gripper));
+    }
+  }
+  for (std::size_t g = 0; g < tilted.size(); ++g) {
+    world.more_grasps[o].push_back(std::move(tilted[g]));
+    world.more_grasp_grippers[o].push_back(std::move(grippers[g]));
+  }
 }
 
 GripperShapes gripper_shapes_of(const ObjectModel& object,
@@ -395,13 +437,24 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     }
     std::sort(blockers.begin(), blockers.end());
   }
-  // The same for the other grasp candidates (an unchanged object has the same candidates).
+  // The same for the other grasp candidates. An unchanged object has the same vertical
+  // candidates; its tilted ones depend on its supports and the robot base too, so they are
+  // compared (and all recomputed when they differ).
+  auto same_candidates = [&](int o) {
+    const std::vector<GraspOption>& before = previous.more_grasps[old_of[o]];
+    const std::vector<GraspOption>& now = world.more_grasps[o];
+    if (before.size() != now.size()) return false;
+    for (std::size_t g = 0; g < now.size(); ++g) {
+      if (!(before[g].X_WG.matrix() == now[g].X_WG.matrix())) return false;
+    }
+    return true;
+  };
   MoreBlockers more_blockers(n);
   for (int o = 0; o < n; ++o) {
     const std::vector<GraspOption>& candidates = world.more_grasps[o];
     for (std::size_t g = 0; g < candidates.size(); ++g) {
       const internal::GripperBody& gripper = world.more_grasp_grippers[o][g];
-      if (!unchanged[o]) {
+      if (!unchanged[o] || !same_candidates(o)) {
         more_blockers[o].push_back(internal::grasp_blockers_at(world, o, candidates[g], gripper));
         continue;
       }

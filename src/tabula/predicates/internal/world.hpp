@@ -166,6 +166,12 @@ ReusedPush reuse_push(const World& world, int o, int k, const PushOption& before
 
 /// An object's reference gripper boxes, and its open gripper at its grasp pose (the same solids
 /// for build_world and for update_predicates' objects as they were).
+/// Appends o's tilted grasp candidates (grasp.hpp, tilted_pose; when world.actions has
+/// tilted_grasps) to more_grasps[o] and more_grasp_grippers[o], after the vertical ones: each
+/// vertical candidate (the paper's, then more_grasps[o]) at each of kTiltAngles, unless a
+/// gripper part at the tilted pose comes below the table top + contact_tolerance or meets one
+/// of o's supports (beyond contact_tolerance). Needs world.supports.
+void add_tilted_grasps(World& world, int o);
 GripperShapes gripper_shapes_of(const ObjectModel& object, const scene::GripperParameters& gripper);
 GripperBody open_gripper_of(const ObjectModel& object, const GraspOption& grasp,
                             const GripperShapes& shapes, const scene::GripperParameters& gripper);
