@@ -113,6 +113,7 @@ nlohmann::json bench_json(const BenchClearArguments& args, const clearing::Bench
   }
   nlohmann::json runs = nlohmann::json::array();
   for (const clearing::BenchRun& r : s.runs) runs.push_back(run_json(r));
+  const predicates::ActionModel options_model = action_model_of(args.loop.actions);
   return {{"format", kBenchFormat},
           {"command", "clear"},
           {"source", source},
@@ -122,7 +123,10 @@ nlohmann::json bench_json(const BenchClearArguments& args, const clearing::Bench
             {"noise_seed", args.seed},
             {"ik", !args.loop.no_ik},
             {"budget_ms", args.loop.budget_ms},
-            {"max_steps", args.loop.max_steps}}},
+            {"max_steps", args.loop.max_steps},
+            {"actions", args.loop.actions.actions},
+            {"push_directions", options_model.push_directions},
+            {"grasp_poses", options_model.several_grasps() ? "all" : "one"}}},
           {"tables", s.tables},
           {"tables_cleared", s.tables_cleared},
           {"objects", s.objects},
@@ -211,7 +215,8 @@ std::string bench_table(const BenchClearArguments& args, const clearing::BenchSt
   } else {
     std::snprintf(text, sizeof text, "bench clear: %zu scene files", s.tables);
   }
-  out += std::string(text) + ", " + args.loop.sim + " executor" +
+  out += std::string(text) + ", " + args.loop.actions.actions + " action model, " +
+         args.loop.sim + " executor" +
          (args.loop.push_noise > 0 ? ", push noise " + readable(args.loop.push_noise) : "") +
          (args.loop.no_ik ? ", no reachability checks" : ", IK on") + "\n";
   std::snprintf(text, sizeof text, "%zu of %zu (%.1f %%)", s.tables_cleared, s.tables,
