@@ -70,7 +70,7 @@ TEST_F(MujocoCli, PlanSettleLoadsABoardLeaningOnACube) {
   CommandRun r = run("plan lean.json");
   EXPECT_EQ(r.exit_code, 31);
   EXPECT_EQ(r.err, "tabula plan: lean.json: objects[1] (\"board\"): sinks 6.0 mm into the table\n");
-  r = run("plan --settle lean.json");
+  r = run("plan --settle --actions paper lean.json");  // the paper's facts: one grasp each
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("  note: settled in MuJoCo: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("  note: board: settled "), std::string::npos) << r.out;
