@@ -38,7 +38,7 @@ rm -rf "$prefix"
 echo "== sanitizer build (ASan + UBSan)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DTABULA_SANITIZE=ON -DTABULA_WERROR=ON \
   -DTABULA_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-asan -j "$JOBS"
+cmake --build build-asan -j "$JOBS" --target tabula_unit_tests  # only what -L unit runs
 echo "== tests (sanitizers; label unit)"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit

@@ -25,6 +25,9 @@ function(tabula_add_tests stage)
     set_target_properties(${stage}_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
     # The reachability map's disk cache (generate --region reachable) in the build tree, never
     # the user's ~/.cache: built once per build tree, shared by the tests.
+    if(label STREQUAL "unit")
+      set_property(GLOBAL APPEND PROPERTY TABULA_UNIT_TEST_TARGETS ${stage}_${name})
+    endif()
     gtest_discover_tests(${stage}_${name} PROPERTIES LABELS "${label}"
                          ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/tests/cache"
                          DISCOVERY_TIMEOUT 60)
@@ -46,3 +49,12 @@ tabula_add_tests(cli LABEL system DEPS tabula_cli tabula::planner nlohmann_json:
 tabula_add_tests(perception LABEL unit DEPS tabula::perception tabula::scene)
 # The cloud reading tests write PCL's own flavours (binary_compressed, packed rgb) with PCL.
 target_link_libraries(perception_cloud_io_test PRIVATE tabula_pcl)
+
+# `tabula_unit_tests`: only what `ctest -L unit` runs (the unit tests, and the core program,
+# which scene_planner_test calls as an external planner). The sanitizer build of
+# scripts/test.sh builds just this target: the system tests and the full program, which it
+# does not run, were a third of its build time. Tests of executables not built are listed by
+# ctest as *_NOT_BUILT without a label, so `-L unit` leaves them out.
+get_property(tabula_unit_test_targets GLOBAL PROPERTY TABULA_UNIT_TEST_TARGETS)
+add_custom_target(tabula_unit_tests)
+add_dependencies(tabula_unit_tests ${tabula_unit_test_targets} tabula)
