@@ -6,14 +6,22 @@
 ; wide across the fingers, or fewer candidates than M). An object is grasp-blocked only when every
 ; candidate is. A push moves the object: it is then assumed isolated and graspable by every
 ; candidate, and its reachability facts no longer hold (a grasp deletes none of them).
+; push_aside (pushes that make room, predicates/room_push.hpp) pushes ?o along ?d by the least
+; length at which it no longer blocks candidate ?g of ?n; it is offered (the static
+; aside_offered) only where that push meets nothing and ?o blocks no new grasp there, so it
+; deletes just that block_grasp fact and, like a push, ?o's grasp and push reachability facts
+; (ik_unfeasible_aside facts stay: nothing adds them, and the loop replans after every step).
 (define (domain table-clearing-extended)
  (:requirements :typing :negative-preconditions :universal-preconditions :action-costs)
  (:types obj dir gpose)
  (:predicates (removed ?o - obj) (on ?a ?b - obj) (block_grasp ?a ?b - obj ?g - gpose)
    (block_push ?a ?b - obj ?d - dir) (ik_unfeasible_grasp ?o - obj ?g - gpose)
    (ik_unfeasible_push ?o - obj ?d - dir) (grasp_unavailable ?o - obj ?g - gpose)
-   (push_unavailable ?o - obj ?d - dir))
- (:functions (total-cost) - number (push-cost ?o - obj ?d - dir) - number)
+   (push_unavailable ?o - obj ?d - dir)
+   (aside_offered ?o - obj ?d - dir ?n - obj ?g - gpose)
+   (ik_unfeasible_aside ?o - obj ?d - dir ?n - obj ?g - gpose))
+ (:functions (total-cost) - number (push-cost ?o - obj ?d - dir) - number
+   (aside-cost ?o - obj ?d - dir ?n - obj ?g - gpose) - number)
  (:action grasp :parameters (?o - obj ?g - gpose)
   :precondition (and (not (removed ?o)) (not (ik_unfeasible_grasp ?o ?g))
     (not (grasp_unavailable ?o ?g))
@@ -27,4 +35,11 @@
   :effect (and (forall (?x - obj ?h - gpose) (and (not (block_grasp ?o ?x ?h)) (not (block_grasp ?x ?o ?h))))
     (forall (?x - obj ?e - dir) (and (not (block_push ?o ?x ?e)) (not (block_push ?x ?o ?e))))
     (forall (?h - gpose) (not (ik_unfeasible_grasp ?o ?h))) (forall (?e - dir) (not (ik_unfeasible_push ?o ?e)))
-    (increase (total-cost) (push-cost ?o ?d)))))
+    (increase (total-cost) (push-cost ?o ?d))))
+ (:action push_aside :parameters (?o - obj ?d - dir ?n - obj ?g - gpose)
+  :precondition (and (aside_offered ?o ?d ?n ?g) (not (removed ?o))
+    (not (ik_unfeasible_aside ?o ?d ?n ?g)) (forall (?x - obj) (and (not (on ?x ?o)) (not (on ?o ?x)))))
+  :effect (and (not (block_grasp ?o ?n ?g))
+    (forall (?h - gpose) (not (ik_unfeasible_grasp ?o ?h))) (forall (?e - dir) (not (ik_unfeasible_push ?o ?e)))
+    (increase (total-cost) (aside-cost ?o ?d ?n ?g))))
+)

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -122,6 +123,23 @@ std::string first_difference(const SymbolicState& expected, const SymbolicState&
     }
   }
   if (expected.on != actual.on) return "on";
+  if (expected.aside_pushes.size() != actual.aside_pushes.size()) return "aside_pushes.size()";
+  for (std::size_t i = 0; i < expected.aside_pushes.size(); ++i) {
+    const std::string at = "aside_pushes[" + std::to_string(i) + "].";
+    const AsidePush& x = expected.aside_pushes[i];
+    const AsidePush& y = actual.aside_pushes[i];
+    if (x.object != y.object || x.direction != y.direction || x.neighbour != y.neighbour ||
+        x.candidate != y.candidate) {
+      return at + "action";
+    }
+    if (x.push.offered != y.push.offered) return at + "offered";
+    if (!same_matrix(x.push.direction_W, y.push.direction_W)) return at + "direction_W";
+    if (!same_bits(x.push.length, y.push.length)) return at + "length";
+    if (!same_bits(x.push.d_min, y.push.d_min)) return at + "d_min";
+    if (x.push.cost != y.push.cost) return at + "cost";
+    if (!same_matrix(x.push.X_WG_start.matrix(), y.push.X_WG_start.matrix())) return at + "X_WG_start";
+    if (x.push.blockers != y.push.blockers) return at + "blockers";
+  }
   return "";
 }
 
@@ -213,13 +231,14 @@ class SceneChanger {
   /// One random change of the scene (whose facts are `state`), or nothing when none is possible.
   std::optional<Change> next(const scene::Scene& scene, const SymbolicState& state) {
     const Layout layout = layout_of(scene);
-    std::vector<int> kinds = {kMove,   kMove,          kPush,    kPush,
+    std::vector<int> kinds = {kMove,   kMove,          kPush,    kPush,    kPushAside,
                               kRemove, kRemoveStacked, kAddBack, kAddBack};
     std::shuffle(kinds.begin(), kinds.end(), random_);
     for (const int kind : kinds) {
       std::optional<Change> change;
       if (kind == kMove) change = move(scene, layout);
       if (kind == kPush) change = push(scene, state, layout);
+      if (kind == kPushAside) change = push_aside(scene, state);
       if (kind == kRemove) change = remove(scene, layout, false);
       if (kind == kRemoveStacked) change = remove(scene, layout, true);
       if (kind == kAddBack) change = add_back(scene);
@@ -229,7 +248,29 @@ class SceneChanger {
   }
 
  private:
-  enum { kMove, kPush, kRemove, kRemoveStacked, kAddBack };
+  enum { kMove, kPush, kPushAside, kRemove, kRemoveStacked, kAddBack };
+
+  // A push that makes room executed as planned (with a small error in distance), when the
+  // object ends up on the table, clear of the others (none with the paper's model).
+  std::optional<Change> push_aside(const scene::Scene& scene, const SymbolicState& state) {
+    std::vector<int> candidates(state.aside_pushes.size());
+    std::iota(candidates.begin(), candidates.end(), 0);
+    std::uniform_real_distribution<double> error(-kMaxPushError, kMaxPushError);
+    for (const int i : shuffled(candidates)) {
+      const AsidePush& aside = state.aside_pushes[static_cast<std::size_t>(i)];
+      Change change{scene, "push aside", ""};
+      const double distance = aside.push.length + error(random_);
+      change.scene.objects[aside.object].X_WO.translation() += distance * aside.push.direction_W;
+      if (!placement_is_valid(change.scene, aside.object)) continue;
+      std::ostringstream text;
+      text << "push aside " << scene.objects[aside.object].id << " dir" << aside.direction + 1
+           << " off " << scene.objects[aside.neighbour].id << " g" << aside.candidate + 1
+           << " by " << distance;
+      change.description = text.str();
+      return change;
+    }
+    return std::nullopt;
+  }
 
   std::vector<int> shuffled(std::vector<int> indices) {
     std::shuffle(indices.begin(), indices.end(), random_);
@@ -344,6 +385,7 @@ struct Totals {
   int grasps = 0;
   int grasps_recomputed = 0;
   int from_scratch = 0;
+  int aside_pushes = 0;  ///< pushes that make room in the states compared
 };
 
 // `steps` random changes of the scene, each checked.
@@ -370,6 +412,7 @@ void check_random_changes(const scene::Scene& start, unsigned seed, int steps, T
     totals.grasps += n;
     totals.grasps_recomputed += statistics.grasps_recomputed;
     totals.from_scratch += statistics.from_scratch;
+    totals.aside_pushes += static_cast<int>(expected.aside_pushes.size());
     scene = std::move(change->scene);
     state = std::move(updated);  // the next update starts from an updated state
   }
@@ -436,6 +479,9 @@ TEST(UpdatePredicates, EqualsComputePredicatesWithTheExtendedModel) {
   EXPECT_EQ(totals.updates, 4 * kStepsPerScene);
   EXPECT_EQ(totals.from_scratch, 0);
   EXPECT_LT(totals.pushes_recomputed + totals.clearances_recomputed, totals.pushes);
+  // Pushes that make room were compared, and executed as changes.
+  EXPECT_GT(totals.aside_pushes, 0);
+  EXPECT_GE(totals.changes["push aside"], 1);
 }
 
 TEST(UpdatePredicates, ADifferentActionModelIsComputedFromScratch) {

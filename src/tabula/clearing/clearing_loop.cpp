@@ -71,6 +71,12 @@ ReachabilityFacts known_facts(const SymbolicState& state,
       }
     }
   }
+  for (int i = 0; i < static_cast<int>(state.aside_pushes.size()); ++i) {
+    if (const auto* r = checker->cached_push_aside(state, i)) {
+      ++known;
+      if (!r->reachable) facts.aside_unfeasible.insert(i);
+    }
+  }
   return facts;
 }
 
@@ -91,6 +97,9 @@ void count_eager(const SymbolicState& state,
     for (int k = 0; k < state.push_directions(); ++k) {
       if (state.pushes[o][k].offered) count(Checker::push_key(state, o, k));
     }
+  }
+  for (int i = 0; i < static_cast<int>(state.aside_pushes.size()); ++i) {
+    count(Checker::aside_key(state, i));
   }
 }
 
@@ -159,7 +168,8 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
   // Each round adds a reachability fact or drops an object, so this bounds the rounds.
   const int max_rounds =
       static_cast<int>(state.objects.size()) *
-          (state.max_grasp_candidates() + state.push_directions() + 1) + 2;
+          (state.max_grasp_candidates() + state.push_directions() + 1) +
+      static_cast<int>(state.aside_pushes.size()) + 2;
   const bool several = state.actions.several_grasps();
   for (int round = 0;; ++round) {
     if (round > max_rounds) throw std::logic_error("clearing loop: a decision did not converge");
@@ -180,9 +190,10 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
       const PlannedStep& first = plan.steps.front();
       const reachability::ActionReachability* reach = nullptr;
       if (checker != nullptr) {
-        reach = first.action != "grasp" ? &checker->push(state, first.object, first.direction)
-                : several              ? &checker->grasp(state, first.object, first.grasp)
-                                       : &checker->grasp(state, first.object);
+        reach = first.action == "push_aside" ? &checker->push_aside(state, first.aside)
+                : first.action != "grasp"    ? &checker->push(state, first.object, first.direction)
+                : several                    ? &checker->grasp(state, first.object, first.grasp)
+                                             : &checker->grasp(state, first.object);
       }
       if (reach == nullptr || reach->reachable) {
         decision.first = first;
@@ -205,6 +216,12 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
                                        grasp_pose_name(g) + " (" + state.objects[o].id +
                                        "): " + r.reason);
         }
+      } else if (first.action == "push_aside") {
+        facts.aside_unfeasible.insert(first.aside);
+        record.facts_added.push_back(
+            "ik_unfeasible_aside " +
+            aside_arguments(state.aside_pushes[static_cast<std::size_t>(first.aside)]) + " (" +
+            state.objects[first.object].id + "): " + reach->reason);
       } else if (first.action == "grasp") {
         facts.grasp_unfeasible.insert(first.object);
         record.facts_added.push_back("ik_unfeasible_grasp " + object_name(first.object) + " (" +
@@ -338,7 +355,8 @@ ClearingResult ClearingLoop::run() {
 
     const PlannedStep& chosen = decision.first;
     const int o = chosen.object;
-    record.action = chosen.action;
+    // A push that makes room is a push for the executor and the record (record.pddl names it).
+    record.action = chosen.action == "push_aside" ? "push" : chosen.action;
     record.object_id = state.objects[o].id;
     record.pddl = pddl_text(chosen);
     record.cost = chosen.cost;
@@ -353,6 +371,16 @@ ClearingResult ClearingLoop::run() {
     }
     if (chosen.action == "push") {
       const predicates::PushOption& push = state.pushes[o][chosen.direction];
+      command.kind = sim::ActionKind::Push;
+      command.push_direction_W = push.direction_W;
+      command.push_length = push.length;
+      record.direction = chosen.direction;
+      record.direction_W = push.direction_W;
+      record.push_length = push.length;
+    }
+    if (chosen.action == "push_aside") {
+      const predicates::PushOption& push =
+          state.aside_pushes[static_cast<std::size_t>(chosen.aside)].push;
       command.kind = sim::ActionKind::Push;
       command.push_direction_W = push.direction_W;
       command.push_length = push.length;

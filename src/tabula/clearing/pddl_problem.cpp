@@ -27,12 +27,16 @@ pddl::Atom atom(const std::string& predicate, std::vector<std::string> args) {
   return a;
 }
 
+}  // namespace
+
 // Which of o's grasp candidates the problem offers: those not dominated by another candidate
 // not known unreachable whose blockers are a subset of theirs (a strict subset, or the same set
 // and a lower index). Every grasp costs 1, needs the same (nothing on o) and does the same, so a
 // plan grasping with a dominated candidate is no cheaper than the one grasping with the other:
 // leaving it out keeps the plans optimal and the search small. When the dominating candidate
 // is found unreachable (ik_unfeasible_grasp), the candidates it dominated are offered again.
+// With pushes that make room, h does not dominate g when one of h's blockers can be pushed
+// aside off g (the plan through g may rely on it).
 std::vector<bool> offered_candidates(const predicates::SymbolicState& state, int o,
                                      const ReachabilityFacts& reachability) {
   const int count = state.grasp_candidates(o);
@@ -40,23 +44,45 @@ std::vector<bool> offered_candidates(const predicates::SymbolicState& state, int
   auto subset = [](const std::vector<int>& a, const std::vector<int>& b) {  // both ascending
     return std::includes(b.begin(), b.end(), a.begin(), a.end());
   };
+  // Per candidate, the objects that a push aside (not known unreachable) moves off it: such a
+  // blocker of g may leave g free and h not, so h dominates g only when it shares none of them.
+  std::vector<std::vector<int>> aside_off(static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < state.aside_pushes.size(); ++i) {
+    const predicates::AsidePush& aside = state.aside_pushes[i];
+    if (aside.neighbour != o || reachability.aside_unfeasible.count(static_cast<int>(i)) != 0) {
+      continue;
+    }
+    aside_off[static_cast<std::size_t>(aside.candidate)].push_back(aside.object);
+  }
+  for (std::vector<int>& objects : aside_off) {
+    std::sort(objects.begin(), objects.end());
+    objects.erase(std::unique(objects.begin(), objects.end()), objects.end());
+  }
+  auto share_aside = [&](int g, const std::vector<int>& theirs) {
+    const std::vector<int>& movable = aside_off[static_cast<std::size_t>(g)];
+    return std::any_of(theirs.begin(), theirs.end(), [&](int b) {
+      return std::binary_search(movable.begin(), movable.end(), b);
+    });
+  };
   for (int g = 0; g < count; ++g) {
     const std::vector<int>& mine = state.grasp_candidate(o, g).blockers;
     for (int h = 0; h < count && offered[static_cast<std::size_t>(g)]; ++h) {
       if (h == g || reachability.candidate_unfeasible.count({o, h}) != 0) continue;
       const std::vector<int>& theirs = state.grasp_candidate(o, h).blockers;
-      if (!subset(theirs, mine)) continue;
+      if (!subset(theirs, mine) || share_aside(g, theirs)) continue;
       if (theirs.size() < mine.size() || h < g) offered[static_cast<std::size_t>(g)] = false;
     }
   }
   return offered;
 }
 
-}  // namespace
-
 std::string object_name(int object) { return "o" + std::to_string(object); }
 std::string direction_name(int direction) { return "dir" + std::to_string(direction + 1); }
 std::string grasp_pose_name(int candidate) { return "g" + std::to_string(candidate + 1); }
+std::string aside_arguments(const predicates::AsidePush& aside) {
+  return object_name(aside.object) + " " + direction_name(aside.direction) + " " +
+         object_name(aside.neighbour) + " " + grasp_pose_name(aside.candidate);
+}
 
 std::string id_for_comment(std::string_view text) {
   // C0 controls, DEL, C1 controls, and the two characters some readers take for line breaks.
@@ -113,6 +139,7 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
   p.file = "problem.pddl";
   p.metric_minimize_total_cost = true;
   std::vector<bool> in(state.objects.size(), false);
+  std::vector<std::vector<bool>> offered_of(state.objects.size());  // per object, with several
   for (int o : objects) {
     in[static_cast<std::size_t>(o)] = true;
     p.objects.push_back({object_name(o), kObjectType, {}});
@@ -157,7 +184,8 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
   for (int o : objects) {
     const bool graspable = state.grasps[static_cast<std::size_t>(o)].graspable;
     if (several) {
-      const std::vector<bool> offered = offered_candidates(state, o, reachability);
+      const std::vector<bool>& offered = offered_of[static_cast<std::size_t>(o)] =
+          offered_candidates(state, o, reachability);
       for (int g = 0; g < candidates; ++g) {
         if (!graspable || g >= state.grasp_candidates(o) || !offered[static_cast<std::size_t>(g)]) {
           p.init.push_back(atom("grasp_unavailable", {object_name(o), grasp_pose_name(g)}));
@@ -190,6 +218,25 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
       v.value = push.offered ? push.cost : kUnavailablePushCost;
       p.function_values.push_back(v);
     }
+  }
+  // Pushes that make room, for a candidate the problem offers (a dominated one is never
+  // grasped, so freeing it is no use).
+  for (std::size_t i = 0; i < state.aside_pushes.size(); ++i) {
+    const predicates::AsidePush& aside = state.aside_pushes[i];
+    if (!several || !inside(aside.object) || !inside(aside.neighbour)) continue;
+    if (!offered_of[static_cast<std::size_t>(aside.neighbour)][static_cast<std::size_t>(aside.candidate)]) {
+      continue;
+    }
+    std::vector<std::string> args = {object_name(aside.object), direction_name(aside.direction),
+                                     object_name(aside.neighbour), grasp_pose_name(aside.candidate)};
+    p.init.push_back(atom("aside_offered", args));
+    if (reachability.aside_unfeasible.count(static_cast<int>(i)) != 0) {
+      p.init.push_back(atom("ik_unfeasible_aside", args));
+    }
+    pddl::FunctionValue v;
+    v.term = atom("aside-cost", std::move(args));
+    v.value = aside.push.cost;
+    p.function_values.push_back(v);
   }
   pddl::FunctionValue total;
   total.term = atom("total-cost", {});

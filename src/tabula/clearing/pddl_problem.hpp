@@ -5,7 +5,9 @@
 // candidate; grasp_unavailable for the candidates an object does not have, for every
 // candidate of an object too wide to grasp, in place of ungraspable, and for a candidate
 // dominated by another one not known unreachable whose blockers are a subset of its own: the
-// same grasp at the same cost with fewer preconditions, so the plans stay optimal).
+// same grasp at the same cost with fewer preconditions, so the plans stay optimal; with
+// pushes that make room, aside_offered, aside-cost and ik_unfeasible_aside for each of
+// state.aside_pushes among the problem's objects whose candidate is offered).
 //
 // Names: object i of the scene is "o<i>", push direction k (0-based) is "dir<k+1>", grasp
 // candidate g (0-based) is "g<g+1>". Scene ids are
@@ -33,6 +35,8 @@ struct ReachabilityFacts {
   std::set<std::pair<int, int>> push_unfeasible;  ///< (object, direction)
   /// (object, grasp candidate), with several grasp poses (grasp_unfeasible is then unused).
   std::set<std::pair<int, int>> candidate_unfeasible;
+  /// Pushes that make room found unreachable: indices into SymbolicState::aside_pushes.
+  std::set<int> aside_unfeasible;
 
   /// Whether candidate g of o is known unreachable (`several`: the state has several grasp
   /// poses; else g is 0 and grasp_unfeasible answers).
@@ -44,6 +48,8 @@ struct ReachabilityFacts {
 std::string object_name(int object);      ///< "o3"
 std::string direction_name(int direction);  ///< "dir1" for 0
 std::string grasp_pose_name(int candidate);  ///< "g1" for 0
+/// The arguments of push aside `aside` of a state: "o3 dir2 o5 g1".
+std::string aside_arguments(const predicates::AsidePush& aside);
 
 /// An id (or any text) as one line that no text can break, for the comments "; o3 = ID": as it
 /// is when it is plain (not empty; printable characters only, none of " and \; no space at
@@ -69,6 +75,11 @@ pddl::Domain load_domain(const predicates::ActionModel& actions);
 pddl::Problem make_problem(const predicates::SymbolicState& state, const std::vector<int>& objects,
                            const std::vector<int>& goal, const ReachabilityFacts& reachability);
 
+/// Which of o's grasp candidates a problem offers (the others are grasp_unavailable): those not
+/// dominated by another candidate not known unreachable whose blockers are a subset of theirs
+/// (and, with pushes that make room, none of which can be pushed aside off theirs).
+std::vector<bool> offered_candidates(const predicates::SymbolicState& state, int o,
+                                     const ReachabilityFacts& reachability);
 /// Groups of objects that share no fact (connected components of on, block_grasp and
 /// block_push), each ascending, ordered by their smallest object. Planning them separately is
 /// optimal: their costs add up.

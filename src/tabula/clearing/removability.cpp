@@ -1,6 +1,8 @@
 #include "tabula/clearing/removability.hpp"
 
+#include <map>
 #include <set>
+#include <utility>
 
 namespace tabula::clearing {
 
@@ -15,6 +17,26 @@ Removability removability(const predicates::SymbolicState& state,
   }
   Removability r{std::vector<bool>(n, false), std::vector<bool>(n, false)};
   const bool several = state.actions.several_grasps();
+  // Pushes that make room: for (o, g), the objects that can be pushed aside off that candidate
+  // (reachable as far as known; the objects in them are in no on fact), where the problem
+  // offers the candidate (make_problem).
+  std::map<std::pair<int, int>, std::set<int>> asides;
+  for (int i = 0; i < static_cast<int>(state.aside_pushes.size()); ++i) {
+    if (facts.aside_unfeasible.count(i) != 0) continue;
+    const predicates::AsidePush& aside = state.aside_pushes[static_cast<std::size_t>(i)];
+    asides[{aside.neighbour, aside.candidate}].insert(aside.object);
+  }
+  std::vector<std::vector<bool>> offered(static_cast<std::size_t>(n));
+  if (several && !asides.empty()) {
+    for (int o = 0; o < n; ++o) offered[static_cast<std::size_t>(o)] = offered_candidates(state, o, facts);
+  }
+  const auto aside_of = [&](int b, int o, int g) {
+    if (offered[static_cast<std::size_t>(o)].empty() || !offered[static_cast<std::size_t>(o)][static_cast<std::size_t>(g)]) {
+      return false;
+    }
+    const auto it = asides.find({o, g});
+    return it != asides.end() && it->second.count(b) != 0;
+  };
   const auto neutral = [&](int b) { return r.removable[b] || r.pushable[b]; };
   const auto unloaded = [&](int o) {
     for (const int a : loads[o]) {
@@ -44,7 +66,9 @@ Removability removability(const predicates::SymbolicState& state,
         for (int g = 0; !can && unloaded(o) && g < state.grasp_candidates(o); ++g) {
           if (facts.grasp_unreachable(o, g, several)) continue;
           can = true;
-          for (const int b : state.grasp_candidate(o, g).blockers) can = can && neutral(b);
+          for (const int b : state.grasp_candidate(o, g).blockers) {
+            can = can && (neutral(b) || aside_of(b, o, g));
+          }
         }
         if (can) {
           r.removable[o] = true;

@@ -64,6 +64,22 @@ PlannedStep to_planned_step(const planner::PlanStep& step, const predicates::Sym
   if (step.action == "grasp" && step.args.size() == 2) {
     out.grasp = parse_index(step.args[1]) - 1;
     out.cost = 1;
+  } else if (step.action == "push_aside" && step.args.size() == 4) {
+    out.direction = parse_index(step.args[1]) - 1;
+    const int neighbour = out.neighbour = parse_index(step.args[2]);
+    const int candidate = out.grasp = parse_index(step.args[3]) - 1;
+    for (std::size_t i = 0; i < state.aside_pushes.size(); ++i) {
+      const predicates::AsidePush& aside = state.aside_pushes[i];
+      if (aside.object == out.object && aside.direction == out.direction &&
+          aside.neighbour == neighbour && aside.candidate == candidate) {
+        out.aside = static_cast<int>(i);
+        out.cost = aside.push.cost;
+      }
+    }
+    if (out.aside < 0) {
+      throw std::logic_error("plan step (push_aside " + step.args[0] + " " + step.args[1] + " " +
+                             step.args[2] + " " + step.args[3] + ") is not an offered push aside");
+    }
   } else if (step.action == "push" && step.args.size() == 2) {
     out.direction = parse_index(step.args[1]) - 1;
     out.cost = state.pushes[static_cast<std::size_t>(out.object)]
@@ -112,6 +128,10 @@ pddl::Problem canonical_singleton(pddl::Problem problem, const std::string& name
 }  // namespace
 
 std::string pddl_text(const PlannedStep& step) {
+  if (step.action == "push_aside") {
+    return "(push_aside " + object_name(step.object) + " " + direction_name(step.direction) + " " +
+           object_name(step.neighbour) + " " + grasp_pose_name(step.grasp) + ")";
+  }
   if (step.action == "grasp" && step.grasp >= 0) {
     return "(grasp " + object_name(step.object) + " " + grasp_pose_name(step.grasp) + ")";
   }

@@ -38,15 +38,20 @@ struct ScenePlanOptions {
 };
 
 struct PlannedStep {
-  std::string action;  ///< "grasp" or "push"
+  std::string action;  ///< "grasp", "push" or "push_aside"
   int object = -1;
   int direction = -1;  ///< push direction 0..K−1; -1 for a grasp
   int grasp = -1;      ///< grasp candidate (0-based) of the extended domain; -1: the paper's grasp
+  /// For "push_aside" (a push that makes room): its index in SymbolicState::aside_pushes and
+  /// the neighbour whose candidate `grasp` it frees (object and direction are the pushed
+  /// object's); −1 for the other actions.
+  int aside = -1;
+  int neighbour = -1;
   planner::Cost cost = 0;
 };
 
 /// The step in PDDL, names as in pddl_problem.hpp: "(grasp o3)", "(grasp o3 g2)",
-/// "(push o3 dir2)".
+/// "(push o3 dir2)", "(push_aside o3 dir2 o5 g1)".
 std::string pddl_text(const PlannedStep& step);
 
 struct ScenePlan {

@@ -37,6 +37,13 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "table and the object's support), after the vertical ones; off: vertical "
                   "grasps only (default: off with --actions paper, on with extended)")
       ->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--room-pushes", args.room_pushes,
+                  "on: also offer pushes that make room (push an object aside by the least "
+                  "length that frees one grasp candidate of a neighbour it blocks, where that "
+                  "push meets nothing; needs several grasp poses or tilted grasps); off: pushes "
+                  "only until the pushed object is graspable (default: off with --actions "
+                  "paper, on with extended)")
+      ->check(CLI::IsMember({"on", "off"}));
 }
 
 predicates::ActionModel action_model_of(const ActionArguments& args) {
@@ -47,6 +54,8 @@ predicates::ActionModel action_model_of(const ActionArguments& args) {
   if (args.grasp_poses == "all") model.grasp_poses = predicates::GraspPoses::All;
   if (args.tilted_grasps == "on") model.tilted_grasps = true;
   if (args.tilted_grasps == "off") model.tilted_grasps = false;
+  if (args.room_pushes == "on") model.room_pushes = true;
+  if (args.room_pushes == "off") model.room_pushes = false;
   return model;
 }
 

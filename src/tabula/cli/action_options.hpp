@@ -21,6 +21,7 @@ struct ActionArguments {
   int push_directions = 0;  ///< 0: the model's default
   std::string grasp_poses;  ///< "": the model's default
   std::string tilted_grasps;  ///< "": the model's default
+  std::string room_pushes;    ///< "": the model's default
 };
 
 /// Adds --actions and --push-directions to `sub`, stored into `args` (which must outlive it).

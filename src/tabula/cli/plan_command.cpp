@@ -72,6 +72,10 @@ std::vector<std::string> fact_lines(const pddl::Problem& problem) {
 }
 
 std::string grounded_step_text(const clearing::PlannedStep& s) {
+  if (s.action == "push_aside") {
+    return "(push_aside-" + object_name(s.object) + "-" + direction_name(s.direction) + "-" +
+           object_name(s.neighbour) + "-" + clearing::grasp_pose_name(s.grasp) + ")";
+  }
   if (s.action == "grasp" && s.grasp >= 0) {
     return "(grasp-" + object_name(s.object) + "-" + clearing::grasp_pose_name(s.grasp) + ")";
   }
@@ -124,6 +128,12 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
         for (int b : p.blockers) out << " " << object_name(b);
       }
       out << "\n";
+    }
+    for (const predicates::AsidePush& a : state.aside_pushes) {
+      if (a.object != i) continue;
+      out << "      push aside " << direction_name(a.direction) << " off " << object_name(a.neighbour)
+          << " " << clearing::grasp_pose_name(a.candidate) << ": length " << a.push.length
+          << " m, cost " << a.push.cost << "\n";
     }
   }
   out << "facts (" << facts.size() << "):\n";
@@ -198,6 +208,19 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
       pushes.push_back(push);
     }
     obj["pushes"] = pushes;
+    if (state.actions.aside_pushes()) {
+      nlohmann::json asides = nlohmann::json::array();
+      for (const predicates::AsidePush& a : state.aside_pushes) {
+        if (a.object != static_cast<int>(o)) continue;
+        asides.push_back({{"direction", direction_name(a.direction)},
+                          {"frees", object_name(a.neighbour)},
+                          {"grasp", clearing::grasp_pose_name(a.candidate)},
+                          {"length", a.push.length},
+                          {"d_min", a.push.d_min},
+                          {"cost", a.push.cost}});
+      }
+      obj["pushes_aside"] = asides;
+    }
     objects.push_back(obj);
   }
   j["objects"] = objects;
@@ -218,6 +241,7 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
                            {"pddl", pddl_text(s)}};
     if (s.direction >= 0) step["direction"] = direction_name(s.direction);
     if (s.grasp >= 0) step["grasp"] = clearing::grasp_pose_name(s.grasp);
+    if (s.neighbour >= 0) step["frees"] = object_name(s.neighbour);
     steps.push_back(step);
   }
   j["plan"] = {{"status", planner::to_string(plan.status)},

@@ -1,5 +1,6 @@
 #include "tabula/pddl/instantiate.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -202,7 +203,43 @@ Action instantiate_action(const Domain& domain, const Problem& problem, const Ac
                           FunctionValues(problem));
 }
 
+namespace {
+
+// The predicates some effect of some action adds or deletes (the others are static).
+void collect_fluents(const Effect& e, std::set<std::string>& fluents) {
+  if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete) fluents.insert(e.atom.predicate);
+  for (const Effect& child : e.children) collect_fluents(child, fluents);
+}
+
+std::string atom_key(const Atom& atom) {
+  std::string key = atom.predicate;
+  for (const std::string& a : atom.args) key += '\0' + a;
+  return key;
+}
+
+}  // namespace
+
 GroundedPddl ground_to_parameterless(const Domain& domain, const Problem& problem) {
+  // A binding whose precondition needs a static atom (of a predicate no action changes) that the
+  // initial state lacks can never apply: it is left out (its cost term may have no value, as
+  // push_aside's aside-cost exists only where aside_offered holds). Only the precondition's
+  // top-level positive atoms are looked at.
+  std::set<std::string> fluents;
+  for (const Action& schema : domain.actions) collect_fluents(schema.effect, fluents);
+  std::set<std::string> initial;
+  for (const Atom& atom : problem.init) initial.insert(atom_key(atom));
+  auto statically_false = [&](const Action& schema, const Binding& b) {
+    std::vector<const Condition*> conjuncts;
+    if (schema.precondition.kind == Condition::Kind::Atom) conjuncts.push_back(&schema.precondition);
+    if (schema.precondition.kind == Condition::Kind::And) {
+      for (const Condition& c : schema.precondition.children) {
+        if (c.kind == Condition::Kind::Atom) conjuncts.push_back(&c);
+      }
+    }
+    return std::any_of(conjuncts.begin(), conjuncts.end(), [&](const Condition* c) {
+      return fluents.count(c->atom.predicate) == 0 && initial.count(atom_key(bind(c->atom, b))) == 0;
+    });
+  };
   GroundedPddl g;
   g.domain = domain;
   g.domain.name = domain.name + "-grounded";
@@ -218,6 +255,7 @@ GroundedPddl ground_to_parameterless(const Domain& domain, const Problem& proble
   for (const Action& schema : domain.actions) {
     Binding binding;
     for_each_assignment(schema.parameters, 0, binding, objects, [&](Binding& b) {
+      if (statically_false(schema, b)) return;
       std::vector<std::string> args;
       std::string name = schema.name;
       for (const TypedName& p : schema.parameters) {

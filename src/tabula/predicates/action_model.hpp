@@ -49,6 +49,10 @@ struct ActionModel {
   /// Tilted grasp candidates (grasp.hpp, tilted_pose): the approach pitched towards the robot
   /// base, to reach objects beyond a vertical grasp's reach.
   bool tilted_grasps = true;
+  /// Pushes that make room (room_push.hpp): o pushed aside by the least length that frees one
+  /// grasp candidate of a neighbour it blocks. Only with several_grasps() (they are actions of
+  /// the extended domain); ignored otherwise.
+  bool room_pushes = true;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {
@@ -56,6 +60,7 @@ struct ActionModel {
     model.push_directions = kPaperPushDirections;
     model.grasp_poses = GraspPoses::One;
     model.tilted_grasps = false;
+    model.room_pushes = false;
     return model;
   }
   /// The extended model with every part on (the CLI's default).
@@ -64,6 +69,9 @@ struct ActionModel {
   /// Whether objects may have more than one grasp candidate: the facts are then those of the
   /// extended domain (data/pddl/table-clearing-extended.pddl), with a gpose per grasp.
   bool several_grasps() const { return grasp_poses != GraspPoses::One || tilted_grasps; }
+
+  /// Whether the facts include pushes that make room (SymbolicState::aside_pushes).
+  bool aside_pushes() const { return room_pushes && several_grasps(); }
 
   bool operator==(const ActionModel&) const = default;
 };

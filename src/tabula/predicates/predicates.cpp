@@ -15,6 +15,7 @@
 #include "tabula/predicates/gripper.hpp"
 #include "tabula/predicates/internal/world.hpp"
 #include "tabula/predicates/object_model.hpp"
+#include "tabula/predicates/room_push.hpp"
 
 namespace tabula::predicates {
 
@@ -230,6 +231,9 @@ SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp
   }
   SymbolicState state;
   state.actions = world.actions;
+  // Computed again from the world in both compute_predicates and update_predicates, so the
+  // two agree bit for bit.
+  if (world.actions.aside_pushes()) state.aside_pushes = internal::aside_pushes(world);
   state.pushes = std::move(pushes);
   for (int a = 0; a < n; ++a) {
     for (const int b : world.supports[a]) state.on.emplace_back(a, b);

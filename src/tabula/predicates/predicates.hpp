@@ -89,6 +89,18 @@ struct PushOption {
   std::vector<int> blockers;      ///< block_push(b, o, d), ascending
 };
 
+/// A push that makes room (room_push.hpp): object `object` pushed along its direction
+/// `direction` by push.length, the least scan length at which it no longer blocks grasp
+/// candidate `candidate` (0-based) of object `neighbour`. push.blockers is empty (only pushes
+/// that meet nothing are offered).
+struct AsidePush {
+  int object = -1;
+  int direction = -1;
+  int neighbour = -1;
+  int candidate = -1;
+  PushOption push;
+};
+
 struct SymbolicState {
   std::vector<ObjectModel> objects;                         ///< index i is PDDL object o<i>
   std::vector<GraspOption> grasps;                          ///< per object
@@ -99,6 +111,9 @@ struct SymbolicState {
   std::vector<std::vector<GraspOption>> more_grasps;
   std::vector<std::pair<int, int>> on;                      ///< (a, b): a rests on b, sorted
   ActionModel actions = ActionModel::paper();   ///< the model the facts are of
+  /// Pushes that make room (empty unless actions.aside_pushes()), ascending by (object,
+  /// direction, neighbour, candidate).
+  std::vector<AsidePush> aside_pushes;
 
   int push_directions() const { return actions.push_directions; }
   /// How many grasp candidates object o has (≥ 1; candidate 0 is grasps[o]).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <stdexcept>
@@ -266,6 +267,8 @@ struct Obstruction {
   int b = -1;
   bool of_o_grasp = true;
   int part = 0;
+  /// With of_o_grasp false: the open gripper of b's grasp (null: b's first, the paper's).
+  const GripperBody* grasp = nullptr;
 };
 
 bool obstructs(const World& world, int o, const Obstruction& obstruction, const Vec3& v) {
@@ -278,9 +281,10 @@ bool obstructs(const World& world, int o, const Obstruction& obstruction, const 
                        Body{part.solid.translated(v), part.bounds.translated(v)}, clearance,
                        tolerance);
   }
+  const GripperBody& grasp =
+      obstruction.grasp ? *obstruction.grasp : world.grasp_grippers[obstruction.b];
   return blocks_part(Body{world.objects[o].solid.translated(v), world.bounds[o].translated(v)},
-                     world.grasp_grippers[obstruction.b].parts[obstruction.part], clearance,
-                     tolerance);
+                     grasp.parts[obstruction.part], clearance, tolerance);
 }
 
 // Something that keeps o, translated by v (candidate j), from being graspable there or clear of
@@ -548,6 +552,64 @@ PushOption compute_push(const World& world, int o, int k) {
   }
   push.d_min = least_clearance(world, scan, found, neighbours, ignored);
   push.cost = push_cost(push.d_min, planning);
+  return push;
+}
+
+struct PushProbe::Impl {
+  Impl(const World& world_of, int object, int k)
+      : world(world_of), o(object), setup(push_setup(world_of, object, k)) {
+    if (setup.lengths.empty()) return;
+    neighbours = push_neighbours(world, o, setup);
+    scan.emplace(world, o, k, setup.gripper_start, setup.lengths);
+  }
+  const World& world;
+  int o;
+  PushSetup setup;  ///< scan refers to its gripper_start: Impl is never moved
+  std::vector<int> neighbours;
+  std::optional<PushScan> scan;
+};
+
+PushProbe::PushProbe(const World& world, int o, int k)
+    : impl_(std::make_unique<Impl>(world, o, k)) {}
+PushProbe::~PushProbe() = default;
+
+int PushProbe::size() const { return impl_->scan ? impl_->scan->size() : 0; }
+double PushProbe::length(int j) const { return impl_->scan->length(j); }
+
+int PushProbe::first_clear_of(const GripperBody& gripper) {
+  if (!impl_->scan) return 0;
+  PushScan& scan = *impl_->scan;
+  const Vec3 d = impl_->setup.push.direction_W;
+  // Each part's obstruction holds on one interval of lengths (obstruction_end): leave the
+  // interval of every part in the way, in turn; a part left behind is never met again.
+  for (int j = 0; j < scan.size();) {
+    int part = -1;
+    for (int p = 0; p < kGripperParts && part < 0; ++p) {
+      if (obstructs(impl_->world, impl_->o, Obstruction{-1, false, p, &gripper},
+                    scan.length(j) * d)) {
+        part = p;
+      }
+    }
+    if (part < 0) return j;
+    j = obstruction_end(impl_->world, impl_->o, Obstruction{-1, false, part, &gripper}, j, scan,
+                        d, scan.size());
+  }
+  return scan.size();
+}
+
+bool PushProbe::meets_anything(int j) {
+  return std::any_of(impl_->neighbours.begin(), impl_->neighbours.end(),
+                     [&](int b) { return impl_->scan->met(b, j); });
+}
+
+PushOption PushProbe::push_at(int j) {
+  PushOption push = impl_->setup.push;
+  push.offered = true;
+  push.reason.clear();
+  push.length = impl_->scan->length(j);
+  push.d_min = least_clearance(impl_->world, *impl_->scan, j, impl_->neighbours,
+                               impl_->setup.excluded);
+  push.cost = push_cost(push.d_min, impl_->world.planning());
   return push;
 }
 

@@ -229,27 +229,61 @@ const ActionReachability& ReachabilityChecker::push(const predicates::SymbolicSt
   }
   const predicates::PushOption& option = state.pushes[o][k];
   const Vec3 d = option.direction_W.normalized();
-  Leg push;
-  push.labels = {"above start", "push start"};
-  push.poses = {raised(option.X_WG_start, parameters_.push_above), option.X_WG_start};
-  push.straight_from = 1;
-  for (int i = 1; i * parameters_.push_step < option.length - parameters_.push_step / 2; ++i) {
-    const double s = i * parameters_.push_step;
-    push.labels.push_back(push_label(s));
-    push.poses.push_back(moved(option.X_WG_start, d * s));
-  }
-  const Pose end = moved(option.X_WG_start, d * option.length);
-  push.labels.insert(push.labels.end(), {"push end", "above end"});
-  push.poses.insert(push.poses.end(), {end, raised(end, parameters_.push_above)});
-  push.straight_to = static_cast<int>(push.poses.size()) - 2;
-
-  std::vector<Leg> legs = {push};
+  std::vector<Leg> legs = {push_leg(option.X_WG_start, d, option.length, parameters_)};
   if (state.grasps[o].graspable) {
     Leg after = grasp_leg(moved(state.grasps[o].X_WG, d * option.length), parameters_);
     for (std::string& label : after.labels) label = "following " + label;
     legs.push_back(std::move(after));
   }
   return remember(push_key(state, o, k), check_legs(legs));
+}
+
+ReachabilityChecker::Leg ReachabilityChecker::push_leg(const Pose& X_WG_start, const Vec3& d,
+                                                       double length,
+                                                       const ReachabilityParameters& parameters) {
+  Leg push;
+  push.labels = {"above start", "push start"};
+  push.poses = {raised(X_WG_start, parameters.push_above), X_WG_start};
+  push.straight_from = 1;
+  for (int i = 1; i * parameters.push_step < length - parameters.push_step / 2; ++i) {
+    const double s = i * parameters.push_step;
+    push.labels.push_back(push_label(s));
+    push.poses.push_back(moved(X_WG_start, d * s));
+  }
+  const Pose end = moved(X_WG_start, d * length);
+  push.labels.insert(push.labels.end(), {"push end", "above end"});
+  push.poses.insert(push.poses.end(), {end, raised(end, parameters.push_above)});
+  push.straight_to = static_cast<int>(push.poses.size()) - 2;
+  return push;
+}
+
+ReachabilityChecker::ActionKey ReachabilityChecker::aside_key(
+    const predicates::SymbolicState& state, int aside) {
+  const predicates::AsidePush& a = state.aside_pushes[static_cast<std::size_t>(aside)];
+  std::vector<double> key;
+  append_pose(key, a.push.X_WG_start);
+  key.insert(key.end(), {a.push.direction_W.x(), a.push.direction_W.y(), a.push.direction_W.z(),
+                         a.push.length});
+  return {state.objects[static_cast<std::size_t>(a.object)].id, kAsideKey, key};
+}
+
+const ActionReachability* ReachabilityChecker::cached_push_aside(
+    const predicates::SymbolicState& state, int aside) const {
+  const auto it = cache_.find(aside_key(state, aside));
+  return it == cache_.end() ? nullptr : &it->second;
+}
+
+const ActionReachability& ReachabilityChecker::push_aside(const predicates::SymbolicState& state,
+                                                          int aside) {
+  if (const ActionReachability* hit = cached_push_aside(state, aside)) {
+    ++counters_.cache_hits;
+    return *hit;
+  }
+  const predicates::PushOption& option =
+      state.aside_pushes[static_cast<std::size_t>(aside)].push;
+  return remember(aside_key(state, aside),
+                  check_legs({push_leg(option.X_WG_start, option.direction_W.normalized(),
+                                       option.length, parameters_)}));
 }
 
 }  // namespace tabula::reachability

@@ -70,6 +70,9 @@ class ReachabilityChecker {
   const ActionReachability& grasp(const predicates::SymbolicState& state, int o, int g);
   /// Push of object o along direction k (an offered PushOption), with the grasp that follows.
   const ActionReachability& push(const predicates::SymbolicState& state, int o, int k);
+  /// Push that makes room `aside` (an index into state.aside_pushes): the push of its length,
+  /// without a following grasp (the neighbour's grasp it frees is checked as its own action).
+  const ActionReachability& push_aside(const predicates::SymbolicState& state, int aside);
   /// The cached result for this action and geometry, or nullptr when it was never checked.
   const ActionReachability* cached_grasp(const predicates::SymbolicState& state, int o) const;
   const ActionReachability* cached_grasp(const predicates::SymbolicState& state, int o,
@@ -84,6 +87,13 @@ class ReachabilityChecker {
   /// A candidate's key: its pose tells it apart (the same pose is the same check).
   static ActionKey grasp_key(const predicates::SymbolicState& state, int o, int g);
   static ActionKey push_key(const predicates::SymbolicState& state, int o, int k);
+  /// A push aside's key: kAsideKey in place of the direction, then its start, direction and
+  /// length (the same push of the same object is the same check, whatever it frees).
+  static ActionKey aside_key(const predicates::SymbolicState& state, int aside);
+  const ActionReachability* cached_push_aside(const predicates::SymbolicState& state,
+                                              int aside) const;
+  /// The key's action index for a push aside (grasps are −1, pushes their direction ≥ 0).
+  static constexpr int kAsideKey = -2;
 
   struct Counters {
     std::uint64_t checks = 0;      ///< actions checked with IK (cache misses)
@@ -100,6 +110,9 @@ class ReachabilityChecker {
   struct Leg;  // poses to pass through, in order
   /// Approach, grasp and lift poses of a grasp at X_WG.
   static Leg grasp_leg(const geometry::Pose& X_WG, const ReachabilityParameters& parameters);
+  /// Above the start, the straight push line of `length` along d, the end and above it.
+  static Leg push_leg(const geometry::Pose& X_WG_start, const geometry::Vec3& d, double length,
+                      const ReachabilityParameters& parameters);
   /// Joint path through the legs, each leg tried in both gripper orientations.
   ActionReachability check_legs(const std::vector<Leg>& legs);
   const ActionReachability& remember(Key key, ActionReachability result);

@@ -3,6 +3,7 @@
 // grasp and push computations share.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "tabula/geometry/spatial_grid.hpp"
@@ -132,6 +133,32 @@ bool blocks_grasp_at(const World& world, int o, const GraspOption& grasp,
 
 /// The push of object o along its direction index k (0..K−1).
 PushOption compute_push(const World& world, int o, int k);
+
+/// One push of o along k probed at lengths of its scan grid (push.hpp), for pushes that make
+/// room (room_push.cpp): the same grid, swept solids, blocker test and d_min as compute_push.
+class PushProbe {
+ public:
+  PushProbe(const World& world, int o, int k);
+  ~PushProbe();
+  PushProbe(const PushProbe&) = delete;
+  PushProbe& operator=(const PushProbe&) = delete;
+  /// Candidate lengths (empty when o alone rules the push out: beyond max_push or the table).
+  int size() const;
+  double length(int j) const;
+  /// The least candidate j at which o translated by length(j)·d blocks no part of `gripper`
+  /// (blocks_part, grasp_clearance), given that it blocks it untranslated; size() if none.
+  int first_clear_of(const GripperBody& gripper);
+  /// Whether o's or the gripper's sweep over [0, length(j)] meets an object (o's stack partners
+  /// aside).
+  bool meets_anything(int j);
+  /// The push of length(j): offered, with d_min and cost as compute_push measures them (no
+  /// blockers).
+  PushOption push_at(int j);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// An object that changed, as one world sees it: as it was (in the previous world: gone, or
 /// before it moved) or as it is (in this one: new, or after it moved). Its index in that world,

@@ -1,0 +1,91 @@
+// System tests of pushes that make room (`--room-pushes on|off`, on by default with the extended
+// model): two touching boxes on a narrow table, each blocking the other's every grasp candidate
+// and every push (tests/clearing/room_push_test.cpp has the geometry). `clear` pushes one aside
+// and clears both; off, or with the paper's model, it leaves both (exit 12). `plan` lists the
+// pushes aside, and its grounded PDDL names the step as Fast Downward's plan would.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/cli_run.hpp"
+
+namespace {
+
+using tabula::test::CommandRun;
+using tabula::test::slurp;
+
+// 7 × 12 cm boxes touching along their long faces; the 30 cm table leaves 9 cm to its edges.
+constexpr const char* kPair = R"({
+  "format": "tabula-scene/1",
+  "table": {"pose": {"xyz": [0.8, 0.0, 0.74], "rpy": [0, 0, 0]}, "size": [0.9, 0.3]},
+  "objects": [
+    {"id": "a", "shape": "box", "size": [0.07, 0.12, 0.06],
+     "pose": {"xyz": [0.55, 0.0, 0.77], "rpy": [0, 0, 0]}},
+    {"id": "b", "shape": "box", "size": [0.07, 0.12, 0.06],
+     "pose": {"xyz": [0.62, 0.0, 0.77], "rpy": [0, 0, 0]}}
+  ],
+  "robot": {"model": "wam", "base": {"xyz": [0.1, 0.0, 1.071], "rpy": [0, 0, 0]}},
+  "gripper": {"preset": "default"}
+})";
+
+class RoomPushCli : public tabula::test::CliTest {
+ protected:
+  std::string pair() { return "'" + write("pair.json", kPair) + "'"; }
+};
+
+TEST_F(RoomPushCli, ClearPushesOneAsideAndClearsBoth) {
+  const CommandRun r = run("clear --json " + pair());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("status"), "cleared");
+  ASSERT_EQ(j.at("steps").size(), 3u);
+  EXPECT_EQ(j.at("steps")[0].at("pddl").get<std::string>().rfind("(push_aside o", 0), 0u)
+      << j.at("steps")[0].at("pddl");
+  EXPECT_EQ(j.at("steps")[0].at("action"), "push");
+  EXPECT_GT(j.at("steps")[0].at("length").get<double>(), 0.0);
+  EXPECT_EQ(j.at("steps")[1].at("action"), "grasp");
+  EXPECT_EQ(j.at("steps")[2].at("action"), "grasp");
+}
+
+TEST_F(RoomPushCli, WithoutThemOrWithThePapersModelBothAreLeft) {
+  for (const char* options : {"--room-pushes off", "--actions paper"}) {
+    const CommandRun r = run(std::string("clear --json ") + options + " " + pair());
+    EXPECT_EQ(r.exit_code, 12) << options << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("steps").size(), 0u) << options;
+    EXPECT_EQ(j.at("left").size(), 2u) << options;
+  }
+  // --room-pushes on with the paper's model changes nothing: they need several grasp poses.
+  EXPECT_EQ(run("clear --actions paper --room-pushes on " + pair()).exit_code, 12);
+}
+
+TEST_F(RoomPushCli, PlanListsThePushesAsideAndWritesThemForFastDownward) {
+  const CommandRun r = run("plan --json " + pair());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& asides = j.at("objects")[0].at("pushes_aside");
+  ASSERT_FALSE(asides.empty());
+  EXPECT_EQ(asides[0].at("frees"), "o1");
+  EXPECT_LE(asides[0].at("length").get<double>(), 0.09 + 1e-9);
+  EXPECT_EQ(j.at("plan").at("steps")[0].at("action"), "push_aside");
+
+  const CommandRun off = run("plan --json --room-pushes off " + pair());
+  EXPECT_EQ(off.exit_code, 11) << off.err;  // no plan
+  EXPECT_FALSE(nlohmann::json::parse(off.out).at("objects")[0].contains("pushes_aside"));
+  EXPECT_EQ(nlohmann::json::parse(off.out).at("plan").at("status"), "unsolvable");
+
+  ASSERT_EQ(run("plan --pddl-out lifted " + pair()).exit_code, 0);
+  EXPECT_NE(slurp(dir_ / "lifted" / "domain.pddl").find("(:action push_aside"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "lifted" / "problem.pddl").find("(aside_offered o0 "), std::string::npos);
+  ASSERT_EQ(run("plan --pddl-out grounded --grounded " + pair()).exit_code, 0);
+  EXPECT_NE(slurp(dir_ / "grounded" / "sas_plan").find("(push_aside-o"), std::string::npos);
+}
+
+TEST_F(RoomPushCli, ABadValueIsExit30) {
+  const CommandRun r = run("clear --room-pushes maybe " + pair());
+  EXPECT_EQ(r.exit_code, 30);
+  EXPECT_NE(r.err.find("--room-pushes"), std::string::npos) << r.err;
+}
+
+}  // namespace
