@@ -335,9 +335,8 @@ std::optional<Obstruction> find_obstruction(const World& world, int o, int j, co
 
 // The least candidate after j that the obstruction (present at j) leaves free: it holds on an
 // interval of lengths, so from j on it is monotone — gallop, then bisect. size() if none.
-int obstruction_end(const World& world, int o, const Obstruction& obstruction, int j,
-                    const PushScan& scan, const Vec3& d, int limit) {
-  auto holds = [&](int k) { return obstructs(world, o, obstruction, scan.length(k) * d); };
+template <class Holds>
+int interval_end(Holds holds, int j, int limit) {
   int low = j + 1;  // holds before low
   int step = 1;
   while (low + step - 1 < limit && holds(low + step - 1)) {
@@ -353,6 +352,12 @@ int obstruction_end(const World& world, int o, const Obstruction& obstruction, i
       high = middle;
   }
   return low;
+}
+
+int obstruction_end(const World& world, int o, const Obstruction& obstruction, int j,
+                    const PushScan& scan, const Vec3& d, int limit) {
+  return interval_end(
+      [&](int k) { return obstructs(world, o, obstruction, scan.length(k) * d); }, j, limit);
 }
 
 // The least clearance between the gripper moving over candidate j and the objects not ignored
@@ -562,11 +567,27 @@ struct PushProbe::Impl {
     neighbours = push_neighbours(world, o, setup);
     scan.emplace(world, o, k, setup.gripper_start, setup.lengths);
   }
+  /// o translated to candidate j (built once: every neighbour's candidates ask for it).
+  const Body& moved(int j) {
+    auto [it, inserted] = moved_.try_emplace(j);
+    if (inserted) {
+      const Vec3 v = scan->length(j) * setup.push.direction_W;
+      it->second = Body{world.objects[o].solid.translated(v), world.bounds[o].translated(v)};
+    }
+    return it->second;
+  }
+  bool blocks(int j, const GripperBody& gripper, int part) {
+    const scene::PlanningParameters& planning = world.planning();
+    return blocks_part(moved(j), gripper.parts[part], planning.grasp_clearance,
+                       planning.contact_tolerance);
+  }
+
   const World& world;
   int o;
   PushSetup setup;  ///< scan refers to its gripper_start: Impl is never moved
   std::vector<int> neighbours;
   std::optional<PushScan> scan;
+  std::unordered_map<int, Body> moved_;
 };
 
 PushProbe::PushProbe(const World& world, int o, int k)
@@ -578,24 +599,22 @@ double PushProbe::length(int j) const { return impl_->scan->length(j); }
 
 int PushProbe::first_clear_of(const GripperBody& gripper) {
   if (!impl_->scan) return 0;
-  PushScan& scan = *impl_->scan;
-  const Vec3 d = impl_->setup.push.direction_W;
-  // Each part's obstruction holds on one interval of lengths (obstruction_end): leave the
-  // interval of every part in the way, in turn; a part left behind is never met again.
-  for (int j = 0; j < scan.size();) {
+  const int size = impl_->scan->size();
+  // Each part's obstruction holds on one interval of lengths (as obstruction_end's): leave the
+  // interval of every part in the way, in turn; a part left behind is never met again. The
+  // same test as obstructs(), on o moved once per candidate.
+  for (int j = 0; j < size;) {
     int part = -1;
     for (int p = 0; p < kGripperParts && part < 0; ++p) {
-      if (obstructs(impl_->world, impl_->o, Obstruction{-1, false, p, &gripper},
-                    scan.length(j) * d)) {
-        part = p;
-      }
+      if (impl_->blocks(j, gripper, p)) part = p;
     }
     if (part < 0) return j;
-    j = obstruction_end(impl_->world, impl_->o, Obstruction{-1, false, part, &gripper}, j, scan,
-                        d, scan.size());
+    j = interval_end([&](int k) { return impl_->blocks(k, gripper, part); }, j, size);
   }
-  return scan.size();
+  return size;
 }
+
+SolidRef PushProbe::moved(int j) { return impl_->moved(j); }
 
 bool PushProbe::meets_anything(int j) {
   return std::any_of(impl_->neighbours.begin(), impl_->neighbours.end(),

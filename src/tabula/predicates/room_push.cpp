@@ -20,13 +20,11 @@ int candidates_of(const World& world, int o) {
   return 1 + static_cast<int>(world.more_grasps[o].size());
 }
 
-// Whether o translated by v blocks a grasp candidate not in `blocked` (ascending): o has no
-// loads (it is in no on fact), so no candidate's support exception applies.
-bool blocks_another_grasp(const World& world, int o, const geometry::Vec3& v,
+// Whether o, moved along its push (`moved`), blocks a grasp candidate not in `blocked`
+// (ascending): o has no loads (it is in no on fact), so no candidate's support exception applies.
+bool blocks_another_grasp(const World& world, int o, const SolidRef& moved,
                           const std::vector<Candidate>& blocked) {
   const scene::PlanningParameters& planning = world.planning();
-  const geometry::ConvexSolid solid = world.objects[o].solid.translated(v);
-  const SolidRef moved{&solid, world.bounds[o].translated(v)};
   const int n = static_cast<int>(world.objects.size());
   for (int b = 0; b < n; ++b) {
     if (b == o) continue;
@@ -65,7 +63,6 @@ std::vector<AsidePush> aside_pushes(const World& world) {
     for (int k = 0; k < directions; ++k) {
       PushProbe probe(world, o, k);
       if (probe.size() == 0) continue;
-      const geometry::Vec3 d = world.objects[o].push_directions_W[k];
       // Whether the push of candidate length j may be offered, and its option, by j: several
       // candidates of a neighbour are often freed at the same length. The test on o at its
       // new place first: it needs no swept solid.
@@ -74,7 +71,7 @@ std::vector<AsidePush> aside_pushes(const World& world) {
         const int j = probe.first_clear_of(gripper_of(world, neighbour, g));
         if (j >= probe.size()) continue;
         auto [it, inserted] = at_length.try_emplace(j);
-        if (inserted && !blocks_another_grasp(world, o, probe.length(j) * d, mine) &&
+        if (inserted && !blocks_another_grasp(world, o, probe.moved(j), mine) &&
             !probe.meets_anything(j)) {
           it->second = probe.push_at(j);
         }

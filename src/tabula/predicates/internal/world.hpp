@@ -148,6 +148,8 @@ class PushProbe {
   /// The least candidate j at which o translated by length(j)·d blocks no part of `gripper`
   /// (blocks_part, grasp_clearance), given that it blocks it untranslated; size() if none.
   int first_clear_of(const GripperBody& gripper);
+  /// o translated by length(j)·d (valid while the probe lives).
+  SolidRef moved(int j);
   /// Whether o's or the gripper's sweep over [0, length(j)] meets an object (o's stack partners
   /// aside).
   bool meets_anything(int j);
