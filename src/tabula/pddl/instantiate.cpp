@@ -226,6 +226,8 @@ GroundedPddl ground_to_parameterless(const Domain& domain, const Problem& proble
   // top-level positive atoms are looked at.
   std::set<std::string> fluents;
   for (const Action& schema : domain.actions) collect_fluents(schema.effect, fluents);
+  // A derived predicate is in no effect and no :init, yet not static.
+  for (const DerivedRule& rule : domain.derived) fluents.insert(rule.head.predicate);
   std::set<std::string> initial;
   for (const Atom& atom : problem.init) initial.insert(atom_key(atom));
   auto statically_false = [&](const Action& schema, const Binding& b) {
