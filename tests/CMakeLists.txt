@@ -21,7 +21,8 @@ function(tabula_add_tests stage)
     target_compile_definitions(${stage}_${name} PRIVATE
       TABULA_TEST_DATA_DIR="${TABULA_TEST_DATA_DIR}"
       TABULA_BIN="$<TARGET_FILE:tabula>"
-      TABULA_FULL_BIN="$<TARGET_FILE:tabula_full>")
+      TABULA_FULL_BIN="$<TARGET_FILE:tabula_full>"
+      $<$<BOOL:${TABULA_SANITIZE}>:TABULA_SANITIZED_BUILD>)  # support/sanitized_build.hpp
     set_target_properties(${stage}_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
     # The reachability map's disk cache (generate --region reachable) in the build tree, never
     # the user's ~/.cache: built once per build tree, shared by the tests.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "support/pddl_files.hpp"
+#include "support/sanitized_build.hpp"
 #include "tabula/planner/planner.hpp"
 #include "tabula/planner/pruning.hpp"
 #include "tabula/planner/search.hpp"
@@ -220,7 +221,11 @@ TEST(StubbornSets, NeverChangeTheOptimalCostOnRandomStripsTasks) {
 }
 
 TEST(StubbornSets, KeepTheKnownOptimalCostsOfTheBundledIpcProblems) {
+  // Every third problem under the sanitizers (support/sanitized_build.hpp).
+  const int every = test::cases(1, 3);
+  int index = 0;
   for (const auto& row : test::read_tsv("pddl/optimal-costs.tsv")) {
+    if (index++ % every != 0) continue;
     const std::string& domain = row.at("domain");
     const auto p = test::load("pddl/" + domain + "/domain.pddl",
                               "pddl/" + domain + "/" + row.at("problem") + ".pddl");

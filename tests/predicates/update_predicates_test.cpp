@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "predicates/scene_builders.hpp"
+#include "support/sanitized_build.hpp"
 #include "tabula/predicates/object_model.hpp"
 #include "tabula/predicates/predicates.hpp"
 #include "tabula/scene/generate.hpp"
@@ -438,8 +439,14 @@ TEST(UpdatePredicates, EqualsComputePredicatesAfterRandomChangesOfTheBundledScen
 
 TEST(UpdatePredicates, EqualsComputePredicatesAfterRandomChangesOfGeneratedScenes) {
   Totals totals;
-  for (const int objects : {10, 20, 30}) {
-    for (const std::uint64_t seed : {1, 2, 3}) {
+  // Fewer tables under the sanitizers (support/sanitized_build.hpp).
+  const std::vector<int> object_counts =
+      test::kSanitizedBuild ? std::vector<int>{10, 20} : std::vector<int>{10, 20, 30};
+  const int seeds = test::cases(3, 2);
+  int tables = 0;
+  for (const int objects : object_counts) {
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+      ++tables;
       SCOPED_TRACE("objects " + std::to_string(objects) + " seed " + std::to_string(seed));
       scene::GenerateOptions options;
       options.objects = objects;
@@ -449,10 +456,10 @@ TEST(UpdatePredicates, EqualsComputePredicatesAfterRandomChangesOfGeneratedScene
                            kStepsPerScene, totals);
     }
   }
-  EXPECT_EQ(totals.updates, 9 * kStepsPerScene);
+  EXPECT_EQ(totals.updates, tables * kStepsPerScene);
   EXPECT_EQ(totals.from_scratch, 0);
   for (const char* kind : {"move", "push", "remove", "remove stacked", "add back"}) {
-    EXPECT_GE(totals.changes[kind], 3) << kind;
+    EXPECT_GE(totals.changes[kind], test::cases(3, 1)) << kind;
   }
   // Each way of reuse happened: pushes kept whole, kept but for d_min, and scanned again.
   EXPECT_GT(totals.pushes_recomputed, 0);
@@ -463,8 +470,9 @@ TEST(UpdatePredicates, EqualsComputePredicatesAfterRandomChangesOfGeneratedScene
 
 TEST(UpdatePredicates, EqualsComputePredicatesWithTheExtendedModel) {
   Totals totals;
+  const int seeds = test::cases(2, 1);  // fewer under the sanitizers
   for (const int directions : {kExtendedPushDirections, 12}) {
-    for (const std::uint64_t seed : {1, 2}) {
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
       SCOPED_TRACE("K " + std::to_string(directions) + " seed " + std::to_string(seed));
       scene::GenerateOptions options;
       options.objects = 15;
@@ -476,7 +484,7 @@ TEST(UpdatePredicates, EqualsComputePredicatesWithTheExtendedModel) {
                            kStepsPerScene, totals, actions);
     }
   }
-  EXPECT_EQ(totals.updates, 4 * kStepsPerScene);
+  EXPECT_EQ(totals.updates, 2 * seeds * kStepsPerScene);
   EXPECT_EQ(totals.from_scratch, 0);
   EXPECT_LT(totals.pushes_recomputed + totals.clearances_recomputed, totals.pushes);
   // Pushes that make room were compared, and executed as changes.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tabula/scene/scene_io.hpp"
+#include "support/sanitized_build.hpp"
 
 namespace tabula::scene {
 namespace {
@@ -21,7 +22,8 @@ using geometry::Vec3;
 constexpr double kMinClearance = 0.002;
 constexpr double kExact = 1e-9;
 constexpr double kGraspableWidth = 0.10 - 2 * 0.005;  // default gripper
-constexpr int kSeeds = 20;
+// Fewer under the sanitizers (support/sanitized_build.hpp).
+constexpr int kSeeds = test::cases(20, 4);
 const int kObjectCounts[] = {5, 10, 20, 50};
 // A 0.5 m square holds about 25 objects for every seed; 50 need more room.
 constexpr double kSpreadFor50 = 0.4;

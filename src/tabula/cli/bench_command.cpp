@@ -314,9 +314,8 @@ int run_bench_clear(const BenchClearArguments& args) {
   const std::size_t count = args.scene_files.empty() ? static_cast<std::size_t>(args.scenes)
                                                      : tables.size();
 
-  if (args.loop.push_noise > 0 && args.loop.sim != "kinematic") {
-    std::cerr << "tabula bench clear: --push-noise: only the kinematic executor adds noise (--sim "
-              << args.loop.sim << " is physical)\n";
+  if (const std::string problem = clearing_arguments_problem(args.loop); !problem.empty()) {
+    std::cerr << "tabula bench clear: " << problem << "\n";
     return kUsageError;
   }
   clearing::BenchOptions options;

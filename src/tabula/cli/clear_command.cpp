@@ -211,9 +211,8 @@ void write_report(const fs::path& dir, std::vector<std::pair<std::string, std::s
 }
 
 int run_clear(const ClearArguments& args) {
-  if (args.loop.push_noise > 0 && args.loop.sim != "kinematic") {
-    std::cerr << "tabula clear: --push-noise: only the kinematic executor adds noise (--sim "
-              << args.loop.sim << " is physical)\n";
+  if (const std::string problem = clearing_arguments_problem(args.loop); !problem.empty()) {
+    std::cerr << "tabula clear: " << problem << "\n";
     return kUsageError;
   }
   common::InputFiles inputs{args.scene_file};

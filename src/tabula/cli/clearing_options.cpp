@@ -47,6 +47,14 @@ void add_clearing_options(CLI::App& command, ClearingArguments& args,
   add_action_options(&command, args.actions);
 }
 
+std::string clearing_arguments_problem(const ClearingArguments& args) {
+  if (args.push_noise > 0 && args.sim != "kinematic") {
+    return "--push-noise: only the kinematic executor adds noise (--sim " + args.sim +
+           " is physical)";
+  }
+  return "";
+}
+
 clearing::ClearingOptions clearing_options(const ClearingArguments& args) {
   clearing::ClearingOptions options;
   options.max_steps = args.max_steps;
