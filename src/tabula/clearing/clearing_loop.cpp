@@ -10,6 +10,7 @@
 #include "tabula/clearing/removability.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/predicates/predicates.hpp"
+#include "tabula/predicates/push.hpp"
 
 namespace tabula::clearing {
 
@@ -301,6 +302,15 @@ ClearingResult ClearingLoop::run() {
                   : predicates::update_predicates(scene, previous, state, options_.actions);
     first = false;
     const double predicates_ms = ms_since(start);
+    // Clearing the whole table: an object seen for the first time now (a perceived segment
+    // that split, an object no longer hidden) is to be cleared too.
+    if (options_.goal.empty()) {
+      for (const scene::SceneObject& object : scene.objects) {
+        if (std::find(result.goal.begin(), result.goal.end(), object.id) == result.goal.end()) {
+          result.goal.push_back(object.id);
+        }
+      }
+    }
     std::vector<int> goal;
     for (const std::string& id : result.goal) {
       const int o = scene::find_object(scene, id);
@@ -374,6 +384,9 @@ ClearingResult ClearingLoop::run() {
       command.kind = sim::ActionKind::Push;
       command.push_direction_W = push.direction_W;
       command.push_length = push.length;
+      command.X_WG_push_start = predicates::push_start_pose(  // (by geometry: perceived loop)
+          state.objects[o], push.direction_W, scene.table.top_z(), scene.planning);
+      command.push_travel = predicates::push_travel(push.length, scene.planning);
       record.direction = chosen.direction;
       record.direction_W = push.direction_W;
       record.push_length = push.length;
@@ -384,6 +397,9 @@ ClearingResult ClearingLoop::run() {
       command.kind = sim::ActionKind::Push;
       command.push_direction_W = push.direction_W;
       command.push_length = push.length;
+      command.X_WG_push_start = predicates::push_start_pose(  // (by geometry: perceived loop)
+          state.objects[o], push.direction_W, scene.table.top_z(), scene.planning);
+      command.push_travel = predicates::push_travel(push.length, scene.planning);
       record.direction = chosen.direction;
       record.direction_W = push.direction_W;
       record.push_length = push.length;

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -25,6 +26,7 @@
 #include "tabula/clearing/pddl_problem.hpp"
 #include "tabula/common/output_file.hpp"
 #include "tabula/kinematics/robot_model.hpp"
+#include "tabula/perception/perceiving_executor.hpp"
 #include "tabula/scene/scene_io.hpp"
 #include "settle_option.hpp"
 #include "tabula/sim/executor_factory.hpp"
@@ -248,7 +250,9 @@ int run_clear(const ClearArguments& args) {
   sim_options.seed = args.seed;
   std::unique_ptr<sim::Executor> executor_owner;
   try {
-    executor_owner = sim::make_executor(args.loop.sim, scene, sim_options);
+    std::optional<scene::SceneCamera> camera;
+    if (args.loop.perceive) camera = scene::read_scene_camera(args.scene_file);
+    executor_owner = make_loop_executor(args.loop, scene, camera, sim_options, args.seed);
   } catch (const sim::SimulationError& e) {  // a world MuJoCo cannot build or run
     std::cerr << "tabula clear: " << args.scene_file << ": " << e.what() << "\n";
     return kUnsupported;
@@ -271,6 +275,9 @@ int run_clear(const ClearArguments& args) {
     std::cout << "clearing " << args.scene_file << ": " << scene.objects.size() << " objects, "
               << (args.loop.no_ik ? "no reachability checks" : "arm " + scene.robot.model)
               << ", " << args.loop.sim << " executor"
+              << (args.loop.perceive ? ", planning on what the camera sees (" + args.loop.noise +
+                                           " noise, seed " + std::to_string(args.seed) + ")"
+                                     : "")
               << (args.loop.push_noise > 0 ? ", push noise " + std::to_string(args.loop.push_noise)
                                            : "")
               << "\n";
@@ -293,6 +300,18 @@ int run_clear(const ClearArguments& args) {
   // A physical executor's simulated time (the wall time is the run's own).
   const auto* physics = dynamic_cast<const sim::MujocoExecutor*>(&executor);
   if (physics != nullptr) j["sim"]["simulated_s"] = physics->simulated_time();
+  // With --perceive: what perception cost, and what is really left on the table.
+  auto* perceiving = dynamic_cast<perception::PerceivingExecutor*>(&executor);
+  std::size_t world_left = 0;
+  if (perceiving != nullptr) {
+    world_left = perceiving->world().observe().objects.size();
+    j["perception"] = {{"noise", args.loop.noise},
+                       {"seed", args.seed},
+                       {"observations", perceiving->observations()},
+                       {"render_ms", perceiving->render_ms()},
+                       {"perception_ms", perceiving->perception_ms()},
+                       {"world_objects_left", world_left}};
+  }
   try {
     if (!args.report_dir.empty()) {
       write_report(args.report_dir, std::move(svgs), json_text(j) + "\n", inputs);
@@ -318,6 +337,15 @@ int run_clear(const ClearArguments& args) {
     if (physics != nullptr) {
       char text[64];
       std::snprintf(text, sizeof text, "simulated: %.1f s", physics->simulated_time());
+      std::cout << text << "\n";
+    }
+    if (perceiving != nullptr) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "perception: %d observations, render %.0f ms, perception %.0f ms; the world "
+                    "has %zu objects left on the table",
+                    perceiving->observations(), perceiving->render_ms(),
+                    perceiving->perception_ms(), world_left);
       std::cout << text << "\n";
     }
     if (result.status != clearing::ClearingStatus::Cleared) {
@@ -351,11 +379,12 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("scene", args->scene_file, "scene file (JSON, format tabula-scene/1)")
       ->required();
   add_clearing_options(*sub, args->loop, [&](CLI::Option* push_noise) {
+    (void)push_noise;  // --seed needs --push-noise or --perceive (checked in the callback)
     sub->add_option("--seed", args->seed,
-                    "seed of the push noise (with --push-noise), an integer in [0, 2^64 - 1]")
+                    "seed of the push noise (with --push-noise) and of the depth noise (with "
+                    "--perceive), an integer in [0, 2^64 - 1]")
         ->check(integer_in(0, std::numeric_limits<std::uint64_t>::max()))
-        ->capture_default_str()
-        ->needs(push_noise);
+        ->capture_default_str();
   });
   sub->add_flag("--json", args->json, "print the whole run as JSON (format tabula-clear/1)");
   sub->add_option("--report", args->report_dir,
@@ -363,7 +392,10 @@ void register_clear_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("--goal", args->goal_ids, "clear only these object ids (comma-separated)")
       ->delimiter(',');
   sub->add_flag("--settle", args->settle, kSettleHelp);
-  sub->callback([args, &selected] {
+  sub->callback([args, sub, &selected] {
+    if (sub->count("--seed") > 0 && sub->count("--push-noise") == 0 && !args->loop.perceive) {
+      throw CLI::RequiresError("--seed", "--push-noise or --perceive");
+    }
     selected = {"clear", [args] { return run_clear(*args); }};
   });
 }

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "option_checks.hpp"
+#include "tabula/perception/perceiving_executor.hpp"
 #include "tabula/sim/executor_factory.hpp"
 
 namespace tabula::cli {
@@ -45,6 +46,28 @@ void add_clearing_options(CLI::App& command, ClearingArguments& args,
       ->capture_default_str();
   command.add_flag("--no-ik", args.no_ik, "skip reachability checks (every action reachable)");
   add_action_options(&command, args.actions);
+  CLI::Option* perceive = command.add_flag(
+      "--perceive", args.perceive,
+      "plan on what a virtual Kinect sees of the executor's world before every decision (the "
+      "scene's camera or the default one), never on the true scene");
+  command.add_option("--noise", args.noise, "depth noise of --perceive: kinect or none")
+      ->check(CLI::IsMember({"kinect", "none"}))
+      ->capture_default_str()
+      ->needs(perceive);
+}
+
+std::unique_ptr<sim::Executor> make_loop_executor(const ClearingArguments& args,
+                                                  const scene::Scene& world,
+                                                  const std::optional<scene::SceneCamera>& camera,
+                                                  const sim::KinematicOptions& kinematic,
+                                                  std::uint64_t perception_seed) {
+  std::unique_ptr<sim::Executor> executor = sim::make_executor(args.sim, world, kinematic);
+  if (!args.perceive) return executor;
+  perception::PerceivingOptions options;
+  options.camera = camera;
+  options.noise = args.noise == "none" ? perception::NoiseModel::None : perception::NoiseModel::Kinect;
+  options.seed = perception_seed;
+  return std::make_unique<perception::PerceivingExecutor>(std::move(executor), options);
 }
 
 clearing::ClearingOptions clearing_options(const ClearingArguments& args) {

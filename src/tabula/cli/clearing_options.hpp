@@ -5,11 +5,16 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "action_options.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
+#include "tabula/scene/scene_io.hpp"
+#include "tabula/sim/kinematic_executor.hpp"
 
 namespace tabula::cli {
 
@@ -20,7 +25,20 @@ struct ClearingArguments {
   double budget_ms = 200;         ///< planning time per decision
   bool no_ik = false;
   ActionArguments actions;  ///< --actions, --push-directions, --grasp-poses
+  /// --perceive: plan on what the virtual camera sees of the executor's world
+  /// (perception/perceiving_executor.hpp), with --noise kinect|none.
+  bool perceive = false;
+  std::string noise = "kinect";
 };
+
+/// The executor of `args` on `world`: --sim's, seen through the camera with --perceive (the
+/// scene's camera, or the default one; noise seeded with `perception_seed`). Throws as
+/// sim::make_executor does.
+std::unique_ptr<sim::Executor> make_loop_executor(const ClearingArguments& args,
+                                                  const scene::Scene& world,
+                                                  const std::optional<scene::SceneCamera>& camera,
+                                                  const sim::KinematicOptions& kinematic,
+                                                  std::uint64_t perception_seed);
 
 /// Adds the shared options to `command`, writing into `args` (which must outlive the parse).
 /// `after_push_noise`, if given, is called right after --push-noise is added, with its option,

@@ -49,6 +49,15 @@ struct ActionCommand {
   /// The inner distance between the open fingers before a grasp (m); 0: the scene's
   /// gripper.opening.
   double gripper_opening = 0;
+  // ---- acting on geometry (the loop on perceived objects, whose ids the world does not know) ----
+  /// false (the ground-truth loop): object_id names the world's object, which the executor acts
+  /// on. true: the executor acts on whatever is at the action's gripper poses (action_target.hpp:
+  /// a grasp takes the object at X_WG_grasp; a push moves the first object the closed gripper
+  /// meets on its way from X_WG_push_start along push_direction_W over push_travel, by what is
+  /// left of the travel after contact), and object_id is only a label for messages.
+  bool by_geometry = false;
+  geometry::Pose X_WG_push_start = geometry::Pose::Identity();  ///< the gripper at the push start
+  double push_travel = 0;  ///< m the gripper moves along the push (push_length + the gap)
 };
 
 /// What an action did to one object.

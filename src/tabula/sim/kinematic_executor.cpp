@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "tabula/geometry/convex_solid.hpp"
+#include "tabula/sim/action_target.hpp"
 
 namespace tabula::sim {
 
@@ -57,6 +58,7 @@ KinematicExecutor::KinematicExecutor(scene::Scene world, KinematicOptions option
 }
 
 ExecutionOutcome KinematicExecutor::execute(const ActionCommand& action) {
+  if (action.by_geometry) return execute_by_geometry(action);
   const int o = index_of(world_, action.object_id);
   ExecutionOutcome outcome;
   if (action.kind == ActionKind::Grasp) {
@@ -64,7 +66,41 @@ ExecutionOutcome KinematicExecutor::execute(const ActionCommand& action) {
     outcome.changed = true;
     return outcome;
   }
+  return push(o, action.push_direction_W, action.push_length);
+}
 
+ExecutionOutcome KinematicExecutor::execute_by_geometry(const ActionCommand& action) {
+  ExecutionOutcome outcome;
+  if (action.kind == ActionKind::Grasp) {
+    const int o = grasp_target(world_, action.X_WG_grasp);
+    if (o < 0) {
+      outcome.events.push_back("the grasp of " + action.object_id + " closed on nothing");
+      return outcome;
+    }
+    const std::string id = world_.objects[static_cast<std::size_t>(o)].id;
+    if (id != action.object_id) outcome.events.push_back(action.object_id + ": took " + id);
+    world_.objects.erase(world_.objects.begin() + o);
+    outcome.changed = true;
+    outcome.objects.push_back({id, ObjectResult::Removed, 0, 0});
+    return outcome;
+  }
+  const PushContact contact = push_contact(world_, action);
+  if (contact.object < 0) {
+    outcome.events.push_back("the push of " + action.object_id + " met nothing");
+    return outcome;
+  }
+  const std::string id = world_.objects[static_cast<std::size_t>(contact.object)].id;
+  if (id != action.object_id) outcome.events.push_back(action.object_id + ": pushed " + id);
+  ExecutionOutcome pushed = push(contact.object, action.push_direction_W,
+                                 std::max(0.0, action.push_travel - contact.before_m));
+  outcome.changed = pushed.changed;
+  outcome.events.insert(outcome.events.end(), pushed.events.begin(), pushed.events.end());
+  return outcome;
+}
+
+ExecutionOutcome KinematicExecutor::push(int o, const Vec3& direction_W, double length) {
+  ExecutionOutcome outcome;
+  const std::string label = world_.objects[static_cast<std::size_t>(o)].id;
   double distance_factor = 1;
   double turn = 0;
   if (options_.push_noise > 0) {
@@ -72,7 +108,7 @@ ExecutionOutcome KinematicExecutor::execute(const ActionCommand& action) {
     distance_factor = std::max(0.0, 1 + noise(random_));
     turn = noise(random_);
   }
-  const Vec3 planned = action.push_direction_W.normalized() * action.push_length * distance_factor;
+  const Vec3 planned = direction_W.normalized() * length * distance_factor;
   scene::SceneObject& object = world_.objects[o];
   const ConvexSolid start = scene::solid_of(object);
 
@@ -87,12 +123,12 @@ ExecutionOutcome KinematicExecutor::execute(const ActionCommand& action) {
       (first_met(world_, o, start.swept(planned * mid)) < 0 ? clear : blocked) = mid;
     }
     t = clear;
-    outcome.events.push_back(action.object_id + " stopped " +
+    outcome.events.push_back(label + " stopped " +
                              format_length((1 - t) * planned.norm()) + " short against " +
                              world_.objects[hit].id);
   } else if (distance_factor != 1) {
-    outcome.events.push_back(action.object_id + " moved " + format_length(planned.norm()) +
-                             " (planned " + format_length(action.push_length) + ")");
+    outcome.events.push_back(label + " moved " + format_length(planned.norm()) +
+                             " (planned " + format_length(length) + ")");
   }
   const Vec3 moved = planned * t;
   const geometry::Pose before = object.X_WO;
@@ -105,12 +141,12 @@ ExecutionOutcome KinematicExecutor::execute(const ActionCommand& action) {
     if (first_met(world_, o, scene::solid_of(candidate)) < 0) {
       object.X_WO = turned;
     } else {
-      outcome.events.push_back(action.object_id + " could not turn (it would meet a neighbour)");
+      outcome.events.push_back(label + " could not turn (it would meet a neighbour)");
     }
   }
   outcome.changed = moved.norm() > kNoMotion || object.X_WO.linear() != before.linear();
   if (!centre_on_table(world_.table, object.X_WO.translation())) {
-    outcome.events.push_back(action.object_id + " fell off the table");
+    outcome.events.push_back(label + " fell off the table");
     world_.objects.erase(world_.objects.begin() + o);
     outcome.changed = true;
   }

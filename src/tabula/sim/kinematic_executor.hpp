@@ -23,9 +23,16 @@ class KinematicExecutor : public Executor {
   explicit KinematicExecutor(scene::Scene world, KinematicOptions options = {});
   std::string name() const override { return "kinematic"; }
   scene::Scene observe() override { return world_; }
+  /// By id, or with action.by_geometry on whatever is at the gripper's poses (action_target.hpp;
+  /// a grasp or push that meets nothing changes nothing). By geometry, outcome.objects names the
+  /// object a grasp removed.
   ExecutionOutcome execute(const ActionCommand& action) override;
 
  private:
+  ExecutionOutcome execute_by_geometry(const ActionCommand& action);
+  /// Object o slides along direction_W by length (noise, stops and falls as in the header).
+  ExecutionOutcome push(int o, const geometry::Vec3& direction_W, double length);
+
   scene::Scene world_;
   KinematicOptions options_;
   std::mt19937_64 random_;
