@@ -31,8 +31,22 @@ Footprint footprint_of(const scene::SceneObject& object, const Vec3& shift_W = V
   f.polygon = geometry::footprint(solid);
   f.area = std::abs(geometry::polygon_area(f.polygon));
   f.top = solid.max_z();
-  for (const Vec2& p : f.polygon) f.centroid += p;
-  if (!f.polygon.empty()) f.centroid /= static_cast<double>(f.polygon.size());
+  // Area centroid (the vertex mean depends on how many hull vertices each side has).
+  double twice_area = 0;
+  Vec2 sum = Vec2::Zero();
+  for (std::size_t i = 0; i < f.polygon.size(); ++i) {
+    const Vec2& a = f.polygon[i];
+    const Vec2& b = f.polygon[(i + 1) % f.polygon.size()];
+    const double cross = a.x() * b.y() - b.x() * a.y();
+    twice_area += cross;
+    sum += cross * (a + b);
+  }
+  if (std::abs(twice_area) > kMinArea) {
+    f.centroid = sum / (3 * twice_area);
+  } else {
+    for (const Vec2& p : f.polygon) f.centroid += p;
+    if (!f.polygon.empty()) f.centroid /= static_cast<double>(f.polygon.size());
+  }
   return f;
 }
 
@@ -47,7 +61,6 @@ double iou(const Footprint& a, const Footprint& b) {
 
 std::vector<scene::SceneObject> ObjectTracker::update(
     const std::vector<scene::SceneObject>& perceived, bool keep_models) {
-  ++observations_;
   std::vector<Footprint> seen;
   seen.reserve(perceived.size());
   for (const scene::SceneObject& object : perceived) seen.push_back(footprint_of(object));
@@ -95,8 +108,8 @@ std::vector<scene::SceneObject> ObjectTracker::update(
       }
     } else {
       track.object = perceived[s];
-      track.object.id = "obj" + std::to_string(next_id_++);
-      track.first_seen = observations_;
+      track.serial = next_id_++;
+      track.object.id = "obj" + std::to_string(track.serial);
     }
     track.unseen = 0;
     track.expected_shift_W = Vec3::Zero();
@@ -116,7 +129,7 @@ std::vector<scene::SceneObject> ObjectTracker::update(
     next.push_back(track);
   }
   std::stable_sort(next.begin(), next.end(),
-                   [](const Track& a, const Track& b) { return a.first_seen < b.first_seen; });
+                   [](const Track& a, const Track& b) { return a.serial < b.serial; });
   tracks_ = std::move(next);
   out.reserve(tracks_.size());
   for (const Track& track : tracks_) out.push_back(track.object);

@@ -38,7 +38,7 @@ inline constexpr int kMaxUnseenObservations = 2;
 
 class ObjectTracker {
  public:
-  /// The objects of one observation with stable ids, in the order they were first seen
+  /// The objects of one observation with stable ids, in the order they were first seen (ids)
   /// (`perceived` ids are ignored). keep_models false: every object as perceived now, with its
   /// id, and no unseen object kept (when the kept models do not fit with the fresh ones).
   std::vector<scene::SceneObject> update(const std::vector<scene::SceneObject>& perceived,
@@ -54,12 +54,11 @@ class ObjectTracker {
   struct Track {
     scene::SceneObject object;
     int unseen = 0;
-    int first_seen = 0;
+    int serial = 0;  ///< N of its id "objN": the order objects are reported in
     geometry::Vec3 expected_shift_W = geometry::Vec3::Zero();
   };
   std::vector<Track> tracks_;
   int next_id_ = 0;
-  int observations_ = 0;
 };
 
 }  // namespace tabula::perception
