@@ -153,6 +153,17 @@ BenchStatistics run_bench(std::size_t count,
         std::vector<std::string> ids;
         for (const scene::SceneObject& o : table.scene.objects) ids.push_back(o.id);
         runs[i] = summarize_run(result, ids);
+        // Planned on what a camera saw (perceived ids): count what is really left, by the
+        // world's ids; a table is cleared only when the world is.
+        if (const std::optional<scene::Scene> world = executor->hidden_world()) {
+          int left = 0;
+          for (const std::string& id : ids) left += scene::find_object(*world, id) >= 0 ? 1 : 0;
+          runs[i].objects = static_cast<int>(ids.size());
+          runs[i].removed = runs[i].objects - left;
+          if (left > 0 && runs[i].status == ClearingStatus::Cleared) {
+            runs[i].status = ClearingStatus::PartiallyCleared;
+          }
+        }
         runs[i].index = i;
         runs[i].seed = table.seed;
         runs[i].file = table.file;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -217,6 +218,9 @@ std::string bench_table(const BenchClearArguments& args, const clearing::BenchSt
   }
   out += std::string(text) + ", " + args.loop.actions.actions + " action model, " +
          args.loop.sim + " executor" +
+         (args.loop.perceive ? ", planning on what the camera sees (" + args.loop.noise +
+                                   " noise)"
+                             : "") +
          (args.loop.push_noise > 0 ? ", push noise " + readable(args.loop.push_noise) : "") +
          (args.loop.no_ik ? ", no reachability checks" : ", IK on") + "\n";
   std::snprintf(text, sizeof text, "%zu of %zu (%.1f %%)", s.tables_cleared, s.tables,
@@ -321,9 +325,10 @@ int run_bench_clear(const BenchClearArguments& args) {
   }
   clearing::BenchOptions options;
   options.clearing = clearing_options(args.loop);
-  options.make_executor = [sim = args.loop.sim](const scene::Scene& world,
-                                                const sim::KinematicOptions& kinematic) {
-    return sim::make_executor(sim, world, kinematic);
+  // With --perceive: the default camera on every table, its noise seeded as the push noise.
+  options.make_executor = [loop = args.loop](const scene::Scene& world,
+                                             const sim::KinematicOptions& kinematic) {
+    return make_loop_executor(loop, world, std::nullopt, kinematic, kinematic.seed);
   };
   options.push_noise = args.loop.push_noise;
   options.noise_seed = args.seed;
@@ -335,18 +340,31 @@ int run_bench_clear(const BenchClearArguments& args) {
   bar.update(0);
   const auto start = std::chrono::steady_clock::now();
   clearing::BenchStatistics stats;
+  std::optional<clearing::BenchStatistics> ground_truth;  // with --perceive
   try {
     scene::GenerateOptions base;
     base.objects = args.objects;
     if (args.scene_files.empty() && args.region == "reachable") {
       base = reachable_generate_options(base);
     }
-    stats = args.scene_files.empty()
-                ? clearing::run_bench(
-                      count,
-                      [&args, &base](std::size_t i) { return generated_table(args, base, i); },
-                      options)
-                : clearing::run_bench(tables, options);
+    const auto bench = [&](const clearing::BenchOptions& with) {
+      return args.scene_files.empty()
+                 ? clearing::run_bench(
+                       count,
+                       [&args, &base](std::size_t i) { return generated_table(args, base, i); },
+                       with)
+                 : clearing::run_bench(tables, with);
+    };
+    stats = bench(options);
+    if (args.loop.perceive) {  // the same tables on the true scenes, reported beside
+      clearing::BenchOptions truth = options;
+      truth.make_executor = [sim = args.loop.sim](const scene::Scene& world,
+                                                  const sim::KinematicOptions& kinematic) {
+        return sim::make_executor(sim, world, kinematic);
+      };
+      truth.progress = nullptr;
+      ground_truth = bench(truth);
+    }
   } catch (const GenerationError& e) {
     bar.finish();
     std::cerr << "tabula bench clear: " << e.what() << "\n";
@@ -361,11 +379,30 @@ int run_bench_clear(const BenchClearArguments& args) {
   bar.finish();
 
   if (args.json) {
-    std::cout << json_text(bench_json(args, stats, wall_s)) << "\n";
+    nlohmann::json j = bench_json(args, stats, wall_s);
+    if (ground_truth) {
+      j["perceive"] = {{"noise", args.loop.noise}};
+      j["ground_truth"] = {{"tables_cleared", ground_truth->tables_cleared},
+                           {"objects", ground_truth->objects},
+                           {"objects_removed", ground_truth->objects_removed}};
+    }
+    std::cout << json_text(j) << "\n";
   } else if (args.csv) {
     std::cout << bench_csv(stats);
   } else {
     std::cout << bench_table(args, stats, wall_s, options.jobs);
+    if (ground_truth) {
+      char text[256];
+      std::snprintf(text, sizeof text,
+                    "%-22s tables fully cleared %zu of %zu (%.1f %%), objects removed %llu of "
+                    "%llu (%.1f %%)\n",
+                    "ground truth", ground_truth->tables_cleared, ground_truth->tables,
+                    percent(ground_truth->tables_cleared, ground_truth->tables),
+                    static_cast<unsigned long long>(ground_truth->objects_removed),
+                    static_cast<unsigned long long>(ground_truth->objects),
+                    percent(ground_truth->objects_removed, ground_truth->objects));
+      std::cout << text;
+    }
   }
   return kSolved;
 }

@@ -47,6 +47,8 @@ class PerceivingExecutor : public sim::Executor {
   /// cloud has no table plane.
   scene::Scene observe() override;
   sim::ExecutionOutcome execute(const sim::ActionCommand& action) override;
+  /// The world's own observation (the truth).
+  std::optional<scene::Scene> hidden_world() override { return world_.observe(); }
 
   /// The world's executor (what is really on the table: for reports and tests, never planning).
   sim::Executor& world() { return world_; }

@@ -2,6 +2,7 @@
 // (clearing/clearing_loop.hpp) talks to a simulation or a real robot only through Executor.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,10 @@ class Executor {
   virtual scene::Scene observe() = 0;
   /// Runs the action. Throws std::invalid_argument for an object that is not there.
   virtual ExecutionOutcome execute(const ActionCommand& action) = 0;
+  /// The true world when observe() shows something else (the loop on perceived objects:
+  /// perception/perceiving_executor.hpp), for reports and benchmarks only, never for planning;
+  /// std::nullopt when observe() is the world.
+  virtual std::optional<scene::Scene> hidden_world() { return std::nullopt; }
 };
 
 }  // namespace tabula::sim

@@ -11,6 +11,7 @@
 #include "tabula/predicates/gripper.hpp"
 #include "tabula/predicates/object_model.hpp"
 #include "tabula/predicates/push.hpp"
+#include "tabula/sim/action_target.hpp"
 
 namespace tabula::sim {
 
@@ -202,6 +203,25 @@ std::vector<ToolWaypoint> MujocoExecutor::tool_waypoints(const ActionCommand& ac
 }
 
 ExecutionOutcome MujocoExecutor::execute(const ActionCommand& action) {
+  if (action.by_geometry) {
+    // The physics acts on whatever is there (the joint path reaches the perceived poses); the
+    // world object at those poses names the outcome (sim/action_target.hpp).
+    const scene::Scene world = observe();
+    const int target = action.kind == ActionKind::Grasp
+                           ? grasp_target(world, action.X_WG_grasp)
+                           : push_contact(world, action).object;
+    if (target < 0) {
+      ExecutionOutcome nothing;
+      const char* kind = action.kind == ActionKind::Grasp ? "grasp" : "push";
+      nothing.events.push_back(std::string("the ") + kind + " of " + action.object_id +
+                               " met nothing");
+      return nothing;
+    }
+    ActionCommand in_world = action;
+    in_world.by_geometry = false;
+    in_world.object_id = world.objects[static_cast<std::size_t>(target)].id;
+    return execute(in_world);
+  }
   const int o = index_of(action.object_id);
   const bool grasp = action.kind == ActionKind::Grasp;
   const std::vector<ToolWaypoint> path = tool_waypoints(action);
