@@ -78,7 +78,9 @@ ExecutionOutcome KinematicExecutor::execute_by_geometry(const ActionCommand& act
       return outcome;
     }
     const std::string id = world_.objects[static_cast<std::size_t>(o)].id;
-    if (id != action.object_id) outcome.events.push_back(action.object_id + ": took " + id);
+    if (id != action.object_id) {
+      outcome.events.push_back(action.object_id + ": the gripper took the world's " + id);
+    }
     world_.objects.erase(world_.objects.begin() + o);
     outcome.changed = true;
     outcome.objects.push_back({id, ObjectResult::Removed, 0, 0});
@@ -90,7 +92,9 @@ ExecutionOutcome KinematicExecutor::execute_by_geometry(const ActionCommand& act
     return outcome;
   }
   const std::string id = world_.objects[static_cast<std::size_t>(contact.object)].id;
-  if (id != action.object_id) outcome.events.push_back(action.object_id + ": pushed " + id);
+  if (id != action.object_id) {
+    outcome.events.push_back(action.object_id + ": the push met the world's " + id);
+  }
   ExecutionOutcome pushed = push(contact.object, action.push_direction_W,
                                  std::max(0.0, action.push_travel - contact.before_m));
   outcome.changed = pushed.changed;
