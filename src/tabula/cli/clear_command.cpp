@@ -298,10 +298,11 @@ int run_clear(const ClearArguments& args) {
   nlohmann::json j = result_json(args, scene, result);
   j["out_of_reach"] = out_of_reach_json(reach);
   // A physical executor's simulated time (the wall time is the run's own).
-  const auto* physics = dynamic_cast<const sim::MujocoExecutor*>(&executor);
-  if (physics != nullptr) j["sim"]["simulated_s"] = physics->simulated_time();
   // With --perceive: what perception cost, and what is really left on the table.
   auto* perceiving = dynamic_cast<perception::PerceivingExecutor*>(&executor);
+  const auto* physics =
+      dynamic_cast<const sim::MujocoExecutor*>(perceiving ? &perceiving->world() : &executor);
+  if (physics != nullptr) j["sim"]["simulated_s"] = physics->simulated_time();
   std::size_t world_left = 0;
   if (perceiving != nullptr) {
     world_left = perceiving->world().observe().objects.size();
