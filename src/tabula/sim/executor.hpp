@@ -2,6 +2,7 @@
 // (clearing/clearing_loop.hpp) talks to a simulation or a real robot only through Executor.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,15 @@ struct ActionCommand {
   /// The inner distance between the open fingers before a grasp (m); 0: the scene's
   /// gripper.opening.
   double gripper_opening = 0;
+  // ---- acting on geometry (the loop on perceived objects, whose ids the world does not know) ----
+  /// false (the ground-truth loop): object_id names the world's object, which the executor acts
+  /// on. true: the executor acts on whatever is at the action's gripper poses (action_target.hpp:
+  /// a grasp takes the object at X_WG_grasp; a push moves the first object the closed gripper
+  /// meets on its way from X_WG_push_start along push_direction_W over push_travel, by what is
+  /// left of the travel after contact), and object_id is only a label for messages.
+  bool by_geometry = false;
+  geometry::Pose X_WG_push_start = geometry::Pose::Identity();  ///< the gripper at the push start
+  double push_travel = 0;  ///< m the gripper moves along the push (push_length + the gap)
 };
 
 /// What an action did to one object.
@@ -86,6 +96,10 @@ class Executor {
   virtual scene::Scene observe() = 0;
   /// Runs the action. Throws std::invalid_argument for an object that is not there.
   virtual ExecutionOutcome execute(const ActionCommand& action) = 0;
+  /// The true world when observe() shows something else (the loop on perceived objects:
+  /// perception/perceiving_executor.hpp), for reports and benchmarks only, never for planning;
+  /// std::nullopt when observe() is the world.
+  virtual std::optional<scene::Scene> hidden_world() { return std::nullopt; }
 };
 
 }  // namespace tabula::sim
