@@ -55,6 +55,48 @@ std::vector<Vec3> thinned(const std::vector<Vec3>& points) {
   return out;
 }
 
+/// Grid (metres) the hull's input is snapped to when the exact hull fails numerically (noisy
+/// points a hair off one plane): far below the sensor's noise, and coarse enough that nearly
+/// coplanar points become exactly coplanar.
+constexpr double kHullSnap_m = 0.001;
+
+/// `points` snapped to the kHullSnap_m grid, duplicates removed (first kept), deterministic.
+std::vector<Vec3> snapped(const std::vector<Vec3>& points) {
+  std::vector<Vec3> out;
+  std::unordered_set<std::int64_t> seen;
+  constexpr std::int64_t kSpan = 1 << 20;
+  for (const Vec3& p : points) {
+    const Vec3 q = (p / kHullSnap_m).array().round() * kHullSnap_m;
+    const std::int64_t ix = std::llround(q.x() / kHullSnap_m) + kSpan;
+    const std::int64_t iy = std::llround(q.y() / kHullSnap_m) + kSpan;
+    const std::int64_t iz = std::llround(q.z() / kHullSnap_m) + kSpan;
+    if (seen.insert((ix * 2 * kSpan + iy) * 2 * kSpan + iz).second) out.push_back(q);
+  }
+  return out;
+}
+
+/// The convex hull of `points`; when the exact hull fails numerically (ConvexSolid::hull_of's
+/// runtime_error on nearly degenerate noisy input), the hull of the points snapped to a 1 mm
+/// grid, and failing that the prism of `footprint` (a convex polygon, world xy) from `bottom`
+/// to `top`. Throws std::invalid_argument for a flat sliver (as hull_of).
+geometry::ConvexSolid robust_hull(const std::vector<Vec3>& points, const std::vector<Vec2>& footprint,
+                                  double bottom, double top) {
+  try {
+    return geometry::ConvexSolid::hull_of(points);
+  } catch (const std::runtime_error&) {
+  }
+  try {
+    return geometry::ConvexSolid::hull_of(snapped(points));
+  } catch (const std::runtime_error&) {
+  }
+  std::vector<Vec3> prism;
+  for (const Vec2& q : footprint) {
+    prism.emplace_back(q.x(), q.y(), bottom);
+    prism.emplace_back(q.x(), q.y(), top);
+  }
+  return geometry::ConvexSolid::hull_of(snapped(prism));
+}
+
 struct Segment {
   std::vector<Vec3> points_W;
   std::vector<Vec2> footprint;  ///< 2-D hull of the points' xy
@@ -103,7 +145,7 @@ std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments,
   for (Vec3& p : hull_input) p.z() = std::clamp(p.z(), bottom, g.top);  // nothing below the support
   geometry::ConvexSolid solid;
   try {
-    solid = geometry::ConvexSolid::hull_of(hull_input);
+    solid = robust_hull(hull_input, g.footprint, bottom, g.top);
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // a flat sliver: not an object
   }
