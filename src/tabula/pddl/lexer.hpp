@@ -30,6 +30,16 @@ enum class AtomKind { Name, Variable, Keyword, Number, Symbol };
 
 struct Node;
 
+/// Whether two words are the same: a byte loop, cheaper than memcmp for the few bytes of a name
+/// (the parser compares a word with a keyword or a table's name at every atom).
+inline bool same_text(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] != b[i]) return false;
+  }
+  return true;
+}
+
 /// The items of a list: a read-only view of consecutive nodes of the tree (like std::span, which
 /// cannot be a member of the type it holds).
 class NodeList {
@@ -60,9 +70,11 @@ struct Node {
   std::shared_ptr<const void> storage;
 
   bool is_atom(AtomKind k) const { return !is_list && kind == k; }
-  bool is_name(std::string_view name) const { return is_atom(AtomKind::Name) && text == name; }
+  bool is_name(std::string_view name) const {
+    return is_atom(AtomKind::Name) && same_text(text, name);
+  }
   bool is_symbol(std::string_view symbol) const {
-    return is_atom(AtomKind::Symbol) && text == symbol;
+    return is_atom(AtomKind::Symbol) && same_text(text, symbol);
   }
 };
 

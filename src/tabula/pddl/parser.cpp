@@ -113,6 +113,76 @@ using NameSet = std::unordered_set<std::string, NameHash, std::equal_to<>>;
 template <typename Value>
 using NameMap = std::unordered_map<std::string, Value, NameHash, std::equal_to<>>;
 
+/// A name -> value table for the lookups made once per term and per atom (objects, predicates,
+/// functions): open addressing with linear probing in a power-of-two array of slots, each with
+/// its name's hash, so that a lookup is one hash, a probe or two and one comparison, with no
+/// node to follow and no division (std::unordered_map's per-lookup cost dominated the parse of
+/// a grounded domain). Names are copied in; values are small. No removal.
+template <typename Value>
+class NameTable {
+ public:
+  /// Adds name -> value unless `name` is there already; returns whether it was added.
+  bool emplace(std::string_view name, Value value) {
+    if (2 * (keys_.size() + 1) > slots_.size()) grow();
+    const std::uint32_t hash = hash_of(name);
+    Slot& slot = slots_[probe(name, hash)];
+    if (slot.key != kEmpty) return false;
+    keys_.emplace_back(name);
+    slot = Slot{hash, static_cast<std::uint32_t>(keys_.size() - 1), value};
+    return true;
+  }
+  bool insert(std::string_view name) { return emplace(name, Value{}); }
+
+  /// The value of `name`; null when it is not in the table.
+  const Value* find(std::string_view name) const {
+    if (slots_.empty()) return nullptr;
+    const Slot& slot = slots_[probe(name, hash_of(name))];
+    return slot.key == kEmpty ? nullptr : &slot.value;
+  }
+  std::size_t count(std::string_view name) const { return find(name) != nullptr ? 1 : 0; }
+
+ private:
+  static constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+  /// Slots of an empty table's first allocation (a power of two).
+  static constexpr std::size_t kFirstSlots = 16;
+  struct Slot {
+    std::uint32_t hash = 0;
+    std::uint32_t key = kEmpty;  ///< index in keys_, kEmpty for a free slot
+    Value value{};
+  };
+
+  static std::uint32_t hash_of(std::string_view name) {
+    const std::size_t hash = NameHash{}(name);
+    return static_cast<std::uint32_t>(hash ^ (hash >> 32U));
+  }
+
+  /// The index of the slot holding `name`, or of the free slot where it would go (the table is
+  /// never full).
+  std::size_t probe(std::string_view name, std::uint32_t hash) const {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+      const Slot& slot = slots_[i];
+      if (slot.key == kEmpty) return i;
+      if (slot.hash == hash && detail::same_text(keys_[slot.key], name)) return i;
+    }
+  }
+
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(old.empty() ? kFirstSlots : 2 * old.size(), Slot{});
+    const std::size_t mask = slots_.size() - 1;
+    for (const Slot& s : old) {
+      if (s.key == kEmpty) continue;
+      std::size_t i = s.hash & mask;
+      while (slots_[i].key != kEmpty) i = (i + 1) & mask;
+      slots_[i] = s;
+    }
+  }
+
+  std::vector<Slot> slots_;
+  std::vector<std::string> keys_;
+};
+
 /// What a name in an argument position may refer to.
 enum class NameKind { Variable, Object, Type };
 
@@ -121,9 +191,9 @@ enum class NameKind { Variable, Object, Type };
 struct Symbols {
   NameSet types;  ///< declared types plus "object"
   NameMap<std::string> type_parent;  ///< declared type -> its parent
-  NameMap<std::size_t> predicate_arity;
-  NameMap<std::size_t> function_arity;
-  NameSet objects;  ///< constants (domain) or constants + objects (problem)
+  NameTable<std::size_t> predicate_arity;
+  NameTable<std::size_t> function_arity;
+  NameTable<bool> objects;  ///< constants (domain) or constants + objects (problem)
   const char* object_word = "constant";     ///< "constant" in a domain, "object" in a problem
 };
 
@@ -341,16 +411,16 @@ class Parser {
   }
 
   /// A term of an atom: a bound variable or a declared constant/object.
-  std::string parse_term(const Node& node) const {
-    if (node.is_atom(AtomKind::Variable)) {
-      if (bound_.count(node.text) == 0) fail(node, "unbound variable " + q(node.text));
-      return std::string(node.text);
-    }
-    if (node.is_atom(AtomKind::Name)) {
-      if (symbols_->objects.count(node.text) == 0) {
+  std::string_view parse_term(const Node& node) const {
+    if (node.is_atom(AtomKind::Name)) {  // first: every term of a grounded domain is a name
+      if (symbols_->objects.find(node.text) == nullptr) {
         fail(node, std::string("undeclared ") + symbols_->object_word + " " + q(node.text));
       }
-      return std::string(node.text);
+      return node.text;
+    }
+    if (node.is_atom(AtomKind::Variable)) {
+      if (bound_.count(node.text) == 0) fail(node, "unbound variable " + q(node.text));
+      return node.text;
     }
     fail(node, "expected a variable or an object name, got " + describe(node));
   }
@@ -359,7 +429,7 @@ class Parser {
     std::vector<std::string> args;
     args.reserve(list.items.size() - std::min(begin, list.items.size()));
     for (std::size_t i = begin; i < list.items.size(); ++i) {
-      args.push_back(parse_term(list.items[i]));
+      args.emplace_back(parse_term(list.items[i]));
     }
     return args;
   }
@@ -369,11 +439,11 @@ class Parser {
     const Node& head = list.items[0];
     tick();
     const std::string_view name = expect_name(head, "a predicate");
-    auto it = symbols_->predicate_arity.find(name);
-    if (it == symbols_->predicate_arity.end()) fail(head, "undeclared predicate " + q(name));
+    const std::size_t* const arity = symbols_->predicate_arity.find(name);
+    if (arity == nullptr) fail(head, "undeclared predicate " + q(name));
     const std::size_t got = list.items.size() - 1;
-    if (got != it->second) {
-      fail(list, "predicate " + q(name) + " expects " + plural(it->second, "argument") + ", got " +
+    if (got != *arity) {
+      fail(list, "predicate " + q(name) + " expects " + plural(*arity, "argument") + ", got " +
                      std::to_string(got));
     }
     Atom atom;
@@ -387,11 +457,11 @@ class Parser {
   Atom parse_function_term(const Node& list) const {
     const Node& head = list.items[0];
     const std::string_view name = expect_name(head, "a function");
-    auto it = symbols_->function_arity.find(name);
-    if (it == symbols_->function_arity.end()) fail(head, "undeclared function " + q(name));
+    const std::size_t* const arity = symbols_->function_arity.find(name);
+    if (arity == nullptr) fail(head, "undeclared function " + q(name));
     const std::size_t got = list.items.size() - 1;
-    if (got != it->second) {
-      fail(list, "function " + q(name) + " expects " + plural(it->second, "argument") + ", got " +
+    if (got != *arity) {
+      fail(list, "function " + q(name) + " expects " + plural(*arity, "argument") + ", got " +
                      std::to_string(got));
     }
     Atom term;
@@ -425,31 +495,31 @@ class Parser {
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
       const std::string_view word = head.text;
-      if (word == "and" || word == "or") {
-        if (word == "and" && node.items.size() == 1) return;  // (and) is true
-        condition.kind = word == "and" ? Condition::Kind::And : Condition::Kind::Or;
+      if (detail::same_text(word, "and") || detail::same_text(word, "or")) {
+        if (detail::same_text(word, "and") && node.items.size() == 1) return;  // (and) is true
+        condition.kind = detail::same_text(word, "and") ? Condition::Kind::And : Condition::Kind::Or;
         condition.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
           parse_condition(node.items[i], condition.children.emplace_back());
         }
         return;
       }
-      if (word == "not") {
+      if (detail::same_text(word, "not")) {
         expect_arguments(node, 1);
         condition.kind = Condition::Kind::Not;
         parse_condition(node.items[1], condition.children.emplace_back());
         return;
       }
-      if (word == "imply") {
+      if (detail::same_text(word, "imply")) {
         expect_arguments(node, 2);
         condition.kind = Condition::Kind::Imply;
         parse_condition(node.items[1], condition.children.emplace_back());
         parse_condition(node.items[2], condition.children.emplace_back());
         return;
       }
-      if (word == "exists" || word == "forall") {
+      if (detail::same_text(word, "exists") || detail::same_text(word, "forall")) {
         expect_arguments(node, 2);
-        condition.kind = word == "exists" ? Condition::Kind::Exists : Condition::Kind::Forall;
+        condition.kind = detail::same_text(word, "exists") ? Condition::Kind::Exists : Condition::Kind::Forall;
         const Node& list = expect_list(node.items[1], "a variable list");
         condition.variables = parse_variables(list.items, 0, *symbols_);
         bind(condition.variables);
@@ -457,7 +527,7 @@ class Parser {
         unbind(condition.variables);
         return;
       }
-      if (word == "preference") unsupported(node, "preferences are not supported");
+      if (detail::same_text(word, "preference")) unsupported(node, "preferences are not supported");
       condition.kind = Condition::Kind::Atom;
       condition.atom = parse_predicate_atom(node);
       return;
@@ -501,7 +571,7 @@ class Parser {
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
       const std::string_view word = head.text;
-      if (word == "and") {
+      if (detail::same_text(word, "and")) {
         effect.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
           if (options_.strict) {  // the message is built only when it may be needed
@@ -512,7 +582,7 @@ class Parser {
         }
         return;
       }
-      if (word == "not") {
+      if (detail::same_text(word, "not")) {
         expect_arguments(node, 1);
         const Node& inner = node.items[1];
         if (!inner.is_list || inner.items.empty()) {
@@ -526,7 +596,7 @@ class Parser {
         effect.atom = parse_predicate_atom(inner);
         return;
       }
-      if (word == "forall") {
+      if (detail::same_text(word, "forall")) {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::Forall;
         const Node& list = expect_list(node.items[1], "a variable list");
@@ -536,7 +606,7 @@ class Parser {
         unbind(effect.variables);
         return;
       }
-      if (word == "when") {
+      if (detail::same_text(word, "when")) {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::When;
         parse_condition(node.items[1], effect.condition);
@@ -544,12 +614,12 @@ class Parser {
         parse_effect(node.items[2], context, true, effect.children.emplace_back());
         return;
       }
-      if (word == "increase") {
+      if (detail::same_text(word, "increase")) {
         effect.kind = Effect::Kind::IncreaseCost;
         effect.cost = parse_cost_effect(node, context, conditional);
         return;
       }
-      if (word == "assign" || word == "decrease" || word == "scale-up" || word == "scale-down") {
+      if (detail::same_text(word, "assign") || detail::same_text(word, "decrease") || detail::same_text(word, "scale-up") || detail::same_text(word, "scale-down")) {
         unsupported(node, kNumericError);
       }
       effect.kind = Effect::Kind::Add;
@@ -581,9 +651,9 @@ class Parser {
   }
 
   static bool is_effect_keyword(std::string_view word) {
-    return word == "and" || word == "not" || word == "forall" || word == "when" ||
-           word == "increase" || word == "assign" || word == "decrease" || word == "scale-up" ||
-           word == "scale-down";
+    return detail::same_text(word, "and") || detail::same_text(word, "not") || detail::same_text(word, "forall") || detail::same_text(word, "when") ||
+           detail::same_text(word, "increase") || detail::same_text(word, "assign") || detail::same_text(word, "decrease") || detail::same_text(word, "scale-up") ||
+           detail::same_text(word, "scale-down");
   }
 
   /// `(increase (total-cost) N)` or `(increase (total-cost) (f args...))`.
@@ -797,7 +867,7 @@ class DomainParser : public Parser {
   void parse_constants(const Node& section) {
     for (TypedEntry& entry :
          parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
-      if (!symbols_storage_.objects.insert(entry.name.name).second) {
+      if (!symbols_storage_.objects.insert(entry.name.name)) {
         throw ParseError(entry.name.loc, "duplicate constant " + q(entry.name.name));
       }
       domain_.constants.push_back(std::move(entry.name));
@@ -815,8 +885,7 @@ class DomainParser : public Parser {
                           Either::CommonAncestor);
       predicate.loc = loc(item);
       const bool is_new =
-          symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size())
-              .second;
+          symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size());
       if (!is_new) fail(item.items[0], "duplicate predicate " + q(predicate.name));
       domain_.predicates.push_back(std::move(predicate));
     }
@@ -850,7 +919,7 @@ class DomainParser : public Parser {
         fail(item, "total-cost takes no arguments");
       }
       const bool is_new =
-          symbols_storage_.function_arity.emplace(function.name, function.parameters.size()).second;
+          symbols_storage_.function_arity.emplace(function.name, function.parameters.size());
       if (!is_new) fail(item.items[0], "duplicate function " + q(function.name));
       domain_.functions.push_back(std::move(function));
     }
@@ -922,14 +991,14 @@ class DomainParser : public Parser {
     rule.loc = loc(section);
     rule.head.predicate = expect_name(head.items[0], "a predicate");
     rule.head.loc = loc(head);
-    const auto declared = symbols_storage_.predicate_arity.find(rule.head.predicate);
-    if (declared == symbols_storage_.predicate_arity.end()) {
+    const std::size_t* const declared = symbols_storage_.predicate_arity.find(rule.head.predicate);
+    if (declared == nullptr) {
       fail(head.items[0], "undeclared predicate " + q(rule.head.predicate));
     }
     rule.parameters = parse_variables(head.items, 1, symbols_storage_);
-    if (rule.parameters.size() != declared->second) {
+    if (rule.parameters.size() != *declared) {
       fail(head, "predicate " + q(rule.head.predicate) + " expects " +
-                     plural(declared->second, "argument") + ", got " +
+                     plural(*declared, "argument") + ", got " +
                      std::to_string(rule.parameters.size()));
     }
     for (const TypedName& p : rule.parameters) rule.head.args.push_back(p.name);
@@ -1038,7 +1107,7 @@ class ProblemParser : public Parser {
   void parse_objects(const Node& section) {
     for (TypedEntry& entry :
          parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
-      if (!symbols_storage_.objects.insert(entry.name.name).second) {
+      if (!symbols_storage_.objects.insert(entry.name.name)) {
         throw ParseError(entry.name.loc, "duplicate object " + q(entry.name.name));
       }
       problem_.objects.push_back(std::move(entry.name));
