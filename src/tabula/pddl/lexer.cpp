@@ -210,51 +210,102 @@ class Reader {
     // An explicit stack instead of recursion: the depth is bounded anyway, but this keeps the
     // reader's own stack use constant. `pending` holds the open lists and the items read so far
     // for each; `open` the index in `pending` of each open list.
-    bool have_document = false;
+    //
+    // The position (pos, line, line_start) lives in locals, which the compiler keeps in
+    // registers across the stores into the stacks; the members are set from them only where a
+    // function reads them (an error, a word, the end).
     PendingNode document;
     const std::size_t size = text_.size();
     const char* const data = text_.data();
+    std::size_t pos = 0;
+    int line = 1;
+    std::size_t line_start = 0;
+    int tokens_left = kLimitCheckInterval;  // tokens before the next look at the limits
+    const auto sync = [&] {
+      pos_ = pos;
+      line_ = line;
+      line_start_ = line_start;
+    };
+    const auto column = [&](std::size_t at) {
+      return static_cast<int>(std::min<std::size_t>(at - line_start + 1, INT_MAX));
+    };
     for (;;) {
-      skip_space_and_comments();
-      if (pos_ >= size) break;
-      const char c = data[pos_];
-      if (have_document && open_.empty()) fail(pos_, "unexpected text after the definition");
-      if (++tokens_ == kLimitCheckInterval) check_limits();
+      // Blanks and comments.
+      while (pos < size) {
+        const char c = data[pos];
+        const unsigned char bits = char_class(c);
+        if ((bits & kSpace) != 0) {
+          if (c == '\n') {
+            if (line < INT_MAX) ++line;
+            line_start = pos + 1;
+          }
+          ++pos;
+        } else if (c == ';') {
+          const void* newline = std::memchr(data + pos, '\n', size - pos);
+          pos = newline == nullptr
+                    ? size
+                    : static_cast<std::size_t>(static_cast<const char*>(newline) - data);
+        } else {
+          break;
+        }
+      }
+      if (pos >= size) break;
+      const char c = data[pos];
+      if (--tokens_left == 0) {
+        tokens_left = kLimitCheckInterval;
+        check_limits();
+      }
       if (c == '(') {
-        if (static_cast<int>(open_.size()) >= kMaxNestingDepth) fail(pos_, "nesting too deep");
+        if (static_cast<int>(open_.size()) >= kMaxNestingDepth) {
+          sync();
+          fail(pos, "nesting too deep");
+        }
+        if (open_.empty() && document.is_list) {
+          sync();
+          fail(pos, "unexpected text after the definition");
+        }
         PendingNode list;
         list.is_list = true;
-        set_position(list, pos_);
+        list.line = line;
+        list.column = column(pos);
         open_.push_back(pending_.size());
         pending_.push_back(list);
         if (open_.size() == 2) begin_item();
-        ++pos_;
+        ++pos;
       } else if (c == ')') {
-        if (open_.empty()) fail(pos_, "unexpected ')'");
-        ++pos_;
+        if (open_.empty()) {
+          sync();
+          fail(pos, document.is_list ? "unexpected text after the definition" : "unexpected ')'");
+        }
+        ++pos;
         const std::size_t list = open_.back();
         open_.pop_back();
         pending_[list].items = store_items(list + 1);
         if (open_.empty()) {
           document = pending_[list];
           pending_.pop_back();
-          have_document = true;
         }
       } else if ((char_class(c) & kWord) != 0) {
-        const std::size_t start = pos_;
+        sync();
+        if (open_.empty() && document.is_list) fail(pos, "unexpected text after the definition");
+        const std::size_t start = pos;
         const PendingNode word = read_word();
+        pos = pos_;
         if (open_.empty()) fail(start, "expected '(', got " + quote(word.text));
         pending_.push_back(word);
         if (open_.size() == 1) begin_item();  // a word: no nodes below
       } else {
-        fail(pos_, "unexpected character " + describe_char(c));
+        sync();
+        fail(pos, (open_.empty() && document.is_list) ? "unexpected text after the definition"
+                                                      : "unexpected character " + describe_char(c));
       }
     }
+    sync();
     if (!open_.empty()) {
       const PendingNode& innermost = pending_[open_.back()];
       throw_error(innermost.line, innermost.column, "unclosed '('");
     }
-    if (!have_document) fail(size, "expected a definition, got end of file");
+    if (!document.is_list) fail(size, "expected a definition, got end of file");
     Node root = document.to_node();
     root.storage = std::move(storage_);
     return root;
@@ -267,34 +318,6 @@ class Reader {
   void set_position(PendingNode& node, std::size_t pos) const {
     node.line = line_;
     node.column = column_of(pos);
-  }
-
-  void skip_space_and_comments() {
-    // Locals rather than members in the loop: the compiler keeps them in registers.
-    const std::size_t size = text_.size();
-    const char* const data = text_.data();
-    std::size_t pos = pos_;
-    int line = line_;
-    std::size_t line_start = line_start_;
-    while (pos < size) {
-      const char c = data[pos];
-      if ((char_class(c) & kSpace) != 0) {
-        if (c == '\n') {
-          if (line < INT_MAX) ++line;
-          line_start = pos + 1;
-        }
-        ++pos;
-      } else if (c == ';') {
-        const void* newline = std::memchr(data + pos, '\n', size - pos);
-        pos = newline == nullptr ? size
-                                 : static_cast<std::size_t>(static_cast<const char*>(newline) - data);
-      } else {
-        break;
-      }
-    }
-    pos_ = pos;
-    line_ = line;
-    line_start_ = line_start;
   }
 
   /// An item of the root begins: the blocks added from now on are its own (until the next).
@@ -401,7 +424,6 @@ class Reader {
   }
 
   void check_limits() {
-    tokens_ = 0;
     if (bytes_used() > options_.memory_limit_bytes) {
       throw ParseLimitExceeded(ParseLimitExceeded::Limit::Memory, file_);
     }
@@ -433,7 +455,6 @@ class Reader {
   static constexpr std::size_t kNoBlock = std::numeric_limits<std::size_t>::max();
   std::size_t current_block_ = kNoBlock;
   std::uint64_t bytes_ = 0;  ///< the text, the copies' buffer and the blocks' capacity
-  int tokens_ = 0;           ///< since the last look at the limits
   std::size_t pos_ = 0;
   int line_ = 1;
   std::size_t line_start_ = 0;  ///< where line_ starts in text_

@@ -19,6 +19,7 @@
 
 #include "tabula/pddl/derived.hpp"
 #include "tabula/pddl/lexer.hpp"
+#include "tabula/pddl/name_table.hpp"
 
 namespace tabula::pddl {
 
@@ -113,75 +114,36 @@ using NameSet = std::unordered_set<std::string, NameHash, std::equal_to<>>;
 template <typename Value>
 using NameMap = std::unordered_map<std::string, Value, NameHash, std::equal_to<>>;
 
-/// A name -> value table for the lookups made once per term and per atom (objects, predicates,
-/// functions): open addressing with linear probing in a power-of-two array of slots, each with
-/// its name's hash, so that a lookup is one hash, a probe or two and one comparison, with no
-/// node to follow and no division (std::unordered_map's per-lookup cost dominated the parse of
-/// a grounded domain). Names are copied in; values are small. No removal.
-template <typename Value>
-class NameTable {
- public:
-  /// Adds name -> value unless `name` is there already; returns whether it was added.
-  bool emplace(std::string_view name, Value value) {
-    if (2 * (keys_.size() + 1) > slots_.size()) grow();
-    const std::uint32_t hash = hash_of(name);
-    Slot& slot = slots_[probe(name, hash)];
-    if (slot.key != kEmpty) return false;
-    keys_.emplace_back(name);
-    slot = Slot{hash, static_cast<std::uint32_t>(keys_.size() - 1), value};
-    return true;
-  }
-  bool insert(std::string_view name) { return emplace(name, Value{}); }
-
-  /// The value of `name`; null when it is not in the table.
-  const Value* find(std::string_view name) const {
-    if (slots_.empty()) return nullptr;
-    const Slot& slot = slots_[probe(name, hash_of(name))];
-    return slot.key == kEmpty ? nullptr : &slot.value;
-  }
-  std::size_t count(std::string_view name) const { return find(name) != nullptr ? 1 : 0; }
-
- private:
-  static constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
-  /// Slots of an empty table's first allocation (a power of two).
-  static constexpr std::size_t kFirstSlots = 16;
-  struct Slot {
-    std::uint32_t hash = 0;
-    std::uint32_t key = kEmpty;  ///< index in keys_, kEmpty for a free slot
-    Value value{};
-  };
-
-  static std::uint32_t hash_of(std::string_view name) {
-    const std::size_t hash = NameHash{}(name);
-    return static_cast<std::uint32_t>(hash ^ (hash >> 32U));
-  }
-
-  /// The index of the slot holding `name`, or of the free slot where it would go (the table is
-  /// never full).
-  std::size_t probe(std::string_view name, std::uint32_t hash) const {
-    const std::size_t mask = slots_.size() - 1;
-    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
-      const Slot& slot = slots_[i];
-      if (slot.key == kEmpty) return i;
-      if (slot.hash == hash && detail::same_text(keys_[slot.key], name)) return i;
-    }
-  }
-
-  void grow() {
-    std::vector<Slot> old = std::move(slots_);
-    slots_.assign(old.empty() ? kFirstSlots : 2 * old.size(), Slot{});
-    const std::size_t mask = slots_.size() - 1;
-    for (const Slot& s : old) {
-      if (s.key == kEmpty) continue;
-      std::size_t i = s.hash & mask;
-      while (slots_[i].key != kEmpty) i = (i + 1) & mask;
-      slots_[i] = s;
-    }
-  }
-
-  std::vector<Slot> slots_;
-  std::vector<std::string> keys_;
+/// The words that open a condition or an effect (anything else there is a predicate).
+enum class HeadWord {
+  Other, And, Or, Not, Imply, Exists, Forall, Preference, When, Increase, OtherNumeric
 };
+
+/// Which keyword `word` is: a switch on its length and at most three comparisons, since the
+/// parser asks this of every atom's head.
+HeadWord head_word(std::string_view word) {
+  using detail::same_text;
+  switch (word.size()) {
+    case 2: return same_text(word, "or") ? HeadWord::Or : HeadWord::Other;
+    case 3:
+      if (same_text(word, "and")) return HeadWord::And;
+      return same_text(word, "not") ? HeadWord::Not : HeadWord::Other;
+    case 4: return same_text(word, "when") ? HeadWord::When : HeadWord::Other;
+    case 5: return same_text(word, "imply") ? HeadWord::Imply : HeadWord::Other;
+    case 6:
+      if (same_text(word, "exists")) return HeadWord::Exists;
+      if (same_text(word, "forall")) return HeadWord::Forall;
+      return same_text(word, "assign") ? HeadWord::OtherNumeric : HeadWord::Other;
+    case 8:
+      if (same_text(word, "increase")) return HeadWord::Increase;
+      return same_text(word, "decrease") || same_text(word, "scale-up") ? HeadWord::OtherNumeric
+                                                                          : HeadWord::Other;
+    case 10:
+      if (same_text(word, "preference")) return HeadWord::Preference;
+      return same_text(word, "scale-down") ? HeadWord::OtherNumeric : HeadWord::Other;
+    default: return HeadWord::Other;
+  }
+}
 
 /// What a name in an argument position may refer to.
 enum class NameKind { Variable, Object, Type };
@@ -494,32 +456,33 @@ class Parser {
     if (node.items.empty()) return;  // () is the empty conjunction: true
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
-      const std::string_view word = head.text;
-      if (detail::same_text(word, "and") || detail::same_text(word, "or")) {
-        if (detail::same_text(word, "and") && node.items.size() == 1) return;  // (and) is true
-        condition.kind = detail::same_text(word, "and") ? Condition::Kind::And : Condition::Kind::Or;
+      const HeadWord word = head_word(head.text);
+      if (word == HeadWord::And || word == HeadWord::Or) {
+        if (word == HeadWord::And && node.items.size() == 1) return;  // (and) is true
+        condition.kind = word == HeadWord::And ? Condition::Kind::And : Condition::Kind::Or;
         condition.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
           parse_condition(node.items[i], condition.children.emplace_back());
         }
         return;
       }
-      if (detail::same_text(word, "not")) {
+      if (word == HeadWord::Not) {
         expect_arguments(node, 1);
         condition.kind = Condition::Kind::Not;
         parse_condition(node.items[1], condition.children.emplace_back());
         return;
       }
-      if (detail::same_text(word, "imply")) {
+      if (word == HeadWord::Imply) {
         expect_arguments(node, 2);
         condition.kind = Condition::Kind::Imply;
         parse_condition(node.items[1], condition.children.emplace_back());
         parse_condition(node.items[2], condition.children.emplace_back());
         return;
       }
-      if (detail::same_text(word, "exists") || detail::same_text(word, "forall")) {
+      if (word == HeadWord::Exists || word == HeadWord::Forall) {
         expect_arguments(node, 2);
-        condition.kind = detail::same_text(word, "exists") ? Condition::Kind::Exists : Condition::Kind::Forall;
+        condition.kind =
+            word == HeadWord::Exists ? Condition::Kind::Exists : Condition::Kind::Forall;
         const Node& list = expect_list(node.items[1], "a variable list");
         condition.variables = parse_variables(list.items, 0, *symbols_);
         bind(condition.variables);
@@ -527,7 +490,7 @@ class Parser {
         unbind(condition.variables);
         return;
       }
-      if (detail::same_text(word, "preference")) unsupported(node, "preferences are not supported");
+      if (word == HeadWord::Preference) unsupported(node, "preferences are not supported");
       condition.kind = Condition::Kind::Atom;
       condition.atom = parse_predicate_atom(node);
       return;
@@ -570,8 +533,8 @@ class Parser {
     if (node.items.empty()) return;  // () is the empty conjunction
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
-      const std::string_view word = head.text;
-      if (detail::same_text(word, "and")) {
+      const HeadWord word = head_word(head.text);
+      if (word == HeadWord::And) {
         effect.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
           if (options_.strict) {  // the message is built only when it may be needed
@@ -582,7 +545,7 @@ class Parser {
         }
         return;
       }
-      if (detail::same_text(word, "not")) {
+      if (word == HeadWord::Not) {
         expect_arguments(node, 1);
         const Node& inner = node.items[1];
         if (!inner.is_list || inner.items.empty()) {
@@ -596,7 +559,7 @@ class Parser {
         effect.atom = parse_predicate_atom(inner);
         return;
       }
-      if (detail::same_text(word, "forall")) {
+      if (word == HeadWord::Forall) {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::Forall;
         const Node& list = expect_list(node.items[1], "a variable list");
@@ -606,7 +569,7 @@ class Parser {
         unbind(effect.variables);
         return;
       }
-      if (detail::same_text(word, "when")) {
+      if (word == HeadWord::When) {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::When;
         parse_condition(node.items[1], effect.condition);
@@ -614,14 +577,12 @@ class Parser {
         parse_effect(node.items[2], context, true, effect.children.emplace_back());
         return;
       }
-      if (detail::same_text(word, "increase")) {
+      if (word == HeadWord::Increase) {
         effect.kind = Effect::Kind::IncreaseCost;
         effect.cost = parse_cost_effect(node, context, conditional);
         return;
       }
-      if (detail::same_text(word, "assign") || detail::same_text(word, "decrease") || detail::same_text(word, "scale-up") || detail::same_text(word, "scale-down")) {
-        unsupported(node, kNumericError);
-      }
+      if (word == HeadWord::OtherNumeric) unsupported(node, kNumericError);
       effect.kind = Effect::Kind::Add;
       effect.atom = parse_predicate_atom(node);
       return;
@@ -651,9 +612,9 @@ class Parser {
   }
 
   static bool is_effect_keyword(std::string_view word) {
-    return detail::same_text(word, "and") || detail::same_text(word, "not") || detail::same_text(word, "forall") || detail::same_text(word, "when") ||
-           detail::same_text(word, "increase") || detail::same_text(word, "assign") || detail::same_text(word, "decrease") || detail::same_text(word, "scale-up") ||
-           detail::same_text(word, "scale-down");
+    const HeadWord head = head_word(word);
+    return head == HeadWord::And || head == HeadWord::Not || head == HeadWord::Forall ||
+           head == HeadWord::When || head == HeadWord::Increase || head == HeadWord::OtherNumeric;
   }
 
   /// `(increase (total-cost) N)` or `(increase (total-cost) (f args...))`.

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -25,6 +26,7 @@
 
 #include "tabula/pddl/derived.hpp"
 #include "tabula/pddl/lexer.hpp"
+#include "tabula/pddl/name_table.hpp"
 
 namespace tabula::planner {
 namespace {
@@ -296,20 +298,20 @@ class Grounder {
     std::vector<bool> in_variant(atoms_.size(), false);
     std::vector<std::int32_t> key;
     for (const pddl::Atom& atom : variant.init) {
-      const auto predicate = predicate_index_.find(atom.predicate);
-      if (predicate == predicate_index_.end()) return false;
-      key.assign(1, predicate->second);
+      const int* const predicate = predicate_index_.find(atom.predicate);
+      if (predicate == nullptr) return false;
+      key.assign(1, *predicate);
       for (const std::string& name : atom.args) {
-        const auto object = object_index_.find(name);
-        if (object == object_index_.end()) return false;
-        key.push_back(object->second);
+        const std::int32_t* const object = object_index_.find(name);
+        if (object == nullptr) return false;
+        key.push_back(*object);
       }
-      const auto id = atom_index_.find(key);
-      const bool known = id != atom_index_.end();
-      if (known) in_variant[id->second] = true;
-      const bool explored_initial = known && static_cast<std::size_t>(id->second) < explored_init_.size() &&
-                                    explored_init_[id->second];
-      if (!explored_initial && !unread_by_exploration(predicate->second)) {
+      const std::int32_t id = find_atom(key);
+      const bool known = id >= 0;
+      if (known) in_variant[id] = true;
+      const bool explored_initial = known && static_cast<std::size_t>(id) < explored_init_.size() &&
+                                    explored_init_[id];
+      if (!explored_initial && !unread_by_exploration(*predicate)) {
         return false;
       }
     }
@@ -357,8 +359,7 @@ class Grounder {
     std::map<std::string, std::string> parent;
     for (const pddl::TypeDecl& t : domain_.types) parent[t.name] = t.parent;
     auto add_object = [&](const pddl::TypedName& o) {
-      if (object_index_.count(o.name) != 0) return;
-      object_index_[o.name] = static_cast<std::int32_t>(objects_.size());
+      if (!object_index_.emplace(o.name, static_cast<std::int32_t>(objects_.size()))) return;
       objects_.push_back(o.name);
       object_types_.push_back(o.type);
     };
@@ -402,7 +403,7 @@ class Grounder {
 
   void index_predicates() {
     for (const pddl::PredicateDecl& p : domain_.predicates) {
-      predicate_index_[p.name] = static_cast<int>(predicates_.size());
+      predicate_index_.emplace(p.name, static_cast<int>(predicates_.size()));
       predicates_.push_back(p.name);
     }
     fluent_.assign(predicates_.size(), false);
@@ -455,11 +456,9 @@ class Grounder {
       if (slot < 0) throw GroundingError(where(loc) + "unbound variable " + abbreviate(term));
       return -1 - slot;
     }
-    auto it = object_index_.find(term);
-    if (it == object_index_.end()) {
-      throw GroundingError(where(loc) + "unknown object " + abbreviate(term));
-    }
-    return it->second;
+    const std::int32_t* const object = object_index_.find(term);
+    if (object == nullptr) throw GroundingError(where(loc) + "unknown object " + abbreviate(term));
+    return *object;
   }
 
   CompiledAtom compile_atom(const pddl::Atom& atom, const Scope& scope) {
@@ -467,11 +466,11 @@ class Grounder {
     if (atom.predicate == kEqualityPredicate) {
       c.predicate = -1;
     } else {
-      auto it = predicate_index_.find(atom.predicate);
-      if (it == predicate_index_.end()) {
+      const int* const predicate = predicate_index_.find(atom.predicate);
+      if (predicate == nullptr) {
         throw GroundingError(where(atom.loc) + "unknown predicate " + abbreviate(atom.predicate));
       }
-      c.predicate = it->second;
+      c.predicate = *predicate;
     }
     for (const std::string& t : atom.args) c.args.push_back(compile_term(t, scope, atom.loc));
     return c;
@@ -656,8 +655,92 @@ class Grounder {
     return intern_key();
   }
 
+  /// Keys of at most kMaxPackedFields numbers, each below 2^kPackedFieldBits (a predicate and up
+  /// to three arguments: nearly every atom), are packed into one 64-bit number with their count
+  /// in the top bits, so that an atom is looked up in a flat table of numbers instead of hashing
+  /// and comparing a vector in a node-based map (~250 instructions per effect before).
+  static constexpr std::size_t kMaxPackedFields = 4;
+  static constexpr unsigned kPackedFieldBits = 15;
+  static constexpr unsigned kPackedCountShift = kMaxPackedFields * kPackedFieldBits;  // 60
+  static constexpr std::uint64_t kUnpacked = 0;  ///< no key packs to 0: its count is at least 1
+
+  static std::uint64_t pack_key(const std::vector<std::int32_t>& key) {
+    if (key.empty() || key.size() > kMaxPackedFields) return kUnpacked;
+    std::uint64_t packed = static_cast<std::uint64_t>(key.size()) << kPackedCountShift;
+    for (std::size_t i = 0; i < key.size(); ++i) {
+      const std::int32_t x = key[i];
+      if (x < 0 || x >= (std::int32_t{1} << kPackedFieldBits)) return kUnpacked;
+      packed |= static_cast<std::uint64_t>(x) << (i * kPackedFieldBits);
+    }
+    return packed;
+  }
+
+  /// Packed key -> atom id: open addressing with linear probing, power-of-two capacity, at most
+  /// half full; kUnpacked marks a free slot.
+  class PackedAtomIndex {
+   public:
+    std::int32_t find(std::uint64_t key) const {
+      if (keys_.empty()) return -1;
+      const std::size_t i = slot_of(key);
+      return keys_[i] == key ? ids_[i] : -1;
+    }
+    /// The id of `key`, adding it with `id` when absent (`inserted` says which).
+    std::int32_t find_or_add(std::uint64_t key, std::int32_t id, bool& inserted) {
+      if (2 * (size_ + 1) > keys_.size()) grow();
+      const std::size_t i = slot_of(key);
+      inserted = keys_[i] != key;
+      if (inserted) {
+        keys_[i] = key;
+        ids_[i] = id;
+        ++size_;
+      }
+      return ids_[i];
+    }
+
+   private:
+    static constexpr std::size_t kFirstSlots = 64;
+    static constexpr std::uint64_t kMixMultiplier = 0x9E3779B97F4A7C15ULL;  ///< 2^64 / golden ratio
+    static constexpr unsigned kHashBits = 64;
+
+    /// The slot holding `key`, or the free one where it goes.
+    std::size_t slot_of(std::uint64_t key) const {
+      const std::size_t mask = keys_.size() - 1;
+      std::size_t i = static_cast<std::size_t>((key * kMixMultiplier) >> (kHashBits - bits_));
+      while (keys_[i] != key && keys_[i] != kUnpacked) i = (i + 1) & mask;
+      return i;
+    }
+    void grow() {
+      std::vector<std::uint64_t> old_keys = std::move(keys_);
+      std::vector<std::int32_t> old_ids = std::move(ids_);
+      const std::size_t slots = old_keys.empty() ? kFirstSlots : 2 * old_keys.size();
+      bits_ = static_cast<unsigned>(std::countr_zero(slots));
+      keys_.assign(slots, kUnpacked);
+      ids_.assign(slots, -1);
+      for (std::size_t j = 0; j < old_keys.size(); ++j) {
+        if (old_keys[j] == kUnpacked) continue;
+        const std::size_t i = slot_of(old_keys[j]);
+        keys_[i] = old_keys[j];
+        ids_[i] = old_ids[j];
+      }
+    }
+    std::vector<std::uint64_t> keys_;
+    std::vector<std::int32_t> ids_;
+    std::size_t size_ = 0;
+    unsigned bits_ = 0;  ///< log2 of the slot count
+  };
+
   std::int32_t intern_key() {
-    auto [it, inserted] = atom_index_.try_emplace(key_, static_cast<std::int32_t>(atoms_.size()));
+    const std::int32_t next = static_cast<std::int32_t>(atoms_.size());
+    bool inserted = false;
+    std::int32_t id = 0;
+    const std::uint64_t packed = pack_key(key_);
+    if (packed != kUnpacked) {
+      id = packed_atom_index_.find_or_add(packed, next, inserted);
+    } else {
+      auto [it, added] = atom_index_.try_emplace(key_, next);
+      inserted = added;
+      id = it->second;
+    }
     if (inserted) {
       // The index's node and key, atoms_'s copy.
       charge(2 * key_bytes(key_));
@@ -665,8 +748,8 @@ class Grounder {
       in_init_.push_back(false);
       reached_.push_back(false);
     }
-    if (logging_) log_use(it->second);
-    return it->second;
+    if (logging_) log_use(id);
+    return id;
   }
 
   /// Records the first use of an atom since use_log_ was cleared (see logging_).
@@ -742,8 +825,13 @@ class Grounder {
   }
 
   /// The atom id of a key if it exists, else -1 (no insertion).
-  std::int32_t find_key() const {
-    auto it = atom_index_.find(key_);
+  std::int32_t find_key() const { return find_atom(key_); }
+
+  /// The atom id of `key` (predicate, then arguments) if it was interned, else -1.
+  std::int32_t find_atom(const std::vector<std::int32_t>& key) const {
+    const std::uint64_t packed = pack_key(key);
+    if (packed != kUnpacked) return packed_atom_index_.find(packed);
+    auto it = atom_index_.find(key);
     return it == atom_index_.end() ? -1 : it->second;
   }
 
@@ -1656,12 +1744,12 @@ class Grounder {
 
   std::vector<std::string> objects_;
   std::vector<std::string> object_types_;
-  std::unordered_map<std::string, std::int32_t> object_index_;
+  pddl::NameTable<std::int32_t> object_index_;
   std::map<std::string, int> type_index_;
   std::vector<std::vector<std::int32_t>> type_objects_;  ///< type → objects (with subtypes)
 
   std::vector<std::string> predicates_;
-  std::unordered_map<std::string, int> predicate_index_;
+  pddl::NameTable<int> predicate_index_;
   std::vector<bool> fluent_;
   /// Per predicate: its stratum when derived (derived.hpp), kBasicPredicate, or kAuxiliaryStratum.
   std::vector<int> predicate_stratum_;
@@ -1678,7 +1766,8 @@ class Grounder {
   std::vector<CompiledSchema> schemas_;
 
   std::vector<std::int32_t> key_;  ///< scratch key for atom look-ups
-  std::unordered_map<std::vector<std::int32_t>, std::int32_t, KeyHash> atom_index_;
+  PackedAtomIndex packed_atom_index_;  ///< atoms whose keys pack (pack_key)
+  std::unordered_map<std::vector<std::int32_t>, std::int32_t, KeyHash> atom_index_;  ///< the others
   std::vector<std::vector<std::int32_t>> atoms_;
   std::vector<bool> in_init_;
   std::vector<bool> reached_;
