@@ -326,25 +326,40 @@ class Parser {
                                          Repeats repeats = Repeats::Refused,
                                          Either either = Either::Refused) const {
     std::vector<TypedName> variables;
-    std::unordered_set<std::string> seen;
-    for (TypedEntry& entry : parse_typed_list(items, begin, NameKind::Variable, &symbols, either)) {
-      if (!seen.insert(entry.name.name).second && repeats == Repeats::Refused) {
-        throw ParseError(entry.name.loc, "duplicate variable " + q(entry.name.name));
-      }
+    std::vector<TypedEntry> entries =
+        parse_typed_list(items, begin, NameKind::Variable, &symbols, either);
+    variables.reserve(entries.size());
+    // Repeats: lists are short, where comparing with the earlier names is cheaper than a set;
+    // a long list (rare) gets one.
+    constexpr std::size_t kLongList = 16;
+    std::unordered_set<std::string_view> seen;  // views of variables' names (reserved: stable)
+    for (TypedEntry& entry : entries) {
       variables.push_back(std::move(entry.name));
+      if (repeats == Repeats::Allowed) continue;
+      const TypedName& variable = variables.back();
+      bool repeated = false;
+      if (entries.size() <= kLongList) {
+        for (std::size_t k = 0; k + 1 < variables.size() && !repeated; ++k) {
+          repeated = variables[k].name == variable.name;
+        }
+      } else {
+        repeated = !seen.insert(variable.name).second;
+      }
+      if (repeated) throw ParseError(variable.loc, "duplicate variable " + q(variable.name));
     }
     return variables;
   }
 
   /// Parses a non-negative integer written as a number token ("5", "5.0").
   std::int64_t parse_cost_value(const Node& node) const {
-    const std::string refusal = kCostValueError + ", got " + describe(node);
-    if (!node.is_atom(AtomKind::Number)) unsupported(node, refusal);
+    // The message is built only on a refusal (this runs for every action's cost).
+    const auto refuse = [&] { unsupported(node, kCostValueError + ", got " + describe(node)); };
+    if (!node.is_atom(AtomKind::Number)) refuse();
     const std::string_view text = node.text;
-    if (text[0] == '-') unsupported(node, refusal);
+    if (text[0] == '-') refuse();
     const std::size_t dot = text.find('.');
     if (dot != std::string::npos && text.find_first_not_of('0', dot + 1) != std::string::npos) {
-      unsupported(node, refusal);
+      refuse();
     }
     const std::size_t digits = dot == std::string::npos ? text.size() : dot;
     std::int64_t value = 0;
@@ -713,8 +728,10 @@ class DomainParser : public Parser {
       }
       reject_unsupported_section(section, keyword);
       const int rank = header_rank(keyword);
-      strict_check(keyword == ":action" || rank < 0 || (actions.empty() && rank > last_rank),
-                   section, "section " + q(keyword) + " out of order");
+      if (options_.strict) {  // the message is built only when it may be needed
+        strict_check(keyword == ":action" || rank < 0 || (actions.empty() && rank > last_rank),
+                     section, "section " + q(keyword) + " out of order");
+      }
       if (rank > last_rank) last_rank = rank;
       if (keyword == ":action") {
         actions.push_back(&section);
@@ -915,12 +932,16 @@ class DomainParser : public Parser {
       if (*slot != nullptr) fail(key, "duplicate " + std::string(key.text));
       if (i + 1 >= section.items.size()) fail(key, "missing value for " + std::string(key.text));
       *slot = &section.items[i + 1];
-      strict_check((slot != &parameters || (precondition == nullptr && effect == nullptr)) &&
-                       (slot != &precondition || effect == nullptr),
-                   key, "action field " + std::string(key.text) + " out of order");
+      if (options_.strict) {  // the message is built only when it may be needed
+        strict_check((slot != &parameters || (precondition == nullptr && effect == nullptr)) &&
+                         (slot != &precondition || effect == nullptr),
+                     key, "action field " + std::string(key.text) + " out of order");
+      }
     }
-    strict_check(parameters != nullptr, section,
-                 "action " + q(action.name) + " without :parameters");
+    if (options_.strict) {
+      strict_check(parameters != nullptr, section,
+                   "action " + q(action.name) + " without :parameters");
+    }
     if (parameters != nullptr) {
       const Node& list = expect_list(*parameters, "a parameter list");
       action.parameters = parse_variables(list.items, 0, symbols_storage_);
@@ -1021,8 +1042,10 @@ class ProblemParser : public Parser {
       reject_unsupported_section(section, keyword);
       const int rank = section_rank(keyword);
       if (rank < 0) fail(section, "unknown problem section " + q(keyword));
-      strict_check(sections.empty() || rank > sections.rbegin()->first, section,
-                   "section " + q(keyword) + " out of order");
+      if (options_.strict) {  // the message is built only when it may be needed
+        strict_check(sections.empty() || rank > sections.rbegin()->first, section,
+                     "section " + q(keyword) + " out of order");
+      }
       if (!sections.emplace(rank, &section).second) {
         fail(section, "duplicate " + keyword + " section");
       }
