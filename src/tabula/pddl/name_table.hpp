@@ -59,9 +59,10 @@ class NameTable {
     Value value{};
   };
 
-  /// Names of up to 16 bytes (nearly all) are read as two overlapping words of 8 (or 4) bytes,
-  /// first and last, and hashed and compared as such: a few instructions instead of a loop
-  /// over the bytes. Longer names fall back to FNV-1a and a byte comparison.
+  /// Names of up to 16 bytes (nearly all) are hashed from two overlapping words of 8 (or 4)
+  /// bytes, the first and the last: a few instructions instead of a loop over the bytes; names
+  /// of 8 to 16 bytes are compared the same way, shorter ones byte by byte. Longer names fall
+  /// back to FNV-1a and a byte comparison.
   static constexpr std::size_t kWordBytes = 8;
   static constexpr std::size_t kHalfWordBytes = 4;
 
@@ -129,8 +130,9 @@ class NameTable {
     const std::size_t n = a.size();
     if (n != b.size()) return false;
     if (n < kWordBytes || n > kMaxShortName) return same_bytes(a, b);
+    const std::size_t last = n - kWordBytes;
     return load(a.data(), kWordBytes) == load(b.data(), kWordBytes) &&
-           load(a.data() + n - kWordBytes, kWordBytes) == load(b.data() + n - kWordBytes, kWordBytes);
+           load(a.data() + last, kWordBytes) == load(b.data() + last, kWordBytes);
   }
 
   /// The index of the slot holding `name`, or of the free slot where it would go (the table is
