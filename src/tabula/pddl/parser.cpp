@@ -19,6 +19,7 @@
 
 #include "tabula/pddl/derived.hpp"
 #include "tabula/pddl/lexer.hpp"
+#include "tabula/pddl/name_table.hpp"
 
 namespace tabula::pddl {
 
@@ -113,6 +114,37 @@ using NameSet = std::unordered_set<std::string, NameHash, std::equal_to<>>;
 template <typename Value>
 using NameMap = std::unordered_map<std::string, Value, NameHash, std::equal_to<>>;
 
+/// The words that open a condition or an effect (anything else there is a predicate).
+enum class HeadWord {
+  Other, And, Or, Not, Imply, Exists, Forall, Preference, When, Increase, OtherNumeric
+};
+
+/// Which keyword `word` is: a switch on its length and at most three comparisons, since the
+/// parser asks this of every atom's head.
+HeadWord head_word(std::string_view word) {
+  using detail::same_text;
+  switch (word.size()) {
+    case 2: return same_text(word, "or") ? HeadWord::Or : HeadWord::Other;
+    case 3:
+      if (same_text(word, "and")) return HeadWord::And;
+      return same_text(word, "not") ? HeadWord::Not : HeadWord::Other;
+    case 4: return same_text(word, "when") ? HeadWord::When : HeadWord::Other;
+    case 5: return same_text(word, "imply") ? HeadWord::Imply : HeadWord::Other;
+    case 6:
+      if (same_text(word, "exists")) return HeadWord::Exists;
+      if (same_text(word, "forall")) return HeadWord::Forall;
+      return same_text(word, "assign") ? HeadWord::OtherNumeric : HeadWord::Other;
+    case 8:
+      if (same_text(word, "increase")) return HeadWord::Increase;
+      return same_text(word, "decrease") || same_text(word, "scale-up") ? HeadWord::OtherNumeric
+                                                                          : HeadWord::Other;
+    case 10:
+      if (same_text(word, "preference")) return HeadWord::Preference;
+      return same_text(word, "scale-down") ? HeadWord::OtherNumeric : HeadWord::Other;
+    default: return HeadWord::Other;
+  }
+}
+
 /// What a name in an argument position may refer to.
 enum class NameKind { Variable, Object, Type };
 
@@ -121,9 +153,9 @@ enum class NameKind { Variable, Object, Type };
 struct Symbols {
   NameSet types;  ///< declared types plus "object"
   NameMap<std::string> type_parent;  ///< declared type -> its parent
-  NameMap<std::size_t> predicate_arity;
-  NameMap<std::size_t> function_arity;
-  NameSet objects;  ///< constants (domain) or constants + objects (problem)
+  NameTable<std::size_t> predicate_arity;
+  NameTable<std::size_t> function_arity;
+  NameTable<bool> objects;  ///< constants (domain) or constants + objects (problem)
   const char* object_word = "constant";     ///< "constant" in a domain, "object" in a problem
 };
 
@@ -294,25 +326,40 @@ class Parser {
                                          Repeats repeats = Repeats::Refused,
                                          Either either = Either::Refused) const {
     std::vector<TypedName> variables;
-    std::unordered_set<std::string> seen;
-    for (TypedEntry& entry : parse_typed_list(items, begin, NameKind::Variable, &symbols, either)) {
-      if (!seen.insert(entry.name.name).second && repeats == Repeats::Refused) {
-        throw ParseError(entry.name.loc, "duplicate variable " + q(entry.name.name));
-      }
+    std::vector<TypedEntry> entries =
+        parse_typed_list(items, begin, NameKind::Variable, &symbols, either);
+    variables.reserve(entries.size());
+    // Repeats: lists are short, where comparing with the earlier names is cheaper than a set;
+    // a long list (rare) gets one.
+    constexpr std::size_t kLongList = 16;
+    std::unordered_set<std::string_view> seen;  // views of variables' names (reserved: stable)
+    for (TypedEntry& entry : entries) {
       variables.push_back(std::move(entry.name));
+      if (repeats == Repeats::Allowed) continue;
+      const TypedName& variable = variables.back();
+      bool repeated = false;
+      if (entries.size() <= kLongList) {
+        for (std::size_t k = 0; k + 1 < variables.size() && !repeated; ++k) {
+          repeated = variables[k].name == variable.name;
+        }
+      } else {
+        repeated = !seen.insert(variable.name).second;
+      }
+      if (repeated) throw ParseError(variable.loc, "duplicate variable " + q(variable.name));
     }
     return variables;
   }
 
   /// Parses a non-negative integer written as a number token ("5", "5.0").
   std::int64_t parse_cost_value(const Node& node) const {
-    const std::string refusal = kCostValueError + ", got " + describe(node);
-    if (!node.is_atom(AtomKind::Number)) unsupported(node, refusal);
+    // The message is built only on a refusal (this runs for every action's cost).
+    const auto refuse = [&] { unsupported(node, kCostValueError + ", got " + describe(node)); };
+    if (!node.is_atom(AtomKind::Number)) refuse();
     const std::string_view text = node.text;
-    if (text[0] == '-') unsupported(node, refusal);
+    if (text[0] == '-') refuse();
     const std::size_t dot = text.find('.');
     if (dot != std::string::npos && text.find_first_not_of('0', dot + 1) != std::string::npos) {
-      unsupported(node, refusal);
+      refuse();
     }
     const std::size_t digits = dot == std::string::npos ? text.size() : dot;
     std::int64_t value = 0;
@@ -341,16 +388,16 @@ class Parser {
   }
 
   /// A term of an atom: a bound variable or a declared constant/object.
-  std::string parse_term(const Node& node) const {
-    if (node.is_atom(AtomKind::Variable)) {
-      if (bound_.count(node.text) == 0) fail(node, "unbound variable " + q(node.text));
-      return std::string(node.text);
-    }
-    if (node.is_atom(AtomKind::Name)) {
-      if (symbols_->objects.count(node.text) == 0) {
+  std::string_view parse_term(const Node& node) const {
+    if (node.is_atom(AtomKind::Name)) {  // first: every term of a grounded domain is a name
+      if (symbols_->objects.find(node.text) == nullptr) {
         fail(node, std::string("undeclared ") + symbols_->object_word + " " + q(node.text));
       }
-      return std::string(node.text);
+      return node.text;
+    }
+    if (node.is_atom(AtomKind::Variable)) {
+      if (bound_.count(node.text) == 0) fail(node, "unbound variable " + q(node.text));
+      return node.text;
     }
     fail(node, "expected a variable or an object name, got " + describe(node));
   }
@@ -359,7 +406,7 @@ class Parser {
     std::vector<std::string> args;
     args.reserve(list.items.size() - std::min(begin, list.items.size()));
     for (std::size_t i = begin; i < list.items.size(); ++i) {
-      args.push_back(parse_term(list.items[i]));
+      args.emplace_back(parse_term(list.items[i]));
     }
     return args;
   }
@@ -369,11 +416,11 @@ class Parser {
     const Node& head = list.items[0];
     tick();
     const std::string_view name = expect_name(head, "a predicate");
-    auto it = symbols_->predicate_arity.find(name);
-    if (it == symbols_->predicate_arity.end()) fail(head, "undeclared predicate " + q(name));
+    const std::size_t* const arity = symbols_->predicate_arity.find(name);
+    if (arity == nullptr) fail(head, "undeclared predicate " + q(name));
     const std::size_t got = list.items.size() - 1;
-    if (got != it->second) {
-      fail(list, "predicate " + q(name) + " expects " + plural(it->second, "argument") + ", got " +
+    if (got != *arity) {
+      fail(list, "predicate " + q(name) + " expects " + plural(*arity, "argument") + ", got " +
                      std::to_string(got));
     }
     Atom atom;
@@ -387,11 +434,11 @@ class Parser {
   Atom parse_function_term(const Node& list) const {
     const Node& head = list.items[0];
     const std::string_view name = expect_name(head, "a function");
-    auto it = symbols_->function_arity.find(name);
-    if (it == symbols_->function_arity.end()) fail(head, "undeclared function " + q(name));
+    const std::size_t* const arity = symbols_->function_arity.find(name);
+    if (arity == nullptr) fail(head, "undeclared function " + q(name));
     const std::size_t got = list.items.size() - 1;
-    if (got != it->second) {
-      fail(list, "function " + q(name) + " expects " + plural(it->second, "argument") + ", got " +
+    if (got != *arity) {
+      fail(list, "function " + q(name) + " expects " + plural(*arity, "argument") + ", got " +
                      std::to_string(got));
     }
     Atom term;
@@ -424,32 +471,33 @@ class Parser {
     if (node.items.empty()) return;  // () is the empty conjunction: true
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
-      const std::string_view word = head.text;
-      if (word == "and" || word == "or") {
-        if (word == "and" && node.items.size() == 1) return;  // (and) is true
-        condition.kind = word == "and" ? Condition::Kind::And : Condition::Kind::Or;
+      const HeadWord word = head_word(head.text);
+      if (word == HeadWord::And || word == HeadWord::Or) {
+        if (word == HeadWord::And && node.items.size() == 1) return;  // (and) is true
+        condition.kind = word == HeadWord::And ? Condition::Kind::And : Condition::Kind::Or;
         condition.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
           parse_condition(node.items[i], condition.children.emplace_back());
         }
         return;
       }
-      if (word == "not") {
+      if (word == HeadWord::Not) {
         expect_arguments(node, 1);
         condition.kind = Condition::Kind::Not;
         parse_condition(node.items[1], condition.children.emplace_back());
         return;
       }
-      if (word == "imply") {
+      if (word == HeadWord::Imply) {
         expect_arguments(node, 2);
         condition.kind = Condition::Kind::Imply;
         parse_condition(node.items[1], condition.children.emplace_back());
         parse_condition(node.items[2], condition.children.emplace_back());
         return;
       }
-      if (word == "exists" || word == "forall") {
+      if (word == HeadWord::Exists || word == HeadWord::Forall) {
         expect_arguments(node, 2);
-        condition.kind = word == "exists" ? Condition::Kind::Exists : Condition::Kind::Forall;
+        condition.kind =
+            word == HeadWord::Exists ? Condition::Kind::Exists : Condition::Kind::Forall;
         const Node& list = expect_list(node.items[1], "a variable list");
         condition.variables = parse_variables(list.items, 0, *symbols_);
         bind(condition.variables);
@@ -457,7 +505,7 @@ class Parser {
         unbind(condition.variables);
         return;
       }
-      if (word == "preference") unsupported(node, "preferences are not supported");
+      if (word == HeadWord::Preference) unsupported(node, "preferences are not supported");
       condition.kind = Condition::Kind::Atom;
       condition.atom = parse_predicate_atom(node);
       return;
@@ -500,8 +548,8 @@ class Parser {
     if (node.items.empty()) return;  // () is the empty conjunction
     const Node& head = node.items[0];
     if (head.is_atom(AtomKind::Name)) {
-      const std::string_view word = head.text;
-      if (word == "and") {
+      const HeadWord word = head_word(head.text);
+      if (word == HeadWord::And) {
         effect.children.reserve(node.items.size() - 1);
         for (std::size_t i = 1; i < node.items.size(); ++i) {
           if (options_.strict) {  // the message is built only when it may be needed
@@ -512,7 +560,7 @@ class Parser {
         }
         return;
       }
-      if (word == "not") {
+      if (word == HeadWord::Not) {
         expect_arguments(node, 1);
         const Node& inner = node.items[1];
         if (!inner.is_list || inner.items.empty()) {
@@ -526,7 +574,7 @@ class Parser {
         effect.atom = parse_predicate_atom(inner);
         return;
       }
-      if (word == "forall") {
+      if (word == HeadWord::Forall) {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::Forall;
         const Node& list = expect_list(node.items[1], "a variable list");
@@ -536,7 +584,7 @@ class Parser {
         unbind(effect.variables);
         return;
       }
-      if (word == "when") {
+      if (word == HeadWord::When) {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::When;
         parse_condition(node.items[1], effect.condition);
@@ -544,14 +592,12 @@ class Parser {
         parse_effect(node.items[2], context, true, effect.children.emplace_back());
         return;
       }
-      if (word == "increase") {
+      if (word == HeadWord::Increase) {
         effect.kind = Effect::Kind::IncreaseCost;
         effect.cost = parse_cost_effect(node, context, conditional);
         return;
       }
-      if (word == "assign" || word == "decrease" || word == "scale-up" || word == "scale-down") {
-        unsupported(node, kNumericError);
-      }
+      if (word == HeadWord::OtherNumeric) unsupported(node, kNumericError);
       effect.kind = Effect::Kind::Add;
       effect.atom = parse_predicate_atom(node);
       return;
@@ -581,9 +627,9 @@ class Parser {
   }
 
   static bool is_effect_keyword(std::string_view word) {
-    return word == "and" || word == "not" || word == "forall" || word == "when" ||
-           word == "increase" || word == "assign" || word == "decrease" || word == "scale-up" ||
-           word == "scale-down";
+    const HeadWord head = head_word(word);
+    return head == HeadWord::And || head == HeadWord::Not || head == HeadWord::Forall ||
+           head == HeadWord::When || head == HeadWord::Increase || head == HeadWord::OtherNumeric;
   }
 
   /// `(increase (total-cost) N)` or `(increase (total-cost) (f args...))`.
@@ -682,8 +728,10 @@ class DomainParser : public Parser {
       }
       reject_unsupported_section(section, keyword);
       const int rank = header_rank(keyword);
-      strict_check(keyword == ":action" || rank < 0 || (actions.empty() && rank > last_rank),
-                   section, "section " + q(keyword) + " out of order");
+      if (options_.strict) {  // the message is built only when it may be needed
+        strict_check(keyword == ":action" || rank < 0 || (actions.empty() && rank > last_rank),
+                     section, "section " + q(keyword) + " out of order");
+      }
       if (rank > last_rank) last_rank = rank;
       if (keyword == ":action") {
         actions.push_back(&section);
@@ -797,7 +845,7 @@ class DomainParser : public Parser {
   void parse_constants(const Node& section) {
     for (TypedEntry& entry :
          parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
-      if (!symbols_storage_.objects.insert(entry.name.name).second) {
+      if (!symbols_storage_.objects.insert(entry.name.name)) {
         throw ParseError(entry.name.loc, "duplicate constant " + q(entry.name.name));
       }
       domain_.constants.push_back(std::move(entry.name));
@@ -815,8 +863,7 @@ class DomainParser : public Parser {
                           Either::CommonAncestor);
       predicate.loc = loc(item);
       const bool is_new =
-          symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size())
-              .second;
+          symbols_storage_.predicate_arity.emplace(predicate.name, predicate.parameters.size());
       if (!is_new) fail(item.items[0], "duplicate predicate " + q(predicate.name));
       domain_.predicates.push_back(std::move(predicate));
     }
@@ -850,7 +897,7 @@ class DomainParser : public Parser {
         fail(item, "total-cost takes no arguments");
       }
       const bool is_new =
-          symbols_storage_.function_arity.emplace(function.name, function.parameters.size()).second;
+          symbols_storage_.function_arity.emplace(function.name, function.parameters.size());
       if (!is_new) fail(item.items[0], "duplicate function " + q(function.name));
       domain_.functions.push_back(std::move(function));
     }
@@ -885,12 +932,16 @@ class DomainParser : public Parser {
       if (*slot != nullptr) fail(key, "duplicate " + std::string(key.text));
       if (i + 1 >= section.items.size()) fail(key, "missing value for " + std::string(key.text));
       *slot = &section.items[i + 1];
-      strict_check((slot != &parameters || (precondition == nullptr && effect == nullptr)) &&
-                       (slot != &precondition || effect == nullptr),
-                   key, "action field " + std::string(key.text) + " out of order");
+      if (options_.strict) {  // the message is built only when it may be needed
+        strict_check((slot != &parameters || (precondition == nullptr && effect == nullptr)) &&
+                         (slot != &precondition || effect == nullptr),
+                     key, "action field " + std::string(key.text) + " out of order");
+      }
     }
-    strict_check(parameters != nullptr, section,
-                 "action " + q(action.name) + " without :parameters");
+    if (options_.strict) {
+      strict_check(parameters != nullptr, section,
+                   "action " + q(action.name) + " without :parameters");
+    }
     if (parameters != nullptr) {
       const Node& list = expect_list(*parameters, "a parameter list");
       action.parameters = parse_variables(list.items, 0, symbols_storage_);
@@ -922,14 +973,14 @@ class DomainParser : public Parser {
     rule.loc = loc(section);
     rule.head.predicate = expect_name(head.items[0], "a predicate");
     rule.head.loc = loc(head);
-    const auto declared = symbols_storage_.predicate_arity.find(rule.head.predicate);
-    if (declared == symbols_storage_.predicate_arity.end()) {
+    const std::size_t* const declared = symbols_storage_.predicate_arity.find(rule.head.predicate);
+    if (declared == nullptr) {
       fail(head.items[0], "undeclared predicate " + q(rule.head.predicate));
     }
     rule.parameters = parse_variables(head.items, 1, symbols_storage_);
-    if (rule.parameters.size() != declared->second) {
+    if (rule.parameters.size() != *declared) {
       fail(head, "predicate " + q(rule.head.predicate) + " expects " +
-                     plural(declared->second, "argument") + ", got " +
+                     plural(*declared, "argument") + ", got " +
                      std::to_string(rule.parameters.size()));
     }
     for (const TypedName& p : rule.parameters) rule.head.args.push_back(p.name);
@@ -991,8 +1042,10 @@ class ProblemParser : public Parser {
       reject_unsupported_section(section, keyword);
       const int rank = section_rank(keyword);
       if (rank < 0) fail(section, "unknown problem section " + q(keyword));
-      strict_check(sections.empty() || rank > sections.rbegin()->first, section,
-                   "section " + q(keyword) + " out of order");
+      if (options_.strict) {  // the message is built only when it may be needed
+        strict_check(sections.empty() || rank > sections.rbegin()->first, section,
+                     "section " + q(keyword) + " out of order");
+      }
       if (!sections.emplace(rank, &section).second) {
         fail(section, "duplicate " + keyword + " section");
       }
@@ -1038,7 +1091,7 @@ class ProblemParser : public Parser {
   void parse_objects(const Node& section) {
     for (TypedEntry& entry :
          parse_typed_list(section.items, 1, NameKind::Object, &symbols_storage_)) {
-      if (!symbols_storage_.objects.insert(entry.name.name).second) {
+      if (!symbols_storage_.objects.insert(entry.name.name)) {
         throw ParseError(entry.name.loc, "duplicate object " + q(entry.name.name));
       }
       problem_.objects.push_back(std::move(entry.name));
