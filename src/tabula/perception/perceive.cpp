@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
@@ -32,6 +34,13 @@ constexpr double kStackTolerance_m = 0.01;
 constexpr double kHullCell_m = 0.01;
 /// Objects' lowest extent: the hull needs thickness; anything flatter than this is dropped.
 constexpr double kMinObjectHeight_m = 0.005;
+/// Two segments' models that interpenetrate with footprints overlapping by at most this much
+/// (along the axis where they overlap least) are touching objects: noise and the crease band's
+/// split (crease_split.hpp) leave a few millimetres of overlap. They are cut apart at the
+/// middle of the overlap. Deeper overlaps are one object in two segments: merged.
+constexpr double kMaxTouchOverlap_m = 0.015;
+/// Enough rounds of trimming and merging for any table (each one resolves a pair).
+constexpr std::size_t kMaxResolveRoundsPerSegment = 4;
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -61,6 +70,52 @@ struct Segment {
   double lowest = 0;
   double top = 0;
 };
+
+/// The axis (unit, in xy) along which two convex polygons overlap least, oriented from p to q,
+/// and the overlap's two ends along it: p's far end and q's near end.
+struct OverlapAxis {
+  Vec2 axis = Vec2::UnitX();
+  double p_end = 0, q_start = 0;
+  double overlap() const { return p_end - q_start; }
+};
+OverlapAxis least_overlap_axis(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+  OverlapAxis best;
+  double best_overlap = 1e300;
+  for (const std::vector<Vec2>* polygon : {&p, &q}) {
+    const std::size_t n = polygon->size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 e = (*polygon)[(i + 1) % n] - (*polygon)[i];
+      if (e.norm() < 1e-9) continue;
+      Vec2 axis = Vec2(-e.y(), e.x()).normalized();
+      double plo = 1e300, phi = -1e300, qlo = 1e300, qhi = -1e300;
+      for (const Vec2& v : p) {
+        plo = std::min(plo, axis.dot(v));
+        phi = std::max(phi, axis.dot(v));
+      }
+      for (const Vec2& v : q) {
+        qlo = std::min(qlo, axis.dot(v));
+        qhi = std::max(qhi, axis.dot(v));
+      }
+      if (plo + phi > qlo + qhi) {  // orient from p to q
+        axis = -axis;
+        std::swap(plo, phi);
+        plo = -plo;
+        phi = -phi;
+        std::swap(qlo, qhi);
+        qlo = -qlo;
+        qhi = -qhi;
+      }
+      const double overlap = phi - qlo;
+      if (overlap < best_overlap) {
+        best_overlap = overlap;
+        best.axis = axis;
+        best.p_end = phi;
+        best.q_start = qlo;
+      }
+    }
+  }
+  return best;
+}
 
 /// The model of segments[k] (perceive.hpp), or nothing for a flat sliver.
 std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments, std::size_t k,
@@ -175,6 +230,7 @@ PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options,
   result.segmentation = segment(cloud, seg_options, file);
   const Segmentation& seg = result.segmentation;
   const auto t = std::chrono::steady_clock::now();
+  if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "segments %d\n", result.segmentation.object_count);
 
   // The table's hull on the plane, in the camera frame.
   const auto [e1, e2] = plane_basis(seg.normal_C);
@@ -256,29 +312,51 @@ PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options,
   };
   for (Segment& g : segments) summarize(g);
 
-  // Models; two whose solids interpenetrate (touching objects that segmentation split in a
-  // way their hulls cannot respect, or one object in two segments) become one, until none do.
+  // Models; two whose solids interpenetrate are either touching objects (footprints
+  // overlapping by at most kMaxTouchOverlap_m: cut apart at the overlap's middle) or one object
+  // in two segments (merged), until none do.
   std::vector<std::optional<scene::SceneObject>> models;
+  const std::size_t max_rounds = kMaxResolveRoundsPerSegment * (segments.size() + 1);
+  std::size_t rounds = 0;
   for (;;) {
     models.clear();
     for (std::size_t k = 0; k < segments.size(); ++k) {
       models.push_back(model_of(segments, k, top));
     }
-    bool merged = false;
-    for (std::size_t a = 0; a < models.size() && !merged; ++a) {
-      for (std::size_t b = a + 1; b < models.size() && !merged; ++b) {
+    bool changed = false;
+    ++rounds;
+    for (std::size_t a = 0; a < models.size() && !changed; ++a) {
+      for (std::size_t b = a + 1; b < models.size() && !changed; ++b) {
         if (!models[a] || !models[b]) continue;
         if (geometry::penetrates(scene::solid_of(*models[a]), scene::solid_of(*models[b]),
                                  s.planning.contact_tolerance)) {
+          const OverlapAxis cut = least_overlap_axis(segments[a].footprint, segments[b].footprint);
+          if (cut.overlap() <= kMaxTouchOverlap_m && rounds <= max_rounds) {
+            // Touching: each side's points beyond the middle of the overlap moved onto it.
+            const double middle = (cut.p_end + cut.q_start) / 2;
+            for (Vec3& p : segments[a].points_W) {
+              const double excess = cut.axis.dot(p.head<2>()) - middle;
+              if (excess > 0) p.head<2>() -= excess * cut.axis;
+            }
+            for (Vec3& p : segments[b].points_W) {
+              const double excess = middle - cut.axis.dot(p.head<2>());
+              if (excess > 0) p.head<2>() += excess * cut.axis;
+            }
+            summarize(segments[a]);
+            summarize(segments[b]);
+            changed = true;
+            continue;
+          }
+          if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "model merge %zu %zu overlap %g\n", a, b, cut.overlap());
           segments[a].points_W.insert(segments[a].points_W.end(), segments[b].points_W.begin(),
                                       segments[b].points_W.end());
           segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(b));
           summarize(segments[a]);
-          merged = true;
+          changed = true;
         }
       }
     }
-    if (!merged) break;
+    if (!changed) break;
   }
   for (std::optional<scene::SceneObject>& m : models) {
     if (!m) continue;

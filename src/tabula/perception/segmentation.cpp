@@ -19,6 +19,7 @@
 #include <numeric>
 
 #include "tabula/geometry/convex_solid.hpp"
+#include "tabula/perception/crease_split.hpp"
 #include "tabula/perception/lccp.hpp"
 
 namespace tabula::perception {
@@ -368,8 +369,9 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
 
   // 3. Objects.
   const std::vector<std::vector<std::size_t>> clusters =
-      options.method == SegmentationMethod::Lccp ? lccp_segments(cloud, candidates)
-                                                 : euclidean_clusters(cloud, candidates);
+      options.method == SegmentationMethod::Lccp
+          ? lccp_segments(cloud, candidates)
+          : split_at_creases(cloud, euclidean_clusters(cloud, candidates), kClusterTolerance_m);
   const std::vector<std::vector<std::size_t>> merged = merge_parts(cloud, seg, clusters);
   std::uint32_t next = kFirstObjectLabel;
   for (const std::vector<std::size_t>& c : merged) {
