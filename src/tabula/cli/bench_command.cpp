@@ -376,6 +376,7 @@ void register_bench_command(CLI::App& app, SelectedCommand& selected) {
   CLI::App* bench = app.add_subcommand(
       "bench", "Benchmarks of tabula's parts on many inputs; `tabula bench clear --help`.");
   bench->require_subcommand(1);
+  register_bench_perception_command(*bench, selected);
   auto args = std::make_shared<BenchClearArguments>();
   CLI::App* sub = bench->add_subcommand(
       "clear",

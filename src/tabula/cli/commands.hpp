@@ -37,6 +37,8 @@ void register_generate_command(CLI::App& app, SelectedCommand& selected);
 
 /// `tabula bench clear ...`: clear many tables (generated or scene files) and aggregate.
 void register_bench_command(CLI::App& app, SelectedCommand& selected);
+/// `tabula bench perception ...` (bench_perception_command.cpp), a subcommand of `bench`.
+void register_bench_perception_command(CLI::App& bench, SelectedCommand& selected);
 /// `tabula render SCENE -o cloud.pcd`: the virtual depth camera (perception stage).
 void register_render_command(CLI::App& app, SelectedCommand& selected);
 

@@ -21,6 +21,7 @@ target_link_libraries(tabula_pcl INTERFACE Boost::headers Eigen3::Eigen)
 
 tabula_add_library(perception SOURCES point_cloud.cpp cloud_io.cpp depth_camera.cpp
   segmentation.cpp crease_split.cpp lccp.cpp perceive.cpp
+  segmentation_score.cpp
   DEPS tabula::scene tabula::geometry tabula::common
   PRIVATE_DEPS $<BUILD_INTERFACE:tabula_pcl> nlohmann_json::nlohmann_json)
 if(NOT BUILD_SHARED_LIBS)  # an installed static library's users link PCL too

@@ -17,6 +17,8 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <cstdio>
+#include <cstdlib>
 
 #include "tabula/geometry/convex_solid.hpp"
 #include "tabula/perception/crease_split.hpp"
@@ -39,6 +41,8 @@ constexpr double kMergeOverlap = 0.5;
 constexpr double kPartFraction = 0.15;      // a part has under 15 % of its object's points
 constexpr double kFloatingHeight_m = 0.02;  // lowest point this far above the table: floating
 constexpr double kPartGap_m = 0.03;         // a part is within 3 cm of the rest of its object
+constexpr double kFlatTop_m = 0.015;        // a floating piece this thin is the top of a hidden
+                                            // object (seen over a nearer one), not a part
 constexpr double kOccluderStep_m = 0.02;    // an occluder is at least 2 cm nearer
 constexpr std::uint32_t kTableLabel = 1;
 constexpr std::uint32_t kFirstObjectLabel = 2;
@@ -214,11 +218,20 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
       e.high = std::max(e.high, h);
     }
     e.footprint = geometry::convex_hull_2d(flat);
+    if (std::getenv("H13_DEBUG")) {
+      std::size_t u0 = 1 << 20, u1 = 0, v0 = 1 << 20, v1 = 0;
+      for (std::size_t i : clusters[k]) {
+        const std::size_t u = i % static_cast<std::size_t>(cloud.width), v = i / static_cast<std::size_t>(cloud.width);
+        u0 = std::min(u0, u); u1 = std::max(u1, u); v0 = std::min(v0, v); v1 = std::max(v1, v);
+      }
+      std::fprintf(stderr, "part %zu: %zu pts, px u %zu..%zu v %zu..%zu, h %.3f..%.3f\n", k, clusters[k].size(), u0, u1, v0, v1, e.low, e.high);
+    }
     if (e.footprint.size() < 3) continue;
     e.area = geometry::polygon_area(e.footprint);
     big.push_back(k);
   }
   UnionFind uf(clusters.size());
+  std::vector<char> joined_as_part(clusters.size(), 0);
   for (std::size_t a = 0; a < big.size(); ++a) {
     for (std::size_t b = a + 1; b < big.size(); ++b) {
       const Extent& x = extents[big[a]];
@@ -228,6 +241,7 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
       if (common_height < kMergeOverlap * shorter) continue;
       const double overlap = geometry::convex_intersection_area(x.footprint, y.footprint);
       if (overlap >= kMergeOverlap * std::min(x.area, y.area)) {
+        if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "merge_parts footprint %zu(%zu, %g..%g) %zu(%zu, %g..%g)\n", big[a], clusters[big[a]].size(), x.low, x.high, big[b], clusters[big[b]].size(), y.low, y.high);
         uf.unite(big[a], big[b]);
         continue;
       }
@@ -238,12 +252,15 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
       const Extent& s = extents[small];
       const Extent& l = extents[large];
       if (static_cast<double>(clusters[small].size()) > kPartFraction * static_cast<double>(clusters[large].size()) ||
-          s.low < kFloatingHeight_m || s.low < l.low || s.high > l.high + kPlaneThreshold_m) {
+          s.low < kFloatingHeight_m || s.low < l.low || s.high > l.high + kPlaneThreshold_m ||
+          s.high - s.low < kFlatTop_m || joined_as_part[small]) {
         continue;
       }
       if (cloud.organized() && !occluded_from_below(cloud, clusters[small], clusters[large]) &&
           near_each_other(cloud, clusters[small], clusters[large], kPartGap_m)) {
+        if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "merge_parts floating %zu %zu\n", small, large);
         uf.unite(small, large);
+        joined_as_part[small] = 1;  // to one object only: it must not join two through itself
       }
     }
   }
