@@ -5,6 +5,7 @@
 #include <array>
 #include <deque>
 #include <numeric>
+#include <string>
 #include <cstdio>
 #include <cstdlib>
 
@@ -82,7 +83,8 @@ std::vector<std::vector<std::size_t>> split_at_creases(const PointCloud& cloud,
         const Eigen::Vector3f& b = smooth[index(ub, vb)];
         if ((a - s).norm() > kMaxArm_m || (b - s).norm() > kMaxArm_m) continue;
         const float depth = (s - (a + b) / 2).dot(ray);
-        if (depth > kMinCreaseDepth_m && depth > kConcaveRatio * (b - a).norm()) {
+        static const float ratio = std::getenv("H13_RATIO") ? std::stof(std::getenv("H13_RATIO")) : kConcaveRatio;
+        if (depth > kMinCreaseDepth_m && depth > ratio * (b - a).norm()) {
           crease[k] = 1;
           break;
         }

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <string>
 #include <cstdio>
 #include <cstdlib>
 
@@ -41,6 +42,13 @@ constexpr double kMergeOverlap = 0.5;
 constexpr double kPartFraction = 0.15;      // a part has under 15 % of its object's points
 constexpr double kFloatingHeight_m = 0.02;  // lowest point this far above the table: floating
 constexpr double kPartGap_m = 0.03;         // a part is within 3 cm of the rest of its object
+constexpr double kStackGap_m = 0.02;        // a piece whose lowest point is this far above
+                                            // another's, over it, may stand on it (perceive.hpp)
+constexpr double kSupportBand_m = 0.015;    // a support's top band: the top 1.5 cm of its points
+constexpr double kFaceTolerance_m = 0.006;  // a flat top's points lie within 6 mm of the top
+constexpr double kFlatFraction = 0.65;      // a box top: 0.78-0.88 on mOSD; a bottle shoulder
+                                            // or carton gable: 0.52-0.53 (the milk cloud)
+constexpr double kTopQuantile = 0.98;       // the top, robust to a few outliers
 constexpr double kFlatTop_m = 0.015;        // a floating piece this thin is the top of a hidden
                                             // object (seen over a nearer one), not a part
 constexpr double kOccluderStep_m = 0.02;    // an occluder is at least 2 cm nearer
@@ -190,6 +198,29 @@ bool occluded_from_below(const PointCloud& cloud, const std::vector<std::size_t>
   return edge > 0 && 2 * hidden > edge;
 }
 
+/// Whether a piece whose lowest point is at height `at` rests on the top of a segment (its
+/// points' heights, sorted) — the top (the kTopQuantile height) within kSupportBand_m of `at` —
+/// and whether that top is flat: at least kFlatFraction of the points of its top kSupportBand_m
+/// within kFaceTolerance_m of it.
+struct TopContact {
+  bool resting = false;
+  bool flat = false;
+};
+TopContact top_contact(const std::vector<double>& heights, double at) {
+  TopContact contact;
+  if (heights.empty()) return contact;
+  const double top = heights[static_cast<std::size_t>(kTopQuantile * static_cast<double>(heights.size() - 1))];
+  contact.resting = std::abs(at - top) <= kSupportBand_m;
+  const auto band = std::lower_bound(heights.begin(), heights.end(), top - kSupportBand_m);
+  const auto face = std::lower_bound(heights.begin(), heights.end(), top - kFaceTolerance_m);
+  const double in_band = static_cast<double>(heights.end() - band);
+  const double on_face = static_cast<double>(heights.end() - face);
+  static const double fraction = std::getenv("H13_FLAT") ? std::stod(std::getenv("H13_FLAT")) : kFlatFraction;
+  if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "flat top? top %.3f at %.3f: %g of %g\n", top, at, on_face, in_band);
+  contact.flat = on_face >= fraction * in_band;
+  return contact;
+}
+
 /// Parts of one object that the clustering split (a bottle's handle seen apart from its body
 /// behind a depth step): a segment whose footprint on the table lies mostly (kMergeOverlap of
 /// the smaller one's area) in another's, at overlapping heights (kMergeOverlap of the shorter
@@ -200,6 +231,7 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
   struct Extent {
     std::vector<Eigen::Vector2d> footprint;
     double area = 0, low = 0, high = 0;
+    std::vector<double> heights;  // sorted
   };
   const auto [e1, e2] = plane_basis(seg.normal_C);
   std::vector<std::size_t> big;  // the clusters worth comparing
@@ -216,7 +248,9 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
       const double h = seg.height(cloud.points[i]);
       e.low = std::min(e.low, h);
       e.high = std::max(e.high, h);
+      e.heights.push_back(h);
     }
+    std::sort(e.heights.begin(), e.heights.end());
     e.footprint = geometry::convex_hull_2d(flat);
     if (std::getenv("H13_DEBUG")) {
       std::size_t u0 = 1 << 20, u1 = 0, v0 = 1 << 20, v1 = 0;
@@ -236,6 +270,25 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
     for (std::size_t b = a + 1; b < big.size(); ++b) {
       const Extent& x = extents[big[a]];
       const Extent& y = extents[big[b]];
+      // A piece over another (its lowest point kStackGap_m above the other's, its footprint
+      // mostly over the other's) stands on it only if the other has a flat top there: a box's
+      // top face. Over a sloped or vertical top (a bottle's shoulder and cap, a carton's gable
+      // over its sides) it is the upper part of the same object (crease_split.hpp cut it).
+      {
+        const bool x_higher = x.low > y.low;
+        const Extent& upper = x_higher ? x : y;
+        const Extent& lower = x_higher ? y : x;
+        if (upper.low > lower.low + kStackGap_m &&
+            geometry::convex_intersection_area(upper.footprint, lower.footprint) >= kMergeOverlap * upper.area &&
+            [&] {
+              const TopContact contact = top_contact(lower.heights, upper.low);
+              return contact.resting && !contact.flat;
+            }()) {
+          if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "not supported: upper %zu lower %zu points\n", upper.heights.size(), lower.heights.size());
+          uf.unite(big[a], big[b]);
+          continue;
+        }
+      }
       const double shorter = std::min(x.high - x.low, y.high - y.low);
       const double common_height = std::min(x.high, y.high) - std::max(x.low, y.low);
       if (common_height < kMergeOverlap * shorter) continue;
@@ -388,7 +441,7 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
   const std::vector<std::vector<std::size_t>> clusters =
       options.method == SegmentationMethod::Lccp
           ? lccp_segments(cloud, candidates)
-          : split_at_creases(cloud, euclidean_clusters(cloud, candidates), kClusterTolerance_m);
+          : (std::getenv("H13_NOCREASE") ? euclidean_clusters(cloud, candidates) : split_at_creases(cloud, euclidean_clusters(cloud, candidates), kClusterTolerance_m));
   const std::vector<std::vector<std::size_t>> merged = merge_parts(cloud, seg, clusters);
   std::uint32_t next = kFirstObjectLabel;
   for (const std::vector<std::size_t>& c : merged) {
