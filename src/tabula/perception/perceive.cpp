@@ -29,6 +29,8 @@ constexpr double kRobotAboveTable_m = 0.331;
 constexpr double kStackGap_m = 0.02;
 /// A supporting object's top may be this far above the supported one's lowest point (noise).
 constexpr double kStackTolerance_m = 0.01;
+/// The robust lowest and top points of a segment leave out this fraction at each end.
+constexpr double kRobustQuantile = 0.02;
 /// The hull's input is thinned to one point per cell of this size (the hull is the same to
 /// within it, and 10^4 points become 10^2: fewer hull vertices keep the predicates fast).
 constexpr double kHullCell_m = 0.01;
@@ -69,7 +71,31 @@ struct Segment {
   std::vector<Vec2> footprint;  ///< 2-D hull of the points' xy
   double lowest = 0;
   double top = 0;
+  /// Robust extremes (kRobustQuantile and 1 − it of the heights) for stacking decisions: the
+  /// crease band's split (crease_split.hpp) gives a support a few points of what stands on it.
+  double robust_lowest = 0;
+  double robust_top = 0;
 };
+
+/// The height of the support segments[k] stands on: the table, or for a segment whose (robust)
+/// lowest point is kStackGap_m above the table, the highest robust top of the segments under
+/// its footprint that are not above its lowest point (by kStackTolerance_m); `support` is set
+/// to the index of that segment (or stays −1).
+double support_height(const std::vector<Segment>& segments, std::size_t k, double table_top, int& support) {
+  const Segment& g = segments[k];
+  double bottom = table_top;
+  support = -1;
+  if (g.robust_lowest - table_top <= kStackGap_m || g.footprint.size() < 3) return bottom;
+  for (std::size_t j = 0; j < segments.size(); ++j) {
+    const Segment& below = segments[j];
+    if (j == k || below.footprint.size() < 3 || below.robust_top > g.robust_lowest + kStackTolerance_m) continue;
+    if (below.robust_top > bottom && geometry::convex_intersection_area(g.footprint, below.footprint) > 0) {
+      bottom = below.robust_top;
+      support = static_cast<int>(j);
+    }
+  }
+  return bottom;
+}
 
 /// The axis (unit, in xy) along which two convex polygons overlap least, oriented from p to q,
 /// and the overlap's two ends along it: p's far end and q's near end.
@@ -121,17 +147,16 @@ OverlapAxis least_overlap_axis(const std::vector<Vec2>& p, const std::vector<Vec
 std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments, std::size_t k,
                                            double table_top) {
   const Segment& g = segments[k];
-  double bottom = table_top;
-  if (g.lowest - table_top > kStackGap_m && g.footprint.size() >= 3) {
-    for (std::size_t j = 0; j < segments.size(); ++j) {
-      const Segment& below = segments[j];
-      if (j == k || below.footprint.size() < 3 || below.top > g.lowest + kStackTolerance_m) continue;
-      if (geometry::convex_intersection_area(g.footprint, below.footprint) > 0) {
-        bottom = std::max(bottom, below.top);  // the points below it are clamped up to it
-      }
-    }
+  int support = -1;
+  const double bottom = support_height(segments, k, table_top, support);  // points below: clamped up
+  // A support's top is its robust top (what stands on it starts there).
+  double top = g.top;
+  for (std::size_t j = 0; j < segments.size(); ++j) {
+    int under = -1;
+    if (j != k) (void)support_height(segments, j, table_top, under);
+    if (under == static_cast<int>(k)) top = std::min(top, g.robust_top);
   }
-  if (g.top - bottom < kMinObjectHeight_m || g.footprint.size() < 3) return std::nullopt;
+  if (top - bottom < kMinObjectHeight_m || g.footprint.size() < 3) return std::nullopt;
   // Principal axes on the table plane.
   Vec2 mean = Vec2::Zero();
   for (const Vec3& p : g.points_W) mean += p.head<2>();
@@ -151,11 +176,11 @@ std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments,
   }
   const Vec2 c = major * (alo + ahi) / 2 + minor * (blo + bhi) / 2;
   scene::SceneObject object;
-  object.X_WO = geometry::pose_from_xyz_rpy(Vec3(c.x(), c.y(), (g.top + bottom) / 2), Vec3(0, 0, yaw));
+  object.X_WO = geometry::pose_from_xyz_rpy(Vec3(c.x(), c.y(), (top + bottom) / 2), Vec3(0, 0, yaw));
   std::vector<Vec3> hull_input = thinned(g.points_W);
   const std::size_t visible = hull_input.size();
   for (std::size_t i = 0; i < visible; ++i) hull_input.emplace_back(hull_input[i].x(), hull_input[i].y(), bottom);
-  for (Vec3& p : hull_input) p.z() = std::clamp(p.z(), bottom, g.top);  // nothing below the support
+  for (Vec3& p : hull_input) p.z() = std::clamp(p.z(), bottom, top);  // nothing below the support
   geometry::ConvexSolid solid;
   try {
     solid = geometry::ConvexSolid::hull_of(hull_input);
@@ -309,6 +334,12 @@ PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options,
       g.top = std::max(g.top, p.z());
     }
     g.footprint = geometry::convex_hull_2d(xy);
+    std::vector<double> z;
+    for (const Vec3& p : g.points_W) z.push_back(p.z());
+    std::sort(z.begin(), z.end());
+    const auto at = [&](double q) { return z.empty() ? 0.0 : z[static_cast<std::size_t>(q * static_cast<double>(z.size() - 1))]; };
+    g.robust_lowest = at(kRobustQuantile);
+    g.robust_top = at(1 - kRobustQuantile);
   };
   for (Segment& g : segments) summarize(g);
 
