@@ -172,11 +172,37 @@ LabelledRun run_labelled(const std::string& file) {
 struct Matched {
   double centroid_error_m = 0;
   double footprint_iou = 0;
+  bool hidden = false;  ///< others hide more than kHiddenFraction of its pixels
 };
+
+/// An object is hidden by others when they hide more than this fraction of the pixels it has
+/// when rendered alone: the centroid and footprint targets are for the others.
+constexpr double kHiddenFraction = 0.1;
+/// The renderer's labels (depth_camera.cpp): object i is label kRenderedFirstObject + i.
+constexpr std::uint32_t kRenderedFirstObject = 2;
+
+/// Per object of the scene, whether others hide it from the camera (noise-free renders).
+std::vector<bool> hidden_objects(const scene::Scene& truth, const perception::DepthCamera& camera) {
+  perception::RenderOptions exact;
+  exact.noise = perception::NoiseModel::None;
+  const perception::PointCloud all = perception::render(truth, camera, exact);
+  std::vector<bool> hidden(truth.objects.size(), false);
+  for (std::size_t i = 0; i < truth.objects.size(); ++i) {
+    scene::Scene alone = truth;
+    alone.objects = {truth.objects[i]};
+    const perception::PointCloud one = perception::render(alone, camera, exact);
+    const auto label = kRenderedFirstObject + static_cast<std::uint32_t>(i);
+    const auto seen = std::count(all.label.begin(), all.label.end(), label);
+    const auto unoccluded = std::count(one.label.begin(), one.label.end(), kRenderedFirstObject);
+    hidden[i] = static_cast<double>(seen) < (1 - kHiddenFraction) * static_cast<double>(unoccluded);
+  }
+  return hidden;
+}
 
 struct RenderedRun {
   std::string name;
   int true_objects = 0;
+  int hidden = 0;  ///< of the true objects
   int perceived[2] = {0, 0};
   std::vector<Matched> matched[2];
   double plane_angle_deg[2] = {0, 0};
@@ -186,6 +212,9 @@ struct RenderedRun {
   double perceived_cost[2] = {0, 0};
   bool true_solved = false;
   bool perceived_solved[2] = {false, false};
+  /// The perceived plan's steps are the true plan's (actions on the matched objects, in order;
+  /// push directions not compared).
+  bool same_steps[2] = {false, false};
   double perceive_ms[2] = {0, 0};
   std::string error[2];
 };
@@ -302,9 +331,13 @@ RenderedRun run_rendered(const std::string& name, const scene::Scene& truth_scen
   render_options.seed = seed;
   const perception::PointCloud cloud = perception::render(truth_scene, camera, render_options);
   const predicates::SymbolicState truth = predicates::compute_predicates(truth_scene);
+  const std::vector<bool> hidden = hidden_objects(truth_scene, camera);
+  run.hidden = static_cast<int>(std::count(hidden.begin(), hidden.end(), true));
   const clearing::ScenePlan true_plan = plan_of(truth);
   run.true_solved = true_plan.status == planner::SearchStatus::Solved;
   run.true_cost = static_cast<double>(true_plan.cost);
+  std::vector<std::pair<std::string, int>> true_steps;
+  for (const clearing::PlannedStep& step : true_plan.steps) true_steps.emplace_back(step.action, step.object);
   for (int m = 0; m < 2; ++m) {
     perception::PerceiveOptions options;
     options.method = kMethods[m];
@@ -338,12 +371,21 @@ RenderedRun run_rendered(const std::string& name, const scene::Scene& truth_scen
       const predicates::ObjectModel& b = seen.objects[static_cast<std::size_t>(match[i])];
       const geometry::Vec2 ca = polygon_centroid(a.footprint), cb = polygon_centroid(b.footprint);
       const double dz = (a.top_z + a.bottom_z) / 2 - (b.top_z + b.bottom_z) / 2;
-      run.matched[m].push_back({std::hypot((ca - cb).norm(), dz), weight[i][static_cast<std::size_t>(match[i])]});
+      run.matched[m].push_back({std::hypot((ca - cb).norm(), dz), weight[i][static_cast<std::size_t>(match[i])], hidden[i]});
     }
     run.facts[m] = compare_facts(truth, seen, match);
     const clearing::ScenePlan plan = plan_of(seen);
     run.perceived_solved[m] = plan.status == planner::SearchStatus::Solved;
     run.perceived_cost[m] = static_cast<double>(plan.cost);
+    std::vector<int> true_of_seen(seen.objects.size(), -1);
+    for (std::size_t i = 0; i < match.size(); ++i) {
+      if (match[i] >= 0) true_of_seen[static_cast<std::size_t>(match[i])] = static_cast<int>(i);
+    }
+    std::vector<std::pair<std::string, int>> seen_steps;
+    for (const clearing::PlannedStep& step : plan.steps) {
+      seen_steps.emplace_back(step.action, step.object < 0 ? -1 : true_of_seen[static_cast<std::size_t>(step.object)]);
+    }
+    run.same_steps[m] = run.true_solved && run.perceived_solved[m] && seen_steps == true_steps;
   }
   return run;
 }
@@ -410,9 +452,11 @@ int run_bench_perception(const BenchPerceptionArguments& args) {
     int truth = 0, found = 0, over = 0, under = 0;
     double ms = 0;
     int true_objects = 0, exact = 0, matched = 0, centroid_ok = 0, iou_ok = 0, plane_ok = 0;
+    int unhidden_matched = 0, unhidden = 0;
     double worst_centroid = 0, worst_plane_deg = 0, worst_plane_m = 0, perceive_ms = 0;
     std::map<std::string, std::pair<int, int>> facts;
-    int same_cost = 0, plans = 0;
+    int same_cost = 0, same_steps = 0, plans = 0;
+    double cost_difference = 0;  ///< sum of |perceived − true| / true over the plans compared
   } total[2];
   constexpr double kCentroidTarget_m = 0.01, kIoUTarget = 0.7, kPlaneAngle_deg = 1, kPlaneOffset_m = 0.005;
   for (int m = 0; m < 2; ++m) {
@@ -426,12 +470,15 @@ int run_bench_perception(const BenchPerceptionArguments& args) {
     }
     for (const RenderedRun& r : rendered) {
       T.true_objects += r.true_objects;
+      T.unhidden += r.true_objects - r.hidden;
       T.exact += r.perceived[m] == r.true_objects ? 1 : 0;
       T.matched += static_cast<int>(r.matched[m].size());
       for (const Matched& x : r.matched[m]) {
+        if (x.hidden) continue;
+        ++T.unhidden_matched;
         T.centroid_ok += x.centroid_error_m < kCentroidTarget_m ? 1 : 0;
         T.iou_ok += x.footprint_iou >= kIoUTarget ? 1 : 0;
-        T.worst_centroid = std::max(T.worst_centroid, x.centroid_error_m);
+        T.worst_centroid = std::max(T.worst_centroid, x.centroid_error_m);  // of the unhidden
       }
       const bool plane_ok = std::abs(r.plane_angle_deg[m]) <= kPlaneAngle_deg && std::abs(r.plane_offset_m[m]) <= kPlaneOffset_m;
       T.plane_ok += plane_ok && r.error[m].empty() ? 1 : 0;
@@ -445,6 +492,8 @@ int run_bench_perception(const BenchPerceptionArguments& args) {
       if (r.true_solved && r.perceived_solved[m]) {
         ++T.plans;
         T.same_cost += r.true_cost == r.perceived_cost[m] ? 1 : 0;
+        T.same_steps += r.same_steps[m] ? 1 : 0;
+        T.cost_difference += r.true_cost > 0 ? std::abs(r.perceived_cost[m] - r.true_cost) / r.true_cost : 0;
       }
     }
   }
@@ -464,13 +513,14 @@ int run_bench_perception(const BenchPerceptionArguments& args) {
                           {"plan_solved", r.true_solved}};
       for (int m = 0; m < 2; ++m) {
         nlohmann::json matched = nlohmann::json::array();
-        for (const Matched& x : r.matched[m]) matched.push_back({{"centroid_error_m", x.centroid_error_m}, {"footprint_iou", x.footprint_iou}});
+        for (const Matched& x : r.matched[m]) matched.push_back({{"centroid_error_m", x.centroid_error_m}, {"footprint_iou", x.footprint_iou}, {"hidden", x.hidden}});
         nlohmann::json facts;
         for (const auto& [p, ae] : r.facts[m]) facts[p] = {{"agree", ae.first}, {"either", ae.second}};
         e[method_name(kMethods[m])] = {{"perceived", r.perceived[m]}, {"matched", matched},
                                        {"plane_angle_deg", r.plane_angle_deg[m]}, {"plane_offset_m", r.plane_offset_m[m]},
                                        {"facts", facts}, {"plan_cost", r.perceived_cost[m]},
-                                       {"plan_solved", r.perceived_solved[m]}, {"perceive_ms", r.perceive_ms[m]},
+                                       {"plan_solved", r.perceived_solved[m]}, {"plan_same_steps", r.same_steps[m]},
+                                       {"perceive_ms", r.perceive_ms[m]},
                                        {"error", r.error[m]}};
       }
       rj.push_back(e);
@@ -486,9 +536,13 @@ int run_bench_perception(const BenchPerceptionArguments& args) {
           {"over_segmented", T.over}, {"under_segmented", T.under},
           {"rendered_scenes", rendered.size()}, {"exact_count_scenes", T.exact},
           {"true_objects", T.true_objects}, {"matched", T.matched},
+          {"unhidden_objects", T.unhidden}, {"unhidden_matched", T.unhidden_matched},
           {"centroid_below_1cm", T.centroid_ok}, {"footprint_iou_at_least_0.7", T.iou_ok},
           {"worst_centroid_error_m", T.worst_centroid}, {"plane_within_1deg_5mm", T.plane_ok},
-          {"fact_agreement_percent", facts}, {"plans_compared", T.plans}, {"plans_same_cost", T.same_cost}};
+          {"fact_agreement_percent", facts}, {"plans_compared", T.plans}, {"plans_same_cost", T.same_cost},
+          {"plans_same_steps", T.same_steps},
+          {"mean_relative_cost_difference", T.plans > 0 ? T.cost_difference / T.plans : 0.0},
+          {"perceive_ms_mean", rendered.empty() ? 0.0 : T.perceive_ms / static_cast<double>(rendered.size())}};
     }
     j["totals"] = tj;
     std::cout << json_text(j) << "\n";
@@ -534,7 +588,8 @@ int run_bench_perception(const BenchPerceptionArguments& args) {
     for (int m = 0; m < 2; ++m) {
       const Totals& T = total[m];
       out << method_name(kMethods[m]) << ": exact count " << T.exact << " of " << rendered.size()
-          << " scenes; " << T.matched << " of " << T.true_objects << " objects matched; centroid < 1 cm "
+          << " scenes; " << T.matched << " of " << T.true_objects << " objects matched; of the "
+          << T.unhidden_matched << " matched unhidden ones (of " << T.unhidden << "), centroid < 1 cm "
           << T.centroid_ok << ", footprint IoU >= 0.7 " << T.iou_ok << " (worst centroid "
           << std::setprecision(1) << 1000 * T.worst_centroid << " mm); plane within 1 deg and 5 mm "
           << T.plane_ok << " (worst " << std::setprecision(2) << T.worst_plane_deg << " deg, "
@@ -542,7 +597,9 @@ int run_bench_perception(const BenchPerceptionArguments& args) {
           << T.perceive_ms / static_cast<double>(rendered.size()) << " ms a cloud\n";
       out << "  facts agreeing (|both| / |either|):";
       for (const auto& [p, ae] : T.facts) out << " " << p << " " << std::setprecision(1) << percent(ae.first, ae.second) << " %";
-      out << "; plans of the same cost " << T.same_cost << " of " << T.plans << "\n";
+      out << "; plans with the same steps " << T.same_steps << ", the same cost " << T.same_cost << " of "
+          << T.plans << " (mean cost difference " << std::setprecision(1)
+          << (T.plans > 0 ? 100 * T.cost_difference / T.plans : 0.0) << " %)\n";
     }
   }
   std::cout << out.str();
@@ -562,9 +619,10 @@ void register_bench_perception_command(CLI::App& bench, SelectedCommand& selecte
       "mostly in it), under-segmented (its best segment holds >= 10 % of another object).\n"
       "Scene files and --generated N tables (--objects K, seeds S, S+1, ...): rendered with\n"
       "Kinect noise (seed S + i), perceived, objects matched to the true ones by an optimal\n"
-      "assignment on footprint IoU; centroid error, footprint IoU, table plane error, facts\n"
+      "assignment on footprint IoU; centroid error and footprint IoU (of the objects others\n"
+      "hide less than 10 % of), table plane error, facts\n"
       "(per predicate |in both| / |in either|, over matched objects; pushes by nearest world\n"
-      "direction) and the plans' costs.\n"
+      "direction) and the plans (the same steps on the matched objects; cost difference).\n"
       "Output: a table, or --json (format tabula-bench-perception/1).\n"
       "Exit codes: 0 the benchmark ran; 30 bad command line; 31 bad cloud or scene file.");
   sub->add_option("input", args->inputs, "labelled clouds or directories of them; scene files to render");

@@ -5,9 +5,6 @@
 #include <array>
 #include <deque>
 #include <numeric>
-#include <string>
-#include <cstdio>
-#include <cstdlib>
 
 namespace tabula::perception {
 namespace {
@@ -83,8 +80,7 @@ std::vector<std::vector<std::size_t>> split_at_creases(const PointCloud& cloud,
         const Eigen::Vector3f& b = smooth[index(ub, vb)];
         if ((a - s).norm() > kMaxArm_m || (b - s).norm() > kMaxArm_m) continue;
         const float depth = (s - (a + b) / 2).dot(ray);
-        static const float ratio = std::getenv("H13_RATIO") ? std::stof(std::getenv("H13_RATIO")) : kConcaveRatio;
-        if (depth > kMinCreaseDepth_m && depth > ratio * (b - a).norm()) {
+        if (depth > kMinCreaseDepth_m && depth > kConcaveRatio * (b - a).norm()) {
           crease[k] = 1;
           break;
         }
@@ -118,13 +114,6 @@ std::vector<std::vector<std::size_t>> split_at_creases(const PointCloud& cloud,
     int parts = 0;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
       if (pieces[p].size() >= kMinPiecePoints) final_id[p] = parts++;
-    }
-    if (std::getenv("H13_DEBUG")) {
-      std::size_t nc = 0;
-      for (char x : crease) nc += x;
-      std::fprintf(stderr, "cluster %zu: %zu points, %zu crease, %zu pieces, %d parts:", c, cluster.size(), nc, pieces.size(), parts);
-      for (auto& pc : pieces) if (pc.size() >= 20) std::fprintf(stderr, " %zu", pc.size());
-      std::fprintf(stderr, "\n");
     }
     if (parts < 2) {
       out.push_back(cluster);

@@ -6,8 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <cstdio>
-#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
@@ -255,7 +253,6 @@ PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options,
   result.segmentation = segment(cloud, seg_options, file);
   const Segmentation& seg = result.segmentation;
   const auto t = std::chrono::steady_clock::now();
-  if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "segments %d\n", result.segmentation.object_count);
 
   // The table's hull on the plane, in the camera frame.
   const auto [e1, e2] = plane_basis(seg.normal_C);
@@ -378,7 +375,6 @@ PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options,
             changed = true;
             continue;
           }
-          if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "model merge %zu %zu overlap %g\n", a, b, cut.overlap());
           segments[a].points_W.insert(segments[a].points_W.end(), segments[b].points_W.begin(),
                                       segments[b].points_W.end());
           segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(b));

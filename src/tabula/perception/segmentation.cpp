@@ -17,9 +17,6 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
-#include <string>
-#include <cstdio>
-#include <cstdlib>
 
 #include "tabula/geometry/convex_solid.hpp"
 #include "tabula/perception/crease_split.hpp"
@@ -215,9 +212,7 @@ TopContact top_contact(const std::vector<double>& heights, double at) {
   const auto face = std::lower_bound(heights.begin(), heights.end(), top - kFaceTolerance_m);
   const double in_band = static_cast<double>(heights.end() - band);
   const double on_face = static_cast<double>(heights.end() - face);
-  static const double fraction = std::getenv("H13_FLAT") ? std::stod(std::getenv("H13_FLAT")) : kFlatFraction;
-  if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "flat top? top %.3f at %.3f: %g of %g\n", top, at, on_face, in_band);
-  contact.flat = on_face >= fraction * in_band;
+  contact.flat = on_face >= kFlatFraction * in_band;
   return contact;
 }
 
@@ -252,14 +247,6 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
     }
     std::sort(e.heights.begin(), e.heights.end());
     e.footprint = geometry::convex_hull_2d(flat);
-    if (std::getenv("H13_DEBUG")) {
-      std::size_t u0 = 1 << 20, u1 = 0, v0 = 1 << 20, v1 = 0;
-      for (std::size_t i : clusters[k]) {
-        const std::size_t u = i % static_cast<std::size_t>(cloud.width), v = i / static_cast<std::size_t>(cloud.width);
-        u0 = std::min(u0, u); u1 = std::max(u1, u); v0 = std::min(v0, v); v1 = std::max(v1, v);
-      }
-      std::fprintf(stderr, "part %zu: %zu pts, px u %zu..%zu v %zu..%zu, h %.3f..%.3f\n", k, clusters[k].size(), u0, u1, v0, v1, e.low, e.high);
-    }
     if (e.footprint.size() < 3) continue;
     e.area = geometry::polygon_area(e.footprint);
     big.push_back(k);
@@ -284,7 +271,6 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
               const TopContact contact = top_contact(lower.heights, upper.low);
               return contact.resting && !contact.flat;
             }()) {
-          if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "not supported: upper %zu lower %zu points\n", upper.heights.size(), lower.heights.size());
           uf.unite(big[a], big[b]);
           continue;
         }
@@ -294,7 +280,6 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
       if (common_height < kMergeOverlap * shorter) continue;
       const double overlap = geometry::convex_intersection_area(x.footprint, y.footprint);
       if (overlap >= kMergeOverlap * std::min(x.area, y.area)) {
-        if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "merge_parts footprint %zu(%zu, %g..%g) %zu(%zu, %g..%g)\n", big[a], clusters[big[a]].size(), x.low, x.high, big[b], clusters[big[b]].size(), y.low, y.high);
         uf.unite(big[a], big[b]);
         continue;
       }
@@ -311,7 +296,6 @@ std::vector<std::vector<std::size_t>> merge_parts(const PointCloud& cloud, const
       }
       if (cloud.organized() && !occluded_from_below(cloud, clusters[small], clusters[large]) &&
           near_each_other(cloud, clusters[small], clusters[large], kPartGap_m)) {
-        if (std::getenv("H13_DEBUG")) std::fprintf(stderr, "merge_parts floating %zu %zu\n", small, large);
         uf.unite(small, large);
         joined_as_part[small] = 1;  // to one object only: it must not join two through itself
       }
@@ -441,7 +425,7 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
   const std::vector<std::vector<std::size_t>> clusters =
       options.method == SegmentationMethod::Lccp
           ? lccp_segments(cloud, candidates)
-          : (std::getenv("H13_NOCREASE") ? euclidean_clusters(cloud, candidates) : split_at_creases(cloud, euclidean_clusters(cloud, candidates), kClusterTolerance_m));
+          : split_at_creases(cloud, euclidean_clusters(cloud, candidates), kClusterTolerance_m);
   const std::vector<std::vector<std::size_t>> merged = merge_parts(cloud, seg, clusters);
   std::uint32_t next = kFirstObjectLabel;
   for (const std::vector<std::size_t>& c : merged) {
