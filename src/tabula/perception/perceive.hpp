@@ -10,8 +10,11 @@
 //
 // Objects (the paper's occlusion model): each segment's convex hull of its visible points and
 // of their projections onto its support — the table, or for an object standing on another
-// (its lowest point more than kStackGap_m above the table, over another object's footprint)
-// the top of the one below. Pose: yaw of the principal axis (PCA) of the points on the table
+// (its robust lowest point more than kStackGap_m above the table, over another object's
+// footprint) the robust top of the one below, where the lower one's model also ends. Two
+// models that still interpenetrate are touching objects when their footprints overlap by at
+// most kMaxTouchOverlap_m (1.5 cm): both are cut at the overlap's middle; else one object in
+// two segments: merged. Pose: yaw of the principal axis (PCA) of the points on the table
 // plane, translation at the centre of their bounding rectangle in those axes, mid-height.
 // Ids "obj0", "obj1", … in segment order. The scene then goes through the scene files'
 // validation and settling (written and parsed back), so a perceived scene is exactly a scene file.

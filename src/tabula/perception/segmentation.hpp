@@ -12,10 +12,15 @@
 //      kClusterTolerance_m — through the pixel grid (4-neighbourhood) in an organized cloud,
 //      a k-d tree (PCL) otherwise; clusters under kMinClusterPoints points (the original's 200)
 //      or whose centroid is farther than max_range_m from the camera (far furniture) are dropped.
+//      Organized clouds: each cluster is then split along concave creases (crease_split.hpp),
+//      which parts touching objects and stacks (a box on another's top, a taller box beside a
+//      lower one) but not two boxes of equal height with flush faces (no crease).
 //      Before the filters, parts of one object seen apart are merged (merge_parts in the .cpp: a
 //      segment mostly inside another's footprint at overlapping heights; a small floating piece
-//      within 3 cm of a larger one, at its heights, whose bottom is not hidden by a third).
-//      Touching objects and stacks stay one segment with this method.
+//      within 3 cm of a larger one, at its heights, whose bottom is not hidden by a third and
+//      that is not a thin flat top (a hidden box's top face over a nearer box), joined to one
+//      segment only; a piece resting over another's top that is not flat — a bottle's cap on its
+//      shoulder, a carton's gable — rather than a box's flat top).
 //   Lccp: supervoxels + LCCP (PCL) on the candidates instead of step 3, with the original's
 //      parameters (voxel 5 mm, seed 2 cm, weights colour 0 / spatial 1 / normal 4, concavity
 //      tolerance 15°, smoothness 0.1, sanity check on), the same size and range filters.
