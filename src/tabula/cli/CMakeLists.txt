@@ -13,8 +13,7 @@ target_link_libraries(tabula_cli_core PUBLIC tabula::planner tabula::common
 
 add_library(tabula_cli STATIC full_command_line.cpp errors.cpp plan_command.cpp clear_command.cpp
             generate_command.cpp bench_command.cpp clearing_options.cpp progress.cpp
-            render_command.cpp perceive_command.cpp action_options.cpp
-            bench_perception_command.cpp)
+            render_command.cpp perceive_command.cpp action_options.cpp)
 target_link_libraries(tabula_cli PUBLIC tabula_cli_core tabula::viz tabula::clearing tabula::sim
                       tabula::sim_mujoco tabula::kinematics tabula::scene tabula::perception
                       PRIVATE tabula_warnings)
@@ -54,3 +53,5 @@ endif()
 
 install(TARGETS tabula RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS tabula_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/tabula)
+# Issue 9: `tabula bench perception`.
+target_sources(tabula_cli PRIVATE bench_perception_command.cpp)

@@ -20,8 +20,7 @@ endforeach()
 target_link_libraries(tabula_pcl INTERFACE Boost::headers Eigen3::Eigen)
 
 tabula_add_library(perception SOURCES point_cloud.cpp cloud_io.cpp depth_camera.cpp
-  segmentation.cpp crease_split.cpp lccp.cpp perceive.cpp
-  segmentation_score.cpp
+  segmentation.cpp lccp.cpp perceive.cpp
   DEPS tabula::scene tabula::geometry tabula::common
   PRIVATE_DEPS $<BUILD_INTERFACE:tabula_pcl> nlohmann_json::nlohmann_json)
 if(NOT BUILD_SHARED_LIBS)  # an installed static library's users link PCL too
@@ -29,3 +28,5 @@ if(NOT BUILD_SHARED_LIBS)  # an installed static library's users link PCL too
     target_link_libraries(tabula_perception INTERFACE $<INSTALL_INTERFACE:${library}>)
   endforeach()
 endif()
+# Issue 9: touching objects and stacks (the concave-crease split), segmentation scores.
+target_sources(tabula_perception PRIVATE crease_split.cpp segmentation_score.cpp)
