@@ -87,7 +87,9 @@ TEST_P(RenderedScenes, PerceivedObjectsMatchTheTrueOnes) {
 }
 
 // The bundled scenes whose objects are all more than 1 cm apart and none stands on another
-// (beyond_reach has a stack, original/simple* touching objects: not split yet, see README).
+// (beyond_reach's far stack has a 5 mm rim at 1.5 m: one segment; original/simple* have
+// touching objects, split now but partly hidden by each other: stack_split_test.cpp and
+// `tabula bench perception` measure those).
 INSTANTIATE_TEST_SUITE_P(Bundled, RenderedScenes,
                          ::testing::Values(RenderedCase{"paper_fig1.json", {"obj3"}},
                                            RenderedCase{"reach_replan.json", {}},
