@@ -54,3 +54,5 @@ endif()
 
 install(TARGETS tabula RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS tabula_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/tabula)
+# Issue 9: `tabula bench perception`.
+target_sources(tabula_cli PRIVATE bench_perception_command.cpp)

@@ -28,3 +28,5 @@ if(NOT BUILD_SHARED_LIBS)  # an installed static library's users link PCL too
     target_link_libraries(tabula_perception INTERFACE $<INSTALL_INTERFACE:${library}>)
   endforeach()
 endif()
+# Issue 9: touching objects and stacks (the concave-crease split), segmentation scores.
+target_sources(tabula_perception PRIVATE crease_split.cpp segmentation_score.cpp)

@@ -27,11 +27,20 @@ constexpr double kRobotAboveTable_m = 0.331;
 constexpr double kStackGap_m = 0.02;
 /// A supporting object's top may be this far above the supported one's lowest point (noise).
 constexpr double kStackTolerance_m = 0.01;
+/// The robust lowest and top points of a segment leave out this fraction at each end.
+constexpr double kRobustQuantile = 0.02;
 /// The hull's input is thinned to one point per cell of this size (the hull is the same to
 /// within it, and 10^4 points become 10^2: fewer hull vertices keep the predicates fast).
 constexpr double kHullCell_m = 0.01;
 /// Objects' lowest extent: the hull needs thickness; anything flatter than this is dropped.
 constexpr double kMinObjectHeight_m = 0.005;
+/// Two segments' models that interpenetrate with footprints overlapping by at most this much
+/// (along the axis where they overlap least) are touching objects: noise and the crease band's
+/// split (crease_split.hpp) leave a few millimetres of overlap. They are cut apart at the
+/// middle of the overlap. Deeper overlaps are one object in two segments: merged.
+constexpr double kMaxTouchOverlap_m = 0.015;
+/// Enough rounds of trimming and merging for any table (each one resolves a pair).
+constexpr std::size_t kMaxResolveRoundsPerSegment = 4;
 
 double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -102,23 +111,92 @@ struct Segment {
   std::vector<Vec2> footprint;  ///< 2-D hull of the points' xy
   double lowest = 0;
   double top = 0;
+  /// Robust extremes (kRobustQuantile and 1 − it of the heights) for stacking decisions: the
+  /// crease band's split (crease_split.hpp) gives a support a few points of what stands on it.
+  double robust_lowest = 0;
+  double robust_top = 0;
 };
+
+/// The height of the support segments[k] stands on: the table, or for a segment whose (robust)
+/// lowest point is kStackGap_m above the table, the highest robust top of the segments under
+/// its footprint that are not above its lowest point (by kStackTolerance_m); `support` is set
+/// to the index of that segment (or stays −1).
+double support_height(const std::vector<Segment>& segments, std::size_t k, double table_top, int& support) {
+  const Segment& g = segments[k];
+  double bottom = table_top;
+  support = -1;
+  if (g.robust_lowest - table_top <= kStackGap_m || g.footprint.size() < 3) return bottom;
+  for (std::size_t j = 0; j < segments.size(); ++j) {
+    const Segment& below = segments[j];
+    if (j == k || below.footprint.size() < 3 || below.robust_top > g.robust_lowest + kStackTolerance_m) continue;
+    if (below.robust_top > bottom && geometry::convex_intersection_area(g.footprint, below.footprint) > 0) {
+      bottom = below.robust_top;
+      support = static_cast<int>(j);
+    }
+  }
+  return bottom;
+}
+
+/// The axis (unit, in xy) along which two convex polygons overlap least, oriented from p to q,
+/// and the overlap's two ends along it: p's far end and q's near end.
+struct OverlapAxis {
+  Vec2 axis = Vec2::UnitX();
+  double p_end = 0, q_start = 0;
+  double overlap() const { return p_end - q_start; }
+};
+OverlapAxis least_overlap_axis(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+  OverlapAxis best;
+  double best_overlap = 1e300;
+  for (const std::vector<Vec2>* polygon : {&p, &q}) {
+    const std::size_t n = polygon->size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 e = (*polygon)[(i + 1) % n] - (*polygon)[i];
+      if (e.norm() < 1e-9) continue;
+      Vec2 axis = Vec2(-e.y(), e.x()).normalized();
+      double plo = 1e300, phi = -1e300, qlo = 1e300, qhi = -1e300;
+      for (const Vec2& v : p) {
+        plo = std::min(plo, axis.dot(v));
+        phi = std::max(phi, axis.dot(v));
+      }
+      for (const Vec2& v : q) {
+        qlo = std::min(qlo, axis.dot(v));
+        qhi = std::max(qhi, axis.dot(v));
+      }
+      if (plo + phi > qlo + qhi) {  // orient from p to q
+        axis = -axis;
+        std::swap(plo, phi);
+        plo = -plo;
+        phi = -phi;
+        std::swap(qlo, qhi);
+        qlo = -qlo;
+        qhi = -qhi;
+      }
+      const double overlap = phi - qlo;
+      if (overlap < best_overlap) {
+        best_overlap = overlap;
+        best.axis = axis;
+        best.p_end = phi;
+        best.q_start = qlo;
+      }
+    }
+  }
+  return best;
+}
 
 /// The model of segments[k] (perceive.hpp), or nothing for a flat sliver.
 std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments, std::size_t k,
                                            double table_top) {
   const Segment& g = segments[k];
-  double bottom = table_top;
-  if (g.lowest - table_top > kStackGap_m && g.footprint.size() >= 3) {
-    for (std::size_t j = 0; j < segments.size(); ++j) {
-      const Segment& below = segments[j];
-      if (j == k || below.footprint.size() < 3 || below.top > g.lowest + kStackTolerance_m) continue;
-      if (geometry::convex_intersection_area(g.footprint, below.footprint) > 0) {
-        bottom = std::max(bottom, below.top);  // the points below it are clamped up to it
-      }
-    }
+  int support = -1;
+  const double bottom = support_height(segments, k, table_top, support);  // points below: clamped up
+  // A support's top is its robust top (what stands on it starts there).
+  double top = g.top;
+  for (std::size_t j = 0; j < segments.size(); ++j) {
+    int under = -1;
+    if (j != k) (void)support_height(segments, j, table_top, under);
+    if (under == static_cast<int>(k)) top = std::min(top, g.robust_top);
   }
-  if (g.top - bottom < kMinObjectHeight_m || g.footprint.size() < 3) return std::nullopt;
+  if (top - bottom < kMinObjectHeight_m || g.footprint.size() < 3) return std::nullopt;
   // Principal axes on the table plane.
   Vec2 mean = Vec2::Zero();
   for (const Vec3& p : g.points_W) mean += p.head<2>();
@@ -138,11 +216,11 @@ std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments,
   }
   const Vec2 c = major * (alo + ahi) / 2 + minor * (blo + bhi) / 2;
   scene::SceneObject object;
-  object.X_WO = geometry::pose_from_xyz_rpy(Vec3(c.x(), c.y(), (g.top + bottom) / 2), Vec3(0, 0, yaw));
+  object.X_WO = geometry::pose_from_xyz_rpy(Vec3(c.x(), c.y(), (top + bottom) / 2), Vec3(0, 0, yaw));
   std::vector<Vec3> hull_input = thinned(g.points_W);
   const std::size_t visible = hull_input.size();
   for (std::size_t i = 0; i < visible; ++i) hull_input.emplace_back(hull_input[i].x(), hull_input[i].y(), bottom);
-  for (Vec3& p : hull_input) p.z() = std::clamp(p.z(), bottom, g.top);  // nothing below the support
+  for (Vec3& p : hull_input) p.z() = std::clamp(p.z(), bottom, top);  // nothing below the support
   geometry::ConvexSolid solid;
   try {
     solid = robust_hull(hull_input, g.footprint, bottom, g.top);
@@ -295,32 +373,59 @@ PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options,
       g.top = std::max(g.top, p.z());
     }
     g.footprint = geometry::convex_hull_2d(xy);
+    std::vector<double> z;
+    for (const Vec3& p : g.points_W) z.push_back(p.z());
+    std::sort(z.begin(), z.end());
+    const auto at = [&](double q) { return z.empty() ? 0.0 : z[static_cast<std::size_t>(q * static_cast<double>(z.size() - 1))]; };
+    g.robust_lowest = at(kRobustQuantile);
+    g.robust_top = at(1 - kRobustQuantile);
   };
   for (Segment& g : segments) summarize(g);
 
-  // Models; two whose solids interpenetrate (touching objects that segmentation split in a
-  // way their hulls cannot respect, or one object in two segments) become one, until none do.
+  // Models; two whose solids interpenetrate are either touching objects (footprints
+  // overlapping by at most kMaxTouchOverlap_m: cut apart at the overlap's middle) or one object
+  // in two segments (merged), until none do.
   std::vector<std::optional<scene::SceneObject>> models;
+  const std::size_t max_rounds = kMaxResolveRoundsPerSegment * (segments.size() + 1);
+  std::size_t rounds = 0;
   for (;;) {
     models.clear();
     for (std::size_t k = 0; k < segments.size(); ++k) {
       models.push_back(model_of(segments, k, top));
     }
-    bool merged = false;
-    for (std::size_t a = 0; a < models.size() && !merged; ++a) {
-      for (std::size_t b = a + 1; b < models.size() && !merged; ++b) {
+    bool changed = false;
+    ++rounds;
+    for (std::size_t a = 0; a < models.size() && !changed; ++a) {
+      for (std::size_t b = a + 1; b < models.size() && !changed; ++b) {
         if (!models[a] || !models[b]) continue;
         if (geometry::penetrates(scene::solid_of(*models[a]), scene::solid_of(*models[b]),
                                  s.planning.contact_tolerance)) {
+          const OverlapAxis cut = least_overlap_axis(segments[a].footprint, segments[b].footprint);
+          if (cut.overlap() <= kMaxTouchOverlap_m && rounds <= max_rounds) {
+            // Touching: each side's points beyond the middle of the overlap moved onto it.
+            const double middle = (cut.p_end + cut.q_start) / 2;
+            for (Vec3& p : segments[a].points_W) {
+              const double excess = cut.axis.dot(p.head<2>()) - middle;
+              if (excess > 0) p.head<2>() -= excess * cut.axis;
+            }
+            for (Vec3& p : segments[b].points_W) {
+              const double excess = middle - cut.axis.dot(p.head<2>());
+              if (excess > 0) p.head<2>() += excess * cut.axis;
+            }
+            summarize(segments[a]);
+            summarize(segments[b]);
+            changed = true;
+            continue;
+          }
           segments[a].points_W.insert(segments[a].points_W.end(), segments[b].points_W.begin(),
                                       segments[b].points_W.end());
           segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(b));
           summarize(segments[a]);
-          merged = true;
+          changed = true;
         }
       }
     }
-    if (!merged) break;
+    if (!changed) break;
   }
   for (std::optional<scene::SceneObject>& m : models) {
     if (!m) continue;
