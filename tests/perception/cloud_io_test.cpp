@@ -2,6 +2,7 @@
 // without rgb/rgba/label; float and double) and PLY; the error cases; the PCD writer's round trip.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
@@ -27,7 +28,8 @@ class CloudIo : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
            ("tabula_cloud_io_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -41,10 +42,13 @@ inline CommandRun capture(const std::string& command) {
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id too: two build trees' tests (or two runs) on one machine at the same time
+    // must not share a directory.
     dir_ = std::filesystem::temp_directory_path() /
            ("tabula_cli_" +
             std::string(::testing::UnitTest::GetInstance()->current_test_suite()->name()) + "_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
