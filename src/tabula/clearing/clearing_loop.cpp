@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -103,6 +104,100 @@ void count_eager(const SymbolicState& state,
   }
 }
 
+using ActionKey = reachability::ReachabilityChecker::ActionKey;
+
+/// The same action at (almost) the same geometry: kSameActionTolerance on every number.
+bool same_action(const ActionKey& a, const ActionKey& b) {
+  const auto& [id_a, kind_a, numbers_a] = a;
+  const auto& [id_b, kind_b, numbers_b] = b;
+  if (id_a != id_b || kind_a != kind_b || numbers_a.size() != numbers_b.size()) return false;
+  for (std::size_t i = 0; i < numbers_a.size(); ++i) {
+    if (!(std::abs(numbers_a[i] - numbers_b[i]) <= kSameActionTolerance)) return false;
+  }
+  return true;
+}
+
+/// Why an action is unfeasible that failed before at this geometry.
+constexpr const char* kFailedBefore = "failed here before (the executor reported it)";
+
+/// Adds to `facts` the actions of `state` that failed before (`failed`), each once, noted in
+/// `record.facts_added`.
+void add_failed_actions(const SymbolicState& state, const std::vector<ActionKey>& failed,
+                        ReachabilityFacts& facts, StepRecord& record) {
+  if (failed.empty()) return;
+  using Checker = reachability::ReachabilityChecker;
+  const auto failed_before = [&failed](const ActionKey& key) {
+    return std::any_of(failed.begin(), failed.end(),
+                       [&key](const ActionKey& f) { return same_action(f, key); });
+  };
+  const auto note = [&](const std::string& fact, int o) {
+    record.facts_added.push_back(fact + " (" + state.objects[o].id + "): " + kFailedBefore);
+  };
+  for (int o = 0; o < static_cast<int>(state.objects.size()); ++o) {
+    if (state.grasps[o].graspable) {
+      if (state.actions.several_grasps()) {
+        for (int g = 0; g < state.grasp_candidates(o); ++g) {
+          if (failed_before(Checker::grasp_key(state, o, g)) &&
+              facts.candidate_unfeasible.emplace(o, g).second) {
+            note("ik_unfeasible_grasp " + object_name(o) + " " + grasp_pose_name(g), o);
+          }
+        }
+      } else if (failed_before(Checker::grasp_key(state, o)) &&
+                 facts.grasp_unfeasible.insert(o).second) {
+        note("ik_unfeasible_grasp " + object_name(o), o);
+      }
+    }
+    for (int k = 0; k < state.push_directions(); ++k) {
+      if (state.pushes[o][k].offered && failed_before(Checker::push_key(state, o, k)) &&
+          facts.push_unfeasible.emplace(o, k).second) {
+        note("ik_unfeasible_push " + object_name(o) + " " + direction_name(k), o);
+      }
+    }
+  }
+  for (int i = 0; i < static_cast<int>(state.aside_pushes.size()); ++i) {
+    if (failed_before(Checker::aside_key(state, i)) && facts.aside_unfeasible.insert(i).second) {
+      note("ik_unfeasible_aside " + aside_arguments(state.aside_pushes[static_cast<std::size_t>(i)]),
+           state.aside_pushes[static_cast<std::size_t>(i)].object);
+    }
+  }
+}
+
+/// The reachability key of the action chosen.
+ActionKey key_of(const SymbolicState& state, const PlannedStep& step) {
+  using Checker = reachability::ReachabilityChecker;
+  if (step.action == "push_aside") return Checker::aside_key(state, step.aside);
+  if (step.action != "grasp") return Checker::push_key(state, step.object, step.direction);
+  return state.actions.several_grasps() ? Checker::grasp_key(state, step.object, step.grasp)
+                                        : Checker::grasp_key(state, step.object);
+}
+
+/// The objects of `before` that ended elsewhere than `command` was planned to put them
+/// (StepRecord::outcome_differs).
+std::vector<std::string> outcome_differs(const scene::Scene& before, const scene::Scene& after,
+                                         const sim::ActionCommand& command) {
+  std::vector<std::string> differs;
+  for (const scene::SceneObject& object : before.objects) {
+    const bool acted = object.id == command.object_id;
+    const int now = scene::find_object(after, object.id);
+    if (acted && command.kind == sim::ActionKind::Grasp) {
+      if (now >= 0) differs.push_back(object.id);  // planned: removed
+      continue;
+    }
+    if (now < 0) {  // gone other than by the grasp: off the table
+      differs.push_back(object.id);
+      continue;
+    }
+    geometry::Pose planned = object.X_WO;
+    if (acted) planned.pretranslate(command.push_direction_W * command.push_length);
+    const geometry::Pose& X_WO = after.objects[static_cast<std::size_t>(now)].X_WO;
+    const double off = (X_WO.translation() - planned.translation()).norm();
+    const double turned =
+        Eigen::AngleAxisd(planned.linear().transpose() * X_WO.linear()).angle();
+    if (off > kOutcomeTolerance || turned > kOutcomeAngle) differs.push_back(object.id);
+  }
+  return differs;
+}
+
 struct Decision {
   enum class Outcome { Act, NothingLeft, PlanningFailed } outcome = Outcome::Act;
   PlannedStep first;
@@ -130,6 +225,8 @@ class ClearingLoop {
   const ClearingCallbacks& callbacks_;
   std::optional<reachability::ReachabilityChecker> checker_;
   std::set<reachability::ReachabilityChecker::ActionKey> eager_seen_;  ///< for the eager count
+  /// Actions the executor reported failed, at the geometry they were tried at.
+  std::vector<ActionKey> failed_;
   /// The domain, read at the first plan, and the groundings the replans of a decision reuse.
   PlanningContext planning_;
 };
@@ -160,6 +257,7 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
   const reachability::ReachabilityChecker::Counters before =
       checker ? checker->counters() : reachability::ReachabilityChecker::Counters{};
   ReachabilityFacts facts = known_facts(state, checker, record.ik_cache_hits);
+  add_failed_actions(state, failed_, facts, record);
   count_eager(state, eager_seen_, record.eager_checks_all, record.eager_checks);
 
   std::vector<int> goal = goal_in;
@@ -295,6 +393,7 @@ ClearingResult ClearingLoop::run() {
   SymbolicState state;
   scene::Scene previous;
   bool first = true;
+  int failures_in_a_row = 0;
   for (int step = 1;; ++step) {
     const Clock::time_point start = Clock::now();
     state = first ? predicates::compute_predicates(scene, options_.actions)
@@ -403,13 +502,26 @@ ClearingResult ClearingLoop::run() {
 
     const sim::ExecutionOutcome outcome = executor_.execute(command);
     record.events = outcome.events;
+    record.outcome = outcome.objects;
+    record.simulated_s = outcome.simulated_s;
+    result.simulated_s += outcome.simulated_s;
     previous = scene;
     scene = executor_.observe();
+    record.outcome_differs = outcome_differs(previous, scene, command);
+    record.failed =
+        !outcome.changed &&
+        std::any_of(outcome.objects.begin(), outcome.objects.end(), [&](const auto& r) {
+          return r.id == record.object_id && (r.result == sim::ObjectResult::GraspFailed ||
+                                              r.result == sim::ObjectResult::Unmoved);
+        });
+    if (record.failed) failed_.push_back(key_of(state, chosen));
+    failures_in_a_row = record.failed ? failures_in_a_row + 1 : 0;
     for (const scene::SceneObject& object : previous.objects) {
       if (object.id != record.object_id || chosen.action != "grasp") {
-        if (scene::find_object(scene, object.id) < 0) result.fell_off.push_back(object.id);
+        if (scene::find_object(scene, object.id) < 0) record.fell_off.push_back(object.id);
       }
     }
+    result.fell_off.insert(result.fell_off.end(), record.fell_off.begin(), record.fell_off.end());
     result.executed_cost += record.cost;
     result.ik_checks += static_cast<std::uint64_t>(record.ik_checks);
     result.eager_checks += static_cast<std::uint64_t>(record.eager_checks);
@@ -417,9 +529,12 @@ ClearingResult ClearingLoop::run() {
     result.replans += static_cast<std::uint64_t>(record.replans);
     result.steps.push_back(record);
     if (callbacks_.after_step) callbacks_.after_step(result.steps.back());
-    if (!outcome.changed) {
+    if (!outcome.changed && (!record.failed || failures_in_a_row >= kMaxFailuresInARow)) {
       result.status = ClearingStatus::NoProgress;
-      result.stop_reason = "the " + record.action + " of " + record.object_id + " changed nothing";
+      result.stop_reason =
+          record.failed ? std::to_string(failures_in_a_row) + " failed actions in a row (the last: the " +
+                              record.action + " of " + record.object_id + ")"
+                        : "the " + record.action + " of " + record.object_id + " changed nothing";
       for (const int g : goal) {
         if (scene::find_object(scene, state.objects[g].id) >= 0) {
           result.left.push_back({state.objects[g].id, "the loop stopped: no progress"});

@@ -14,9 +14,17 @@
 //      and replan with the same geometric state (3);
 //   5. no plan → drop from the goal every object that cannot be removed on its own (each says
 //      why: "grasp unreachable", "blocked by obj4", "ungraspable: ..."), and replan (3);
-//   6. execute the first action and record it.
+//   6. execute the first action and record it: what the executor reports per object, and which
+//      objects ended elsewhere than the plan put them (outcome_differs).
+// A physical executor's action may fail (a grasp that does not lift its object, a push that does
+// not move it: the executor reports the acted-on object GraspFailed or Unmoved). That is an
+// outcome to replan from: the failed action is kept as unfeasible for the object's geometry
+// (within kSameActionTolerance, an ik_unfeasible_* fact, "failed here before") and the loop
+// observes and plans again, so it picks another action; kMaxFailuresInARow failures in a row
+// stop it (no progress).
 // The loop stops when the goal is clear (cleared), when only unremovable objects remain
-// (partially cleared), when a step changes nothing, or after max_steps.
+// (partially cleared), when a step changes nothing (and the executor reports no failed action),
+// or after max_steps.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +39,19 @@
 #include "tabula/sim/executor.hpp"
 
 namespace tabula::clearing {
+
+/// An object more than this far (m) or turned more than this (rad) from where the plan put it
+/// makes a step's outcome differ from the prediction: a centimetre and 5°, well above what a
+/// push that went as planned leaves (physics: a few millimetres) and below what changes the
+/// facts of a cluttered table (objects a few centimetres apart).
+inline constexpr double kOutcomeTolerance = 0.01;
+inline constexpr double kOutcomeAngle = 5.0 * 3.14159265358979323846 / 180.0;
+/// A failed action is "the same" as one tried before when the numbers of its geometry (the
+/// reachability key: poses in metres, directions) differ by at most this: the few millimetres a
+/// failed grasp or push leaves an object moved.
+inline constexpr double kSameActionTolerance = 0.005;
+/// Failed actions in a row (each replanned from) after which the loop stops (no progress).
+inline constexpr int kMaxFailuresInARow = 3;
 
 struct ClearingOptions {
   /// Ids of the objects to clear; empty: every object of the first observation.
@@ -95,12 +116,26 @@ struct StepRecord {
   /// For a push: the grasp at the object's new place, checked with it but not executed.
   std::vector<reachability::Waypoint> following_grasp;
   std::vector<std::string> events;               ///< what the executor reported
+  /// What the executor reported per object (removed, moved, dropped, fell off, grasp failed,
+  /// unmoved; empty from an executor that does not report per object, the kinematic one).
+  std::vector<sim::ObjectOutcome> outcome;
+  double simulated_s = 0;         ///< simulated time of the action (physical executors), s
+  /// The objects that ended elsewhere than the plan put them: the acted-on one not removed by
+  /// its grasp, or more than kOutcomeTolerance / kOutcomeAngle from its push's end (its pose
+  /// moved by push_length along direction_W); any other more than that from where it was; any
+  /// object gone from the table other than by the grasp. In the order of the scene before.
+  std::vector<std::string> outcome_differs;
+  /// Objects that left the table at this step other than by its grasp (lost).
+  std::vector<std::string> fell_off;
+  /// The executor reported the acted-on object GraspFailed or Unmoved and the action changed
+  /// nothing: the loop replanned (the action is unfeasible at that geometry from then on).
+  bool failed = false;
 };
 
 enum class ClearingStatus {
   Cleared,           ///< every goal object is off the table
   PartiallyCleared,  ///< the objects left cannot be removed (each with its reason)
-  NoProgress,        ///< an executed action changed nothing
+  NoProgress,        ///< an executed action changed nothing (or kMaxFailuresInARow failed)
   StepLimit,         ///< max_steps actions executed
   PlanningFailed,    ///< the planner ran out of time or memory, even greedily
 };
@@ -125,6 +160,7 @@ struct ClearingResult {
   /// The planner's outcome when status is PlanningFailed (out of time or out of memory).
   planner::SearchStatus planner_status = planner::SearchStatus::Solved;
   std::uint64_t replans = 0;
+  double simulated_s = 0;                ///< sum of the steps' simulated_s
   scene::Scene final_scene;
 };
 
