@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -82,8 +83,17 @@ BenchRun summarize_run(const ClearingResult& result, const std::vector<std::stri
   for (const StepRecord& s : result.steps) {
     run.pushes += s.action == "push" ? 1 : 0;
     run.grasps += s.action == "grasp" ? 1 : 0;
+    run.pushes_losing += s.action == "push" && !s.fell_off.empty() ? 1 : 0;
+    run.grasp_failures +=
+        s.action == "grasp" && std::find(s.outcome_differs.begin(), s.outcome_differs.end(),
+                                         s.object_id) != s.outcome_differs.end()
+            ? 1
+            : 0;
+    run.outcome_differed += s.outcome_differs.empty() ? 0 : 1;
+    run.failed_actions += s.failed ? 1 : 0;
     add_decision(s);
   }
+  run.simulated_s = result.simulated_s;
   if (result.final_decision.index != 0) add_decision(result.final_decision);
   run.replans = result.replans;
   run.ik_lazy = result.ik_checks;
@@ -100,6 +110,7 @@ BenchRun summarize_run(const ClearingResult& result, const std::vector<std::stri
 BenchStatistics aggregate(std::vector<BenchRun> runs) {
   BenchStatistics s;
   std::vector<double> decisions;
+  std::vector<double> table_wall;
   for (const BenchRun& r : runs) {
     ++s.tables;
     s.tables_cleared += r.status == ClearingStatus::Cleared ? 1 : 0;
@@ -115,9 +126,16 @@ BenchStatistics aggregate(std::vector<BenchRun> runs) {
     s.ik_eager_all += r.ik_eager_all;
     s.greedy_decisions += r.greedy_decisions;
     s.fell_off += r.fell_off.size();
+    s.pushes_losing += r.pushes_losing;
+    s.grasp_failures += r.grasp_failures;
+    s.outcome_differed += r.outcome_differed;
+    s.failed_actions += r.failed_actions;
+    s.simulated_s += r.simulated_s;
+    table_wall.push_back(r.wall_s);
     decisions.insert(decisions.end(), r.decision_ms.begin(), r.decision_ms.end());
   }
   s.decision = summarize_times(decisions);
+  s.table_wall_s = summarize_times(table_wall);
   s.runs = std::move(runs);
   return s;
 }
@@ -142,18 +160,31 @@ BenchStatistics run_bench(std::size_t count,
     for (std::size_t i = next++; i < n && !failed; i = next++) {
       try {
         const BenchTable table = make_table(i);
+        const std::size_t index = table.index >= 0 ? static_cast<std::size_t>(table.index) : i;
+        const auto table_start = std::chrono::steady_clock::now();
         sim::KinematicOptions sim_options;
         sim_options.push_noise = options.push_noise;
-        sim_options.seed = options.noise_seed + i;
+        sim_options.seed = options.noise_seed + index;
         const std::unique_ptr<sim::Executor> executor =
             options.make_executor
                 ? options.make_executor(table.scene, sim_options)
                 : std::make_unique<sim::KinematicExecutor>(table.scene, sim_options);
-        const ClearingResult result = run_clearing(*executor, options.clearing);
+        std::vector<scene::Scene> observed;
+        ClearingCallbacks callbacks;
+        if (options.record) {
+          callbacks.before_step = [&observed](const scene::Scene& scene,
+                                              const predicates::SymbolicState&, const ScenePlan&,
+                                              int) { observed.push_back(scene); };
+        }
+        const ClearingResult result = run_clearing(*executor, options.clearing, callbacks);
         std::vector<std::string> ids;
         for (const scene::SceneObject& o : table.scene.objects) ids.push_back(o.id);
         runs[i] = summarize_run(result, ids);
-        runs[i].index = i;
+        runs[i].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                       table_start)
+                             .count();
+        if (options.record) options.record(BenchTrace{table, index, observed, result});
+        runs[i].index = index;
         runs[i].seed = table.seed;
         runs[i].file = table.file;
       } catch (...) {

@@ -27,6 +27,19 @@ struct BenchTable {
   scene::Scene scene;
   std::uint64_t seed = 0;  ///< the generator's seed (meaningful when file is empty)
   std::string file;        ///< the scene file; empty for a generated table
+  /// The table's index in the whole benchmark (BenchRun::index, the push noise's seed
+  /// noise_seed + index): a shard's tables keep the indices of the full run. -1: its position in
+  /// the list run_bench is given.
+  std::int64_t index = -1;
+};
+
+/// What a table's run saw, for a record of it (BenchOptions::record): the scene observed before
+/// each executed step (observed[k] before steps[k]) and the result (final_scene after the last).
+struct BenchTrace {
+  const BenchTable& table;
+  std::size_t index;  ///< the table's index (BenchRun::index)
+  const std::vector<scene::Scene>& observed;
+  const ClearingResult& result;
 };
 
 struct BenchOptions {
@@ -45,6 +58,10 @@ struct BenchOptions {
   /// Called after each table, with the tables finished and the total; serialised (never two
   /// calls at once), from the thread that finished the table. May be empty.
   std::function<void(int done, int total)> progress;
+  /// Called after each table with what its run saw (e.g. to write its poses per step); from the
+  /// worker threads, at the same time for different tables. An exception is one of the run's.
+  /// Empty: the observed scenes are not kept.
+  std::function<void(const BenchTrace&)> record;
 };
 
 /// Decision times, ms: mean, p95 (nearest rank, see percentile_nearest_rank) and max; all 0
@@ -89,6 +106,12 @@ struct BenchRun {
   std::vector<LeftObject> left;    ///< objects left on the table, with the loop's reasons
   std::vector<std::string> left_classes;  ///< reason_class of each of `left`
   std::vector<std::string> fell_off;
+  int pushes_losing = 0;     ///< pushes after which an object was off the table
+  int grasp_failures = 0;    ///< grasps whose object was still on the table after them
+  int outcome_differed = 0;  ///< steps with StepRecord::outcome_differs not empty
+  int failed_actions = 0;    ///< steps the executor reported failed (StepRecord::failed)
+  double simulated_s = 0;    ///< simulated time of the run's actions (physical executors)
+  double wall_s = 0;         ///< the table's wall time (run_bench: the whole run_clearing)
   std::vector<double> decision_ms;  ///< every decision (steps and the final one), in order
   TimeSummary decision;
 };
@@ -109,6 +132,12 @@ struct BenchStatistics {
   std::uint64_t ik_eager_all = 0;
   std::uint64_t greedy_decisions = 0;
   std::uint64_t fell_off = 0;
+  std::uint64_t pushes_losing = 0;
+  std::uint64_t grasp_failures = 0;
+  std::uint64_t outcome_differed = 0;
+  std::uint64_t failed_actions = 0;
+  double simulated_s = 0;  ///< sum over the tables
+  TimeSummary table_wall_s;  ///< per table wall times, s (mean, p95, max)
   TimeSummary decision;  ///< over the decisions of every table together
   std::vector<BenchRun> runs;  ///< in the tables' order
 };

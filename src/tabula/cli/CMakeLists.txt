@@ -12,7 +12,7 @@ target_link_libraries(tabula_cli_core PUBLIC tabula::planner tabula::common
                       nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE tabula_warnings)
 
 add_library(tabula_cli STATIC full_command_line.cpp errors.cpp plan_command.cpp clear_command.cpp
-            generate_command.cpp bench_command.cpp clearing_options.cpp progress.cpp
+            generate_command.cpp bench_command.cpp bench_merge_command.cpp clearing_options.cpp progress.cpp
             render_command.cpp perceive_command.cpp action_options.cpp)
 target_link_libraries(tabula_cli PUBLIC tabula_cli_core tabula::viz tabula::clearing tabula::sim
                       tabula::sim_mujoco tabula::kinematics tabula::scene tabula::perception

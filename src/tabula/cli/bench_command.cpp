@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -17,6 +19,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "bench_json.hpp"
 #include "clearing_options.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -34,7 +37,6 @@
 namespace tabula::cli {
 namespace {
 
-constexpr const char* kBenchFormat = "tabula-bench/1";
 /// Limits of the options, beyond which a value is a typing mistake: clearing grows much faster
 /// than linearly in the objects of a table; a million tables is weeks of computing; a thousand
 /// threads are far more than any machine's cores.
@@ -56,7 +58,53 @@ struct BenchClearArguments {
   int jobs = 1;
   bool json = false;
   bool csv = false;
+  /// --shard I/N: the tables whose index i has i mod N = I (I 0-based); N = 1: every table.
+  std::size_t shard_index = 0;
+  std::size_t shard_count = 1;
+  std::string record_dir;  ///< --record DIR; empty: none
 };
+
+/// The format of a --record file.
+constexpr const char* kRecordFormat = "tabula-record/1";
+
+/// A --record file that cannot be written (exit 33).
+class RecordError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses --shard's "I/N": N in [1, kMaxScenes], I in [0, N - 1]. Throws CLI::ValidationError.
+void parse_shard(const std::string& text, std::size_t& index, std::size_t& count) {
+  const std::size_t slash = text.find('/');
+  const auto number = [](const std::string& digits, std::uint64_t& value) {
+    if (digits.empty() || digits.size() > 7 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      return false;
+    }
+    value = std::stoull(digits);
+    return true;
+  };
+  std::uint64_t i = 0;
+  std::uint64_t n = 0;
+  const std::string shown = text.size() > 40 ? text.substr(0, 40) + "…" : text;
+  if (slash == std::string::npos || !number(text.substr(0, slash), i) ||
+      !number(text.substr(slash + 1), n)) {
+    throw CLI::ValidationError("--shard: '" + shown +
+                               "': expected I/N, two integers (shard I of N, I from 0)");
+  }
+  if (n < 1 || n > kMaxScenes) {
+    throw CLI::ValidationError("--shard: '" + shown + "': N must be in [1, " +
+                               std::to_string(kMaxScenes) + "]");
+  }
+  if (i >= n) {
+    throw CLI::ValidationError("--shard: '" + shown + "': I must be in [0, " +
+                               std::to_string(n - 1) + "] (0-based: shards 0/" +
+                               std::to_string(n) + " to " + std::to_string(n - 1) + "/" +
+                               std::to_string(n) + ")");
+  }
+  index = static_cast<std::size_t>(i);
+  count = static_cast<std::size_t>(n);
+}
 
 double percent(std::uint64_t part, std::uint64_t whole) {
   return whole > 0 ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0;
@@ -73,7 +121,9 @@ nlohmann::json times_json(const clearing::TimeSummary& t) {
   return {{"mean", t.mean}, {"p95", t.p95}, {"max", t.max}};
 }
 
-nlohmann::json run_json(const clearing::BenchRun& r) {
+}  // namespace
+
+nlohmann::json bench_run_json(const clearing::BenchRun& r) {
   nlohmann::json left = nlohmann::json::array();
   for (std::size_t i = 0; i < r.left.size(); ++i) {
     left.push_back({{"id", r.left[i].id}, {"reason", r.left[i].reason},
@@ -85,6 +135,8 @@ nlohmann::json run_json(const clearing::BenchRun& r) {
   } else {
     j["file"] = r.file;
   }
+  nlohmann::json decision_ms = times_json(r.decision);
+  decision_ms["all"] = r.decision_ms;  // every decision: what a merge pools for the p95
   j.update({{"objects", r.objects},
             {"removed", r.removed},
             {"actions", r.actions},
@@ -96,37 +148,26 @@ nlohmann::json run_json(const clearing::BenchRun& r) {
              {{"lazy", r.ik_lazy}, {"eager", r.ik_eager}, {"eager_all", r.ik_eager_all}}},
             {"greedy_decisions", r.greedy_decisions},
             {"decisions", r.decision.count},
-            {"decision_ms", times_json(r.decision)},
+            {"decision_ms", decision_ms},
             {"left", left},
-            {"fell_off", r.fell_off}});
+            {"fell_off", r.fell_off},
+            {"pushes_losing", r.pushes_losing},
+            {"grasp_failures", r.grasp_failures},
+            {"outcome_differed", r.outcome_differed},
+            {"failed_actions", r.failed_actions},
+            {"simulated_s", r.simulated_s},
+            {"wall_s", r.wall_s}});
   return j;
 }
 
-nlohmann::json bench_json(const BenchClearArguments& args, const clearing::BenchStatistics& s,
-                          double wall_s) {
-  nlohmann::json source;
-  if (args.scene_files.empty()) {
-    source = {{"generated",
-               {{"objects", args.objects}, {"seed", args.seed}, {"region", args.region}}}};
-  } else {
-    source = {{"files", args.scene_files}};
-  }
+nlohmann::json bench_document(const nlohmann::json& source, const nlohmann::json& options,
+                              const clearing::BenchStatistics& s, double wall_s) {
   nlohmann::json runs = nlohmann::json::array();
-  for (const clearing::BenchRun& r : s.runs) runs.push_back(run_json(r));
-  const predicates::ActionModel options_model = action_model_of(args.loop.actions);
+  for (const clearing::BenchRun& r : s.runs) runs.push_back(bench_run_json(r));
   return {{"format", kBenchFormat},
           {"command", "clear"},
           {"source", source},
-          {"options",
-           {{"sim", args.loop.sim},
-            {"push_noise", args.loop.push_noise},
-            {"noise_seed", args.seed},
-            {"ik", !args.loop.no_ik},
-            {"budget_ms", args.loop.budget_ms},
-            {"max_steps", args.loop.max_steps},
-            {"actions", args.loop.actions.actions},
-            {"push_directions", options_model.push_directions},
-            {"grasp_poses", options_model.several_grasps() ? "all" : "one"}}},
+          {"options", options},
           {"tables", s.tables},
           {"tables_cleared", s.tables_cleared},
           {"objects", s.objects},
@@ -141,10 +182,38 @@ nlohmann::json bench_json(const BenchClearArguments& args, const clearing::Bench
            {{"lazy", s.ik_lazy}, {"eager", s.ik_eager}, {"eager_all", s.ik_eager_all}}},
           {"greedy_decisions", s.greedy_decisions},
           {"fell_off", s.fell_off},
+          {"pushes_losing", s.pushes_losing},
+          {"grasp_failures", s.grasp_failures},
+          {"outcome_differed", s.outcome_differed},
+          {"failed_actions", s.failed_actions},
+          {"simulated_s", s.simulated_s},
           {"decisions", s.decision.count},
           {"decision_ms", times_json(s.decision)},
           {"wall_s", wall_s},
           {"runs", runs}};
+}
+
+namespace {
+
+nlohmann::json source_json(const BenchClearArguments& args) {
+  if (args.scene_files.empty()) {
+    return {{"generated",
+             {{"objects", args.objects}, {"seed", args.seed}, {"region", args.region}}}};
+  }
+  return {{"files", args.scene_files}};
+}
+
+nlohmann::json options_json(const BenchClearArguments& args) {
+  const predicates::ActionModel options_model = action_model_of(args.loop.actions);
+  return {{"sim", args.loop.sim},
+          {"push_noise", args.loop.push_noise},
+          {"noise_seed", args.seed},
+          {"ik", !args.loop.no_ik},
+          {"budget_ms", args.loop.budget_ms},
+          {"max_steps", args.loop.max_steps},
+          {"actions", args.loop.actions.actions},
+          {"push_directions", options_model.push_directions},
+          {"grasp_poses", options_model.several_grasps() ? "all" : "one"}};
 }
 
 /// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
@@ -207,7 +276,11 @@ std::string bench_table(const BenchClearArguments& args, const clearing::BenchSt
     std::snprintf(line, sizeof line, "%-22s %s\n", name, value.c_str());
     out += line;
   };
-  if (args.scene_files.empty()) {
+  if (args.shard_count > 1) {
+    std::snprintf(text, sizeof text, "bench clear: shard %zu/%zu, %zu %s", args.shard_index,
+                  args.shard_count, s.tables,
+                  args.scene_files.empty() ? "generated tables" : "scene files");
+  } else if (args.scene_files.empty()) {
     std::snprintf(text, sizeof text,
                   "bench clear: %zu generated tables of %d objects (seeds %llu to %llu)", s.tables,
                   args.objects, static_cast<unsigned long long>(args.seed),
@@ -233,6 +306,23 @@ std::string bench_table(const BenchClearArguments& args, const clearing::BenchSt
     out += text;
   }
   if (s.fell_off > 0) row("fell off the table", std::to_string(s.fell_off));
+  std::snprintf(text, sizeof text, "%llu pushes of %llu (%.1f %%) left an object off the table",
+                static_cast<unsigned long long>(s.pushes_losing),
+                static_cast<unsigned long long>(s.pushes), percent(s.pushes_losing, s.pushes));
+  row("objects lost", std::to_string(s.fell_off) + ": " + text);
+  std::snprintf(text, sizeof text, "%llu of %llu grasps (the object still on the table)",
+                static_cast<unsigned long long>(s.grasp_failures),
+                static_cast<unsigned long long>(s.grasps));
+  row("grasp failures", text);
+  std::snprintf(text, sizeof text,
+                "%llu of %llu steps (an object > %g cm or %g° from the plan's place)",
+                static_cast<unsigned long long>(s.outcome_differed),
+                static_cast<unsigned long long>(s.actions), clearing::kOutcomeTolerance * 100,
+                clearing::kOutcomeAngle * 180 / 3.14159265358979323846);
+  row("outcome differed", text);
+  if (s.failed_actions > 0) {
+    row("failed actions", std::to_string(s.failed_actions) + " (replanned from)");
+  }
   std::snprintf(text, sizeof text, "%.2f per object removed (%llu: %llu pushes, %llu grasps)",
                 actions_per_object(s), static_cast<unsigned long long>(s.actions),
                 static_cast<unsigned long long>(s.pushes),
@@ -253,6 +343,10 @@ std::string bench_table(const BenchClearArguments& args, const clearing::BenchSt
   row("decision time", text);
   std::snprintf(text, sizeof text, "%.1f s (%d job%s)", wall_s, jobs, jobs == 1 ? "" : "s");
   row("wall time", text);
+  std::snprintf(text, sizeof text, "wall mean %.2f s, p95 %.2f s, max %.2f s; simulated %.1f s",
+                s.table_wall_s.mean, s.table_wall_s.p95, s.table_wall_s.max,
+                s.tables > 0 ? s.simulated_s / static_cast<double>(s.tables) : 0.0);
+  row("time per table", text);
   return out;
 }
 
@@ -278,6 +372,7 @@ clearing::BenchTable generated_table(const BenchClearArguments& args,
                           std::to_string(options.seed) + ": " + one_line(e.what()));
   }
   table.seed = options.seed;
+  table.index = static_cast<std::int64_t>(index);
   return table;
 }
 
@@ -285,8 +380,11 @@ clearing::BenchTable generated_table(const BenchClearArguments& args,
 /// anything runs). Returns an exit code (0: go on).
 int read_tables(const BenchClearArguments& args, std::vector<clearing::BenchTable>& tables) {
   std::set<std::string> models;
-  for (const std::string& file : args.scene_files) {
+  for (std::size_t f = 0; f < args.scene_files.size(); ++f) {
+    if (f % args.shard_count != args.shard_index) continue;  // another shard's
+    const std::string& file = args.scene_files[f];
     clearing::BenchTable table;
+    table.index = static_cast<std::int64_t>(f);
     try {
       table.scene = scene::read_scene_file(file);
     } catch (const scene::SceneError& e) {
@@ -308,11 +406,94 @@ int read_tables(const BenchClearArguments& args, std::vector<clearing::BenchTabl
   return kSolved;
 }
 
+nlohmann::json pose_json(const std::string& id, const geometry::Pose& X_WO) {
+  const Eigen::Quaterniond q(X_WO.linear());
+  const geometry::Vec3 p = X_WO.translation();
+  return {{"id", id}, {"position", {p.x(), p.y(), p.z()}},
+          {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+nlohmann::json poses_json(const scene::Scene& scene) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (const scene::SceneObject& o : scene.objects) objects.push_back(pose_json(o.id, o.X_WO));
+  return objects;
+}
+
+/// The --record file of one table: DIR/table-IIII.json (the table's index, at least 4 digits),
+/// written to a temporary file in DIR and renamed over it (so that a reader never sees half a
+/// file). Throws RecordError.
+void write_record(const std::filesystem::path& dir, const std::string& sim,
+                  const clearing::BenchTrace& trace) {
+  const clearing::ClearingResult& result = trace.result;
+  nlohmann::json steps = nlohmann::json::array();
+  steps.push_back({{"step", 0},
+                   {"objects", poses_json(trace.observed.empty() ? result.final_scene
+                                                                 : trace.observed.front())}});
+  for (std::size_t k = 0; k < result.steps.size(); ++k) {
+    const clearing::StepRecord& r = result.steps[k];
+    nlohmann::json outcome = nlohmann::json::array();
+    for (const sim::ObjectOutcome& o : r.outcome) {
+      outcome.push_back({{"id", o.id}, {"result", sim::to_string(o.result)}, {"moved", o.moved},
+                         {"turned", o.turned}});
+    }
+    const scene::Scene& after =
+        k + 1 < trace.observed.size() ? trace.observed[k + 1] : result.final_scene;
+    steps.push_back({{"step", r.index},
+                     {"action", r.pddl},
+                     {"object", r.object_id},
+                     {"events", r.events},
+                     {"outcome", outcome},
+                     {"outcome_differs", r.outcome_differs},
+                     {"failed", r.failed},
+                     {"simulated_s", r.simulated_s},
+                     {"objects", poses_json(after)}});
+  }
+  nlohmann::json j = {{"format", kRecordFormat}, {"table", trace.index}, {"sim", sim},
+                      {"status", clearing::to_string(result.status)}, {"steps", steps}};
+  if (trace.table.file.empty()) {
+    j["seed"] = trace.table.seed;
+  } else {
+    j["file"] = trace.table.file;
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "table-%04zu.json", trace.index);
+  const std::filesystem::path target = dir / name;
+  const std::filesystem::path temporary = dir / ("." + std::string(name) + ".tmp");
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << json_text(j) << "\n";
+    out.close();
+    if (!out) throw RecordError("--record: cannot write " + temporary.string());
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, target, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw RecordError("--record: cannot write " + target.string() + ": " + error.message());
+  }
+}
+
 int run_bench_clear(const BenchClearArguments& args) {
   std::vector<clearing::BenchTable> tables;  // scene files (generated tables: by the workers)
   if (const int code = read_tables(args, tables); code != kSolved) return code;
-  const std::size_t count = args.scene_files.empty() ? static_cast<std::size_t>(args.scenes)
-                                                     : tables.size();
+  const std::size_t total = args.scene_files.empty() ? static_cast<std::size_t>(args.scenes)
+                                                     : args.scene_files.size();
+  // This shard's tables: indices I, I + N, I + 2N, ... below the total.
+  const std::size_t count =
+      args.scene_files.empty()
+          ? (total > args.shard_index
+                 ? (total - args.shard_index + args.shard_count - 1) / args.shard_count
+                 : 0)
+          : tables.size();
+  if (!args.record_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(args.record_dir, error);
+    if (error || !std::filesystem::is_directory(args.record_dir)) {
+      std::cerr << "tabula bench clear: --record: cannot make the directory " << args.record_dir
+                << (error ? ": " + error.message() : std::string()) << "\n";
+      return kOutputError;
+    }
+  }
 
   if (args.loop.push_noise > 0 && args.loop.sim != "kinematic") {
     std::cerr << "tabula bench clear: --push-noise: only the kinematic executor adds noise (--sim "
@@ -329,6 +510,12 @@ int run_bench_clear(const BenchClearArguments& args) {
   options.noise_seed = args.seed;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   options.jobs = args.jobs == 0 ? static_cast<int>(cores) : args.jobs;
+  if (!args.record_dir.empty()) {
+    options.record = [dir = std::filesystem::path(args.record_dir),
+                      sim = args.loop.sim](const clearing::BenchTrace& trace) {
+      write_record(dir, sim, trace);
+    };
+  }
 
   ProgressBar bar(std::cerr, static_cast<int>(count), "bench clear", stderr_is_terminal());
   options.progress = [&bar](int done, int /*total*/) { bar.update(done); };
@@ -344,7 +531,10 @@ int run_bench_clear(const BenchClearArguments& args) {
     stats = args.scene_files.empty()
                 ? clearing::run_bench(
                       count,
-                      [&args, &base](std::size_t i) { return generated_table(args, base, i); },
+                      [&args, &base](std::size_t k) {
+                        return generated_table(args, base,
+                                               args.shard_index + k * args.shard_count);
+                      },
                       options)
                 : clearing::run_bench(tables, options);
   } catch (const GenerationError& e) {
@@ -355,13 +545,23 @@ int run_bench_clear(const BenchClearArguments& args) {
     bar.finish();
     std::cerr << "tabula bench clear: " << e.what() << "\n";
     return kUnsupported;
+  } catch (const RecordError& e) {
+    bar.finish();
+    std::cerr << "tabula bench clear: " << e.what() << "\n";
+    return kOutputError;
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   bar.finish();
 
   if (args.json) {
-    std::cout << json_text(bench_json(args, stats, wall_s)) << "\n";
+    nlohmann::json document = bench_document(source_json(args), options_json(args), stats, wall_s);
+    if (args.shard_count > 1) {
+      // What `bench merge` needs to check that the parts make a whole run.
+      document["shard"] = {{"index", args.shard_index}, {"count", args.shard_count},
+                           {"tables", total}};
+    }
+    std::cout << json_text(document) << "\n";
   } else if (args.csv) {
     std::cout << bench_csv(stats);
   } else {
@@ -390,8 +590,18 @@ void register_bench_command(CLI::App& app, SelectedCommand& selected) {
       "unless a decision reaches --budget-ms: its plan is then found greedily and depends on\n"
       "the machine's speed (counted as `greedy decisions`; a larger budget avoids it).\n"
       "A progress bar with the time left goes to stderr when it is a terminal.\n"
+      "Physical outcomes (--sim mujoco): objects lost off the table (and the pushes that lost\n"
+      "one), grasp failures (the object still on the table after its grasp), steps whose\n"
+      "outcome differed from the plan (an object more than 1 cm or 5 degrees from where the plan\n"
+      "put it), failed actions the loop replanned from, simulated and wall time per table.\n"
+      "--shard I/N clears only the tables i with i mod N = I (I from 0 to N-1; indices, seeds\n"
+      "and noise seeds stay those of the whole run); `tabula bench merge` combines the shards'\n"
+      "--json outputs into the JSON of the whole run (scripts/bench-slurm.sh: on a cluster).\n"
+      "--record DIR writes DIR/table-IIII.json per table (format tabula-record/1: the objects'\n"
+      "poses before the first step and after each, with each step's action and outcome).\n"
       "Output: a table; --json (format tabula-bench/1: the totals and one entry per table in\n"
-      "`runs`); --csv (a header line, then one row per table).\n"
+      "`runs`, with every decision time in decision_ms.all); --csv (a header line, then one row\n"
+      "per table).\n"
       "Exit codes: 0 the benchmark ran (whatever the tables' outcomes); 30 bad command line\n"
       "(or tables that cannot be generated); 31 bad scene file; 33 cannot write;\n"
       "32 MuJoCo cannot simulate a table (--sim mujoco); 22 out of memory; 35 internal error.");
@@ -426,6 +636,14 @@ void register_bench_command(CLI::App& app, SelectedCommand& selected) {
                       "]; 0: one per core")
       ->check(integer_in(0, kMaxJobs))
       ->capture_default_str();
+  sub->add_option_function<std::string>(
+      "--shard",
+      [args](const std::string& text) { parse_shard(text, args->shard_index, args->shard_count); },
+      "clear shard I of N: the tables i with i mod N = I, I in [0, N-1] (0-based); combine the "
+      "shards' --json with `tabula bench merge`");
+  sub->add_option("--record", args->record_dir,
+                  "write each table's object poses per step to DIR/table-IIII.json (format "
+                  "tabula-record/1, README); DIR is made if missing");
   CLI::Option* json =
       sub->add_flag("--json", args->json, "print JSON (format tabula-bench/1) instead of a table");
   CLI::Option* csv = sub->add_flag("--csv", args->csv, "print CSV, one row per table");
@@ -438,6 +656,7 @@ void register_bench_command(CLI::App& app, SelectedCommand& selected) {
     }
     selected = {"bench clear", [args] { return run_bench_clear(*args); }};
   });
+  register_bench_merge_command(*bench, selected);
 }
 
 }  // namespace tabula::cli
