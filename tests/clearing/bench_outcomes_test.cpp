@@ -141,5 +141,29 @@ TEST(BenchOutcomes, APushThatEndsShortDiffersFromThePlan) {
   EXPECT_GT(pushes_differing, 0);
 }
 
+TEST(BenchOutcomes, ThePushLineCheckedIsTheWholeTravel) {
+  // The executor pushes L + push_gap from the start (it starts push_gap short of the object):
+  // the checked line, and the joint path sent, go that far.
+  const scene::Scene scene = paper_fig1();
+  sim::KinematicExecutor executor(scene, {});
+  const ClearingResult r = run_clearing(executor, {});
+  int pushes = 0;
+  for (const StepRecord& s : r.steps) {
+    if (s.action != "push") continue;
+    ++pushes;
+    const auto at = [&s](const std::string& label) -> geometry::Vec3 {
+      for (const reachability::Waypoint& w : s.waypoints) {
+        if (w.label == label) return w.X_WG.translation();
+      }
+      ADD_FAILURE() << s.pddl << ": no waypoint " << label;
+      return geometry::Vec3::Zero();
+    };
+    EXPECT_NEAR((at("push end") - at("push start")).norm(),
+                s.push_length + scene.planning.push_gap, 1e-9)
+        << s.pddl;
+  }
+  EXPECT_GT(pushes, 0);
+}
+
 }  // namespace
 }  // namespace tabula::clearing

@@ -381,8 +381,11 @@ ClearingResult ClearingLoop::run() {
     }
   }
   if (options_.check_reachability) {
-    checker_.emplace(kinematics::load_robot(scene.robot.model), scene.robot.X_WB,
-                     options_.reachability, options_.ik);
+    // The push line checked is the one executors travel: the length plus the scene's gap.
+    reachability::ReachabilityParameters reach = options_.reachability;
+    reach.push_gap = scene.planning.push_gap;
+    checker_.emplace(kinematics::load_robot(scene.robot.model), scene.robot.X_WB, reach,
+                     options_.ik);
     result.joint_names = checker_->robot().joint_names();
   }
   const int max_steps = options_.max_steps > 0

@@ -1,5 +1,6 @@
 #include "tabula/reachability/action_reachability.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -245,12 +246,14 @@ ReachabilityChecker::Leg ReachabilityChecker::push_leg(const Pose& X_WG_start, c
   push.labels = {"above start", "push start"};
   push.poses = {raised(X_WG_start, parameters.push_above), X_WG_start};
   push.straight_from = 1;
-  for (int i = 1; i * parameters.push_step < length - parameters.push_step / 2; ++i) {
+  // The whole travel of the gripper: the length, and the gap it starts short of the object.
+  const double travel = length + std::max(0.0, parameters.push_gap);
+  for (int i = 1; i * parameters.push_step < travel - parameters.push_step / 2; ++i) {
     const double s = i * parameters.push_step;
     push.labels.push_back(push_label(s));
     push.poses.push_back(moved(X_WG_start, d * s));
   }
-  const Pose end = moved(X_WG_start, d * length);
+  const Pose end = moved(X_WG_start, d * travel);
   push.labels.insert(push.labels.end(), {"push end", "above end"});
   push.poses.insert(push.poses.end(), {end, raised(end, parameters.push_above)});
   push.straight_to = static_cast<int>(push.poses.size()) - 2;

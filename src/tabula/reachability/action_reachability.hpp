@@ -36,6 +36,11 @@ struct ReachabilityParameters {
   double push_above = 0.20;      ///< m, poses above the push start and end
   double push_step = 0.01;       ///< m, spacing of the checked points along the push line
   double max_joint_step = 0.5;   ///< rad, largest joint change between two push-line points
+  /// m, how far the gripper travels beyond the push length: an executor pushes
+  /// predicates::push_travel(L) = L + planning.push_gap from the push start (the gripper starts
+  /// push_gap short of the object), so the checked line ends there. The clearing loop sets it
+  /// from the scene's planning.push_gap; 0: the line ends at L.
+  double push_gap = 0;
 };
 
 /// One pose of an action with the joint vector that reaches it.

@@ -265,8 +265,8 @@ ExecutionOutcome MujocoExecutor::execute(const ActionCommand& action) {
     free_move_to(path[0].X_WG);
     move_to(path[1].X_WG, options_.approach_speed);
     // Along the straight push line from its start, by the push length plus the gap (the points
-    // between lie on the line; a path whose end falls short of that, as the reachability check's
-    // does, which stops at the length, is extended along d).
+    // between lie on the line; the clearing loop's reachability check goes that far too; a path
+    // whose end falls short of it is extended along d).
     const Vec3 d = action.push_direction_W.normalized();
     Pose end = path[path.size() - 2].X_WG;
     const double travel = predicates::push_travel(action.push_length, scene_.planning);
