@@ -234,7 +234,8 @@ std::string bench_csv(const clearing::BenchStatistics& s) {
   std::string out =
       "table,seed,file,objects,removed,actions,status,pushes,grasps,replans,ik_lazy,ik_eager,"
       "ik_eager_all,greedy_decisions,decisions,decision_ms_mean,decision_ms_p95,"
-      "decision_ms_max,left\n";
+      "decision_ms_max,fell_off,pushes_losing,grasp_failures,outcome_differed,failed_actions,"
+      "simulated_s,wall_s,left\n";
   for (const clearing::BenchRun& r : s.runs) {
     std::string left;
     for (const clearing::LeftObject& o : r.left) {
@@ -259,6 +260,13 @@ std::string bench_csv(const clearing::BenchStatistics& s) {
         csv_number(r.decision.mean),
         csv_number(r.decision.p95),
         csv_number(r.decision.max),
+        std::to_string(r.fell_off.size()),
+        std::to_string(r.pushes_losing),
+        std::to_string(r.grasp_failures),
+        std::to_string(r.outcome_differed),
+        std::to_string(r.failed_actions),
+        csv_number(r.simulated_s),
+        csv_number(r.wall_s),
         csv_field(left)};
     std::string line;
     for (const std::string& f : fields) line += (line.empty() ? "" : ",") + f;
