@@ -53,6 +53,17 @@ struct ActionModel {
   /// grasp candidate of a neighbour it blocks. Only with several_grasps() (they are actions of
   /// the extended domain); ignored otherwise.
   bool room_pushes = true;
+  /// Pushes that make room whose sweep meets other objects (room_push.hpp): offered with those
+  /// objects as their blockers (block_aside facts; the push needs them removed first), so that a
+  /// pair locked in a cluster is freed once a third object is gone. Only with room_pushes.
+  /// Off even in extended(): measured at 10 objects it multiplies the grounded task and a third
+  /// of the decisions run out of planning time.
+  bool blocked_room_pushes = false;
+  /// Pulls that make room (room_push.hpp): o dragged towards the robot base by the closed
+  /// gripper pressing on its top (push.hpp, pull_start_pose), along the push direction nearest
+  /// to the base, by the least length that frees a neighbour's grasp candidate. A pull needs no
+  /// room beside o, which a push in dense clutter lacks. Only with room_pushes.
+  bool pulls = true;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {
@@ -61,6 +72,8 @@ struct ActionModel {
     model.grasp_poses = GraspPoses::One;
     model.tilted_grasps = false;
     model.room_pushes = false;
+    model.blocked_room_pushes = false;
+    model.pulls = false;
     return model;
   }
   /// The extended model with every part on (the CLI's default).

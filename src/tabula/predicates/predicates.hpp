@@ -91,14 +91,19 @@ struct PushOption {
 
 /// A push that makes room (room_push.hpp): object `object` pushed along its direction
 /// `direction` by push.length, the least scan length at which it no longer blocks grasp
-/// candidate `candidate` (0-based) of object `neighbour`. push.blockers is empty (only pushes
-/// that meet nothing are offered).
+/// candidate `candidate` (0-based) of object `neighbour`. push.blockers, ascending, are the
+/// objects its sweep meets: empty unless ActionModel::blocked_room_pushes (otherwise only pushes
+/// that meet nothing are offered); never `neighbour`.
 struct AsidePush {
   int object = -1;
   int direction = -1;
   int neighbour = -1;
   int candidate = -1;
   PushOption push;
+  /// A pull (ActionModel::pulls, push.hpp pull_start_pose: push.X_WG_start on o's top) rather
+  /// than a push: offered along o's direction nearest to the robot base, where no push aside
+  /// with the same (object, direction, neighbour, candidate) is.
+  bool pull = false;
 };
 
 struct SymbolicState {

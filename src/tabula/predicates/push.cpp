@@ -60,6 +60,12 @@ Pose push_start_pose(const ObjectModel& object, const Vec3& direction_W, double 
   return pointing_down_pose(Vec3(p.x(), p.y(), fingertip_z), Vec3(d.x(), d.y(), 0));
 }
 
+Pose pull_start_pose(const ObjectModel& object, const Vec3& direction_W) {
+  const Vec2 c = footprint_centroid(object.footprint);
+  const Vec2 d = horizontal_unit(direction_W);
+  return pointing_down_pose(Vec3(c.x(), c.y(), object.top_z), Vec3(d.x(), d.y(), 0));
+}
+
 double push_travel(double length, const scene::PlanningParameters& planning) {
   return length + planning.push_gap;
 }
@@ -432,7 +438,7 @@ struct PushSetup {
   std::vector<double> lengths;
 };
 
-PushSetup push_setup(const World& world, int o, int k) {
+PushSetup push_setup(const World& world, int o, int k, bool pull = false) {
   const scene::Scene& scene = *world.scene;
   const scene::PlanningParameters& planning = scene.planning;
   const ObjectModel& object = world.objects[o];
@@ -441,7 +447,8 @@ PushSetup push_setup(const World& world, int o, int k) {
   PushSetup setup;
   PushOption& push = setup.push;
   push.direction_W = d;
-  push.X_WG_start = push_start_pose(object, d, scene.table.top_z(), planning);
+  push.X_WG_start = pull ? pull_start_pose(object, d)
+                         : push_start_pose(object, d, scene.table.top_z(), planning);
   setup.gripper_start = gripper_parts(scene.gripper, push.X_WG_start, scene.gripper.closed_opening);
 
   // o itself and its stack partners are never blockers, obstacles or grasps to keep clear of.
@@ -561,8 +568,8 @@ PushOption compute_push(const World& world, int o, int k) {
 }
 
 struct PushProbe::Impl {
-  Impl(const World& world_of, int object, int k)
-      : world(world_of), o(object), setup(push_setup(world_of, object, k)) {
+  Impl(const World& world_of, int object, int k, bool pull)
+      : world(world_of), o(object), setup(push_setup(world_of, object, k, pull)) {
     if (setup.lengths.empty()) return;
     neighbours = push_neighbours(world, o, setup);
     scan.emplace(world, o, k, setup.gripper_start, setup.lengths);
@@ -590,8 +597,8 @@ struct PushProbe::Impl {
   std::unordered_map<int, Body> moved_;
 };
 
-PushProbe::PushProbe(const World& world, int o, int k)
-    : impl_(std::make_unique<Impl>(world, o, k)) {}
+PushProbe::PushProbe(const World& world, int o, int k, bool pull)
+    : impl_(std::make_unique<Impl>(world, o, k, pull)) {}
 PushProbe::~PushProbe() = default;
 
 int PushProbe::size() const { return impl_->scan ? impl_->scan->size() : 0; }
@@ -621,13 +628,23 @@ bool PushProbe::meets_anything(int j) {
                      [&](int b) { return impl_->scan->met(b, j); });
 }
 
+std::vector<int> PushProbe::met_at(int j) {
+  std::vector<int> out;
+  for (const int b : impl_->neighbours) {
+    if (impl_->scan->met(b, j)) out.push_back(b);
+  }
+  return out;
+}
+
 PushOption PushProbe::push_at(int j) {
   PushOption push = impl_->setup.push;
   push.offered = true;
   push.reason.clear();
   push.length = impl_->scan->length(j);
-  push.d_min = least_clearance(impl_->world, *impl_->scan, j, impl_->neighbours,
-                               impl_->setup.excluded);
+  push.blockers = met_at(j);
+  IndexSet ignored = impl_->setup.excluded;  // excluded ∪ blockers, as compute_push's
+  for (const int b : push.blockers) ignored.insert(b);
+  push.d_min = least_clearance(impl_->world, *impl_->scan, j, impl_->neighbours, ignored);
   push.cost = push_cost(push.d_min, impl_->world.planning());
   return push;
 }

@@ -38,6 +38,13 @@ double back_face_distance(const ObjectModel& object, const geometry::Vec3& direc
 geometry::Pose push_start_pose(const ObjectModel& object, const geometry::Vec3& direction_W,
                                double table_top_z, const scene::PlanningParameters& planning);
 
+/// The closed gripper's pose at the start of a pull of object along direction_W (unit,
+/// horizontal; ActionModel::pulls): pointing down, closing axis along d, fingertip-plane centre
+/// on o's top face above its footprint centroid, pressing it (friction drags o along; the
+/// kinematic executor moves o with the gripper). Its parts are the push's boxes, placed
+/// elsewhere: a pull needs no room behind o, only above it and along its way.
+geometry::Pose pull_start_pose(const ObjectModel& object, const geometry::Vec3& direction_W);
+
 /// How far the gripper moves to push an object by length: length + push_gap.
 double push_travel(double length, const scene::PlanningParameters& planning);
 

@@ -5,9 +5,13 @@
 #include <optional>
 #include <utility>
 
+#include "tabula/predicates/object_model.hpp"
+
 namespace tabula::predicates::internal {
 namespace {
 
+using geometry::Vec2;
+using geometry::Vec3;
 using Candidate = std::pair<int, int>;  // (object, grasp candidate), 0-based
 
 const GraspOption& candidate_of(const World& world, int o, int g) {
@@ -40,6 +44,42 @@ bool blocks_another_grasp(const World& world, int o, const SolidRef& moved,
   return false;
 }
 
+bool blocked_by(const std::vector<int>& blockers, int b) {
+  return std::binary_search(blockers.begin(), blockers.end(), b);
+}
+
+// The push (or pull) of `probe` at candidate length j, if it may be offered (memoised by j in
+// `at_length`): o there blocks no grasp candidate outside `blocked`, and its sweep meets nothing
+// unless `with_blockers`. The test on o at its new place first: it needs no swept solid.
+const std::optional<PushOption>& offer(const World& world, int o, PushProbe& probe, int j,
+                                       const std::vector<Candidate>& blocked, bool with_blockers,
+                                       std::map<int, std::optional<PushOption>>& at_length) {
+  auto [it, inserted] = at_length.try_emplace(j);
+  if (inserted && !blocks_another_grasp(world, o, probe.moved(j), blocked) &&
+      (with_blockers || !probe.meets_anything(j))) {
+    it->second = probe.push_at(j);
+  }
+  return it->second;
+}
+
+// The index of o's push direction that points most towards the robot base at p_WB (the first
+// of equals), or −1 when none has a positive component towards it.
+int towards_base(const ObjectModel& object, const Vec3& p_WB) {
+  const Vec2 c = footprint_centroid(object.footprint);
+  const Vec2 to_base(p_WB.x() - c.x(), p_WB.y() - c.y());
+  int best = -1;
+  double best_dot = 0;
+  for (int k = 0; k < static_cast<int>(object.push_directions_W.size()); ++k) {
+    const Vec3& d = object.push_directions_W[k];
+    const double dot = d.x() * to_base.x() + d.y() * to_base.y();
+    if (dot > best_dot) {
+      best = k;
+      best_dot = dot;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<AsidePush> aside_pushes(const World& world) {
@@ -55,27 +95,41 @@ std::vector<AsidePush> aside_pushes(const World& world) {
   }
   for (std::vector<Candidate>& list : blocked) std::sort(list.begin(), list.end());
 
+  // With blocked_room_pushes, a push whose sweep meets objects is offered with them as its
+  // blockers; one that meets the neighbour it would free is of no use (it needs the neighbour
+  // removed first) and is left out.
+  const bool with_blockers = world.actions.blocked_room_pushes;
+  const Vec3 p_WB = world.scene->robot.X_WB.translation();
   std::vector<AsidePush> out;
   for (int o = 0; o < n; ++o) {
     const std::vector<Candidate>& mine = blocked[static_cast<std::size_t>(o)];
     if (mine.empty() || !world.supports[o].empty() || !world.loads[o].empty()) continue;
     const int directions = static_cast<int>(world.objects[o].push_directions_W.size());
+    const int pull_direction = world.actions.pulls ? towards_base(world.objects[o], p_WB) : -1;
     for (int k = 0; k < directions; ++k) {
       PushProbe probe(world, o, k);
       if (probe.size() == 0) continue;
       // Whether the push of candidate length j may be offered, and its option, by j: several
       // candidates of a neighbour are often freed at the same length. The test on o at its
       // new place first: it needs no swept solid.
-      std::map<int, std::optional<PushOption>> at_length;
+      std::map<int, std::optional<PushOption>> at_length, pulled_at_length;
+      std::optional<PushProbe> pull;  // the same grid: o moves the same way
       for (const auto& [neighbour, g] : mine) {
         const int j = probe.first_clear_of(gripper_of(world, neighbour, g));
         if (j >= probe.size()) continue;
-        auto [it, inserted] = at_length.try_emplace(j);
-        if (inserted && !blocks_another_grasp(world, o, probe.moved(j), mine) &&
-            !probe.meets_anything(j)) {
-          it->second = probe.push_at(j);
+        const std::optional<PushOption>& pushed =
+            offer(world, o, probe, j, mine, with_blockers, at_length);
+        if (pushed && !blocked_by(pushed->blockers, neighbour)) {
+          out.push_back({o, k, neighbour, g, *pushed, false});
+          continue;
         }
-        if (it->second) out.push_back({o, k, neighbour, g, *it->second});
+        if (k != pull_direction) continue;
+        if (!pull) pull.emplace(world, o, k, true);
+        const std::optional<PushOption>& pulled =
+            offer(world, o, *pull, j, mine, with_blockers, pulled_at_length);
+        if (pulled && !blocked_by(pulled->blockers, neighbour)) {
+          out.push_back({o, k, neighbour, g, *pulled, true});
+        }
       }
     }
   }

@@ -9,8 +9,12 @@
 //     push's own test, PushScan in push.cpp),
 //   - o at its new place blocks no grasp candidate of any object that it did not block before
 //     (so that the facts stay sound after the push: it only deletes block_grasp(o, n, g)),
-// and o stays on the table (the scan grid ends at its edge). d_min and cost are the paper's
-// (push.cpp's least_clearance and push_cost over the same sweep), with no blocker to ignore.
+// and o stays on the table (the scan grid ends at its edge). With
+// ActionModel::blocked_room_pushes, a push whose sweeps meet objects is offered too, with those
+// objects as its blockers (AsidePush::push.blockers, the domain's block_aside facts: the push
+// needs them removed), unless the neighbour n is one of them. d_min and cost are the paper's
+// (push.cpp's least_clearance and push_cost over the same sweep), the blockers ignored as a
+// push's are.
 // The search for s relies on each gripper part's obstruction holding on one interval of
 // lengths (a distance between a fixed convex solid and a translated one is convex in s).
 #pragma once

@@ -138,7 +138,9 @@ PushOption compute_push(const World& world, int o, int k);
 /// room (room_push.cpp): the same grid, swept solids, blocker test and d_min as compute_push.
 class PushProbe {
  public:
-  PushProbe(const World& world, int o, int k);
+  /// With `pull`, the pull of o along k instead (push.hpp, pull_start_pose): the closed gripper
+  /// on o's top drags it; the same grid, sweeps and tests.
+  PushProbe(const World& world, int o, int k, bool pull = false);
   ~PushProbe();
   PushProbe(const PushProbe&) = delete;
   PushProbe& operator=(const PushProbe&) = delete;
@@ -153,8 +155,11 @@ class PushProbe {
   /// Whether o's or the gripper's sweep over [0, length(j)] meets an object (o's stack partners
   /// aside).
   bool meets_anything(int j);
-  /// The push of length(j): offered, with d_min and cost as compute_push measures them (no
-  /// blockers).
+  /// The objects o's or the gripper's sweep over [0, length(j)] meets (o's stack partners aside),
+  /// ascending: the blockers a push of length(j) would have.
+  std::vector<int> met_at(int j);
+  /// The push of length(j): offered, with its blockers (met_at(j)), and d_min and cost as
+  /// compute_push measures them (the blockers ignored).
   PushOption push_at(int j);
 
  private:
