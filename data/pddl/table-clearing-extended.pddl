@@ -11,19 +11,15 @@
 ; aside_offered) only where that push meets nothing and ?o blocks no new grasp there, so it
 ; deletes just that block_grasp fact and, like a push, ?o's grasp and push reachability facts
 ; (ik_unfeasible_aside facts stay: nothing adds them, and the loop replans after every step).
-; A push aside whose sweep meets objects (--blocked-room-pushes) has them in the static
-; block_aside facts and needs each of them removed first.
 (define (domain table-clearing-extended)
- (:requirements :typing :negative-preconditions :disjunctive-preconditions :universal-preconditions
-   :action-costs)
+ (:requirements :typing :negative-preconditions :universal-preconditions :action-costs)
  (:types obj dir gpose)
  (:predicates (removed ?o - obj) (on ?a ?b - obj) (block_grasp ?a ?b - obj ?g - gpose)
    (block_push ?a ?b - obj ?d - dir) (ik_unfeasible_grasp ?o - obj ?g - gpose)
    (ik_unfeasible_push ?o - obj ?d - dir) (grasp_unavailable ?o - obj ?g - gpose)
    (push_unavailable ?o - obj ?d - dir)
    (aside_offered ?o - obj ?d - dir ?n - obj ?g - gpose)
-   (ik_unfeasible_aside ?o - obj ?d - dir ?n - obj ?g - gpose)
-   (block_aside ?b ?o - obj ?d - dir ?n - obj ?g - gpose))
+   (ik_unfeasible_aside ?o - obj ?d - dir ?n - obj ?g - gpose))
  (:functions (total-cost) - number (push-cost ?o - obj ?d - dir) - number
    (aside-cost ?o - obj ?d - dir ?n - obj ?g - gpose) - number)
  (:action grasp :parameters (?o - obj ?g - gpose)
@@ -42,8 +38,7 @@
     (increase (total-cost) (push-cost ?o ?d))))
  (:action push_aside :parameters (?o - obj ?d - dir ?n - obj ?g - gpose)
   :precondition (and (aside_offered ?o ?d ?n ?g) (not (removed ?o))
-    (not (ik_unfeasible_aside ?o ?d ?n ?g)) (forall (?x - obj) (and (not (on ?x ?o)) (not (on ?o ?x))
-      (imply (block_aside ?x ?o ?d ?n ?g) (removed ?x)))))
+    (not (ik_unfeasible_aside ?o ?d ?n ?g)) (forall (?x - obj) (and (not (on ?x ?o)) (not (on ?o ?x)))))
   :effect (and (not (block_grasp ?o ?n ?g))
     (forall (?h - gpose) (not (ik_unfeasible_grasp ?o ?h))) (forall (?e - dir) (not (ik_unfeasible_push ?o ?e)))
     (increase (total-cost) (aside-cost ?o ?d ?n ?g))))

@@ -119,8 +119,12 @@ TEST(RoomPush, TheExtendedModelPushesOneAsideAndClearsBoth) {
 }
 
 TEST(RoomPush, AnUnreachablePushAsideIsNotOfferedAgain) {
+  // Pushes aside alone: pulls and farther pushes (dense_rows_test.cpp) add more of them.
+  ActionModel pushes_only = ActionModel::extended();
+  pushes_only.pulls = false;
+  pushes_only.farther_room_pushes = false;
   const predicates::SymbolicState state =
-      predicates::compute_predicates(touching_pair(), ActionModel::extended());
+      predicates::compute_predicates(touching_pair(), pushes_only);
   ReachabilityFacts facts;
   EXPECT_TRUE(removability(state, facts).removable[0]);
   for (int i = 0; i < static_cast<int>(state.aside_pushes.size()); ++i) facts.aside_unfeasible.insert(i);

@@ -227,17 +227,9 @@ pddl::Problem make_problem(const predicates::SymbolicState& state, const std::ve
     if (!offered_of[static_cast<std::size_t>(aside.neighbour)][static_cast<std::size_t>(aside.candidate)]) {
       continue;
     }
-    // A blocker outside the problem could not be removed in it (independent_groups keeps a
-    // push's blockers in its group; a caller's own subset may not).
-    if (!std::all_of(aside.push.blockers.begin(), aside.push.blockers.end(), inside)) continue;
     std::vector<std::string> args = {object_name(aside.object), direction_name(aside.direction),
                                      object_name(aside.neighbour), grasp_pose_name(aside.candidate)};
     p.init.push_back(atom("aside_offered", args));
-    for (const int b : aside.push.blockers) {
-      std::vector<std::string> blocker_args = {object_name(b)};
-      blocker_args.insert(blocker_args.end(), args.begin(), args.end());
-      p.init.push_back(atom("block_aside", std::move(blocker_args)));
-    }
     if (reachability.aside_unfeasible.count(static_cast<int>(i)) != 0) {
       p.init.push_back(atom("ik_unfeasible_aside", args));
     }
@@ -284,11 +276,6 @@ std::vector<std::vector<int>> independent_groups(const predicates::SymbolicState
     for (const predicates::PushOption& push : state.pushes[static_cast<std::size_t>(o)]) {
       for (int b : push.blockers) unite(o, b);
     }
-  }
-  // A push that makes room ties its object (already with the neighbour it blocks) to its
-  // blockers, which must be removed before it.
-  for (const predicates::AsidePush& aside : state.aside_pushes) {
-    for (int b : aside.push.blockers) unite(aside.object, b);
   }
   std::map<int, std::vector<int>> groups;
   for (int o = 0; o < n; ++o) groups[find(o)].push_back(o);

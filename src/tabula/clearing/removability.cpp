@@ -1,6 +1,5 @@
 #include "tabula/clearing/removability.hpp"
 
-#include <algorithm>
 #include <map>
 #include <set>
 #include <utility>
@@ -21,12 +20,11 @@ Removability removability(const predicates::SymbolicState& state,
   // Pushes that make room: for (o, g), the objects that can be pushed aside off that candidate
   // (reachable as far as known; the objects in them are in no on fact), where the problem
   // offers the candidate (make_problem).
-  // With blocked pushes aside, each push's blockers (to be removed before it) per object.
-  std::map<std::pair<int, int>, std::map<int, std::vector<const std::vector<int>*>>> asides;
+  std::map<std::pair<int, int>, std::set<int>> asides;
   for (int i = 0; i < static_cast<int>(state.aside_pushes.size()); ++i) {
     if (facts.aside_unfeasible.count(i) != 0) continue;
     const predicates::AsidePush& aside = state.aside_pushes[static_cast<std::size_t>(i)];
-    asides[{aside.neighbour, aside.candidate}][aside.object].push_back(&aside.push.blockers);
+    asides[{aside.neighbour, aside.candidate}].insert(aside.object);
   }
   std::vector<std::vector<bool>> offered(static_cast<std::size_t>(n));
   if (several && !asides.empty()) {
@@ -37,13 +35,7 @@ Removability removability(const predicates::SymbolicState& state,
       return false;
     }
     const auto it = asides.find({o, g});
-    if (it == asides.end()) return false;
-    const auto pushes = it->second.find(b);
-    if (pushes == it->second.end()) return false;
-    // One of b's pushes off (o, g) whose blockers can all be removed.
-    return std::any_of(pushes->second.begin(), pushes->second.end(), [&](const auto* blockers) {
-      return std::all_of(blockers->begin(), blockers->end(), [&](int x) { return r.removable[x]; });
-    });
+    return it != asides.end() && it->second.count(b) != 0;
   };
   const auto neutral = [&](int b) { return r.removable[b] || r.pushable[b]; };
   const auto unloaded = [&](int o) {

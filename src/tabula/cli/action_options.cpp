@@ -44,16 +44,16 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "only until the pushed object is graspable (default: off with --actions "
                   "paper, on with extended)")
       ->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--farther-room-pushes", args.farther_room_pushes,
+                  "on: a push or pull that makes room, whose least length would leave the object "
+                  "blocking another grasp, goes on to the least length at which it blocks none; "
+                  "off: it is not offered (default: off with --actions paper, on with extended)")
+      ->check(CLI::IsMember({"on", "off"}));
   sub->add_option("--pulls", args.pulls,
                   "on: also offer pulls that make room (the closed gripper pressing on an "
                   "object's top drags it towards the robot, by the least length that frees a "
                   "neighbour's grasp candidate, where no push aside does; with --room-pushes "
                   "on); off: pushes only (default: off with --actions paper, on with extended)")
-      ->check(CLI::IsMember({"on", "off"}));
-  sub->add_option("--blocked-room-pushes", args.blocked_room_pushes,
-                  "on: also offer pushes that make room whose sweep meets other objects, to be "
-                  "done once those are removed (with --room-pushes on); off: only pushes aside "
-                  "that meet nothing (default: off; it makes planning much slower)")
       ->check(CLI::IsMember({"on", "off"}));
 }
 
@@ -67,10 +67,10 @@ predicates::ActionModel action_model_of(const ActionArguments& args) {
   if (args.tilted_grasps == "off") model.tilted_grasps = false;
   if (args.room_pushes == "on") model.room_pushes = true;
   if (args.room_pushes == "off") model.room_pushes = false;
+  if (args.farther_room_pushes == "on") model.farther_room_pushes = true;
+  if (args.farther_room_pushes == "off") model.farther_room_pushes = false;
   if (args.pulls == "on") model.pulls = true;
   if (args.pulls == "off") model.pulls = false;
-  if (args.blocked_room_pushes == "on") model.blocked_room_pushes = true;
-  if (args.blocked_room_pushes == "off") model.blocked_room_pushes = false;
   return model;
 }
 

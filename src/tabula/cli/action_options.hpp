@@ -8,7 +8,7 @@
 //                              (default: off with the paper's model, on with the extended one);
 //   --room-pushes on|off       pushes that make room (room_push.hpp);
 //   --pulls on|off             pulls that make room (drag towards the robot, room_push.hpp);
-//   --blocked-room-pushes on|off  also those whose sweep meets objects, after those are removed.
+//   --farther-room-pushes on|off  those go on past the grasps they would newly block.
 // Bad values are exit 30 while the command line is parsed.
 #pragma once
 
@@ -25,8 +25,8 @@ struct ActionArguments {
   std::string grasp_poses;  ///< "": the model's default
   std::string tilted_grasps;  ///< "": the model's default
   std::string room_pushes;    ///< "": the model's default
-  std::string blocked_room_pushes;  ///< "": the model's default
   std::string pulls;                ///< "": the model's default
+  std::string farther_room_pushes;  ///< "": the model's default
 };
 
 /// Adds --actions and --push-directions to `sub`, stored into `args` (which must outlive it).

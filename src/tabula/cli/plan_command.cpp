@@ -131,7 +131,8 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
     }
     for (const predicates::AsidePush& a : state.aside_pushes) {
       if (a.object != i) continue;
-      out << "      push aside " << direction_name(a.direction) << " off " << object_name(a.neighbour)
+      out << "      " << (a.pull ? "pull" : "push") << " aside " << direction_name(a.direction)
+          << " off " << object_name(a.neighbour)
           << " " << clearing::grasp_pose_name(a.candidate) << ": length " << a.push.length
           << " m, cost " << a.push.cost << "\n";
     }
@@ -217,7 +218,8 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
                           {"grasp", clearing::grasp_pose_name(a.candidate)},
                           {"length", a.push.length},
                           {"d_min", a.push.d_min},
-                          {"cost", a.push.cost}});
+                          {"cost", a.push.cost},
+                          {"pull", a.pull}});
       }
       obj["pushes_aside"] = asides;
     }

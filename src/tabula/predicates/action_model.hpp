@@ -53,17 +53,16 @@ struct ActionModel {
   /// grasp candidate of a neighbour it blocks. Only with several_grasps() (they are actions of
   /// the extended domain); ignored otherwise.
   bool room_pushes = true;
-  /// Pushes that make room whose sweep meets other objects (room_push.hpp): offered with those
-  /// objects as their blockers (block_aside facts; the push needs them removed first), so that a
-  /// pair locked in a cluster is freed once a third object is gone. Only with room_pushes.
-  /// Off even in extended(): measured at 10 objects it multiplies the grounded task and a third
-  /// of the decisions run out of planning time.
-  bool blocked_room_pushes = false;
   /// Pulls that make room (room_push.hpp): o dragged towards the robot base by the closed
   /// gripper pressing on its top (push.hpp, pull_start_pose), along the push direction nearest
   /// to the base, by the least length that frees a neighbour's grasp candidate. A pull needs no
   /// room beside o, which a push in dense clutter lacks. Only with room_pushes.
   bool pulls = true;
+  /// Pushes (and pulls) that make room whose least length leaves o blocking a grasp candidate
+  /// it did not block go on along the scan grid to the least length at which it blocks none
+  /// (room_push.hpp), instead of not being offered: in rows, o's first free place is often
+  /// beside a neighbour's fingers. Only with room_pushes.
+  bool farther_room_pushes = true;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {
@@ -72,8 +71,8 @@ struct ActionModel {
     model.grasp_poses = GraspPoses::One;
     model.tilted_grasps = false;
     model.room_pushes = false;
-    model.blocked_room_pushes = false;
     model.pulls = false;
+    model.farther_room_pushes = false;
     return model;
   }
   /// The extended model with every part on (the CLI's default).

@@ -91,9 +91,8 @@ struct PushOption {
 
 /// A push that makes room (room_push.hpp): object `object` pushed along its direction
 /// `direction` by push.length, the least scan length at which it no longer blocks grasp
-/// candidate `candidate` (0-based) of object `neighbour`. push.blockers, ascending, are the
-/// objects its sweep meets: empty unless ActionModel::blocked_room_pushes (otherwise only pushes
-/// that meet nothing are offered); never `neighbour`.
+/// candidate `candidate` (0-based) of object `neighbour`. push.blockers is empty (only pushes
+/// that meet nothing are offered).
 struct AsidePush {
   int object = -1;
   int direction = -1;

@@ -44,21 +44,26 @@ bool blocks_another_grasp(const World& world, int o, const SolidRef& moved,
   return false;
 }
 
-bool blocked_by(const std::vector<int>& blockers, int b) {
-  return std::binary_search(blockers.begin(), blockers.end(), b);
-}
-
-// The push (or pull) of `probe` at candidate length j, if it may be offered (memoised by j in
-// `at_length`): o there blocks no grasp candidate outside `blocked`, and its sweep meets nothing
-// unless `with_blockers`. The test on o at its new place first: it needs no swept solid.
+// The push (or pull) of `probe` from candidate length j (the least that frees the neighbour's
+// candidate), if it may be offered (memoised by j in `at_length`): o at its length blocks no
+// grasp candidate outside `blocked`, and its sweep meets nothing. The length is j, or with
+// ActionModel::farther_room_pushes the least from j on at which o blocks no such candidate.
+// The test on o at its new place first: it needs no swept solid.
 const std::optional<PushOption>& offer(const World& world, int o, PushProbe& probe, int j,
-                                       const std::vector<Candidate>& blocked, bool with_blockers,
+                                       const std::vector<Candidate>& blocked,
                                        std::map<int, std::optional<PushOption>>& at_length) {
   auto [it, inserted] = at_length.try_emplace(j);
-  if (inserted && !blocks_another_grasp(world, o, probe.moved(j), blocked) &&
-      (with_blockers || !probe.meets_anything(j))) {
-    it->second = probe.push_at(j);
+  if (!inserted) return it->second;
+  int end = j;
+  if (world.actions.farther_room_pushes) {
+    // On along the grid, past every candidate o would block on the way (o stays clear of the
+    // neighbour's: each part's obstruction holds on one interval, which o has left).
+    while (end < probe.size() && blocks_another_grasp(world, o, probe.moved(end), blocked)) ++end;
+    if (end >= probe.size()) return it->second;
+  } else if (blocks_another_grasp(world, o, probe.moved(end), blocked)) {
+    return it->second;
   }
+  if (!probe.meets_anything(end)) it->second = probe.push_at(end);
   return it->second;
 }
 
@@ -95,10 +100,6 @@ std::vector<AsidePush> aside_pushes(const World& world) {
   }
   for (std::vector<Candidate>& list : blocked) std::sort(list.begin(), list.end());
 
-  // With blocked_room_pushes, a push whose sweep meets objects is offered with them as its
-  // blockers; one that meets the neighbour it would free is of no use (it needs the neighbour
-  // removed first) and is left out.
-  const bool with_blockers = world.actions.blocked_room_pushes;
   const Vec3 p_WB = world.scene->robot.X_WB.translation();
   std::vector<AsidePush> out;
   for (int o = 0; o < n; ++o) {
@@ -118,16 +119,16 @@ std::vector<AsidePush> aside_pushes(const World& world) {
         const int j = probe.first_clear_of(gripper_of(world, neighbour, g));
         if (j >= probe.size()) continue;
         const std::optional<PushOption>& pushed =
-            offer(world, o, probe, j, mine, with_blockers, at_length);
-        if (pushed && !blocked_by(pushed->blockers, neighbour)) {
+            offer(world, o, probe, j, mine, at_length);
+        if (pushed) {
           out.push_back({o, k, neighbour, g, *pushed, false});
           continue;
         }
         if (k != pull_direction) continue;
         if (!pull) pull.emplace(world, o, k, true);
         const std::optional<PushOption>& pulled =
-            offer(world, o, *pull, j, mine, with_blockers, pulled_at_length);
-        if (pulled && !blocked_by(pulled->blockers, neighbour)) {
+            offer(world, o, *pull, j, mine, pulled_at_length);
+        if (pulled) {
           out.push_back({o, k, neighbour, g, *pulled, true});
         }
       }

@@ -9,12 +9,15 @@
 //     push's own test, PushScan in push.cpp),
 //   - o at its new place blocks no grasp candidate of any object that it did not block before
 //     (so that the facts stay sound after the push: it only deletes block_grasp(o, n, g)),
-// and o stays on the table (the scan grid ends at its edge). With
-// ActionModel::blocked_room_pushes, a push whose sweeps meet objects is offered too, with those
-// objects as its blockers (AsidePush::push.blockers, the domain's block_aside facts: the push
-// needs them removed), unless the neighbour n is one of them. d_min and cost are the paper's
-// (push.cpp's least_clearance and push_cost over the same sweep), the blockers ignored as a
-// push's are.
+// and o stays on the table (the scan grid ends at its edge). d_min and cost are the paper's
+// (push.cpp's least_clearance and push_cost over the same sweep), with no blocker to ignore.
+// With ActionModel::pulls, o's direction nearest to the robot base (the largest component
+// towards it, > 0) is also tried as a pull (push.hpp, pull_start_pose: the closed gripper on
+// o's top drags it, so it needs no room behind o) for each (n, g) that no push aside along it
+// frees: the same length rule and the same two conditions on its own sweeps, AsidePush::pull.
+// With ActionModel::farther_room_pushes, where o at s would block a candidate it did not block,
+// s is instead the least grid length from there on at which it blocks none (the conditions as
+// above, the sweeps over that longer push).
 // The search for s relies on each gripper part's obstruction holding on one interval of
 // lengths (a distance between a fixed convex solid and a translated one is convex in s).
 #pragma once

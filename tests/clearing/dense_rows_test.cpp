@@ -1,0 +1,166 @@
+// Dense clutter not made by `generate` (issue 8).
+// - A row of boxes packed touching face to face, narrow sides together, in the robot's reach:
+//   every grasp is blocked by the neighbours; the extended model clears the row.
+// - Pulls that make room (ActionModel::pulls): a cluster of four objects a few centimetres apart
+//   (from the generated table of seed 123, 10 objects, as it was when the extended model without
+//   pulls gave up) where every push aside needs room behind the pushed object that a neighbour
+//   takes. A pull (the closed gripper on an object's top drags it towards the robot) needs none:
+//   with pulls the cluster is cleared, without them (and with the paper's model) it is not.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "predicates/scene_builders.hpp"
+#include "tabula/clearing/clearing_loop.hpp"
+#include "tabula/predicates/predicates.hpp"
+#include "tabula/sim/kinematic_executor.hpp"
+
+namespace tabula::clearing {
+namespace {
+
+using predicates::ActionModel;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+// The row: kPerRow boxes 9 cm along x (towards the robot), 6 cm along y (they fit the gripper
+// across y), 8 cm high, touching along y.
+constexpr double kAlongX = 0.09;
+constexpr double kAlongY = 0.06;
+constexpr double kHeight = 0.08;
+constexpr int kPerRow = 5;
+constexpr double kRowX = 0.50;  // world x of the row (metres)
+
+scene::Scene with_robot() {
+  scene::Scene scene = predicates::testing::empty_table();
+  scene.robot.model = "wam";
+  scene.robot.X_WB = geometry::pose_from_xyz_rpy({0.1, 0.0, 1.071}, {0, 0, 0});
+  return scene;
+}
+
+scene::Scene touching_row() {
+  scene::Scene scene = with_robot();
+  for (int c = 0; c < kPerRow; ++c) {
+    predicates::testing::add_box(scene, "c" + std::to_string(c), {kAlongX, kAlongY, kHeight},
+                                 kRowX, (c - (kPerRow - 1) / 2.0) * kAlongY);
+  }
+  return scene;
+}
+
+// The cluster (poses of seed 123's table; metres, radians).
+scene::Scene cluster() {
+  scene::Scene scene = with_robot();
+  predicates::testing::add_cylinder(scene, "cyl3", 0.0206054, 0.0874891, 0.5164022, -0.0556314,
+                                    0.7252435);
+  predicates::testing::add_box(scene, "box4", {0.0505360, 0.1109242, 0.1116695}, 0.6039691,
+                               -0.0678317, 0.7256510);
+  predicates::testing::add_box(scene, "box5", {0.0674201, 0.0798053, 0.1470344}, 0.5979957,
+                               -0.1628255, 2.5325186);
+  predicates::testing::add_box(scene, "box7", {0.0666096, 0.1137242, 0.1475563}, 0.5034317,
+                               -0.1642623, 2.8357626);
+  return scene;
+}
+
+ClearingResult clear(const scene::Scene& scene, const ActionModel& actions) {
+  sim::KinematicExecutor executor(scene, {});
+  ClearingOptions options;
+  options.actions = actions;
+  return run_clearing(executor, options);
+}
+
+ActionModel without_pulls() {
+  ActionModel model = ActionModel::extended();
+  model.pulls = false;
+  return model;
+}
+
+TEST(DenseRows, EveryBoxOfTheRowIsGraspBlockedInEveryCandidate) {
+  const predicates::SymbolicState state =
+      predicates::compute_predicates(touching_row(), ActionModel::extended());
+  for (int o = 0; o < kPerRow; ++o) {
+    for (int g = 0; g < state.grasp_candidates(o); ++g) {
+      EXPECT_FALSE(state.grasp_candidate(o, g).blockers.empty()) << state.objects[o].id << " g" << g;
+    }
+  }
+}
+
+TEST(DenseRows, TheExtendedModelClearsTheRow) {
+  const ClearingResult r = clear(touching_row(), ActionModel::extended());
+  EXPECT_EQ(r.status, ClearingStatus::Cleared);
+  EXPECT_TRUE(r.left.empty());
+  EXPECT_GE(r.steps.size(), static_cast<std::size_t>(kPerRow));
+}
+
+TEST(Pull, TheClusterIsClearedWithPullsAndLeftWithout) {
+  const ClearingResult with = clear(cluster(), ActionModel::extended());
+  EXPECT_EQ(with.status, ClearingStatus::Cleared);
+  EXPECT_TRUE(with.left.empty());
+  // Some step moves an object aside (push_aside is the PDDL action of a pull too).
+  EXPECT_TRUE(std::any_of(with.steps.begin(), with.steps.end(), [](const StepRecord& s) {
+    return s.pddl.rfind("(push_aside ", 0) == 0;
+  }));
+  const ClearingResult without = clear(cluster(), without_pulls());
+  EXPECT_EQ(without.status, ClearingStatus::PartiallyCleared);
+  EXPECT_EQ(without.left.size(), 4u);
+  EXPECT_THAT(without.left[0].reason, HasSubstr("blocked by"));
+  EXPECT_EQ(clear(cluster(), ActionModel::paper()).left.size(), 4u);
+}
+
+TEST(Pull, APullGoesTowardsTheRobotWithTheGripperOnTheTopAndFreesANeighbour) {
+  EXPECT_FALSE(ActionModel::paper().pulls);
+  EXPECT_TRUE(ActionModel::extended().pulls);
+  const scene::Scene scene = cluster();
+  const predicates::SymbolicState state =
+      predicates::compute_predicates(scene, ActionModel::extended());
+  const geometry::Vec3 p_WB = scene.robot.X_WB.translation();
+  int pulls = 0;
+  for (const predicates::AsidePush& aside : state.aside_pushes) {
+    if (!aside.pull) continue;
+    ++pulls;
+    const predicates::ObjectModel& o = state.objects[aside.object];
+    // Towards the robot base, with the fingertips on the object's top face.
+    const geometry::Vec3 start = aside.push.X_WG_start.translation();
+    EXPECT_GT(aside.push.direction_W.dot(p_WB - start), 0) << o.id;
+    EXPECT_NEAR(start.z(), o.top_z, 1e-9) << o.id;
+    EXPECT_TRUE(aside.push.offered);
+    EXPECT_TRUE(aside.push.blockers.empty());
+    EXPECT_GT(aside.push.length, 0);
+    EXPECT_GE(aside.push.cost, 1);
+    // It frees a neighbour's candidate that the object blocks now.
+    const std::vector<int>& blockers =
+        state.grasp_candidate(aside.neighbour, aside.candidate).blockers;
+    EXPECT_TRUE(std::binary_search(blockers.begin(), blockers.end(), aside.object)) << o.id;
+  }
+  EXPECT_GT(pulls, 0);
+  for (const predicates::AsidePush& aside :
+       predicates::compute_predicates(scene, without_pulls()).aside_pushes) {
+    EXPECT_FALSE(aside.pull);
+  }
+}
+
+TEST(FartherRoomPushes, TheyAreOnlyInTheExtendedModelAndNeverShorter) {
+  EXPECT_FALSE(ActionModel::paper().farther_room_pushes);
+  EXPECT_TRUE(ActionModel::extended().farther_room_pushes);
+  // Every push aside offered without the rule is offered with it, with the same length (the
+  // rule only goes on where the least length was refused).
+  const scene::Scene scene = cluster();
+  ActionModel strict = ActionModel::extended();
+  strict.farther_room_pushes = false;
+  const auto with = predicates::compute_predicates(scene, ActionModel::extended()).aside_pushes;
+  const auto without = predicates::compute_predicates(scene, strict).aside_pushes;
+  EXPECT_GE(with.size(), without.size());
+  for (const predicates::AsidePush& a : without) {
+    const auto same = std::find_if(with.begin(), with.end(), [&](const predicates::AsidePush& b) {
+      return b.object == a.object && b.direction == a.direction && b.neighbour == a.neighbour &&
+             b.candidate == a.candidate;
+    });
+    ASSERT_NE(same, with.end());
+    if (same->pull == a.pull) {
+      EXPECT_DOUBLE_EQ(same->push.length, a.push.length);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tabula::clearing
