@@ -139,15 +139,16 @@ TEST(Pull, APullGoesTowardsTheRobotWithTheGripperOnTheTopAndFreesANeighbour) {
   }
 }
 
-TEST(FartherRoomPushes, TheyAreOnlyInTheExtendedModelAndNeverShorter) {
+TEST(FartherRoomPushes, TheyAreOffByDefaultAndNeverShorter) {
   EXPECT_FALSE(ActionModel::paper().farther_room_pushes);
-  EXPECT_TRUE(ActionModel::extended().farther_room_pushes);
+  EXPECT_FALSE(ActionModel::extended().farther_room_pushes);
   // Every push aside offered without the rule is offered with it, with the same length (the
-  // rule only goes on where the least length was refused).
+  // rule only goes on where the least length was refused), and some more are offered.
   const scene::Scene scene = cluster();
-  ActionModel strict = ActionModel::extended();
-  strict.farther_room_pushes = false;
-  const auto with = predicates::compute_predicates(scene, ActionModel::extended()).aside_pushes;
+  const ActionModel strict = ActionModel::extended();
+  ActionModel farther = strict;
+  farther.farther_room_pushes = true;
+  const auto with = predicates::compute_predicates(scene, farther).aside_pushes;
   const auto without = predicates::compute_predicates(scene, strict).aside_pushes;
   EXPECT_GE(with.size(), without.size());
   for (const predicates::AsidePush& a : without) {

@@ -119,10 +119,9 @@ TEST(RoomPush, TheExtendedModelPushesOneAsideAndClearsBoth) {
 }
 
 TEST(RoomPush, AnUnreachablePushAsideIsNotOfferedAgain) {
-  // Pushes aside alone: pulls and farther pushes (dense_rows_test.cpp) add more of them.
+  // Pushes aside alone: pulls (dense_rows_test.cpp) add more of them.
   ActionModel pushes_only = ActionModel::extended();
   pushes_only.pulls = false;
-  pushes_only.farther_room_pushes = false;
   const predicates::SymbolicState state =
       predicates::compute_predicates(touching_pair(), pushes_only);
   ReachabilityFacts facts;

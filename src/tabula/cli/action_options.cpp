@@ -47,7 +47,7 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
   sub->add_option("--farther-room-pushes", args.farther_room_pushes,
                   "on: a push or pull that makes room, whose least length would leave the object "
                   "blocking another grasp, goes on to the least length at which it blocks none; "
-                  "off: it is not offered (default: off with --actions paper, on with extended)")
+                  "off: it is not offered (default: off)")
       ->check(CLI::IsMember({"on", "off"}));
   sub->add_option("--pulls", args.pulls,
                   "on: also offer pulls that make room (the closed gripper pressing on an "

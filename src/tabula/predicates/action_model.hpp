@@ -61,8 +61,9 @@ struct ActionModel {
   /// Pushes (and pulls) that make room whose least length leaves o blocking a grasp candidate
   /// it did not block go on along the scan grid to the least length at which it blocks none
   /// (room_push.hpp), instead of not being offered: in rows, o's first free place is often
-  /// beside a neighbour's fingers. Only with room_pushes.
-  bool farther_room_pushes = true;
+  /// beside a neighbour's fingers. Only with room_pushes. Off even in extended(): at 10
+  /// objects × 100 it removed no more objects and made decisions about 1.8× slower.
+  bool farther_room_pushes = false;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {
@@ -72,7 +73,6 @@ struct ActionModel {
     model.tilted_grasps = false;
     model.room_pushes = false;
     model.pulls = false;
-    model.farther_room_pushes = false;
     return model;
   }
   /// The extended model with every part on (the CLI's default).
