@@ -53,6 +53,17 @@ struct ActionModel {
   /// grasp candidate of a neighbour it blocks. Only with several_grasps() (they are actions of
   /// the extended domain); ignored otherwise.
   bool room_pushes = true;
+  /// Pulls that make room (room_push.hpp): o dragged towards the robot base by the closed
+  /// gripper pressing on its top (push.hpp, pull_start_pose), along the push direction nearest
+  /// to the base, by the least length that frees a neighbour's grasp candidate. A pull needs no
+  /// room beside o, which a push in dense clutter lacks. Only with room_pushes.
+  bool pulls = true;
+  /// Pushes (and pulls) that make room whose least length leaves o blocking a grasp candidate
+  /// it did not block go on along the scan grid to the least length at which it blocks none
+  /// (room_push.hpp), instead of not being offered: in rows, o's first free place is often
+  /// beside a neighbour's fingers. Only with room_pushes. Off even in extended(): at 10
+  /// objects × 100 it removed no more objects and made decisions about 1.8× slower.
+  bool farther_room_pushes = false;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {
@@ -61,6 +72,7 @@ struct ActionModel {
     model.grasp_poses = GraspPoses::One;
     model.tilted_grasps = false;
     model.room_pushes = false;
+    model.pulls = false;
     return model;
   }
   /// The extended model with every part on (the CLI's default).
