@@ -88,6 +88,33 @@ TEST(KinematicGeometry, APushMovesTheObjectItMeetsByTheTravelLeftAfterContact) {
   EXPECT_EQ(after.objects[1].X_WO.translation(), before.objects[1].X_WO.translation());
 }
 
+TEST(KinematicGeometry, APullDragsTheObjectUnderTheGripperByItsLength) {
+  KinematicExecutor executor(two_cubes());
+  ActionCommand c;
+  c.kind = ActionKind::Push;
+  c.pull = true;
+  c.object_id = "obj9";
+  c.by_geometry = true;
+  c.push_direction_W = Vec3(-1, 0, 0);  // towards a robot at x < 0
+  c.push_length = 0.04;
+  c.push_travel = 0.04;
+  // The closed gripper's fingertips on b's top, 1 cm off its centre.
+  c.X_WG_push_start = geometry::pose_from_xyz_rpy(Vec3(0.71, 0.0, kTableTop + kCube),
+                                                  Vec3(3.14159265358979, 0, 0));
+  const scene::Scene before = executor.observe();
+  const ExecutionOutcome outcome = executor.execute(c);
+  EXPECT_TRUE(outcome.changed);
+  const scene::Scene after = executor.observe();
+  EXPECT_NEAR(after.objects[1].X_WO.translation().x(), 0.7 - 0.04, 1e-12);
+  EXPECT_EQ(after.objects[0].X_WO.translation(), before.objects[0].X_WO.translation());
+  // Where nothing is under the gripper, nothing moves.
+  c.X_WG_push_start.translation().x() = 0.6;
+  const ExecutionOutcome none = executor.execute(c);
+  EXPECT_FALSE(none.changed);
+  ASSERT_EQ(none.events.size(), 1u);
+  EXPECT_EQ(none.events[0], "the pull of obj9 met nothing");
+}
+
 TEST(KinematicGeometry, AnIdCommandIgnoresTheGeometryFields) {
   KinematicExecutor executor(two_cubes());
   ActionCommand c;

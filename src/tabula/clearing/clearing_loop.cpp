@@ -494,14 +494,19 @@ ClearingResult ClearingLoop::run() {
       record.push_length = push.length;
     }
     if (chosen.action == "push_aside") {
-      const predicates::PushOption& push =
-          state.aside_pushes[static_cast<std::size_t>(chosen.aside)].push;
+      const predicates::AsidePush& aside = state.aside_pushes[static_cast<std::size_t>(chosen.aside)];
+      const predicates::PushOption& push = aside.push;
       command.kind = sim::ActionKind::Push;
       command.push_direction_W = push.direction_W;
       command.push_length = push.length;
-      command.X_WG_push_start = predicates::push_start_pose(  // (by geometry: perceived loop)
-          state.objects[o], push.direction_W, scene.table.top_z(), scene.planning);
-      command.push_travel = predicates::push_travel(push.length, scene.planning);
+      command.pull = aside.pull;
+      command.X_WG_push_start =  // (by geometry: perceived loop)
+          aside.pull ? push.X_WG_start
+                     : predicates::push_start_pose(state.objects[o], push.direction_W,
+                                                   scene.table.top_z(), scene.planning);
+      // A pull's gripper moves with the object: no gap to close first.
+      command.push_travel =
+          aside.pull ? push.length : predicates::push_travel(push.length, scene.planning);
       record.direction = chosen.direction;
       record.direction_W = push.direction_W;
       record.push_length = push.length;

@@ -49,12 +49,12 @@ void add_clearing_options(
     const std::function<void(CLI::Option* push_noise)>& after_push_noise = {});
 
 /// What is wrong with a combination of the options (one line, naming the option), or empty:
-/// --push-noise with a physical executor (--sim other than kinematic). Commands print it
+/// --push-noise or --pulls on with a physical executor (--sim other than kinematic). Commands print it
 /// prefixed with their name and exit kUsageError.
 std::string clearing_arguments_problem(const ClearingArguments& args);
 
 /// The loop's options for `args` (max steps, the decision budget, reachability checks, the
-/// action model).
+/// action model; pulls off with a physical executor unless --pulls says otherwise).
 clearing::ClearingOptions clearing_options(const ClearingArguments& args);
 
 }  // namespace tabula::cli

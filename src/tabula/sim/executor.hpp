@@ -59,6 +59,12 @@ struct ActionCommand {
   bool by_geometry = false;
   geometry::Pose X_WG_push_start = geometry::Pose::Identity();  ///< the gripper at the push start
   double push_travel = 0;  ///< m the gripper moves along the push (push_length + the gap)
+  /// A pull (a push that makes room as a drag, predicates::AsidePush::pull): the closed gripper
+  /// pressed onto the object's top at X_WG_push_start moves it along push_direction_W by
+  /// push_length. By geometry, the object under the gripper is pulled. Executors that cannot
+  /// drag (MuJoCo: the fingers' friction on a top cannot beat the table's under the same
+  /// normal force) report the object Unmoved, so that the loop replans without it.
+  bool pull = false;
 };
 
 /// What an action did to one object.

@@ -86,6 +86,14 @@ ExecutionOutcome KinematicExecutor::execute_by_geometry(const ActionCommand& act
     outcome.objects.push_back({id, ObjectResult::Removed, 0, 0});
     return outcome;
   }
+  if (action.pull) {  // the object under the gripper pressed on its top
+    const int o = grasp_target(world_, action.X_WG_push_start);
+    if (o < 0) {
+      outcome.events.push_back("the pull of " + action.object_id + " met nothing");
+      return outcome;
+    }
+    return push(o, action.push_direction_W, action.push_length);
+  }
   const PushContact contact = push_contact(world_, action);
   if (contact.object < 0) {
     outcome.events.push_back("the push of " + action.object_id + " met nothing");

@@ -203,6 +203,21 @@ std::vector<ToolWaypoint> MujocoExecutor::tool_waypoints(const ActionCommand& ac
 }
 
 ExecutionOutcome MujocoExecutor::execute(const ActionCommand& action) {
+  if (action.pull) {
+    // Not simulated (executor.hpp, ActionCommand::pull): reported as an action that did not
+    // move its object, which the loop replans without.
+    ExecutionOutcome refused;
+    refused.events.push_back("the mujoco executor cannot pull " + action.object_id +
+                             " (a drag is not simulated)");
+    const scene::Scene world = observe();
+    const int o = action.by_geometry ? grasp_target(world, action.X_WG_push_start)
+                                     : scene::find_object(world, action.object_id);
+    if (o >= 0) {
+      refused.objects.push_back(
+          {world.objects[static_cast<std::size_t>(o)].id, ObjectResult::Unmoved, 0, 0});
+    }
+    return refused;
+  }
   if (action.by_geometry) {
     // The physics acts on whatever is there (the joint path reaches the perceived poses); the
     // world object at those poses names the outcome (sim/action_target.hpp).
