@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <numeric>
@@ -140,6 +141,7 @@ std::string first_difference(const SymbolicState& expected, const SymbolicState&
     if (!same_matrix(x.push.X_WG_start.matrix(), y.push.X_WG_start.matrix())) return at + "X_WG_start";
     if (x.push.blockers != y.push.blockers) return at + "blockers";
   }
+  if (expected.aside_tested_up_to != actual.aside_tested_up_to) return "aside_tested_up_to";
   return "";
 }
 
@@ -386,6 +388,8 @@ struct Totals {
   int grasps_recomputed = 0;
   int from_scratch = 0;
   int aside_pushes = 0;  ///< pushes that make room in the states compared
+  int aside_searched = 0;
+  int aside_kept = 0;
 };
 
 // `steps` random changes of the scene, each checked.
@@ -413,6 +417,8 @@ void check_random_changes(const scene::Scene& start, unsigned seed, int steps, T
     totals.grasps_recomputed += statistics.grasps_recomputed;
     totals.from_scratch += statistics.from_scratch;
     totals.aside_pushes += static_cast<int>(expected.aside_pushes.size());
+    totals.aside_searched += statistics.aside_searched;
+    totals.aside_kept += statistics.aside_kept;
     scene = std::move(change->scene);
     state = std::move(updated);  // the next update starts from an updated state
   }
@@ -482,6 +488,12 @@ TEST(UpdatePredicates, EqualsComputePredicatesWithTheExtendedModel) {
   // Pushes that make room were compared, and executed as changes.
   EXPECT_GT(totals.aside_pushes, 0);
   EXPECT_GE(totals.changes["push aside"], 1);
+  // Both ways of update_predicates' pushes aside were taken: kept, and searched again.
+  EXPECT_GT(totals.aside_kept, 0);
+  EXPECT_GT(totals.aside_searched, 0);
+  EXPECT_LT(totals.aside_kept, totals.aside_pushes);
+  std::printf("pushes aside: %d compared, %d kept; %d (object, direction) searched again\n",
+              totals.aside_pushes, totals.aside_kept, totals.aside_searched);
 }
 
 TEST(UpdatePredicates, ADifferentActionModelIsComputedFromScratch) {

@@ -221,7 +221,9 @@ MoreBlockers more_grasp_blockers(const internal::World& world) {
 }
 
 SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp_blockers,
-                     MoreBlockers more_blockers, std::vector<PerDirection<PushOption>> pushes) {
+                     MoreBlockers more_blockers, std::vector<PerDirection<PushOption>> pushes,
+                     const internal::AsideReuse* reuse = nullptr,
+                     UpdateStatistics* aside_counts = nullptr) {
   const int n = static_cast<int>(world.objects.size());
   for (int o = 0; o < n; ++o) world.grasps[o].blockers = std::move(grasp_blockers[o]);
   for (int o = 0; o < n; ++o) {
@@ -231,9 +233,15 @@ SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp
   }
   SymbolicState state;
   state.actions = world.actions;
-  // Computed again from the world in both compute_predicates and update_predicates, so the
-  // two agree bit for bit.
-  if (world.actions.aside_pushes()) state.aside_pushes = internal::aside_pushes(world);
+  // From the world's blockers in both compute_predicates and update_predicates (which keeps
+  // those whose every query has the same operands), so the two agree bit for bit.
+  if (world.actions.aside_pushes()) {
+    internal::AsidePushes aside =
+        internal::aside_pushes(world, reuse, aside_counts ? &aside_counts->aside_searched : nullptr,
+                               aside_counts ? &aside_counts->aside_kept : nullptr);
+    state.aside_pushes = std::move(aside.pushes);
+    state.aside_tested_up_to = std::move(aside.tested_up_to);
+  }
   state.pushes = std::move(pushes);
   for (int a = 0; a < n; ++a) {
     for (const int b : world.supports[a]) state.on.emplace_back(a, b);
@@ -486,6 +494,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   }
 
   std::vector<PerDirection<PushOption>> pushes(n, PerDirection<PushOption>(directions));
+  std::vector<char> push_rescan(n, 0);
   for (int o = 0; o < n; ++o) {
     bool rescan = !unchanged[o];
     if (!rescan) {
@@ -496,6 +505,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
       }
       rescan = partners_before != old_partners[old_of[o]];
     }
+    push_rescan[o] = rescan;
     for (int k = 0; k < directions; ++k) {
       using internal::PushReuse;
       internal::ReusedPush reused{PushReuse::Rescan, {}};
@@ -512,8 +522,56 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
       counts.clearances_recomputed += reused.how == PushReuse::MeasureClearance;
     }
   }
+  // Pushes aside: kept for an object whose push and candidates are (no rescan, the same
+  // candidates), unless what changed comes near (room_push.hpp).
+  internal::AsideReuse aside;
+  aside.previous = &previous;
+  aside.old_of.assign(n, -1);
+  aside.kept_as.assign(m, -1);
+  if (actions.aside_pushes()) {
+    const scene::GripperParameters& gripper = scene.gripper;
+    auto add_grippers = [&](const std::vector<GraspOption>& candidates) {
+      for (const GraspOption& candidate : candidates) {
+        if (!candidate.graspable) continue;
+        Aabb bounds;
+        bool first = true;
+        for (const GripperPart& part : gripper_parts(gripper, candidate.X_WG, gripper.opening)) {
+          const Aabb box = Aabb::of_box(part.size, part.X_WP);
+          bounds = first ? box : bounds.merged(box);
+          first = false;
+        }
+        aside.changed.push_back(bounds);
+      }
+    };
+    for (int j = 0; j < m; ++j) {
+      const bool candidates_kept = kept(j) && same_candidates(new_of[j]);
+      if (candidates_kept) aside.kept_as[j] = new_of[j];
+      if (candidates_kept) continue;
+      if (!kept(j)) aside.changed.push_back(Aabb::of(previous.objects[j].solid));
+      add_grippers({previous.grasps[j]});
+      add_grippers(previous.more_grasps[j]);
+    }
+    for (int i = 0; i < n; ++i) {
+      if (unchanged[i] && same_candidates(i)) {
+        if (!push_rescan[i]) aside.old_of[i] = old_of[i];
+        continue;
+      }
+      if (!unchanged[i]) aside.changed.push_back(world.bounds[i]);
+      add_grippers({world.grasps[i]});
+      add_grippers(world.more_grasps[i]);
+    }
+  }
+  // A previous state without its scan extents (not made by compute_predicates) keeps nothing.
+  const bool extents_known =
+      previous.aside_tested_up_to.size() == previous_size &&
+      std::all_of(previous.aside_tested_up_to.begin(), previous.aside_tested_up_to.end(),
+                  [&](const PerDirection<int>& up_to) {
+                    return static_cast<int>(up_to.size()) == directions;
+                  });
+  SymbolicState state = finish(world, std::move(grasp_blockers), std::move(more_blockers),
+                               std::move(pushes), extents_known ? &aside : nullptr, &counts);
   if (statistics) *statistics = counts;
-  return finish(world, std::move(grasp_blockers), std::move(more_blockers), std::move(pushes));
+  return state;
 }
 
 }  // namespace tabula::predicates

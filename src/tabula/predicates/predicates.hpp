@@ -114,6 +114,11 @@ struct SymbolicState {
   /// Pushes that make room (empty unless actions.aside_pushes()), ascending by (object,
   /// direction, neighbour, candidate).
   std::vector<AsidePush> aside_pushes;
+  /// Per object and direction (empty unless actions.aside_pushes()): the last candidate of the
+  /// push scan grid (push.hpp, 0-based) at which a push aside of it was tested against the
+  /// other objects, −1 if none was. Past it nothing else entered those pushes aside: what
+  /// update_predicates needs to keep them when no changed object comes near.
+  std::vector<PerDirection<int>> aside_tested_up_to;
 
   int push_directions() const { return actions.push_directions; }
   /// How many grasp candidates object o has (≥ 1; candidate 0 is grasps[o]).
@@ -155,6 +160,10 @@ struct UpdateStatistics {
   int pushes_recomputed = 0;      ///< pushes scanned again
   int clearances_recomputed = 0;  ///< pushes kept except d_min (and cost), measured again
   bool from_scratch = false;      ///< nothing reused (parameters changed, order changed, ...)
+  /// (object, direction) pairs whose pushes aside were searched again (the rest were kept);
+  /// 0 when from_scratch (all searched) or with no pushes aside in the model.
+  int aside_searched = 0;
+  int aside_kept = 0;  ///< pushes aside taken from the previous state
 };
 
 /// The facts of `scene`, reusing `previous` = compute_predicates(previous_scene) (or an earlier

@@ -481,7 +481,14 @@ PushSetup push_setup(const World& world, int o, int k) {
 // tolerance when negative) of what the push moves over its whole scan — o, o's open gripper at
 // the grasp pose and the closed gripper's parts, each swept from the first candidate to the
 // last. Every other object is one whose bounds alone already answer each test "no".
-std::vector<int> push_neighbours(const World& world, int o, const PushSetup& setup) {
+// What push_neighbours looks around: the region the push moves over its whole scan, and how far
+// from it its tests look.
+struct PushReach {
+  Aabb region;
+  double margin = 0;
+};
+
+PushReach push_reach(const World& world, int o, const PushSetup& setup) {
   const scene::PlanningParameters& planning = world.planning();
   const Vec3 d = setup.push.direction_W;
   const double first = setup.lengths.front(), last = setup.lengths.back();
@@ -499,7 +506,12 @@ std::vector<int> push_neighbours(const World& world, int o, const PushSetup& set
   }
   const double margin = std::max({planning.grasp_clearance, planning.safe_distance, 0.0}) +
                         std::max(-planning.contact_tolerance, 0.0);
-  std::vector<int> neighbours = world.near(region, margin);
+  return {region, margin};
+}
+
+std::vector<int> push_neighbours(const World& world, int o, const PushSetup& setup) {
+  const PushReach reach = push_reach(world, o, setup);
+  std::vector<int> neighbours = world.near(reach.region, reach.margin);
   neighbours.erase(std::remove_if(neighbours.begin(), neighbours.end(),
                                   [&](int b) { return setup.excluded.contains(b); }),
                    neighbours.end());
@@ -564,6 +576,7 @@ struct PushProbe::Impl {
   Impl(const World& world_of, int object, int k)
       : world(world_of), o(object), setup(push_setup(world_of, object, k)) {
     if (setup.lengths.empty()) return;
+    reach = push_reach(world, o, setup);
     neighbours = push_neighbours(world, o, setup);
     scan.emplace(world, o, k, setup.gripper_start, setup.lengths);
   }
@@ -585,6 +598,7 @@ struct PushProbe::Impl {
   const World& world;
   int o;
   PushSetup setup;  ///< scan refers to its gripper_start: Impl is never moved
+  PushReach reach;
   std::vector<int> neighbours;
   std::optional<PushScan> scan;
   std::unordered_map<int, Body> moved_;
@@ -615,6 +629,24 @@ int PushProbe::first_clear_of(const GripperBody& gripper) {
 }
 
 SolidRef PushProbe::moved(int j) { return impl_->moved(j); }
+
+bool PushProbe::may_consult(const Aabb& box, int j) const {
+  if (!impl_->scan || j < 0) return false;
+  const PushScan& scan = *impl_->scan;
+  // What candidates 0..j move over (o at each length, and the sweeps of o and of the closed
+  // gripper), and the farthest any of their tests looks (push_reach's margin).
+  Aabb region = scan.object_sweep_bounds(j);
+  for (int p = 0; p < kGripperParts; ++p) region = region.merged(scan.part_sweep_bounds(j, p));
+  // Per axis, as World::near (a NaN bound counts as near), with slack for the rounding of the
+  // bounds of translated and swept solids.
+  const double reach = impl_->reach.margin + kReuseSlack;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (box.min_W[axis] > region.max_W[axis] + reach || region.min_W[axis] > box.max_W[axis] + reach) {
+      return false;
+    }
+  }
+  return true;
+}
 
 bool PushProbe::meets_anything(int j) {
   return std::any_of(impl_->neighbours.begin(), impl_->neighbours.end(),
