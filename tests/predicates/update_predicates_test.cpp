@@ -13,6 +13,7 @@
 #include <numeric>
 #include <optional>
 #include <random>
+#include <tuple>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -141,7 +142,15 @@ std::string first_difference(const SymbolicState& expected, const SymbolicState&
     if (!same_matrix(x.push.X_WG_start.matrix(), y.push.X_WG_start.matrix())) return at + "X_WG_start";
     if (x.push.blockers != y.push.blockers) return at + "blockers";
   }
-  if (expected.aside_tested_up_to != actual.aside_tested_up_to) return "aside_tested_up_to";
+  if (expected.aside_scans.size() != actual.aside_scans.size()) return "aside_scans.size()";
+  for (std::size_t i = 0; i < expected.aside_scans.size(); ++i) {
+    const AsideScan& x = expected.aside_scans[i];
+    const AsideScan& y = actual.aside_scans[i];
+    if (std::tie(x.object, x.direction, x.neighbour, x.candidate, x.clear_at) !=
+        std::tie(y.object, y.direction, y.neighbour, y.candidate, y.clear_at)) {
+      return "aside_scans[" + std::to_string(i) + "]";
+    }
+  }
   return "";
 }
 
@@ -390,6 +399,8 @@ struct Totals {
   int aside_pushes = 0;  ///< pushes that make room in the states compared
   int aside_searched = 0;
   int aside_kept = 0;
+  int aside_lengths_tested = 0;
+  int aside_lengths_kept = 0;
 };
 
 // `steps` random changes of the scene, each checked.
@@ -419,6 +430,8 @@ void check_random_changes(const scene::Scene& start, unsigned seed, int steps, T
     totals.aside_pushes += static_cast<int>(expected.aside_pushes.size());
     totals.aside_searched += statistics.aside_searched;
     totals.aside_kept += statistics.aside_kept;
+    totals.aside_lengths_tested += statistics.aside_lengths_tested;
+    totals.aside_lengths_kept += statistics.aside_lengths_kept;
     scene = std::move(change->scene);
     state = std::move(updated);  // the next update starts from an updated state
   }
@@ -488,12 +501,15 @@ TEST(UpdatePredicates, EqualsComputePredicatesWithTheExtendedModel) {
   // Pushes that make room were compared, and executed as changes.
   EXPECT_GT(totals.aside_pushes, 0);
   EXPECT_GE(totals.changes["push aside"], 1);
-  // Both ways of update_predicates' pushes aside were taken: kept, and searched again.
+  // Both ways of update_predicates' pushes aside were taken: the least length freeing a
+  // candidate kept and searched again, the answer at a length kept and tested again.
   EXPECT_GT(totals.aside_kept, 0);
   EXPECT_GT(totals.aside_searched, 0);
-  EXPECT_LT(totals.aside_kept, totals.aside_pushes);
-  std::printf("pushes aside: %d compared, %d kept; %d (object, direction) searched again\n",
-              totals.aside_pushes, totals.aside_kept, totals.aside_searched);
+  EXPECT_GT(totals.aside_lengths_kept, 0);
+  EXPECT_GT(totals.aside_lengths_tested, 0);
+  std::printf("aside scans kept %d searched %d, lengths kept %d tested %d (%d pushes aside)\n",
+              totals.aside_kept, totals.aside_searched, totals.aside_lengths_kept,
+              totals.aside_lengths_tested, totals.aside_pushes);
 }
 
 TEST(UpdatePredicates, ADifferentActionModelIsComputedFromScratch) {

@@ -236,11 +236,9 @@ SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp
   // From the world's blockers in both compute_predicates and update_predicates (which keeps
   // those whose every query has the same operands), so the two agree bit for bit.
   if (world.actions.aside_pushes()) {
-    internal::AsidePushes aside =
-        internal::aside_pushes(world, reuse, aside_counts ? &aside_counts->aside_searched : nullptr,
-                               aside_counts ? &aside_counts->aside_kept : nullptr);
+    internal::AsidePushes aside = internal::aside_pushes(world, reuse, aside_counts);
     state.aside_pushes = std::move(aside.pushes);
-    state.aside_tested_up_to = std::move(aside.tested_up_to);
+    state.aside_scans = std::move(aside.scans);
   }
   state.pushes = std::move(pushes);
   for (int a = 0; a < n; ++a) {
@@ -522,54 +520,44 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
       counts.clearances_recomputed += reused.how == PushReuse::MeasureClearance;
     }
   }
-  // Pushes aside: kept for an object whose push and candidates are (no rescan, the same
-  // candidates), unless what changed comes near (room_push.hpp).
+  // Pushes aside: what the search found for kept objects and candidates, where no changed
+  // object comes near (room_push.hpp).
   internal::AsideReuse aside;
   aside.previous = &previous;
   aside.old_of.assign(n, -1);
-  aside.kept_as.assign(m, -1);
+  aside.same_partners.assign(n, 0);
   if (actions.aside_pushes()) {
     const scene::GripperParameters& gripper = scene.gripper;
     auto add_grippers = [&](const std::vector<GraspOption>& candidates) {
       for (const GraspOption& candidate : candidates) {
         if (!candidate.graspable) continue;
-        Aabb bounds;
-        bool first = true;
+        std::optional<Aabb> bounds;
         for (const GripperPart& part : gripper_parts(gripper, candidate.X_WG, gripper.opening)) {
           const Aabb box = Aabb::of_box(part.size, part.X_WP);
-          bounds = first ? box : bounds.merged(box);
-          first = false;
+          bounds = bounds ? bounds->merged(box) : box;
         }
-        aside.changed.push_back(bounds);
+        aside.changed_grippers.push_back(*bounds);
       }
     };
     for (int j = 0; j < m; ++j) {
-      const bool candidates_kept = kept(j) && same_candidates(new_of[j]);
-      if (candidates_kept) aside.kept_as[j] = new_of[j];
-      if (candidates_kept) continue;
-      if (!kept(j)) aside.changed.push_back(Aabb::of(previous.objects[j].solid));
+      if (kept(j) && same_candidates(new_of[j])) continue;
+      if (!kept(j)) aside.changed_bodies.push_back(Aabb::of(previous.objects[j].solid));
       add_grippers({previous.grasps[j]});
       add_grippers(previous.more_grasps[j]);
     }
     for (int i = 0; i < n; ++i) {
       if (unchanged[i] && same_candidates(i)) {
-        if (!push_rescan[i]) aside.old_of[i] = old_of[i];
+        aside.old_of[i] = old_of[i];
+        aside.same_partners[i] = !push_rescan[i];
         continue;
       }
-      if (!unchanged[i]) aside.changed.push_back(world.bounds[i]);
+      if (!unchanged[i]) aside.changed_bodies.push_back(world.bounds[i]);
       add_grippers({world.grasps[i]});
       add_grippers(world.more_grasps[i]);
     }
   }
-  // A previous state without its scan extents (not made by compute_predicates) keeps nothing.
-  const bool extents_known =
-      previous.aside_tested_up_to.size() == previous_size &&
-      std::all_of(previous.aside_tested_up_to.begin(), previous.aside_tested_up_to.end(),
-                  [&](const PerDirection<int>& up_to) {
-                    return static_cast<int>(up_to.size()) == directions;
-                  });
   SymbolicState state = finish(world, std::move(grasp_blockers), std::move(more_blockers),
-                               std::move(pushes), extents_known ? &aside : nullptr, &counts);
+                               std::move(pushes), &aside, &counts);
   if (statistics) *statistics = counts;
   return state;
 }

@@ -101,6 +101,18 @@ struct AsidePush {
   PushOption push;
 };
 
+/// One step of the search for pushes aside (room_push.hpp): for an object that may be pushed
+/// aside, one of its directions and one grasp candidate of a neighbour that it blocks, the
+/// least length of its push scan grid (push.hpp) at which it no longer blocks the candidate.
+/// It depends on the object and the candidate's gripper only.
+struct AsideScan {
+  int object = -1;
+  int direction = -1;
+  int neighbour = -1;
+  int candidate = -1;
+  int clear_at = -1;  ///< index of that length in the scan grid (0-based), −1 if none
+};
+
 struct SymbolicState {
   std::vector<ObjectModel> objects;                         ///< index i is PDDL object o<i>
   std::vector<GraspOption> grasps;                          ///< per object
@@ -114,11 +126,9 @@ struct SymbolicState {
   /// Pushes that make room (empty unless actions.aside_pushes()), ascending by (object,
   /// direction, neighbour, candidate).
   std::vector<AsidePush> aside_pushes;
-  /// Per object and direction (empty unless actions.aside_pushes()): the last candidate of the
-  /// push scan grid (push.hpp, 0-based) at which a push aside of it was tested against the
-  /// other objects, −1 if none was. Past it nothing else entered those pushes aside: what
-  /// update_predicates needs to keep them when no changed object comes near.
-  std::vector<PerDirection<int>> aside_tested_up_to;
+  /// What the search for pushes aside found (empty unless actions.aside_pushes()), ascending
+  /// by (object, direction, neighbour, candidate): what update_predicates keeps of it.
+  std::vector<AsideScan> aside_scans;
 
   int push_directions() const { return actions.push_directions; }
   /// How many grasp candidates object o has (≥ 1; candidate 0 is grasps[o]).
@@ -160,10 +170,14 @@ struct UpdateStatistics {
   int pushes_recomputed = 0;      ///< pushes scanned again
   int clearances_recomputed = 0;  ///< pushes kept except d_min (and cost), measured again
   bool from_scratch = false;      ///< nothing reused (parameters changed, order changed, ...)
-  /// (object, direction) pairs whose pushes aside were searched again (the rest were kept);
-  /// 0 when from_scratch (all searched) or with no pushes aside in the model.
+  /// Scans for pushes aside (SymbolicState::aside_scans) searched again, and kept from the
+  /// previous state; 0 when from_scratch or with no pushes aside in the model.
   int aside_searched = 0;
-  int aside_kept = 0;  ///< pushes aside taken from the previous state
+  int aside_kept = 0;
+  /// Lengths at which a push aside was tested again (o there against the other grasps, its
+  /// sweep against the objects), and whose answer was kept.
+  int aside_lengths_tested = 0;
+  int aside_lengths_kept = 0;
 };
 
 /// The facts of `scene`, reusing `previous` = compute_predicates(previous_scene) (or an earlier

@@ -630,22 +630,33 @@ int PushProbe::first_clear_of(const GripperBody& gripper) {
 
 SolidRef PushProbe::moved(int j) { return impl_->moved(j); }
 
-bool PushProbe::may_consult(const Aabb& box, int j) const {
-  if (!impl_->scan || j < 0) return false;
-  const PushScan& scan = *impl_->scan;
-  // What candidates 0..j move over (o at each length, and the sweeps of o and of the closed
-  // gripper), and the farthest any of their tests looks (push_reach's margin).
-  Aabb region = scan.object_sweep_bounds(j);
-  for (int p = 0; p < kGripperParts; ++p) region = region.merged(scan.part_sweep_bounds(j, p));
-  // Per axis, as World::near (a NaN bound counts as near), with slack for the rounding of the
-  // bounds of translated and swept solids.
-  const double reach = impl_->reach.margin + kReuseSlack;
+namespace {
+// Whether boxes a and b come within `reach` of each other along every axis (a NaN bound counts
+// as near, as in World::near).
+bool within_per_axis(const Aabb& a, const Aabb& b, double reach) {
   for (int axis = 0; axis < 3; ++axis) {
-    if (box.min_W[axis] > region.max_W[axis] + reach || region.min_W[axis] > box.max_W[axis] + reach) {
-      return false;
-    }
+    if (a.min_W[axis] > b.max_W[axis] + reach || b.min_W[axis] > a.max_W[axis] + reach) return false;
   }
   return true;
+}
+}  // namespace
+
+bool PushProbe::sweep_may_reach(const Aabb& box, int j) const {
+  const PushScan& scan = *impl_->scan;
+  Aabb region = scan.object_sweep_bounds(j);
+  for (int p = 0; p < kGripperParts; ++p) region = region.merged(scan.part_sweep_bounds(j, p));
+  // push_reach's margin covers every test of the push; the slack, the rounding of the bounds of
+  // translated and swept solids.
+  return within_per_axis(box, region, impl_->reach.margin + kReuseSlack);
+}
+
+bool PushProbe::moved_may_reach(const Aabb& box, int j) const {
+  const scene::PlanningParameters& planning = impl_->world.planning();
+  const Aabb moved = impl_->world.bounds[impl_->o].translated(
+      impl_->scan->length(j) * impl_->setup.push.direction_W);
+  const double reach = std::max(planning.grasp_clearance, 0.0) +
+                       std::max(-planning.contact_tolerance, 0.0) + kReuseSlack;
+  return within_per_axis(box, moved, reach);
 }
 
 bool PushProbe::meets_anything(int j) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 namespace tabula::predicates::internal {
@@ -100,96 +101,139 @@ std::vector<std::vector<Candidate>> blocked_candidates(
   return blocked;
 }
 
-// The selection rule: the pushes aside of o along its direction k, appended to out (ascending
-// by neighbour and candidate). `mine` holds the candidates o blocks, ascending. Returns the
-// last candidate length tested against the other objects (−1 if none).
-int offer_aside(const World& world, const CandidateGrid& grid, int o, int k, PushProbe& probe,
-                const std::vector<Candidate>& mine, std::vector<AsidePush>& out) {
-  // Whether the push of candidate length j may be offered, and its option, by j: several
-  // candidates of a neighbour are often freed at the same length. The test on o at its new
-  // place first: it needs no swept solid.
-  std::map<int, std::optional<PushOption>> at_length;
-  for (const auto& [neighbour, g] : mine) {
-    const int j = probe.first_clear_of(gripper_of(world, neighbour, g));
-    if (j >= probe.size()) continue;
-    auto [it, inserted] = at_length.try_emplace(j);
-    if (inserted && !blocks_another_grasp(world, grid, o, probe.moved(j), mine) &&
-        !probe.meets_anything(j)) {
-      it->second = probe.push_at(j);
-    }
-    if (it->second) out.push_back({o, k, neighbour, g, *it->second});
-  }
-  return at_length.empty() ? -1 : at_length.rbegin()->first;
+// Whether a changed object may enter the answer at length j of the probe's push.
+bool nearby_change(const AsideReuse& reuse, const PushProbe& probe, int j) {
+  return std::any_of(reuse.changed_bodies.begin(), reuse.changed_bodies.end(),
+                     [&](const Aabb& box) { return probe.sweep_may_reach(box, j); }) ||
+         std::any_of(reuse.changed_grippers.begin(), reuse.changed_grippers.end(),
+                     [&](const Aabb& box) { return probe.moved_may_reach(box, j); });
 }
 
-// Whether the pushes aside of o (kept from the previous state) can be taken from it: o blocks
-// the same candidates, all of kept objects (so with the same grippers), as it did.
-bool blocks_as_before(const AsideReuse& reuse, const std::vector<Candidate>& before,
-                      const std::vector<Candidate>& now) {
-  if (before.size() != now.size()) return false;
-  for (std::size_t i = 0; i < now.size(); ++i) {
-    const int neighbour = reuse.kept_as[static_cast<std::size_t>(before[i].first)];
-    if (neighbour < 0 || Candidate{neighbour, before[i].second} != now[i]) return false;
+// The selection rule at a length j of o's push that frees a candidate o blocks (`mine`, the
+// candidates o blocks, ascending): the push of that length is offered unless o there blocks a
+// candidate it did not block before, or o's or the gripper's sweep meets an object.
+std::optional<PushOption> offer_at(const World& world, const CandidateGrid& grid, int o,
+                                   PushProbe& probe, int j, const std::vector<Candidate>& mine) {
+  if (blocks_another_grasp(world, grid, o, probe.moved(j), mine) || probe.meets_anything(j)) {
+    return std::nullopt;
   }
-  return true;
+  return probe.push_at(j);
 }
+
+// What the previous search of one object along one direction found, in the previous indices.
+class PreviousSearch {
+ public:
+  PreviousSearch() = default;
+  PreviousSearch(const SymbolicState& previous, int old, int k)
+      : previous_(&previous), old_(old), k_(k) {
+    const std::vector<AsideScan>& scans = previous.aside_scans;
+    first_ = std::lower_bound(scans.begin(), scans.end(), std::pair{old, k},
+                              [](const AsideScan& a, const std::pair<int, int>& key) {
+                                return std::pair{a.object, a.direction} < key;
+                              });
+    last_ = first_;
+    while (last_ != scans.end() && last_->object == old && last_->direction == k) ++last_;
+  }
+  /// The least length freeing candidate g of the previous object `neighbour`, when scanned.
+  std::optional<int> clear_at(int neighbour, int g) const {
+    if (!previous_) return std::nullopt;
+    const auto at = std::lower_bound(first_, last_, std::pair{neighbour, g},
+                                     [](const AsideScan& a, const std::pair<int, int>& key) {
+                                       return std::pair{a.neighbour, a.candidate} < key;
+                                     });
+    if (at == last_ || at->neighbour != neighbour || at->candidate != g) return std::nullopt;
+    return at->clear_at;
+  }
+  /// The answer at length j, when it was tested: the push offered there, or nothing.
+  std::optional<std::optional<PushOption>> answer_at(int j) const {
+    if (!previous_) return std::nullopt;
+    for (auto scan = first_; scan != last_; ++scan) {
+      if (scan->clear_at != j) continue;
+      const std::vector<AsidePush>& pushes = previous_->aside_pushes;
+      const auto key = std::tuple{old_, k_, scan->neighbour, scan->candidate};
+      const auto push = std::lower_bound(
+          pushes.begin(), pushes.end(), key,
+          [](const AsidePush& a, const std::tuple<int, int, int, int>& wanted) {
+            return std::tuple{a.object, a.direction, a.neighbour, a.candidate} < wanted;
+          });
+      if (push != pushes.end() &&
+          std::tuple{push->object, push->direction, push->neighbour, push->candidate} == key) {
+        return std::optional<PushOption>(push->push);
+      }
+      return std::optional<PushOption>();
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const SymbolicState* previous_ = nullptr;
+  int old_ = -1;
+  int k_ = -1;
+  std::vector<AsideScan>::const_iterator first_, last_;
+};
 
 }  // namespace
 
-AsidePushes aside_pushes(const World& world, const AsideReuse* reuse, int* searched, int* kept) {
+AsidePushes aside_pushes(const World& world, const AsideReuse* reuse,
+                         UpdateStatistics* statistics) {
   const int n = static_cast<int>(world.objects.size());
   const std::vector<std::vector<Candidate>> blocked =
       blocked_candidates(world.grasps, world.more_grasps);
-  std::vector<std::vector<Candidate>> blocked_before;
-  if (reuse) {
-    blocked_before = blocked_candidates(reuse->previous->grasps, reuse->previous->more_grasps);
-  }
   const CandidateGrid grid(world);
-  int count = 0, taken = 0;
+  UpdateStatistics counts;
 
   AsidePushes out;
-  out.tested_up_to.reserve(static_cast<std::size_t>(n));
   for (int o = 0; o < n; ++o) {
-    const int directions = static_cast<int>(world.objects[o].push_directions_W.size());
-    PerDirection<int>& tested = out.tested_up_to.emplace_back(directions);
-    std::fill(tested.begin(), tested.end(), -1);
     const std::vector<Candidate>& mine = blocked[static_cast<std::size_t>(o)];
     if (mine.empty() || !world.supports[o].empty() || !world.loads[o].empty()) continue;
-    // The previous pushes aside of o, when they may be kept (its previous eligibility follows:
-    // the same partners, none, and the same candidates blocked).
-    const int old = reuse ? reuse->old_of[static_cast<std::size_t>(o)] : -1;
-    const bool may_keep =
-        old >= 0 && blocks_as_before(*reuse, blocked_before[static_cast<std::size_t>(old)], mine);
+    const int old = reuse && reuse->same_partners[static_cast<std::size_t>(o)]
+                        ? reuse->old_of[static_cast<std::size_t>(o)]
+                        : -1;
+    const int directions = static_cast<int>(world.objects[o].push_directions_W.size());
     for (int k = 0; k < directions; ++k) {
       PushProbe probe(world, o, k);
       if (probe.size() == 0) continue;
-      if (may_keep) {
-        const int up_to = reuse->previous->aside_tested_up_to[static_cast<std::size_t>(old)][k];
-        if (std::none_of(reuse->changed.begin(), reuse->changed.end(),
-                         [&](const Aabb& box) { return probe.may_consult(box, up_to); })) {
-          tested[k] = up_to;
-          const std::vector<AsidePush>& previous = reuse->previous->aside_pushes;
-          auto first = std::lower_bound(previous.begin(), previous.end(), std::pair{old, k},
-                                        [](const AsidePush& a, const std::pair<int, int>& key) {
-                                          return std::pair{a.object, a.direction} < key;
-                                        });
-          for (; first != previous.end() && first->object == old && first->direction == k;
-               ++first) {
-            AsidePush push = *first;
-            push.object = o;
-            push.neighbour = reuse->kept_as[static_cast<std::size_t>(push.neighbour)];
-            out.pushes.push_back(std::move(push));
-            ++taken;
-          }
-          continue;
+      const PreviousSearch before =
+          old >= 0 ? PreviousSearch(*reuse->previous, old, k) : PreviousSearch();
+      // The least length freeing each candidate, and the answer at each such length (shared:
+      // several candidates of a neighbour are often freed at the same length).
+      std::map<int, std::optional<PushOption>> at_length;
+      for (const auto& [neighbour, g] : mine) {
+        std::optional<int> clear_at;
+        const int old_neighbour = old >= 0 ? reuse->old_of[static_cast<std::size_t>(neighbour)] : -1;
+        if (old_neighbour >= 0) clear_at = before.clear_at(old_neighbour, g);
+        if (clear_at) {
+          ++counts.aside_kept;
+        } else {
+          const int found = probe.first_clear_of(gripper_of(world, neighbour, g));
+          clear_at = found < probe.size() ? found : -1;
+          ++counts.aside_searched;
         }
+        const int j = *clear_at;
+        out.scans.push_back({o, k, neighbour, g, j});
+        if (j < 0) continue;
+        auto [it, inserted] = at_length.try_emplace(j);
+        if (inserted) {
+          std::optional<std::optional<PushOption>> kept;
+          if (old >= 0 && !nearby_change(*reuse, probe, j)) kept = before.answer_at(j);
+          if (kept) {
+            it->second = std::move(*kept);
+            ++counts.aside_lengths_kept;
+          } else {
+            it->second = offer_at(world, grid, o, probe, j, mine);
+            ++counts.aside_lengths_tested;
+          }
+        }
+        if (it->second) out.pushes.push_back({o, k, neighbour, g, *it->second});
       }
-      tested[k] = offer_aside(world, grid, o, k, probe, mine, out.pushes);
-      ++count;
     }
   }
-  if (searched) *searched = count;
-  if (kept) *kept = taken;
+  if (statistics) {
+    statistics->aside_searched = counts.aside_searched;
+    statistics->aside_kept = counts.aside_kept;
+    statistics->aside_lengths_tested = counts.aside_lengths_tested;
+    statistics->aside_lengths_kept = counts.aside_lengths_kept;
+  }
   return out;
 }
 

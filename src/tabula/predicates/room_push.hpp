@@ -22,41 +22,44 @@
 
 namespace tabula::predicates::internal {
 
-/// What update_predicates knows of the previous state, for aside_pushes to keep the pushes aside
-/// that nothing they depend on changed.
+/// What update_predicates knows of the previous state, for aside_pushes to keep what nothing it
+/// depends on changed.
 struct AsideReuse {
-  /// The previous state (grasp candidates with blockers, pushes aside), in its own indices.
+  /// The previous state (grasp candidates with blockers, pushes aside and their scans), in its
+  /// own indices.
   const SymbolicState* previous = nullptr;
-  /// Per object of this world: its index in the previous state when it, its stack partners and
-  /// its grasp candidates are unchanged; −1 otherwise.
+  /// Per object of this world: its index in the previous state when it and its grasp
+  /// candidates are unchanged; −1 otherwise.
   std::vector<int> old_of;
-  /// Per previous object: its index in this world when it and its grasp candidates are
-  /// unchanged; −1 otherwise.
-  std::vector<int> kept_as;
-  /// Everything that changed, as it was and as it is: the bounds of each changed object's solid
-  /// and of the open gripper at each of its graspable candidates, and those of the candidates'
-  /// grippers of an unchanged object whose candidates differ.
-  std::vector<Aabb> changed;
+  /// Per object of this world: whether its stack partners are the same unchanged objects.
+  std::vector<char> same_partners;
+  /// The bounds of each changed object's solid, as it was and as it is.
+  std::vector<Aabb> changed_bodies;
+  /// The bounds of the open gripper at each graspable candidate of a changed object, as it was
+  /// and as it is, and at each candidate of an unchanged object whose candidates differ.
+  std::vector<Aabb> changed_grippers;
 };
 
 /// Every push that makes room in `world`, whose grasp blockers are known (world.grasps[i] and
 /// world.more_grasps[i][g] have their blockers), ascending by (object, direction, neighbour,
-/// candidate), and SymbolicState::aside_tested_up_to. Deterministic; it reads only the world
-/// (and, with `reuse`, the previous state), so compute_predicates and update_predicates give
-/// the same lists.
+/// candidate), and the scans that found them (SymbolicState::aside_scans). Deterministic; it
+/// reads only the world (and, with `reuse`, the previous state), so compute_predicates and
+/// update_predicates give the same lists.
 ///
-/// With `reuse`, the pushes aside of o along k are the previous ones (neighbours renumbered)
-/// when o is kept (old_of), blocks the same candidates of kept objects as before, and nothing
-/// in `changed` is one that the push's probe may consult up to the candidate it last tested
-/// (PushProbe::may_consult): the least length freeing each candidate depends on o and that
-/// candidate only, and every other query that decided them has the same operands.
-/// `searched`, when given, counts the (object, direction) pairs searched again, and `kept` the
-/// pushes aside taken from the previous state.
+/// With `reuse`, for an object o whose candidates and stack partners are kept (old_of,
+/// same_partners):
+///   - the least length freeing a candidate of a kept neighbour is the previous scan's (it
+///     depends on o and that candidate's gripper only);
+///   - the answer at a length j that the previous search tested (offered, with its push, or
+///     not) is kept when no changed object's solid may reach the sweep over [0, length(j)] and
+///     no changed gripper may reach o moved to length(j) (PushProbe::sweep_may_reach,
+///     moved_may_reach): then every query that decided it has the same operands.
+/// `statistics`, when given, gets the aside_* counts.
 struct AsidePushes {
   std::vector<AsidePush> pushes;
-  std::vector<PerDirection<int>> tested_up_to;
+  std::vector<AsideScan> scans;
 };
 AsidePushes aside_pushes(const World& world, const AsideReuse* reuse = nullptr,
-                         int* searched = nullptr, int* kept = nullptr);
+                         UpdateStatistics* statistics = nullptr);
 
 }  // namespace tabula::predicates::internal

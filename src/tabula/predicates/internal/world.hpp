@@ -150,12 +150,13 @@ class PushProbe {
   int first_clear_of(const GripperBody& gripper);
   /// o translated by length(j)·d (valid while the probe lives).
   SolidRef moved(int j);
-  /// Whether something inside `box` can enter an answer about candidates 0..j of this probe
-  /// other than first_clear_of's: meets_anything, push_at, and a test of o moved to one of
-  /// those lengths against another object's solid or gripper. False means no such query on a
-  /// solid inside `box` can succeed (it is farther, along some axis, than every test looks from
-  /// o and the closed gripper swept over [0, length(j)]). False for an empty probe or j < 0.
-  bool may_consult(const Aabb& box, int j) const;
+  /// Whether a solid inside `box` can enter meets_anything(j) or push_at(j): it comes, along
+  /// every axis, within the farthest distance their tests look of o or the closed gripper swept
+  /// over [0, length(j)]. False means those answers do not depend on it.
+  bool sweep_may_reach(const Aabb& box, int j) const;
+  /// Whether a gripper inside `box` can be blocked by moved(j) (blocks_part: within the grasp
+  /// clearance, or a negative contact tolerance, along every axis).
+  bool moved_may_reach(const Aabb& box, int j) const;
   /// Whether o's or the gripper's sweep over [0, length(j)] meets an object (o's stack partners
   /// aside).
   bool meets_anything(int j);
