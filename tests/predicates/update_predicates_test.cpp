@@ -7,7 +7,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <numeric>
@@ -507,9 +506,6 @@ TEST(UpdatePredicates, EqualsComputePredicatesWithTheExtendedModel) {
   EXPECT_GT(totals.aside_searched, 0);
   EXPECT_GT(totals.aside_lengths_kept, 0);
   EXPECT_GT(totals.aside_lengths_tested, 0);
-  std::printf("aside scans kept %d searched %d, lengths kept %d tested %d (%d pushes aside)\n",
-              totals.aside_kept, totals.aside_searched, totals.aside_lengths_kept,
-              totals.aside_lengths_tested, totals.aside_pushes);
 }
 
 TEST(UpdatePredicates, ADifferentActionModelIsComputedFromScratch) {
