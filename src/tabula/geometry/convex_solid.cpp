@@ -1111,6 +1111,36 @@ double distance(const ConvexSolid& a, const ConvexSolid& b) {
   return internal::exact_disjoint_distance(ia, ib);
 }
 
+// distance() is within a few kDistanceCertificate (and rounding) of the true distance: above it
+// by at most that (a certified lower bound, or the gap along an axis) and below it by at most that
+// (closest points within the certificate of the solids). A bound this much beyond `limit` decides
+// closer_than as distance() would: far above that error, far below what the predicates resolve.
+constexpr double kDecidedMargin = 1e-6;
+
+bool closer_than(const ConvexSolid& a, const ConvexSolid& b, double limit) {
+  const ConvexSolid::Impl& ia = checked(a, "closer_than");
+  const ConvexSolid::Impl& ib = checked(b, "closer_than");
+  if (limit > 2 * kDecidedMargin) {  // not NaN, and limit − margin above the certificate
+    // A lower bound: the gap along a face normal (the solids lie on either side of it).
+    double gap = -std::numeric_limits<double>::infinity();
+    auto widen = [&](const Vec3& n) {
+      const auto [a_lo, a_hi] = project(ia, n);
+      const auto [b_lo, b_hi] = project(ib, n);
+      gap = std::max({gap, b_lo - a_hi, a_lo - b_hi});
+    };
+    for (const Vec3& n : ia.face_normals) widen(n);
+    for (const Vec3& n : ib.face_normals) widen(n);
+    if (gap >= limit + kDecidedMargin) return false;
+    // An upper bound: the nearest two vertices.
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec3& p : ia.vertices) {
+      for (const Vec3& q : ib.vertices) nearest = std::min(nearest, (p - q).squaredNorm());
+    }
+    if (std::sqrt(nearest) < limit - kDecidedMargin) return true;
+  }
+  return distance(a, b) < limit;
+}
+
 double penetration_depth(const ConvexSolid& a, const ConvexSolid& b) {
   return separating_axis_depth(checked(a, "penetration_depth"), checked(b, "penetration_depth"), 0.0);
 }

@@ -65,6 +65,11 @@ ConvexSolid make_aabb(const Vec3& min_W, const Vec3& max_W);
 
 /// Euclidean clearance between the solids; 0 when they touch or overlap.
 double distance(const ConvexSolid& a, const ConvexSolid& b);
+/// distance(a, b) < limit: always the same answer, often without the distance itself. When the
+/// gap between the solids' projections onto a face normal of either exceeds limit, or two of
+/// their vertices are nearer than limit, by far more than distance()'s error (both by
+/// kDecidedMargin), that decides; otherwise distance() does.
+bool closer_than(const ConvexSolid& a, const ConvexSolid& b, double limit);
 /// Depth of overlap (the shortest translation that separates them); 0 when disjoint or touching.
 double penetration_depth(const ConvexSolid& a, const ConvexSolid& b);
 /// penetration_depth(a, b) > tolerance, often faster: it stops at the first axis along which the

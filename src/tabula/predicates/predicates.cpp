@@ -191,7 +191,7 @@ bool blocks_part(const SolidRef& a, const SolidRef& part, double clearance, doub
   if (clearance <= 0) return meets(a, part, tolerance);
   // Meeting the part implies distance 0 < clearance, so the distance alone decides.
   return lower_bound_distance(a.bounds, part.bounds) < clearance &&
-         geometry::distance(*a.solid, *part.solid) < clearance;
+         geometry::closer_than(*a.solid, *part.solid, clearance);
 }
 
 bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double clearance,
