@@ -12,6 +12,7 @@
 #include <numeric>
 #include <optional>
 #include <random>
+#include <tuple>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -140,6 +141,15 @@ std::string first_difference(const SymbolicState& expected, const SymbolicState&
     if (x.push.cost != y.push.cost) return at + "cost";
     if (!same_matrix(x.push.X_WG_start.matrix(), y.push.X_WG_start.matrix())) return at + "X_WG_start";
     if (x.push.blockers != y.push.blockers) return at + "blockers";
+  }
+  if (expected.aside_scans.size() != actual.aside_scans.size()) return "aside_scans.size()";
+  for (std::size_t i = 0; i < expected.aside_scans.size(); ++i) {
+    const AsideScan& x = expected.aside_scans[i];
+    const AsideScan& y = actual.aside_scans[i];
+    if (std::tie(x.object, x.direction, x.neighbour, x.candidate, x.clear_at) !=
+        std::tie(y.object, y.direction, y.neighbour, y.candidate, y.clear_at)) {
+      return "aside_scans[" + std::to_string(i) + "]";
+    }
   }
   return "";
 }
@@ -387,6 +397,10 @@ struct Totals {
   int grasps_recomputed = 0;
   int from_scratch = 0;
   int aside_pushes = 0;  ///< pushes that make room in the states compared
+  int aside_searched = 0;
+  int aside_kept = 0;
+  int aside_lengths_tested = 0;
+  int aside_lengths_kept = 0;
 };
 
 // `steps` random changes of the scene, each checked.
@@ -414,6 +428,10 @@ void check_random_changes(const scene::Scene& start, unsigned seed, int steps, T
     totals.grasps_recomputed += statistics.grasps_recomputed;
     totals.from_scratch += statistics.from_scratch;
     totals.aside_pushes += static_cast<int>(expected.aside_pushes.size());
+    totals.aside_searched += statistics.aside_searched;
+    totals.aside_kept += statistics.aside_kept;
+    totals.aside_lengths_tested += statistics.aside_lengths_tested;
+    totals.aside_lengths_kept += statistics.aside_lengths_kept;
     scene = std::move(change->scene);
     state = std::move(updated);  // the next update starts from an updated state
   }
@@ -490,6 +508,12 @@ TEST(UpdatePredicates, EqualsComputePredicatesWithTheExtendedModel) {
   // Pushes that make room were compared, and executed as changes.
   EXPECT_GT(totals.aside_pushes, 0);
   EXPECT_GE(totals.changes["push aside"], 1);
+  // Both ways of update_predicates' pushes aside were taken: the least length freeing a
+  // candidate kept and searched again, the answer at a length kept and tested again.
+  EXPECT_GT(totals.aside_kept, 0);
+  EXPECT_GT(totals.aside_searched, 0);
+  EXPECT_GT(totals.aside_lengths_kept, 0);
+  EXPECT_GT(totals.aside_lengths_tested, 0);
 }
 
 TEST(UpdatePredicates, ADifferentActionModelIsComputedFromScratch) {

@@ -191,7 +191,7 @@ bool blocks_part(const SolidRef& a, const SolidRef& part, double clearance, doub
   if (clearance <= 0) return meets(a, part, tolerance);
   // Meeting the part implies distance 0 < clearance, so the distance alone decides.
   return lower_bound_distance(a.bounds, part.bounds) < clearance &&
-         geometry::distance(*a.solid, *part.solid) < clearance;
+         geometry::closer_than(*a.solid, *part.solid, clearance);
 }
 
 bool blocks_gripper(const SolidRef& a, const GripperBody& gripper, double clearance,
@@ -221,7 +221,9 @@ MoreBlockers more_grasp_blockers(const internal::World& world) {
 }
 
 SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp_blockers,
-                     MoreBlockers more_blockers, std::vector<PerDirection<PushOption>> pushes) {
+                     MoreBlockers more_blockers, std::vector<PerDirection<PushOption>> pushes,
+                     const internal::AsideReuse* reuse = nullptr,
+                     UpdateStatistics* aside_counts = nullptr) {
   const int n = static_cast<int>(world.objects.size());
   for (int o = 0; o < n; ++o) world.grasps[o].blockers = std::move(grasp_blockers[o]);
   for (int o = 0; o < n; ++o) {
@@ -231,9 +233,13 @@ SymbolicState finish(internal::World& world, std::vector<std::vector<int>> grasp
   }
   SymbolicState state;
   state.actions = world.actions;
-  // Computed again from the world in both compute_predicates and update_predicates, so the
-  // two agree bit for bit.
-  if (world.actions.aside_pushes()) state.aside_pushes = internal::aside_pushes(world);
+  // From the world's blockers in both compute_predicates and update_predicates (which keeps
+  // those whose every query has the same operands), so the two agree bit for bit.
+  if (world.actions.aside_pushes()) {
+    internal::AsidePushes aside = internal::aside_pushes(world, reuse, aside_counts);
+    state.aside_pushes = std::move(aside.pushes);
+    state.aside_scans = std::move(aside.scans);
+  }
   state.pushes = std::move(pushes);
   for (int a = 0; a < n; ++a) {
     for (const int b : world.supports[a]) state.on.emplace_back(a, b);
@@ -486,6 +492,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
   }
 
   std::vector<PerDirection<PushOption>> pushes(n, PerDirection<PushOption>(directions));
+  std::vector<char> push_rescan(n, 0);
   for (int o = 0; o < n; ++o) {
     bool rescan = !unchanged[o];
     if (!rescan) {
@@ -496,6 +503,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
       }
       rescan = partners_before != old_partners[old_of[o]];
     }
+    push_rescan[o] = rescan;
     for (int k = 0; k < directions; ++k) {
       using internal::PushReuse;
       internal::ReusedPush reused{PushReuse::Rescan, {}};
@@ -512,8 +520,46 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
       counts.clearances_recomputed += reused.how == PushReuse::MeasureClearance;
     }
   }
+  // Pushes aside: what the search found for kept objects and candidates, where no changed
+  // object comes near (room_push.hpp).
+  internal::AsideReuse aside;
+  aside.previous = &previous;
+  aside.old_of.assign(n, -1);
+  aside.same_partners.assign(n, 0);
+  if (actions.aside_pushes()) {
+    const scene::GripperParameters& gripper = scene.gripper;
+    auto add_grippers = [&](const std::vector<GraspOption>& candidates) {
+      for (const GraspOption& candidate : candidates) {
+        if (!candidate.graspable) continue;
+        std::optional<Aabb> bounds;
+        for (const GripperPart& part : gripper_parts(gripper, candidate.X_WG, gripper.opening)) {
+          const Aabb box = Aabb::of_box(part.size, part.X_WP);
+          bounds = bounds ? bounds->merged(box) : box;
+        }
+        aside.changed_grippers.push_back(*bounds);
+      }
+    };
+    for (int j = 0; j < m; ++j) {
+      if (kept(j) && same_candidates(new_of[j])) continue;
+      if (!kept(j)) aside.changed_bodies.push_back(Aabb::of(previous.objects[j].solid));
+      add_grippers({previous.grasps[j]});
+      add_grippers(previous.more_grasps[j]);
+    }
+    for (int i = 0; i < n; ++i) {
+      if (unchanged[i] && same_candidates(i)) {
+        aside.old_of[i] = old_of[i];
+        aside.same_partners[i] = !push_rescan[i];
+        continue;
+      }
+      if (!unchanged[i]) aside.changed_bodies.push_back(world.bounds[i]);
+      add_grippers({world.grasps[i]});
+      add_grippers(world.more_grasps[i]);
+    }
+  }
+  SymbolicState state = finish(world, std::move(grasp_blockers), std::move(more_blockers),
+                               std::move(pushes), &aside, &counts);
   if (statistics) *statistics = counts;
-  return finish(world, std::move(grasp_blockers), std::move(more_blockers), std::move(pushes));
+  return state;
 }
 
 }  // namespace tabula::predicates

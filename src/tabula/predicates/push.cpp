@@ -488,7 +488,14 @@ PushSetup push_setup(const World& world, int o, int k, bool pull = false) {
 // tolerance when negative) of what the push moves over its whole scan — o, o's open gripper at
 // the grasp pose and the closed gripper's parts, each swept from the first candidate to the
 // last. Every other object is one whose bounds alone already answer each test "no".
-std::vector<int> push_neighbours(const World& world, int o, const PushSetup& setup) {
+// What push_neighbours looks around: the region the push moves over its whole scan, and how far
+// from it its tests look.
+struct PushReach {
+  Aabb region;
+  double margin = 0;
+};
+
+PushReach push_reach(const World& world, int o, const PushSetup& setup) {
   const scene::PlanningParameters& planning = world.planning();
   const Vec3 d = setup.push.direction_W;
   const double first = setup.lengths.front(), last = setup.lengths.back();
@@ -506,7 +513,12 @@ std::vector<int> push_neighbours(const World& world, int o, const PushSetup& set
   }
   const double margin = std::max({planning.grasp_clearance, planning.safe_distance, 0.0}) +
                         std::max(-planning.contact_tolerance, 0.0);
-  std::vector<int> neighbours = world.near(region, margin);
+  return {region, margin};
+}
+
+std::vector<int> push_neighbours(const World& world, int o, const PushSetup& setup) {
+  const PushReach reach = push_reach(world, o, setup);
+  std::vector<int> neighbours = world.near(reach.region, reach.margin);
   neighbours.erase(std::remove_if(neighbours.begin(), neighbours.end(),
                                   [&](int b) { return setup.excluded.contains(b); }),
                    neighbours.end());
@@ -571,6 +583,7 @@ struct PushProbe::Impl {
   Impl(const World& world_of, int object, int k, bool pull)
       : world(world_of), o(object), setup(push_setup(world_of, object, k, pull)) {
     if (setup.lengths.empty()) return;
+    reach = push_reach(world, o, setup);
     neighbours = push_neighbours(world, o, setup);
     scan.emplace(world, o, k, setup.gripper_start, setup.lengths);
   }
@@ -592,6 +605,7 @@ struct PushProbe::Impl {
   const World& world;
   int o;
   PushSetup setup;  ///< scan refers to its gripper_start: Impl is never moved
+  PushReach reach;
   std::vector<int> neighbours;
   std::optional<PushScan> scan;
   std::unordered_map<int, Body> moved_;
@@ -622,6 +636,35 @@ int PushProbe::first_clear_of(const GripperBody& gripper) {
 }
 
 SolidRef PushProbe::moved(int j) { return impl_->moved(j); }
+
+namespace {
+// Whether boxes a and b come within `reach` of each other along every axis (a NaN bound counts
+// as near, as in World::near).
+bool within_per_axis(const Aabb& a, const Aabb& b, double reach) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (a.min_W[axis] > b.max_W[axis] + reach || b.min_W[axis] > a.max_W[axis] + reach) return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool PushProbe::sweep_may_reach(const Aabb& box, int j) const {
+  const PushScan& scan = *impl_->scan;
+  Aabb region = scan.object_sweep_bounds(j);
+  for (int p = 0; p < kGripperParts; ++p) region = region.merged(scan.part_sweep_bounds(j, p));
+  // push_reach's margin covers every test of the push; the slack, the rounding of the bounds of
+  // translated and swept solids.
+  return within_per_axis(box, region, impl_->reach.margin + kReuseSlack);
+}
+
+bool PushProbe::moved_may_reach(const Aabb& box, int j) const {
+  const scene::PlanningParameters& planning = impl_->world.planning();
+  const Aabb moved = impl_->world.bounds[impl_->o].translated(
+      impl_->scan->length(j) * impl_->setup.push.direction_W);
+  const double reach = std::max(planning.grasp_clearance, 0.0) +
+                       std::max(-planning.contact_tolerance, 0.0) + kReuseSlack;
+  return within_per_axis(box, moved, reach);
+}
 
 bool PushProbe::meets_anything(int j) {
   return std::any_of(impl_->neighbours.begin(), impl_->neighbours.end(),

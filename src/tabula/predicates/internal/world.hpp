@@ -152,6 +152,13 @@ class PushProbe {
   int first_clear_of(const GripperBody& gripper);
   /// o translated by length(j)·d (valid while the probe lives).
   SolidRef moved(int j);
+  /// Whether a solid inside `box` can enter meets_anything(j) or push_at(j): it comes, along
+  /// every axis, within the farthest distance their tests look of o or the closed gripper swept
+  /// over [0, length(j)]. False means those answers do not depend on it.
+  bool sweep_may_reach(const Aabb& box, int j) const;
+  /// Whether a gripper inside `box` can be blocked by moved(j) (blocks_part: within the grasp
+  /// clearance, or a negative contact tolerance, along every axis).
+  bool moved_may_reach(const Aabb& box, int j) const;
   /// Whether o's or the gripper's sweep over [0, length(j)] meets an object (o's stack partners
   /// aside).
   bool meets_anything(int j);
