@@ -32,7 +32,7 @@ TABULA_DATA_DIR="$prefix/share/tabula" build-examples/clear_scene data/scenes/pa
   --plan-file '' 2>/dev/null | grep -qx '; cost = 11 (unit cost)'
 "$prefix/bin/tabula" --version | grep -qx 'tabula 0.1.0'
 TABULA_DATA_DIR="$prefix/share/tabula" "$prefix/bin/tabula" plan data/scenes/paper_fig1.json \
-  | grep -q '^plan: 10 steps, cost 130 (optimal)$'
+  | grep -q '^plan: 9 steps, cost 87 (optimal)$'
 rm -rf "$prefix"
 
 echo "== sanitizer build (ASan + UBSan)"

@@ -207,7 +207,7 @@ TEST_F(HardeningCli, AnOutputOnRedirectedStdoutKeepsEverything) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string out = tabula::test::slurp(dir_ / "out.txt");
   EXPECT_NE(out.find("<svg"), std::string::npos);
-  EXPECT_NE(out.find("plan: 10 steps"), std::string::npos) << out;
+  EXPECT_NE(out.find("plan: 9 steps"), std::string::npos) << out;
   const CommandRun appended =
       run("generate --objects 2 -o /dev/stdout >> out.txt && echo after >> out.txt");
   ASSERT_EQ(appended.exit_code, 0) << appended.err;

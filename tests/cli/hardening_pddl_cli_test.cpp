@@ -146,7 +146,7 @@ TEST_F(HardeningPddlCli, GroundingHoldsTheMemoryLimit) {
 TEST_F(HardeningPddlCli, GroundedPddlOutIsStrictPddl) {
   // The grounded domain used to hold nested effect conjunctions, which VAL rejects ("Problem in
   // domain definition!"); strict mode rejects them too. (Checked by hand with VAL: the plan below
-  // is valid at cost 130.)
+  // is valid at cost 87, the cost Fast Downward's astar(lmcut()) finds on it.)
   const std::string scene = tabula::test::bundled_scene_path("paper_fig1.json");
   const CommandRun plan = run("plan '" + scene + "' --pddl-out out --grounded");
   ASSERT_EQ(plan.exit_code, 0) << plan.err;
@@ -156,7 +156,7 @@ TEST_F(HardeningPddlCli, GroundedPddlOutIsStrictPddl) {
   EXPECT_NO_THROW(tabula::pddl::read_problem_file(dir_ / "out/problem.pddl", domain, strict));
   const CommandRun solved = run("solve out/domain.pddl out/problem.pddl");
   EXPECT_EQ(solved.exit_code, 0) << solved.err;
-  EXPECT_NE(solved.out.find("; cost = 130 (general cost)"), std::string::npos) << solved.out;
+  EXPECT_NE(solved.out.find("; cost = 87 (general cost)"), std::string::npos) << solved.out;
 }
 
 }  // namespace
