@@ -12,6 +12,7 @@
 
 #include "progress.hpp"
 #include "support/bundled_scenes.hpp"
+#include "support/bench_json.hpp"
 #include "support/cli_run.hpp"
 
 namespace {
@@ -20,17 +21,7 @@ using tabula::test::CommandRun;
 
 class BenchClearCli : public tabula::test::CliTest {};
 
-/// The document without its time fields (decision_ms, wall_s), which differ from run to run.
-nlohmann::json without_times(nlohmann::json j) {
-  if (j.is_object()) {
-    j.erase("decision_ms");
-    j.erase("wall_s");
-    for (auto& [key, value] : j.items()) value = without_times(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) value = without_times(value);
-  }
-  return j;
-}
+using tabula::test::without_times;  // support/bench_json.hpp
 
 TEST_F(BenchClearCli, JsonHasTheTotalsOfItsRuns) {
   const CommandRun r = run("bench clear --objects 5 --scenes 3 --seed 101 --json");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/bench_json.hpp"
 #include "support/cli_run.hpp"
 
 namespace {
@@ -31,16 +32,7 @@ class BenchShardCli : public tabula::test::CliTest {
 const std::string kBench =
     "bench clear --objects 3 --scenes 5 --seed 7 --budget-ms 60000 --json";
 
-nlohmann::json without_times(nlohmann::json j) {
-  if (j.is_object()) {
-    j.erase("decision_ms");
-    j.erase("wall_s");
-    for (auto& [key, value] : j.items()) value = without_times(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) value = without_times(value);
-  }
-  return j;
-}
+using tabula::test::without_times;  // support/bench_json.hpp
 
 TEST_F(BenchShardCli, ShardsRunInParallelMergeIntoTheSingleRun) {
   const CommandRun single = run(kBench);

@@ -2,6 +2,7 @@
 // kinematic executor acts on whatever is at the gripper's poses, whatever the command's id.
 #include <gtest/gtest.h>
 
+#include "support/sim_scenes.hpp"
 #include "tabula/scene/scene.hpp"
 #include "tabula/sim/action_target.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
@@ -11,26 +12,9 @@ namespace {
 
 using geometry::Vec3;
 
-constexpr double kTableTop = 0.74;
-constexpr double kCube = 0.05;
-
-scene::SceneObject cube(const std::string& id, double x, double y) {
-  scene::SceneObject o;
-  o.id = id;
-  o.shape.kind = scene::ShapeKind::Box;
-  o.shape.size = Vec3(kCube, kCube, kCube);
-  o.X_WO = geometry::pose_from_xyz_rpy(Vec3(x, y, kTableTop + kCube / 2), Vec3::Zero());
-  return o;
-}
-
-/// A 1 m × 1 m table centred at (0.5, 0), cubes a at (0.5, 0) and b at (0.7, 0).
-scene::Scene two_cubes() {
-  scene::Scene s;
-  s.table.X_WT = geometry::pose_from_xyz_rpy(Vec3(0.5, 0, kTableTop), Vec3::Zero());
-  s.table.size = geometry::Vec2(1.0, 1.0);
-  s.objects = {cube("a", 0.5, 0.0), cube("b", 0.7, 0.0)};
-  return s;
-}
+constexpr double kTableTop = test::kSimTableTop;
+constexpr double kCube = test::kSimCube;
+scene::Scene two_cubes() { return test::sim_two_cubes(); }  // a at (0.5, 0), b at (0.7, 0)
 
 /// A grasp (gripper pointing down) with its fingertip centre at (x, y, z).
 ActionCommand grasp_at(double x, double y, double z) {
