@@ -560,6 +560,7 @@ int run_bench_clear(const BenchClearArguments& args) {
         return sim::make_executor(sim, world, kinematic);
       };
       truth.progress = nullptr;
+      truth.record = nullptr;  // --record keeps the perceived run's tables
       ground_truth = bench(truth);
     }
   } catch (const GenerationError& e) {

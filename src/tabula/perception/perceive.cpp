@@ -223,7 +223,7 @@ std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments,
   for (Vec3& p : hull_input) p.z() = std::clamp(p.z(), bottom, top);  // nothing below the support
   geometry::ConvexSolid solid;
   try {
-    solid = robust_hull(hull_input, g.footprint, bottom, g.top);
+    solid = robust_hull(hull_input, g.footprint, bottom, top);
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // a flat sliver: not an object
   }

@@ -90,9 +90,10 @@ struct PushOption {
 };
 
 /// A push that makes room (room_push.hpp): object `object` pushed along its direction
-/// `direction` by push.length, the least scan length at which it no longer blocks grasp
-/// candidate `candidate` (0-based) of object `neighbour`. push.blockers is empty (only pushes
-/// that meet nothing are offered).
+/// `direction` (or pulled: `pull`) by push.length, the least scan length at which it no longer
+/// blocks grasp candidate `candidate` (0-based) of object `neighbour` (with
+/// ActionModel::farther_room_pushes, possibly longer: the least from there at which it blocks no
+/// new candidate). push.blockers is empty (only pushes that meet nothing are offered).
 struct AsidePush {
   int object = -1;
   int direction = -1;

@@ -282,11 +282,14 @@ const ActionReachability& ReachabilityChecker::push_aside(const predicates::Symb
     ++counters_.cache_hits;
     return *hit;
   }
-  const predicates::PushOption& option =
-      state.aside_pushes[static_cast<std::size_t>(aside)].push;
+  const predicates::AsidePush& chosen = state.aside_pushes[static_cast<std::size_t>(aside)];
+  const predicates::PushOption& option = chosen.push;
+  // A pull's gripper starts on the object and moves with it: no gap to close first.
+  ReachabilityParameters parameters = parameters_;
+  if (chosen.pull) parameters.push_gap = 0;
   return remember(aside_key(state, aside),
                   check_legs({push_leg(option.X_WG_start, option.direction_W.normalized(),
-                                       option.length, parameters_)}));
+                                       option.length, parameters)}));
 }
 
 }  // namespace tabula::reachability

@@ -77,6 +77,7 @@ class ReachabilityChecker {
   const ActionReachability& push(const predicates::SymbolicState& state, int o, int k);
   /// Push that makes room `aside` (an index into state.aside_pushes): the push of its length,
   /// without a following grasp (the neighbour's grasp it frees is checked as its own action).
+  /// A pull starts on the object's top (its push.X_WG_start) and its line has no push_gap.
   const ActionReachability& push_aside(const predicates::SymbolicState& state, int aside);
   /// The cached result for this action and geometry, or nullptr when it was never checked.
   const ActionReachability* cached_grasp(const predicates::SymbolicState& state, int o) const;
