@@ -32,12 +32,7 @@ constexpr double kHeight = 0.08;
 constexpr int kPerRow = 5;
 constexpr double kRowX = 0.50;  // world x of the row (metres)
 
-scene::Scene with_robot() {
-  scene::Scene scene = predicates::testing::empty_table();
-  scene.robot.model = "wam";
-  scene.robot.X_WB = geometry::pose_from_xyz_rpy({0.1, 0.0, 1.071}, {0, 0, 0});
-  return scene;
-}
+scene::Scene with_robot() { return predicates::testing::with_wam(predicates::testing::empty_table()); }
 
 scene::Scene touching_row() {
   scene::Scene scene = with_robot();

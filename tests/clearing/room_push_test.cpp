@@ -36,10 +36,8 @@ constexpr double kHeight = 0.06;
 constexpr double kNarrowTable = 0.30;
 
 scene::Scene touching_pair() {
-  scene::Scene scene = predicates::testing::empty_table();
+  scene::Scene scene = predicates::testing::with_wam(predicates::testing::empty_table());
   scene.table.size = {0.9, kNarrowTable};
-  scene.robot.model = "wam";
-  scene.robot.X_WB = geometry::pose_from_xyz_rpy({0.1, 0.0, 1.071}, {0, 0, 0});
   predicates::testing::add_box(scene, "a", {kAcross, kLong, kHeight}, 0.55, 0.0);
   predicates::testing::add_box(scene, "b", {kAcross, kLong, kHeight}, 0.55 + kAcross, 0.0);
   return scene;

@@ -32,8 +32,7 @@ scene::Scene box_at(double x) {
   scene.table.X_WT = geometry::pose_from_xyz_rpy({1.0, 0.0, predicates::testing::kTableTopZ},
                                                  {0, 0, 0});
   scene.table.size = {1.6, 1.0};
-  scene.robot.model = "wam";
-  scene.robot.X_WB = geometry::pose_from_xyz_rpy({kBaseX, 0.0, 1.071}, {0, 0, 0});
+  scene = predicates::testing::with_wam(scene, kBaseX);
   predicates::testing::add_box(scene, "box", {0.05, 0.05, 0.1}, x, 0.0);
   return scene;
 }

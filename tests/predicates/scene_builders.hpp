@@ -18,6 +18,16 @@ inline scene::Scene empty_table() {
   return scene;
 }
 
+/// Height (m) of the WAM base in the authors' worlds (data/scenes/original).
+inline constexpr double kWamBaseZ = 1.071;
+
+/// `scene` with the WAM at (base_x, 0, kWamBaseZ), facing +x (the bundled scenes' robot).
+inline scene::Scene with_wam(scene::Scene scene, double base_x = 0.1) {
+  scene.robot.model = "wam";
+  scene.robot.X_WB = geometry::pose_from_xyz_rpy({base_x, 0.0, kWamBaseZ}, {0, 0, 0});
+  return scene;
+}
+
 /// A box of the given size standing with its bottom at bottom_z, centred at (x, y), turned by yaw.
 inline int add_box(scene::Scene& scene, const std::string& id, const geometry::Vec3& size, double x,
                    double y, double yaw = 0, double bottom_z = kTableTopZ) {
