@@ -181,15 +181,13 @@ BenchStatistics run_bench(std::size_t count,
         for (const scene::SceneObject& o : table.scene.objects) ids.push_back(o.id);
         runs[i] = summarize_run(result, ids);
         // Planned on what a camera saw (perceived ids): count what is really left, by the
-        // world's ids; a table is cleared only when the world is.
+        // world's ids (the loop already reports a table the world still holds objects on as
+        // not cleared).
         if (const std::optional<scene::Scene> world = executor->hidden_world()) {
           int left = 0;
           for (const std::string& id : ids) left += scene::find_object(*world, id) >= 0 ? 1 : 0;
           runs[i].objects = static_cast<int>(ids.size());
           runs[i].removed = runs[i].objects - left;
-          if (left > 0 && runs[i].status == ClearingStatus::Cleared) {
-            runs[i].status = ClearingStatus::PartiallyCleared;
-          }
         }
         runs[i].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                                        table_start)

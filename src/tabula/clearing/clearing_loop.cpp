@@ -422,6 +422,14 @@ ClearingResult ClearingLoop::run() {
     if (goal.empty()) {
       result.status = ClearingStatus::Cleared;
       result.stop_reason = "every goal object is off the table";
+      // Planned on what a camera saw: the table is cleared only when the world is (an object
+      // unseen long enough loses its track). With a goal, the world keeps the other objects.
+      if (const std::optional<scene::Scene> world = executor_.hidden_world();
+          world && options_.goal.empty() && !world->objects.empty()) {
+        result.status = ClearingStatus::PartiallyCleared;
+        result.stop_reason = "perception saw no object left, but the world has " +
+                             std::to_string(world->objects.size());
+      }
       break;
     }
     if (step > max_steps) {

@@ -358,16 +358,6 @@ int run_clear(const ClearArguments& args) {
       std::cout << "fell off the table: " << clearing::id_for_comment(id) << "\n";
     }
   }
-  // Perception saw the table clear, but the world disagrees (an object unseen long enough that
-  // its track was dropped): the table is not cleared. (With --goal the world keeps the others.)
-  if (perceiving != nullptr && args.goal_ids.empty() && world_left > 0 &&
-      result.status == clearing::ClearingStatus::Cleared) {
-    if (!args.json) {
-      std::cout << "not cleared: perception saw no object left, but the world has " << world_left
-                << "\n";
-    }
-    return kPartiallyCleared;
-  }
   return clear_exit_code(result);
 }
 
