@@ -67,9 +67,14 @@ TEST_F(BenchShardCli, MergingAWholeRunGivesItBackByteForByte) {
 TEST_F(BenchShardCli, PartsThatAreNotOneRunAreExit31) {
   const std::string shard = "bench clear --objects 2 --scenes 3 --seed 7 --no-ik --json --shard ";
   ASSERT_EQ(shell("'" TABULA_BIN "' " + shard + "0/2 > a.json && '" TABULA_BIN "' " + shard +
-                  "1/2 > b.json && '" TABULA_BIN "' " + shard + "1/2 --budget-ms 100 > c.json")
+                  "1/2 > b.json && '" TABULA_BIN "' " + shard + "1/2 --budget-ms 100 > c.json && '" +
+                  TABULA_BIN "' " + shard + "1/2 --pulls off > d.json")
                 .exit_code,
             0);
+  // A part claiming more shards than a run can have tables (it would size the merge's table).
+  nlohmann::json huge = nlohmann::json::parse(tabula::test::slurp(dir_ / "b.json"));
+  huge["shard"]["count"] = 1000000000000ULL;
+  write("huge.json", huge.dump());
   struct Case {
     std::string parts;
     std::string message;
@@ -78,6 +83,8 @@ TEST_F(BenchShardCli, PartsThatAreNotOneRunAreExit31) {
       {"a.json", "tabula bench merge: shards missing: 1 (of 0 to 1)\n"},
       {"a.json b.json a.json", "tabula bench merge: a.json: shard: 0/2 given twice\n"},
       {"a.json c.json", "tabula bench merge: c.json: options: not those of a.json\n"},
+      {"a.json d.json", "tabula bench merge: d.json: options: not those of a.json\n"},
+      {"a.json huge.json", "tabula bench merge: huge.json: shard: count 1000000000000 above 1000000\n"},
       {"a.json nothing.json", "tabula bench merge: nothing.json: cannot read\n"},
   };
   for (const Case& c : cases) {
@@ -90,6 +97,31 @@ TEST_F(BenchShardCli, PartsThatAreNotOneRunAreExit31) {
   const CommandRun bad = run("bench merge bad.json");
   EXPECT_EQ(bad.exit_code, 31);
   EXPECT_THAT(bad.err, HasSubstr("bad.json: not JSON: "));
+}
+
+TEST_F(BenchShardCli, PerceivedShardsMergeWithTheirGroundTruth) {
+  const std::string bench = "bench clear --perceive --objects 2 --scenes 2 --seed 7 --json";
+  const CommandRun single = run(bench);
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  ASSERT_EQ(shell("'" TABULA_BIN "' " + bench + " --shard 0/2 > p0.json && '" TABULA_BIN "' " +
+                  bench + " --shard 1/2 > p1.json")
+                .exit_code,
+            0);
+  const CommandRun merged = run("bench merge p0.json p1.json");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  const nlohmann::json whole = nlohmann::json::parse(single.out);
+  const nlohmann::json combined = nlohmann::json::parse(merged.out);
+  EXPECT_EQ(whole.at("options").at("perceive"), true);
+  EXPECT_EQ(whole.at("ground_truth").at("objects"), 4);
+  EXPECT_EQ(without_times(combined).dump(1), without_times(whole).dump(1));
+  // Perceived and ground-truth-only parts are not one run.
+  ASSERT_EQ(shell("'" TABULA_BIN "' bench clear --objects 2 --scenes 2 --seed 7 --json "
+                  "--shard 1/2 > t1.json")
+                .exit_code,
+            0);
+  const CommandRun mixed = run("bench merge p0.json t1.json");
+  EXPECT_EQ(mixed.exit_code, 31);
+  EXPECT_EQ(mixed.err, "tabula bench merge: t1.json: options: not those of p0.json\n");
 }
 
 TEST_F(BenchShardCli, BadShardsAreExit30) {

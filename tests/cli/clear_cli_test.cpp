@@ -55,6 +55,30 @@ TEST_F(ClearCli, JsonDocumentsEveryStepWithJointWaypoints) {
   EXPECT_NE(r.err.find("step  1 "), std::string::npos);
 }
 
+// The extended model's demo plan makes room with a pull (push_aside obj1 dir2 obj0 g1): the
+// text names it a pull, the JSON marks it, and the pushes stay pushes.
+TEST_F(ClearCli, APullIsShownAsAPull) {
+  const std::string scene = "'" + scene_path("paper_fig1.json") + "'";
+  const CommandRun text = run("clear " + scene);
+  const CommandRun json = run("clear --json " + scene);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  int pulls = 0;
+  int pushes = 0;
+  const nlohmann::json document = nlohmann::json::parse(json.out);
+  for (const auto& step : document.at("steps")) {
+    if (step.at("action") != "push") continue;
+    const bool pull = step.at("pull").get<bool>();
+    (pull ? pulls : pushes) += 1;
+    const std::string line = std::string(pull ? "pull " : "push ") +
+                             step.at("object").get<std::string>() + " dir" +
+                             std::to_string(step.at("direction").get<int>()) + " ";
+    EXPECT_NE(text.out.find(line), std::string::npos) << line << "\n" << text.out;
+  }
+  EXPECT_GE(pulls, 1) << text.out;
+  EXPECT_GE(pushes, 1) << text.out;
+}
+
 TEST_F(ClearCli, PartiallyClearedExitsTwelveAndSaysWhy) {
   const CommandRun r = run("clear --actions paper '" + scene_path("beyond_reach.json") + "'");
   EXPECT_EQ(r.exit_code, 12) << r.err;

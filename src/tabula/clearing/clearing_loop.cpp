@@ -508,6 +508,7 @@ ClearingResult ClearingLoop::run() {
       command.push_direction_W = push.direction_W;
       command.push_length = push.length;
       command.pull = aside.pull;
+      record.pull = aside.pull;
       command.X_WG_push_start =  // (by geometry: perceived loop)
           aside.pull ? push.X_WG_start
                      : predicates::push_start_pose(state.objects[o], push.direction_W,

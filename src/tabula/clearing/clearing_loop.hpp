@@ -81,6 +81,8 @@ struct LeftObject {
 struct StepRecord {
   int index = 0;                  ///< 1-based
   std::string action;             ///< "grasp" or "push"
+  /// A "push" that drags the object towards the robot (a pull that makes room, AsidePush::pull).
+  bool pull = false;
   std::string object_id;
   std::string pddl;               ///< "(push o3 dir2)", names of this step's scene
   int direction = -1;             ///< push direction 0..3

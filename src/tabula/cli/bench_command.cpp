@@ -29,6 +29,7 @@
 #include "progress.hpp"
 #include "reachable_region.hpp"
 #include "tabula/clearing/bench.hpp"
+#include "tabula/common/output_file.hpp"
 #include "tabula/sim/executor_factory.hpp"
 #include "tabula/sim/mujoco/mujoco_world.hpp"
 #include "tabula/kinematics/robot_model.hpp"
@@ -204,17 +205,28 @@ nlohmann::json source_json(const BenchClearArguments& args) {
   return {{"files", args.scene_files}};
 }
 
+/// Every setting that changes a table's outcome (the action model as the loop runs it: pulls
+/// off with a physical executor unless --pulls on), so that `bench merge` refuses shards run
+/// with different ones.
 nlohmann::json options_json(const BenchClearArguments& args) {
-  const predicates::ActionModel options_model = action_model_of(args.loop.actions);
-  return {{"sim", args.loop.sim},
-          {"push_noise", args.loop.push_noise},
-          {"noise_seed", args.seed},
-          {"ik", !args.loop.no_ik},
-          {"budget_ms", args.loop.budget_ms},
-          {"max_steps", args.loop.max_steps},
-          {"actions", args.loop.actions.actions},
-          {"push_directions", options_model.push_directions},
-          {"grasp_poses", options_model.several_grasps() ? "all" : "one"}};
+  const predicates::ActionModel model = clearing_options(args.loop).actions;
+  nlohmann::json options = {
+      {"sim", args.loop.sim},
+      {"push_noise", args.loop.push_noise},
+      {"noise_seed", args.seed},
+      {"ik", !args.loop.no_ik},
+      {"budget_ms", args.loop.budget_ms},
+      {"max_steps", args.loop.max_steps},
+      {"actions", args.loop.actions.actions},
+      {"push_directions", model.push_directions},
+      {"grasp_poses", model.grasp_poses == predicates::GraspPoses::One ? "one" : "all"},
+      {"tilted_grasps", model.tilted_grasps},
+      {"room_pushes", model.room_pushes},
+      {"pulls", model.pulls},
+      {"farther_room_pushes", model.farther_room_pushes},
+      {"perceive", args.loop.perceive}};
+  if (args.loop.perceive) options["noise"] = args.loop.noise;
+  return options;
 }
 
 /// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
@@ -432,8 +444,8 @@ nlohmann::json poses_json(const scene::Scene& scene) {
 }
 
 /// The --record file of one table: DIR/table-IIII.json (the table's index, at least 4 digits),
-/// written to a temporary file in DIR and renamed over it (so that a reader never sees half a
-/// file). Throws RecordError.
+/// written as every output is (common/output_file.hpp: a unique temporary file renamed over
+/// it, so that a reader never sees half a file). Throws RecordError.
 void write_record(const std::filesystem::path& dir, const std::string& sim,
                   const clearing::BenchTrace& trace) {
   const clearing::ClearingResult& result = trace.result;
@@ -470,18 +482,10 @@ void write_record(const std::filesystem::path& dir, const std::string& sim,
   char name[64];
   std::snprintf(name, sizeof name, "table-%04zu.json", trace.index);
   const std::filesystem::path target = dir / name;
-  const std::filesystem::path temporary = dir / ("." + std::string(name) + ".tmp");
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << json_text(j) << "\n";
-    out.close();
-    if (!out) throw RecordError("--record: cannot write " + temporary.string());
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, target, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw RecordError("--record: cannot write " + target.string() + ": " + error.message());
+  try {
+    common::write_file(target, json_text(j) + "\n");
+  } catch (const common::OutputError& e) {
+    throw RecordError(std::string("--record: ") + e.what());
   }
 }
 

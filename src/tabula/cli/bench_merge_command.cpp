@@ -23,6 +23,10 @@
 namespace tabula::cli {
 namespace {
 
+/// Shards of one run at most: one table each of the most tables `bench clear` runs
+/// (kMaxScenes in bench_command.cpp).
+constexpr std::size_t kMaxShards = 1000000;
+
 /// A part that cannot be merged: "FILE: FIELD: problem" (exit 31).
 class MergeError : public std::runtime_error {
  public:
@@ -48,6 +52,13 @@ clearing::ClearingStatus status_of(const std::string& text, const std::string& w
   }
   throw MergeError(where + ": status: unknown '" + text + "'");
 }
+
+/// The ground-truth totals a perceived run carries beside its own (bench clear --perceive).
+struct GroundTruth {
+  std::size_t tables_cleared = 0;
+  std::uint64_t objects = 0;
+  std::uint64_t objects_removed = 0;
+};
 
 struct Part {
   std::string file;
@@ -85,6 +96,11 @@ Part read_part(const std::string& file) {
     part.index = field<std::size_t>(j.at("shard"), "index", where);
     part.count = field<std::size_t>(j.at("shard"), "count", where);
     part.tables = field<std::size_t>(j.at("shard"), "tables", where);
+    // A count beyond the tables a run may have is no shard of one (and would size `seen`).
+    if (part.count > kMaxShards) {
+      throw MergeError(where + ": count " + std::to_string(part.count) + " above " +
+                       std::to_string(kMaxShards));
+    }
     if (part.count < 1 || part.index >= part.count) {
       throw MergeError(where + ": index " + std::to_string(part.index) + " not in [0, count - 1]");
     }
@@ -102,11 +118,24 @@ int run_bench_merge(const std::vector<std::string>& files) {
     std::vector<int> seen(first.count, 0);
     std::map<std::size_t, clearing::BenchRun> runs;  // by table index
     double wall_s = 0;
+    GroundTruth ground_truth;  // with --perceive: the totals of the ground-truth runs
     for (const Part& part : parts) {
-      for (const char* key : {"source", "options"}) {
-        if (part.document.at(key) != first.document.at(key)) {
+      for (const char* key : {"source", "options", "perceive"}) {
+        if (part.document.value(key, nlohmann::json()) != first.document.value(key, nlohmann::json())) {
           throw MergeError(part.file + ": " + key + ": not those of " + first.file);
         }
+      }
+      if (part.document.contains("ground_truth") != first.document.contains("ground_truth")) {
+        throw MergeError(part.file + ": ground_truth: " +
+                         (part.document.contains("ground_truth") ? "present" : "missing") +
+                         ", unlike in " + first.file);
+      }
+      if (part.document.contains("ground_truth")) {
+        const std::string where = part.file + ": ground_truth";
+        const nlohmann::json& truth = part.document.at("ground_truth");
+        ground_truth.tables_cleared += field<std::size_t>(truth, "tables_cleared", where);
+        ground_truth.objects += field<std::uint64_t>(truth, "objects", where);
+        ground_truth.objects_removed += field<std::uint64_t>(truth, "objects_removed", where);
       }
       if (part.count != first.count || part.tables != first.tables) {
         throw MergeError(part.file + ": shard: " + std::to_string(part.index) + "/" +
@@ -149,9 +178,15 @@ int run_bench_merge(const std::vector<std::string>& files) {
     std::vector<clearing::BenchRun> ordered;
     for (auto& [index, run] : runs) ordered.push_back(std::move(run));
     const clearing::BenchStatistics stats = clearing::aggregate(std::move(ordered));
-    std::cout << json_text(bench_document(first.document.at("source"),
-                                          first.document.at("options"), stats, wall_s))
-              << "\n";
+    nlohmann::json document =
+        bench_document(first.document.at("source"), first.document.at("options"), stats, wall_s);
+    if (first.document.contains("perceive")) document["perceive"] = first.document.at("perceive");
+    if (first.document.contains("ground_truth")) {
+      document["ground_truth"] = {{"tables_cleared", ground_truth.tables_cleared},
+                                  {"objects", ground_truth.objects},
+                                  {"objects_removed", ground_truth.objects_removed}};
+    }
+    std::cout << json_text(document) << "\n";
   } catch (const MergeError& e) {
     std::cerr << "tabula bench merge: " << one_line(e.what()) << "\n";
     return kInputError;

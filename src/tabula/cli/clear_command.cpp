@@ -99,6 +99,7 @@ nlohmann::json step_json(const clearing::StepRecord& s) {
     j["direction"] = s.direction + 1;
     j["direction_W"] = vec(s.direction_W);
     j["length"] = s.push_length;
+    j["pull"] = s.pull;
   }
   return j;
 }
@@ -131,7 +132,8 @@ nlohmann::json result_json(const ClearArguments& args, const scene::Scene& scene
 
 std::string step_line(const clearing::StepRecord& s) {
   char text[256];
-  std::string action = s.action + " " + clearing::id_for_comment(s.object_id);
+  std::string action = (s.pull ? std::string("pull") : s.action) + " " +
+                       clearing::id_for_comment(s.object_id);
   if (s.action == "push") action += " dir" + std::to_string(s.direction + 1);
   std::snprintf(text, sizeof text,
                 "step %2d  %-24s cost %-4lld plan %-5lld IK %d checked, %d known  replans %d  "
