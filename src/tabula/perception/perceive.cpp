@@ -1,11 +1,12 @@
 // From segments to a scene: the world frame, the table, the object models (perceive.hpp).
 #include "tabula/perception/perceive.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <unordered_set>
 
@@ -39,6 +40,17 @@ constexpr double kMinObjectHeight_m = 0.005;
 /// split (crease_split.hpp) leave a few millimetres of overlap. They are cut apart at the
 /// middle of the overlap. Deeper overlaps are one object in two segments: merged.
 constexpr double kMaxTouchOverlap_m = 0.015;
+/// Footprint edges shorter than this give no direction for the bounding rectangle (noise).
+constexpr double kMinEdge_m = 1e-6;
+/// A box-like footprint fills at least this fraction of its smallest bounding rectangle (a
+/// noisy box's hull: 0.95 and more; a cylinder's disc: pi/4 = 0.79).
+constexpr double kBoxFill = 0.9;
+/// A flat top (as segmentation.cpp's rule for what rests on a top): of the points within
+/// kTopBand_m of the top, at least kFlatTopFraction lie within kTopFaceTolerance_m of it (box
+/// tops 0.78-0.88 on mOSD; a carton's gable or a bottle's shoulder about 0.5).
+constexpr double kTopBand_m = 0.015;
+constexpr double kTopFaceTolerance_m = 0.006;
+constexpr double kFlatTopFraction = 0.65;
 /// Enough rounds of trimming and merging for any table (each one resolves a pair).
 constexpr std::size_t kMaxResolveRoundsPerSegment = 4;
 
@@ -183,9 +195,63 @@ OverlapAxis least_overlap_axis(const std::vector<Vec2>& p, const std::vector<Vec
   return best;
 }
 
-/// The model of segments[k] (perceive.hpp), or nothing for a flat sliver.
+/// The axes (unit, counter-clockwise pair) of the smallest-area rectangle around `footprint`
+/// (a convex polygon, at least 3 vertices): one side lies along a hull edge (rotating calipers),
+/// the first axis along the rectangle's longer side. The footprint's points' principal axis
+/// (PCA) is no orientation for a square or a round footprint (both eigenvalues equal: any
+/// axis, often the diagonal, 41 % wider than the side, which then fails the grasp's width);
+/// the rectangle is a box's own axes whatever its aspect.
+std::pair<Vec2, Vec2> footprint_axes(const std::vector<Vec2>& footprint) {
+  double best_area = std::numeric_limits<double>::infinity();
+  Vec2 major = Vec2::UnitX();
+  const std::size_t n = footprint.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e = footprint[(i + 1) % n] - footprint[i];
+    if (e.norm() < kMinEdge_m) continue;
+    const Vec2 a = e.normalized();
+    const Vec2 b(-a.y(), a.x());
+    double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
+    for (const Vec2& q : footprint) {
+      alo = std::min(alo, a.dot(q));
+      ahi = std::max(ahi, a.dot(q));
+      blo = std::min(blo, b.dot(q));
+      bhi = std::max(bhi, b.dot(q));
+    }
+    const double area = (ahi - alo) * (bhi - blo);
+    if (area < best_area) {
+      best_area = area;
+      major = ahi - alo >= bhi - blo ? a : b;
+    }
+  }
+  // One of the two opposite directions, chosen by the sign of the larger coordinate (so that
+  // jitter of the footprint does not turn the pose by half a turn).
+  if ((std::abs(major.x()) >= std::abs(major.y()) ? major.x() : major.y()) < 0) major = -major;
+  return {major, Vec2(-major.y(), major.x())};
+}
+
+/// Whether segments[g]'s model is a box: its footprint fills its smallest bounding rectangle
+/// (area `rectangle_area`) and its top (ending at `top`) is flat. Then the box of that rectangle
+/// from the support to the top is the model: the hull of noisy points is a box with rounded,
+/// jittering corners, whose outline the predicates' axes (predicates/object_model.hpp: the
+/// footprint's principal axis) follow no better than PCA does a square's; and a box has 8
+/// vertices, not ~50 (the predicates' time grows with them).
+bool box_like(const Segment& g, double top, double rectangle_area) {
+  if (!(rectangle_area > 0) || geometry::polygon_area(g.footprint) < kBoxFill * rectangle_area) {
+    return false;
+  }
+  std::size_t in_band = 0, on_face = 0;
+  for (const Vec3& p : g.points_W) {
+    if (p.z() < top - kTopBand_m) continue;
+    ++in_band;
+    if (p.z() >= top - kTopFaceTolerance_m) ++on_face;
+  }
+  return in_band > 0 && static_cast<double>(on_face) >= kFlatTopFraction * static_cast<double>(in_band);
+}
+
+/// The model of segments[k] (perceive.hpp), or nothing for a flat sliver; with `allow_box`, a
+/// box when the segment is box-like (box_like()), else the hull.
 std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments, std::size_t k,
-                                           double table_top) {
+                                           double table_top, bool allow_box) {
   const Segment& g = segments[k];
   int support = -1;
   const double bottom = support_height(segments, k, table_top, support);  // points below: clamped up
@@ -197,16 +263,10 @@ std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments,
     if (under == static_cast<int>(k)) top = std::min(top, g.robust_top);
   }
   if (top - bottom < kMinObjectHeight_m || g.footprint.size() < 3) return std::nullopt;
-  // Principal axes on the table plane.
-  Vec2 mean = Vec2::Zero();
-  for (const Vec3& p : g.points_W) mean += p.head<2>();
-  mean /= static_cast<double>(g.points_W.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const Vec3& p : g.points_W) cov += (p.head<2>() - mean) * (p.head<2>() - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-  const Vec2 major = eig.eigenvectors().col(1).normalized();
+  // The axes on the table plane: those of the footprint's smallest bounding rectangle, the
+  // longer side as x (footprint_axes()).
+  const auto [major, minor] = footprint_axes(g.footprint);
   const double yaw = std::atan2(major.y(), major.x());
-  const Vec2 minor(-major.y(), major.x());
   double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
   for (const Vec2& q : g.footprint) {
     alo = std::min(alo, major.dot(q));
@@ -217,6 +277,11 @@ std::optional<scene::SceneObject> model_of(const std::vector<Segment>& segments,
   const Vec2 c = major * (alo + ahi) / 2 + minor * (blo + bhi) / 2;
   scene::SceneObject object;
   object.X_WO = geometry::pose_from_xyz_rpy(Vec3(c.x(), c.y(), (top + bottom) / 2), Vec3(0, 0, yaw));
+  if (allow_box && box_like(g, top, (ahi - alo) * (bhi - blo))) {
+    object.shape.kind = scene::ShapeKind::Box;
+    object.shape.size = Vec3(ahi - alo, bhi - blo, top - bottom);
+    return object;
+  }
   std::vector<Vec3> hull_input = thinned(g.points_W);
   const std::size_t visible = hull_input.size();
   for (std::size_t i = 0; i < visible; ++i) hull_input.emplace_back(hull_input[i].x(), hull_input[i].y(), bottom);
@@ -391,7 +456,7 @@ PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options,
   for (;;) {
     models.clear();
     for (std::size_t k = 0; k < segments.size(); ++k) {
-      models.push_back(model_of(segments, k, top));
+      models.push_back(model_of(segments, k, top, /*allow_box=*/false));
     }
     bool changed = false;
     ++rounds;
@@ -426,6 +491,20 @@ PerceivedScene perceive(const PointCloud& cloud, const PerceiveOptions& options,
       }
     }
     if (!changed) break;
+  }
+  // Box-like segments as boxes, unless the box (which fills the corners the hull cuts) would
+  // meet another model: touching objects cut apart above keep their hulls.
+  for (std::size_t k = 0; k < models.size(); ++k) {
+    if (!models[k]) continue;
+    std::optional<scene::SceneObject> box = model_of(segments, k, top, /*allow_box=*/true);
+    if (!box || box->shape.kind != scene::ShapeKind::Box) continue;
+    const geometry::ConvexSolid solid = scene::solid_of(*box);
+    bool meets = false;
+    for (std::size_t j = 0; j < models.size() && !meets; ++j) {
+      meets = j != k && models[j] &&
+              geometry::penetrates(solid, scene::solid_of(*models[j]), s.planning.contact_tolerance);
+    }
+    if (!meets) models[k] = std::move(box);
   }
   for (std::optional<scene::SceneObject>& m : models) {
     if (!m) continue;

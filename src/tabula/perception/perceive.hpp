@@ -14,8 +14,9 @@
 // footprint) the robust top of the one below, where the lower one's model also ends. Two
 // models that still interpenetrate are touching objects when their footprints overlap by at
 // most kMaxTouchOverlap_m (1.5 cm): both are cut at the overlap's middle; else one object in
-// two segments: merged. Pose: yaw of the principal axis (PCA) of the points on the table
-// plane, translation at the centre of their bounding rectangle in those axes, mid-height.
+// two segments: merged. Pose: yaw of the longer side of the footprint's smallest-area bounding
+// rectangle (not the points' principal axis: PCA has no axis for a square footprint and often
+// gives its diagonal), translation at the rectangle's centre, mid-height.
 // Ids "obj0", "obj1", … in segment order. The scene then goes through the scene files'
 // validation and settling (written and parsed back), so a perceived scene is exactly a scene file.
 #pragma once
