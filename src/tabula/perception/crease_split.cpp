@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <limits>
 #include <numeric>
 
 namespace tabula::perception {
@@ -138,9 +139,32 @@ std::vector<std::vector<std::size_t>> split_at_creases(const PointCloud& cloud,
         queue.push_back(j);
       }
     }
+    // Pixels the grid walk does not reach (a cluster is linked in 3-D, not only through
+    // 4-neighbours): to the part whose centroid is nearest, so that no point is lost.
+    std::vector<Eigen::Vector3f> centroid(static_cast<std::size_t>(parts), Eigen::Vector3f::Zero());
+    std::vector<std::size_t> count(static_cast<std::size_t>(parts), 0);
+    for (std::size_t i : cluster) {
+      if (part[i] < 0) continue;
+      centroid[static_cast<std::size_t>(part[i])] += cloud.points[i];
+      ++count[static_cast<std::size_t>(part[i])];
+    }
+    for (int p = 0; p < parts; ++p) {
+      centroid[static_cast<std::size_t>(p)] /= static_cast<float>(count[static_cast<std::size_t>(p)]);
+    }
     std::vector<std::vector<std::size_t>> split(static_cast<std::size_t>(parts));
     for (std::size_t i : cluster) {
-      if (part[i] >= 0) split[static_cast<std::size_t>(part[i])].push_back(i);
+      int p = part[i];
+      if (p < 0) {
+        float nearest = std::numeric_limits<float>::infinity();
+        for (int q = 0; q < parts; ++q) {
+          const float d2 = (cloud.points[i] - centroid[static_cast<std::size_t>(q)]).squaredNorm();
+          if (d2 < nearest) {
+            nearest = d2;
+            p = q;
+          }
+        }
+      }
+      split[static_cast<std::size_t>(p)].push_back(i);
     }
     for (auto& s : split) out.push_back(std::move(s));
   }
