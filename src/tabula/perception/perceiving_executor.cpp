@@ -6,6 +6,7 @@
 
 #include "tabula/perception/perceive.hpp"
 #include "tabula/scene/world_state.hpp"
+#include "tabula/sim/action_target.hpp"
 
 namespace tabula::perception {
 
@@ -20,6 +21,19 @@ double ms_since(Clock::time_point start) {
 /// The golden ratio's 64-bit fraction (SplitMix64's increment): observation k's noise seed is
 /// seed + k·this, so that runs of neighbouring seeds share no cloud.
 constexpr std::uint64_t kSeedStride = 0x9E3779B97F4A7C15ULL;
+
+/// The id of the world's object that `action` (by its geometry) acts on, or "" when none.
+std::string world_target(const scene::Scene& world, const sim::ActionCommand& action) {
+  int o = -1;
+  if (action.kind == sim::ActionKind::Grasp) {
+    o = sim::grasp_target(world, action.X_WG_grasp);
+  } else if (action.pull) {
+    o = sim::grasp_target(world, action.X_WG_push_start);  // the object under the gripper
+  } else {
+    o = sim::push_contact(world, action).object;
+  }
+  return o < 0 ? std::string() : world.objects[static_cast<std::size_t>(o)].id;
+}
 
 }  // namespace
 
@@ -65,14 +79,36 @@ scene::Scene PerceivingExecutor::observe() {
 sim::ExecutionOutcome PerceivingExecutor::execute(const sim::ActionCommand& action) {
   sim::ActionCommand in_world = action;
   in_world.by_geometry = true;
-  const sim::ExecutionOutcome outcome = world_.execute(in_world);
+  // The world's object the action meets (sim/action_target.hpp), whose outcome the world
+  // reports under its own id.
+  const std::string target = world_target(world_.observe(), action);
+  sim::ExecutionOutcome outcome = world_.execute(in_world);
+  // The loop knows the acted-on object by its perceived id (ClearingLoop's StepRecord::failed
+  // looks for action.object_id): a failure reported under the world's id is renamed.
+  bool failure_reported = false;
+  for (sim::ObjectOutcome& o : outcome.objects) {
+    const bool failure =
+        o.result == sim::ObjectResult::GraspFailed || o.result == sim::ObjectResult::Unmoved;
+    if (failure && !target.empty() && o.id == target) o.id = action.object_id;
+    failure_reported = failure_reported || (failure && o.id == action.object_id);
+  }
+  // An action that changed nothing (a grasp closing on nothing, a push that met nothing or
+  // could not move what it met) is a failed action of the perceived object, as a physical
+  // executor reports it: the loop replans without it at this geometry instead of stopping.
+  if (!outcome.changed && !failure_reported) {
+    outcome.objects.push_back({action.object_id,
+                               action.kind == sim::ActionKind::Grasp
+                                   ? sim::ObjectResult::GraspFailed
+                                   : sim::ObjectResult::Unmoved,
+                               0, 0});
+  }
   if (action.kind == sim::ActionKind::Grasp) {
     const bool took = std::any_of(outcome.objects.begin(), outcome.objects.end(),
                                   [](const sim::ObjectOutcome& o) {
                                     return o.result == sim::ObjectResult::Removed;
                                   });
     if (took || (outcome.changed && outcome.objects.empty())) tracker_.removed(action.object_id);
-  } else {
+  } else if (outcome.changed) {
     tracker_.pushed(action.object_id, action.push_direction_W.normalized() * action.push_length);
   }
   return outcome;

@@ -13,7 +13,12 @@
 // observation's fresh models alone are used.
 // execute(): the action goes to the world by its geometry (ActionCommand::by_geometry: the
 // world does not know perceived ids); a grasp that took something removes the perceived object
-// from the tracks, a push makes its object expected where the push sends it.
+// from the tracks, a push that moved something makes its object expected where the push sends
+// it. The outcome speaks of the acted-on object by its perceived id (action.object_id): a
+// GraspFailed or Unmoved entry the world reports under its own id for the object the action
+// met (sim/action_target.hpp) is renamed, and an action that changed nothing without such an
+// entry (a grasp closing on nothing, a push meeting nothing or moving nothing) gets one, so
+// that the loop replans without the failed action rather than stopping.
 #pragma once
 
 #include <cstdint>
