@@ -167,7 +167,7 @@ BenchStatistics run_bench(std::size_t count,
         sim_options.seed = options.noise_seed + index;
         const std::unique_ptr<sim::Executor> executor =
             options.make_executor
-                ? options.make_executor(table.scene, sim_options)
+                ? options.make_executor(table, sim_options)
                 : std::make_unique<sim::KinematicExecutor>(table.scene, sim_options);
         std::vector<scene::Scene> observed;
         ClearingCallbacks callbacks;

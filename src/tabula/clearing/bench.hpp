@@ -13,11 +13,13 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/scene/scene.hpp"
+#include "tabula/scene/scene_io.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
 
 namespace tabula::clearing {
@@ -31,6 +33,9 @@ struct BenchTable {
   /// noise_seed + index): a shard's tables keep the indices of the full run. -1: its position in
   /// the list run_bench is given.
   std::int64_t index = -1;
+  /// The scene file's camera (scene_io.hpp), for a loop that plans on what a camera sees
+  /// (`bench clear --perceive`); std::nullopt: none in the file, or a generated table.
+  std::optional<scene::SceneCamera> camera;
 };
 
 /// What a table's run saw, for a record of it (BenchOptions::record): the scene observed before
@@ -47,10 +52,11 @@ struct BenchOptions {
   /// Push noise σ of the kinematic executor; table i's noise is seeded with noise_seed + i.
   double push_noise = 0;
   std::uint64_t noise_seed = 0;
-  /// The executor of each table, given its world and the kinematic executor's options (push
-  /// noise and its seed, as above); empty: sim::KinematicExecutor. Called from the worker
-  /// threads: it must be safe to call concurrently (sim::make_executor is).
-  std::function<std::unique_ptr<sim::Executor>(const scene::Scene& world,
+  /// The executor of each table, given the table (its world: table.scene; its camera) and the
+  /// kinematic executor's options (push noise and its seed, as above); empty:
+  /// sim::KinematicExecutor. Called from the worker threads: it must be safe to call
+  /// concurrently (sim::make_executor is).
+  std::function<std::unique_ptr<sim::Executor>(const BenchTable& table,
                                                const sim::KinematicOptions& kinematic)>
       make_executor;
   /// Tables cleared at the same time (threads); at least 1.

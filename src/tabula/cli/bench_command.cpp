@@ -399,6 +399,7 @@ int read_tables(const BenchClearArguments& args, std::vector<clearing::BenchTabl
     table.index = static_cast<std::int64_t>(f);
     try {
       table.scene = scene::read_scene_file(file);
+      if (args.loop.perceive) table.camera = scene::read_scene_camera(file);
     } catch (const scene::SceneError& e) {
       std::cerr << "tabula bench clear: " << one_line(e.what()) << "\n";
       return kInputError;
@@ -513,10 +514,11 @@ int run_bench_clear(const BenchClearArguments& args) {
   }
   clearing::BenchOptions options;
   options.clearing = clearing_options(args.loop);
-  // With --perceive: the default camera on every table, its noise seeded as the push noise.
-  options.make_executor = [loop = args.loop](const scene::Scene& world,
+  // With --perceive: the scene file's camera, else the default one (generated tables), its
+  // noise seeded as the push noise.
+  options.make_executor = [loop = args.loop](const clearing::BenchTable& table,
                                              const sim::KinematicOptions& kinematic) {
-    return make_loop_executor(loop, world, std::nullopt, kinematic, kinematic.seed);
+    return make_loop_executor(loop, table.scene, table.camera, kinematic, kinematic.seed);
   };
   options.push_noise = args.loop.push_noise;
   options.noise_seed = args.seed;
@@ -555,9 +557,9 @@ int run_bench_clear(const BenchClearArguments& args) {
     stats = bench(options);
     if (args.loop.perceive) {  // the same tables on the true scenes, reported beside
       clearing::BenchOptions truth = options;
-      truth.make_executor = [sim = args.loop.sim](const scene::Scene& world,
+      truth.make_executor = [sim = args.loop.sim](const clearing::BenchTable& table,
                                                   const sim::KinematicOptions& kinematic) {
-        return sim::make_executor(sim, world, kinematic);
+        return sim::make_executor(sim, table.scene, kinematic);
       };
       truth.progress = nullptr;
       truth.record = nullptr;  // --record keeps the perceived run's tables
