@@ -11,7 +11,12 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "tabula/common/output_file.hpp"
 #include "tabula/pddl/writer.hpp"
@@ -106,6 +111,82 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// How long the first wait for the external planner lasts, and the longest wait between two
+/// looks at it: short first (a fast planner such as `tabula solve` ends in a few ms, and each
+/// wait is added to its time), then longer, so a planner that runs for seconds costs ~100
+/// looks a second, and a deadline is overrun by at most the longest wait.
+constexpr double kFirstPollWait_s = 0.0002;
+constexpr double kLongestPollWait_s = 0.01;
+
+/// How `/bin/sh -c CMD` ended: `status` as waitpid gives it (-1: could not be started, errno
+/// in `error`), or timed out (its process group was killed).
+struct RunOutcome {
+  int status = -1;
+  int error = 0;
+  bool timed_out = false;
+};
+
+/// Waits for child `pid` to end (again after EINTR); its status to `status` when not null.
+void reap(pid_t pid, int* status) {
+  int ignored = 0;
+  while (::waitpid(pid, status != nullptr ? status : &ignored, 0) < 0 && errno == EINTR) {
+  }
+}
+
+/// Runs `/bin/sh -c command` in a process group of its own and waits for it until `start` +
+/// `time_limit_s` (infinity: no limit). Past the deadline the whole group (the shell and
+/// everything it started) is killed with SIGKILL and reaped.
+RunOutcome run_shell_command(const std::string& command,
+                             std::chrono::steady_clock::time_point start, double time_limit_s) {
+  RunOutcome out;
+  // Flushed before fork, so that the child's exit does not write the parent's buffers twice.
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    out.error = errno;
+    return out;
+  }
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);  // as std::system: the shell could not be run
+  }
+  ::setpgid(pid, pid);  // also here: whichever runs first, the group exists before a kill
+  double wait_s = kFirstPollWait_s;
+  for (;;) {
+    // WNOWAIT: the shell stays a zombie, so its process group id cannot be reused before the
+    // group is killed; it is reaped after that.
+    siginfo_t info{};
+    const int options = WEXITED | WNOWAIT | (std::isinf(time_limit_s) ? 0 : WNOHANG);
+    if (::waitid(P_PID, static_cast<id_t>(pid), &info, options) < 0) {
+      if (errno == EINTR) continue;
+      out.error = errno;
+      ::killpg(pid, SIGKILL);
+      reap(pid, nullptr);
+      return out;
+    }
+    if (info.si_pid == pid) {
+      // The planner's own children may still run in its group: they must not outlive it.
+      ::killpg(pid, SIGKILL);
+      reap(pid, &out.status);
+      return out;
+    }
+    const double left = time_limit_s - seconds_since(start);
+    if (left <= 0) {
+      ::killpg(pid, SIGKILL);
+      reap(pid, nullptr);
+      out.timed_out = true;
+      return out;
+    }
+    const double sleep_s = std::min(wait_s, left);
+    struct timespec ts;
+    ts.tv_sec = static_cast<time_t>(sleep_s);
+    ts.tv_nsec = static_cast<long>((sleep_s - static_cast<double>(ts.tv_sec)) * 1e9);
+    ::nanosleep(&ts, nullptr);
+    wait_s = std::min(2 * wait_s, kLongestPollWait_s);
+  }
+}
+
 // A group of one object is planned under this name (object_name(0)), whatever its index.
 const std::string kSingletonName = object_name(0);
 
@@ -148,7 +229,7 @@ planner::SearchOptions greedy_fallback(double time_limit_s) {
 }
 
 planner::PlannerResult run_external_planner(const std::string& command, const pddl::Domain& domain,
-                                            const pddl::Problem& problem) {
+                                            const pddl::Problem& problem, double time_limit_s) {
   const auto start = std::chrono::steady_clock::now();
   const std::string who = "external planner '" + command + "'";
   std::unique_ptr<PrivateDirectory> dir;
@@ -171,7 +252,16 @@ planner::PlannerResult run_external_planner(const std::string& command, const pd
                           shell_quote(problem_file.string()) + " " +
                           shell_quote(plan_file.string()) + " >" +
                           shell_quote(output_file.string()) + " 2>&1";
-  const int status = std::system(cmd.c_str());
+  const RunOutcome outcome = run_shell_command(cmd, start, time_limit_s);
+  const int status = outcome.status;
+  if (outcome.timed_out) {
+    // Out of time: whatever the planner wrote is not read (PrivateDirectory removes it).
+    planner::PlannerResult result;
+    result.status = planner::SearchStatus::OutOfTime;
+    result.timings.search_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
   planner::PlannerResult result;
   if (!fs::exists(plan_file)) {
     // The convention gives no plan file when no plan exists; a failing command is reported with
@@ -187,7 +277,7 @@ planner::PlannerResult run_external_planner(const std::string& command, const pd
     if (!unsolvable) {
       std::string how;
       if (status == -1) {
-        how = "could not be run: " + std::string(std::strerror(errno));
+        how = "could not be run: " + std::string(std::strerror(outcome.error));
       } else if (WIFSIGNALED(status)) {
         how = "failed (killed by signal " + std::to_string(WTERMSIG(status)) + ")";
       } else if (WEXITSTATUS(status) == 0) {
@@ -337,7 +427,8 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
         ++out.groups_fallback;
       }
     } else {
-      r = run_external_planner(options.planner_command, domain, problem);
+      r = run_external_planner(options.planner_command, domain, problem,
+                               std::max(options.time_budget_s - seconds_since(start), 0.0));
     }
     ++out.groups_planned;
     out.expanded += r.statistics.expanded;

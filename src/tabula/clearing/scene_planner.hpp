@@ -139,7 +139,13 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
 /// files live in a fresh private directory (mkdtemp under the system's temporary directory),
 /// removed on every path. Exit 10 or 11 without a plan file (Fast Downward's "unsolvable") is
 /// SearchStatus::Unsolvable; every other failure is ExternalPlannerError.
-planner::PlannerResult run_external_planner(const std::string& command, const pddl::Domain& domain,
-                                            const pddl::Problem& problem);
+/// The command runs as `/bin/sh -c` in a process group of its own. It gets `time_limit_s`
+/// seconds from this call (writing its input files included; infinity: no limit); past that
+/// its whole group is killed (SIGKILL) and the result is SearchStatus::OutOfTime, with its files
+/// removed as on every other path. When it ends by itself, anything it left running in its
+/// group is killed too.
+planner::PlannerResult run_external_planner(
+    const std::string& command, const pddl::Domain& domain, const pddl::Problem& problem,
+    double time_limit_s = std::numeric_limits<double>::infinity());
 
 }  // namespace tabula::clearing

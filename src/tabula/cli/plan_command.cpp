@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "commands.hpp"
 #include "errors.hpp"
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "json_values.hpp"
 #include "reachable_region.hpp"
 #include "perceived_input.hpp"
@@ -40,6 +42,9 @@ using clearing::direction_name;
 using clearing::object_name;
 using clearing::pddl_text;
 
+/// The longest --time-limit, as solve's: 11.6 days (a finite bound keeps deadlines finite).
+constexpr double kMaxPlanTimeLimit_s = 1e6;
+
 struct PlanArguments {
   std::string scene_file;
   bool json = false;
@@ -48,6 +53,7 @@ struct PlanArguments {
   std::string svg_file;
   std::vector<std::string> goal_ids;
   std::string planner_command;
+  double time_limit_s = std::numeric_limits<double>::infinity();  ///< planning, --time-limit
   std::string setup_file;  ///< for a cloud
   perception::SegmentationMethod segmentation = perception::SegmentationMethod::Euclidean;
   bool settle = false;
@@ -307,6 +313,7 @@ int run_plan(const PlanArguments& args) {
   }
   std::sort(options.goal.begin(), options.goal.end());
   options.planner_command = args.planner_command;
+  options.time_budget_s = args.time_limit_s;
 
   t = std::chrono::steady_clock::now();
   const predicates::SymbolicState state = predicates::compute_predicates(scene, action_model_of(args.actions));
@@ -324,6 +331,11 @@ int run_plan(const PlanArguments& args) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
   }  // a failed external planner (36) is mapped with the others (errors.hpp)
+  if (plan.status == planner::SearchStatus::OutOfTime) {
+    std::cerr << "tabula plan: out of time while planning"
+              << (args.planner_command.empty() ? "" : " (external planner '" + args.planner_command + "')")
+              << " (limit " << readable(args.time_limit_s) << " s)\n";
+  }
   const std::vector<std::string> facts = fact_lines(full_problem);
 
   try {
@@ -388,7 +400,7 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
       "the cheapest plan of pushes and grasps that removes the objects. Text for people by\n"
       "default, --json for machines. Exit codes: 0 plan found, 11 no plan, 30 bad command line,\n"
       "31 bad scene file (the message names the field), 32 MuJoCo cannot simulate the scene\n"
-      "(--settle), 33 cannot write an output file,\n"
+      "(--settle), 23 out of time (--time-limit), 33 cannot write an output file,\n"
       "36 the external planner (--planner-cmd) failed.");
   sub->add_option("scene", args->scene_file,
                   "scene file (JSON, format tabula-scene/1), or a point cloud (.pcd, .ply) to "
@@ -412,6 +424,11 @@ void register_plan_command(CLI::App& app, SelectedCommand& selected) {
   sub->add_option("--planner-cmd", args->planner_command,
                   "plan with an external planner: CMD DOMAIN PROBLEM PLANFILE (IPC convention), "
                   "e.g. \"tabula solve\"; its plan is validated");
+  sub->add_option("--time-limit", args->time_limit_s,
+                  "time limit of planning, seconds (default: none), at most " +
+                      readable(kMaxPlanTimeLimit_s) +
+                      "; an external planner still running then is killed (exit 23)")
+      ->check(finite_positive(kMaxPlanTimeLimit_s, "s"));
   sub->add_option("--setup", args->setup_file,
                   "with a point cloud: setup file (format tabula-setup/1: camera pose, robot, ...)");
   add_segmentation_option(sub, args->segmentation);
