@@ -461,8 +461,7 @@ class Grounder {
     return *object;
   }
 
-  CompiledAtom compile_atom(const pddl::Atom& atom, const Scope& scope) {
-    CompiledAtom c;
+  void compile_atom_into(CompiledAtom& c, const pddl::Atom& atom, const Scope& scope) {
     if (atom.predicate == kEqualityPredicate) {
       c.predicate = -1;
     } else {
@@ -473,17 +472,24 @@ class Grounder {
       c.predicate = *predicate;
     }
     for (const std::string& t : atom.args) c.args.push_back(compile_term(t, scope, atom.loc));
-    return c;
   }
 
   CompiledCondition compile_condition(const Condition& cond, Scope& scope, int& num_slots) {
     CompiledCondition c;
+    compile_condition_into(c, cond, scope, num_slots);
+    return c;
+  }
+
+  /// Compiles `cond` into `c` (default-constructed): children are compiled in place, not
+  /// built apart and moved in (a grounded domain has tens of thousands of literals).
+  void compile_condition_into(CompiledCondition& c, const Condition& cond, Scope& scope,
+                              int& num_slots) {
     c.kind = cond.kind;
     switch (cond.kind) {
       case Condition::Kind::True:
         break;
       case Condition::Kind::Atom:
-        c.atom = compile_atom(cond.atom, scope);
+        compile_atom_into(c.atom, cond.atom, scope);
         break;
       case Condition::Kind::Exists:
       case Condition::Kind::Forall: {
@@ -493,8 +499,9 @@ class Grounder {
           c.slot_types.push_back(type_id(v.type));
           scope.variables.emplace_back(v.name, num_slots++);
         }
+        c.children.reserve(cond.children.size());
         for (const Condition& child : cond.children) {
-          c.children.push_back(compile_condition(child, scope, num_slots));
+          compile_condition_into(c.children.emplace_back(), child, scope, num_slots);
         }
         scope.variables.resize(mark);
         break;
@@ -502,20 +509,21 @@ class Grounder {
       default:
         c.children.reserve(cond.children.size());
         for (const Condition& child : cond.children) {
-          c.children.push_back(compile_condition(child, scope, num_slots));
+          compile_condition_into(c.children.emplace_back(), child, scope, num_slots);
         }
     }
-    return c;
   }
 
-  CompiledEffect compile_effect(const Effect& eff, Scope& scope, int& num_slots, bool conditional) {
-    CompiledEffect c;
+  /// Compiles `eff` into `c` (default-constructed), children in place (as
+  /// compile_condition_into).
+  void compile_effect_into(CompiledEffect& c, const Effect& eff, Scope& scope, int& num_slots,
+                           bool conditional) {
     c.kind = eff.kind;
     c.loc = eff.loc;
     switch (eff.kind) {
       case Effect::Kind::Add:
       case Effect::Kind::Delete:
-        c.atom = compile_atom(eff.atom, scope);
+        compile_atom_into(c.atom, eff.atom, scope);
         break;
       case Effect::Kind::IncreaseCost:
         if (conditional) {
@@ -539,26 +547,27 @@ class Grounder {
           c.slot_types.push_back(type_id(v.type));
           scope.variables.emplace_back(v.name, num_slots++);
         }
+        c.children.reserve(eff.children.size());
         for (const Effect& child : eff.children) {
-          c.children.push_back(compile_effect(child, scope, num_slots, conditional));
+          compile_effect_into(c.children.emplace_back(), child, scope, num_slots, conditional);
         }
         scope.variables.resize(mark);
         break;
       }
       case Effect::Kind::When:
-        c.condition = compile_condition(eff.condition, scope, num_slots);
+        compile_condition_into(c.condition, eff.condition, scope, num_slots);
+        c.children.reserve(eff.children.size());
         for (const Effect& child : eff.children) {
-          c.children.push_back(compile_effect(child, scope, num_slots, true));
+          compile_effect_into(c.children.emplace_back(), child, scope, num_slots, true);
         }
         break;
       case Effect::Kind::And:
         c.children.reserve(eff.children.size());
         for (const Effect& child : eff.children) {
-          c.children.push_back(compile_effect(child, scope, num_slots, conditional));
+          compile_effect_into(c.children.emplace_back(), child, scope, num_slots, conditional);
         }
         break;
     }
-    return c;
   }
 
   int function_id(const std::string& name) {
@@ -595,8 +604,8 @@ class Grounder {
       scope.variables.emplace_back(p.name, num_slots++);
     }
     s.num_parameters = num_slots;
-    s.precondition = compile_condition(action.precondition, scope, num_slots);
-    s.effect = compile_effect(action.effect, scope, num_slots, false);
+    compile_condition_into(s.precondition, action.precondition, scope, num_slots);
+    compile_effect_into(s.effect, action.effect, scope, num_slots, false);
     s.num_slots = num_slots;
     return s;
   }
