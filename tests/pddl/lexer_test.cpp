@@ -11,7 +11,7 @@ namespace tabula::pddl::detail {
 namespace {
 
 TEST(Lexer, TokenKindsAndLowerCase) {
-  const Node root =
+  const Document root =
       read_document("(Define ?X :Keyword 42 -3 1.50 = <= >= < > + - * / a_b-C9)", "f");
   ASSERT_TRUE(root.is_list);
   ASSERT_EQ(root.items.size(), 16u);
@@ -31,7 +31,7 @@ TEST(Lexer, TokenKindsAndLowerCase) {
 }
 
 TEST(Lexer, PositionsAreOneBasedAndCommentsSkipped) {
-  const Node root = read_document("; comment (with parens\n\t(a ;; more\n  (b c)\r\n d)", "f");
+  const Document root = read_document("; comment (with parens\n\t(a ;; more\n  (b c)\r\n d)", "f");
   EXPECT_EQ(root.line, 2);
   EXPECT_EQ(root.column, 2);
   ASSERT_EQ(root.items.size(), 3u);
@@ -48,7 +48,7 @@ TEST(Lexer, PositionsAreOneBasedAndCommentsSkipped) {
 }
 
 TEST(Lexer, ParenthesesDelimitWords) {
-  const Node root = read_document("(a(b)c)", "f");
+  const Document root = read_document("(a(b)c)", "f");
   ASSERT_EQ(root.items.size(), 3u);
   EXPECT_EQ(root.items[0].text, "a");
   EXPECT_TRUE(root.items[1].is_list);
@@ -57,7 +57,7 @@ TEST(Lexer, ParenthesesDelimitWords) {
 }
 
 TEST(Lexer, EmptyListsAndTrailingComment) {
-  const Node root = read_document("(() ()) ; the end", "f");
+  const Document root = read_document("(() ()) ; the end", "f");
   ASSERT_EQ(root.items.size(), 2u);
   EXPECT_TRUE(root.items[0].items.empty());
 }
@@ -83,7 +83,7 @@ TEST(Lexer, LongTokensAreAbbreviatedInMessages) {
 
 TEST(Lexer, DepthLimitIsExact) {
   std::string ok = std::string(kMaxNestingDepth, '(') + std::string(kMaxNestingDepth, ')');
-  Node root = read_document(ok, "f");
+  const Document root = read_document(ok, "f");
   int depth = 1;
   const Node* n = &root;
   while (!n->items.empty()) {

@@ -129,9 +129,9 @@ TEST(ReaderTree, LongListsAndTheListsAfterThemKeepTheirItems) {
   std::string text = "(";
   for (int i = 0; i < kItems; ++i) text += "a" + std::to_string(i) + " ";
   text += "(b (c d)) (e))";
-  detail::Node copy;
+  detail::Document copy;
   {
-    const detail::Node root = detail::read_document(text, "f");
+    const detail::Document root = detail::read_document(text, "f");
     copy = root;  // the copy keeps the tree alive
   }
   ASSERT_EQ(copy.items.size(), static_cast<std::size_t>(kItems + 2));
@@ -147,7 +147,7 @@ TEST(ReaderTree, LongListsAndTheListsAfterThemKeepTheirItems) {
 
 TEST(ReaderTree, ReleasingOneItemOfTheRootKeepsTheOthers) {
   const std::string text = "(define (a (b c) d) (e (f (g h))) x (i j))";
-  const detail::Node root = detail::read_document(text, "f");
+  const detail::Document root = detail::read_document(text, "f");
   ASSERT_EQ(root.items.size(), 5u);
   detail::release_items(root, 1);  // (a (b c) d)
   detail::release_items(root, 3);  // x: a word, nothing below it
@@ -166,7 +166,7 @@ TEST(ReaderTree, ReleasingALaterItemKeepsAnEarlierOneThatSharesItsBlock) {
   std::string text = "(define (first (a b) c)";
   for (int i = 0; i < 50; ++i) text += " (long" + std::string(40, 'x') + " ?v)";  // a long list
   text += " (second (d e)))";
-  const detail::Node root = detail::read_document(text, "f");
+  const detail::Document root = detail::read_document(text, "f");
   ASSERT_EQ(root.items.size(), 53u);
   for (std::size_t i = 2; i < root.items.size(); ++i) detail::release_items(root, i);
   EXPECT_EQ(root.items[1].items[0].text, "first");

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 #include <new>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -115,22 +116,14 @@ constexpr std::size_t kFirstBlockNodes = 64;
 /// reused by the next rather than mapped and faulted in afresh.
 constexpr std::size_t kMaxBlockNodes = std::size_t{1} << 10U;
 
-/// A node while its list is open: Node without the storage handle, so trivially copyable (the
-/// reader moves every node once, from its stack into a block).
-struct PendingNode {
-  bool is_list = false;
-  AtomKind kind = AtomKind::Name;
-  std::string_view text;
-  NodeList items;
-  int line = 0;
-  int column = 0;
-
-  Node to_node() const { return Node{is_list, kind, text, items, line, column, {}}; }
-};
+/// A node while its list is open: a Node (trivially copyable; the reader moves every node once,
+/// from its stack into a block).
+using PendingNode = Node;
+static_assert(std::is_trivially_copyable_v<Node>, "nodes are copied as bytes into the blocks");
 
 /// What the root owns: the lower-cased copies of the words that have upper-case letters, and
 /// the blocks of nodes. The nodes in the blocks are never destroyed one by one: their storage
-/// handles are empty (only the root's is set), so their destructors would do nothing.
+/// have no handles (only the root Document holds one), so their destructors would do nothing.
 struct Storage {
   struct Block {
     Node* nodes = nullptr;
@@ -206,7 +199,7 @@ class Reader {
     bytes_ = text.size();
   }
 
-  Node read() {
+  Document read() {
     // An explicit stack instead of recursion: the depth is bounded anyway, but this keeps the
     // reader's own stack use constant. `pending` holds the open lists and the items read so far
     // for each; `open` the index in `pending` of each open list.
@@ -306,7 +299,8 @@ class Reader {
       throw_error(innermost.line, innermost.column, "unclosed '('");
     }
     if (!document.is_list) fail(size, "expected a definition, got end of file");
-    Node root = document.to_node();
+    Document root;
+    static_cast<Node&>(root) = document;
     root.storage = std::move(storage_);
     return root;
   }
@@ -357,7 +351,7 @@ class Reader {
     }
     Node* const items = block->nodes + block->size;
     for (std::size_t i = 0; i < count; ++i) {
-      ::new (static_cast<void*>(items + i)) Node(pending_[first + i].to_node());
+      ::new (static_cast<void*>(items + i)) Node(pending_[first + i]);
     }
     block->size += count;
     pending_.resize(first);
@@ -464,18 +458,19 @@ class Reader {
 
 std::string abbreviate(std::string_view text) { return common::cut_token(text); }
 
-void release_items(const Node& root, std::size_t index) {
+void release_items(const Document& root, std::size_t index) {
   // The storage is the reader's, shared by the root and its copies; freeing blocks changes no
   // node that may still be read (the caller is done with everything below root.items[index]).
   auto* storage = static_cast<Storage*>(const_cast<void*>(root.storage.get()));
   if (storage != nullptr && index < storage->items.size()) storage->release(index);
 }
 
-Node read_document(std::string_view text, const std::string& file) {
+Document read_document(std::string_view text, const std::string& file) {
   return read_document(text, file, ParseOptions{});
 }
 
-Node read_document(std::string_view text, const std::string& file, const ParseOptions& options) {
+Document read_document(std::string_view text, const std::string& file,
+                       const ParseOptions& options) {
   return Reader(text, file, options).read();
 }
 

@@ -65,9 +65,6 @@ struct Node {
   NodeList items;                  ///< when is_list
   int line = 0;                    ///< of the token, or of a list's '('
   int column = 0;
-  /// The tree's storage (the words' text and the nodes): set on the root read_document returns
-  /// (and its copies), empty on the nodes inside.
-  std::shared_ptr<const void> storage;
 
   bool is_atom(AtomKind k) const { return !is_list && kind == k; }
   bool is_name(std::string_view name) const {
@@ -81,19 +78,28 @@ struct Node {
 inline const Node& NodeList::operator[](std::size_t i) const { return data_[i]; }
 inline const Node* NodeList::end() const { return data_ + size_; }
 
+/// The root of a tree, with the tree's storage (the words' text and the nodes), shared by its
+/// copies: the nodes inside carry no handle of their own (a node is 48 bytes, not 64, and is
+/// copied once with no reference count). Keep a Document (not a Node sliced from it) for as
+/// long as the tree is read.
+struct Document : Node {
+  std::shared_ptr<const void> storage;
+};
+
 /// Reads a text that holds exactly one list (a PDDL definition); the tree refers to `text`, which
 /// must outlive it. Throws ParseError (naming
 /// `file`) on a stray character, a malformed token, an unbalanced parenthesis, nesting deeper than
 /// kMaxNestingDepth, an empty text or text after the list. Throws ParseLimitExceeded once the
 /// steady clock passes `options.deadline` or the text and the tree's storage pass
 /// `options.memory_limit_bytes` (checked every kLimitCheckInterval tokens).
-Node read_document(std::string_view text, const std::string& file);
-Node read_document(std::string_view text, const std::string& file, const ParseOptions& options);
+Document read_document(std::string_view text, const std::string& file);
+Document read_document(std::string_view text, const std::string& file,
+                       const ParseOptions& options);
 
 /// Frees the nodes below `root.items[index]` (the item itself stays readable, its items no
 /// longer): for a parser that is done with one section, so that the AST it builds next reuses
 /// that memory. `root` must be the root read_document returned (or a copy of it).
-void release_items(const Node& root, std::size_t index);
+void release_items(const Document& root, std::size_t index);
 
 /// How many tokens the reader reads between two looks at the clock and its memory: a token takes
 /// a few nanoseconds, so the limits are overrun by well under a millisecond.

@@ -708,7 +708,7 @@ class DomainParser : public Parser {
   }
 
   Domain parse(std::string_view text) {
-    const Node root = detail::read_document(text, file_, options_);
+    const detail::Document root = detail::read_document(text, file_, options_);
     domain_.file = file_;
     domain_.name = parse_define_header(root, "domain");
     symbols_storage_.types.insert(kObjectType);
@@ -1031,7 +1031,7 @@ class ProblemParser : public Parser {
   }
 
   Problem parse(std::string_view text) {
-    const Node root = detail::read_document(text, file_, options_);
+    const detail::Document root = detail::read_document(text, file_, options_);
     problem_.file = file_;
     problem_.name = parse_define_header(root, "problem");
 
