@@ -88,15 +88,13 @@ TEST_F(RoomPushCli, ABadValueIsExit30) {
   EXPECT_NE(r.err.find("--room-pushes"), std::string::npos) << r.err;
 }
 
-// Pulls are drags the MuJoCo executor does not simulate: asked for with it, refused.
-TEST_F(RoomPushCli, PullsWithAPhysicalExecutorAreRefused) {
+// The MuJoCo executor simulates a pull (a drag): asked for with it, accepted.
+TEST_F(RoomPushCli, PullsWithAPhysicalExecutorAreAccepted) {
   for (const char* command : {"clear", "bench clear"}) {
     const CommandRun r = run(std::string(command) + " --sim mujoco --pulls on " + pair());
-    EXPECT_EQ(r.exit_code, 30) << command << ": " << r.err;
-    EXPECT_NE(r.err.find("--pulls on: the mujoco executor does not simulate a drag"),
-              std::string::npos)
-        << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(r.exit_code, 0) << command << ": " << r.err;
+    EXPECT_EQ(r.err.find("does not simulate a drag"), std::string::npos) << r.err;
+    EXPECT_FALSE(r.out.empty());
   }
 }
 

@@ -53,8 +53,7 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "on: also offer pulls that make room (the closed gripper pressing on an "
                   "object's top drags it towards the robot, by the least length that frees a "
                   "neighbour's grasp candidate, where no push aside does; with --room-pushes "
-                  "on); off: pushes only (default: off with --actions paper, on with extended; clear and "
-                  "bench clear: off with --sim mujoco, which does not simulate a drag)")
+                  "on); off: pushes only (default: off with --actions paper, on with extended)")
       ->check(CLI::IsMember({"on", "off"}));
 }
 

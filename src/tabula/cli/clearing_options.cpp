@@ -75,11 +75,6 @@ std::string clearing_arguments_problem(const ClearingArguments& args) {
     return "--push-noise: only the kinematic executor adds noise (--sim " + args.sim +
            " is physical)";
   }
-  if (args.actions.pulls == "on" && args.sim != "kinematic") {
-    return "--pulls on: the " + args.sim +
-           " executor does not simulate a drag (use --sim kinematic, or leave --pulls out: it is "
-           "off with a physical executor)";
-  }
   return "";
 }
 
@@ -89,9 +84,6 @@ clearing::ClearingOptions clearing_options(const ClearingArguments& args) {
   options.decision_budget_s = args.budget_ms / 1000.0;
   options.check_reachability = !args.no_ik;
   options.actions = action_model_of(args.actions);
-  // Pulls are drags the physical executor does not simulate (sim::ActionCommand::pull): off
-  // with it unless asked for (which clearing_arguments_problem refuses).
-  if (args.sim != "kinematic" && args.actions.pulls.empty()) options.actions.pulls = false;
   return options;
 }
 

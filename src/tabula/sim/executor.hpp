@@ -61,9 +61,9 @@ struct ActionCommand {
   double push_travel = 0;  ///< m the gripper moves along the push (push_length + the gap)
   /// A pull (a push that makes room as a drag, predicates::AsidePush::pull): the closed gripper
   /// pressed onto the object's top at X_WG_push_start moves it along push_direction_W by
-  /// push_length. By geometry, the object under the gripper is pulled. Executors that cannot
-  /// drag (MuJoCo: the fingers' friction on a top cannot beat the table's under the same
-  /// normal force) report the object Unmoved, so that the loop replans without it.
+  /// push_length. By geometry, the object under the gripper is pulled. The MuJoCo executor
+  /// presses the fingers on the top with a bounded force (PhysicsParameters::pull_press_weights)
+  /// and drags; an object that does not follow is reported Unmoved (the loop replans).
   bool pull = false;
 };
 

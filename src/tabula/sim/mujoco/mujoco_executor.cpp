@@ -35,6 +35,19 @@ constexpr double kBelowTable = 0.01;
 constexpr double kStartHeight = 0.4;
 /// After opening over the bin, the hand rises this much (m) before the next action.
 constexpr double kRetreat = 0.10;
+/// The press controller of a pull (an admittance, as an arm's force control would be): the hand
+/// moves down at (force wanted − force felt) / kPressDamping. The hand's weld and the contact
+/// together are about 7·10³ N/m stiff, so the force settles in kPressDamping / 7·10³ ≈ 0.07 s
+/// (and a step changes it by 3 % of its error: far from unstable).
+constexpr double kPressDamping = 500;  // N·s/m
+/// The hand goes at most this far below its nominal pose while pressing (m): an object that is
+/// not under it (it slipped away) is not chased into the table.
+constexpr double kMaxPressDepth = 0.02;
+/// Before dragging, the fingers press this long on the top (s, about four of the controller's
+/// time constants), so that the drag starts with the force reached.
+constexpr double kPressTime = 0.3;
+/// Gravity (m/s²) for an object's weight.
+constexpr double kGravity = 9.81;
 
 std::string metres(double m) {
   char text[32];
@@ -46,6 +59,13 @@ std::string degrees(double rad) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f°", rad * 180 / M_PI);
   return text;
+}
+
+/// How far the gripper moves along a push (push_length + push_gap) or a pull (it moves with
+/// the object from the start: push_length).
+double travel_of(const ActionCommand& action, const scene::PlanningParameters& planning) {
+  return action.pull ? action.push_length
+                     : predicates::push_travel(action.push_length, planning);
 }
 
 double turn_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
@@ -67,6 +87,16 @@ MujocoExecutor::MujocoExecutor(scene::Scene world, MujocoOptions options)
   const Pose X_WG = predicates::pointing_down_pose(p_W, scene_.table.X_WT.linear() * Vec3::UnitY());
   world_ = std::make_unique<MujocoWorld>(scene_, options_.physics, X_WG);
   settle();
+  // An object that fell off while the world came to rest is lost before the first action: not
+  // observed, and counted with fell_off().
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+    const int k = static_cast<int>(i);
+    if (world_->object_pose(k).translation().z() < scene_.table.top_z() - kBelowTable) {
+      on_table_[i] = false;
+      fell_off_.push_back(scene_.objects[i].id);
+      world_->park(k);
+    }
+  }
 }
 
 MujocoExecutor::~MujocoExecutor() = default;
@@ -135,6 +165,33 @@ void MujocoExecutor::free_move_to(const Pose& X_WG) {
   move_to(X_WG, options_.free_speed);
 }
 
+void MujocoExecutor::press_step(const Pose& X_WG, int o, double force) {
+  const double felt = world_->hand_press_force(o);
+  press_offset_ = std::clamp(
+      press_offset_ - (force - felt) / kPressDamping * options_.physics.timestep,
+      -kMaxPressDepth, 0.0);
+  world_->set_hand(raised(X_WG, press_offset_));
+  world_->step(1);
+}
+
+void MujocoExecutor::pressing_move_to(const Pose& X_WG, double speed, int o, double force) {
+  const Pose from = raised(world_->hand(), -press_offset_);  // the nominal pose now
+  const double distance = (X_WG.translation() - from.translation()).norm();
+  const double turn = turn_between(from.linear(), X_WG.linear());
+  const double dt = options_.physics.timestep;
+  const double duration = std::max(distance / speed, turn / kTurnRate);
+  const int steps = std::max(1, static_cast<int>(std::ceil(duration / dt)));
+  const Eigen::Quaterniond q0(from.linear());
+  const Eigen::Quaterniond q1(X_WG.linear());
+  for (int k = 1; k <= steps; ++k) {
+    const double s = (1 - std::cos(M_PI * k / steps)) / 2;  // as move_to
+    Pose X = Pose::Identity();
+    X.translation() = from.translation() + s * (X_WG.translation() - from.translation());
+    X.linear() = q0.slerp(s, q1).toRotationMatrix();
+    press_step(X, o, force);
+  }
+}
+
 void MujocoExecutor::wait(double seconds) {
   world_->step(std::max(0, static_cast<int>(std::ceil(seconds / options_.physics.timestep))));
 }
@@ -191,9 +248,10 @@ std::vector<ToolWaypoint> MujocoExecutor::tool_waypoints(const ActionCommand& ac
   } else {
     const Vec3 d = action.push_direction_W.normalized();
     const Pose start =
-        predicates::push_start_pose(model, d, scene_.table.top_z(), scene_.planning);
+        action.pull ? predicates::pull_start_pose(model, d)
+                    : predicates::push_start_pose(model, d, scene_.table.top_z(), scene_.planning);
     Pose end = start;
-    end.translation() += predicates::push_travel(action.push_length, scene_.planning) * d;
+    end.translation() += travel_of(action, scene_.planning) * d;
     path.push_back({"above start", raised(start, options_.push_above), Phase::Approach});
     path.push_back({"start", start, Phase::Contact});
     path.push_back({"end", end, Phase::Contact});
@@ -203,31 +261,18 @@ std::vector<ToolWaypoint> MujocoExecutor::tool_waypoints(const ActionCommand& ac
 }
 
 ExecutionOutcome MujocoExecutor::execute(const ActionCommand& action) {
-  if (action.pull) {
-    // Not simulated (executor.hpp, ActionCommand::pull): reported as an action that did not
-    // move its object, which the loop replans without.
-    ExecutionOutcome refused;
-    refused.events.push_back("the mujoco executor cannot pull " + action.object_id +
-                             " (a drag is not simulated)");
-    const scene::Scene world = observe();
-    const int o = action.by_geometry ? grasp_target(world, action.X_WG_push_start)
-                                     : scene::find_object(world, action.object_id);
-    if (o >= 0) {
-      refused.objects.push_back(
-          {world.objects[static_cast<std::size_t>(o)].id, ObjectResult::Unmoved, 0, 0});
-    }
-    return refused;
-  }
   if (action.by_geometry) {
     // The physics acts on whatever is there (the joint path reaches the perceived poses); the
     // world object at those poses names the outcome (sim/action_target.hpp).
     const scene::Scene world = observe();
-    const int target = action.kind == ActionKind::Grasp
-                           ? grasp_target(world, action.X_WG_grasp)
-                           : push_contact(world, action).object;
+    const int target = action.kind == ActionKind::Grasp ? grasp_target(world, action.X_WG_grasp)
+                       : action.pull ? grasp_target(world, action.X_WG_push_start)  // under it
+                                     : push_contact(world, action).object;
     if (target < 0) {
       ExecutionOutcome nothing;
-      const char* kind = action.kind == ActionKind::Grasp ? "grasp" : "push";
+      const char* kind = action.kind == ActionKind::Grasp ? "grasp"
+                         : action.pull                       ? "pull"
+                                                             : "push";
       nothing.events.push_back(std::string("the ") + kind + " of " + action.object_id +
                                " met nothing");
       return nothing;
@@ -304,10 +349,23 @@ ExecutionOutcome MujocoExecutor::execute(const ActionCommand& action) {
     // whose end falls short of it is extended along d).
     const Vec3 d = action.push_direction_W.normalized();
     Pose end = path[path.size() - 2].X_WG;
-    const double travel = predicates::push_travel(action.push_length, scene_.planning);
+    const double travel = travel_of(action, scene_.planning);
     const Vec3 along = end.translation() - path[1].X_WG.translation();
     if (along.dot(d) < travel) end.translation() += (travel - along.dot(d)) * d;
-    move_to(end, options_.push_speed);
+    if (action.pull) {
+      // Press on the top, then drag along the line pressing (the fingers' friction carries the
+      // object), then let go upwards.
+      const PhysicsParameters& physics = options_.physics;
+      const double force = std::min(physics.pull_max_force, physics.pull_press_weights *
+                                                                world_->object_mass(o) * kGravity);
+      press_offset_ = 0;
+      const int press_steps = static_cast<int>(std::ceil(kPressTime / physics.timestep));
+      for (int k = 0; k < press_steps; ++k) press_step(path[1].X_WG, o, force);
+      pressing_move_to(end, options_.push_speed, o, force);
+      press_offset_ = 0;
+    } else {
+      move_to(end, options_.push_speed);
+    }
     move_to(raised(end, path.back().X_WG.translation().z() - end.translation().z()),
             options_.approach_speed);
   }

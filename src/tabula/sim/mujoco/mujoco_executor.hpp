@@ -9,7 +9,11 @@
 // above the start, the start, the end (push_travel further along d) and push_above above it.
 //
 // Push: free move to above the start (fingers closed to gripper.closed_opening, held firmly),
-// down to the start, along the line at push_speed, up. Grasp: free move to the approach (fingers
+// down to the start, along the line at push_speed, up. Pull (ActionCommand::pull; its tool
+// poses from the geometry: predicates' pull_start_pose on the object's top, the end push_length
+// along d): the same moves, but at the start the closed fingers press down on the top with the
+// pull force (PhysicsParameters::pull_press_weights, a force controller on the hand's height)
+// and keep pressing along the line (friction drags the object), then lift. Grasp: free move to the approach (fingers
 // open), down to the grasp, close with the force limit, lift, carry to above the bin, open, up.
 // Free moves go up to a safe height first, over everything, and down again. After an action the
 // world settles (until every object is slower than rest_speed, at most max_settle_time).
@@ -88,6 +92,11 @@ class MujocoExecutor : public Executor {
   void move_to(const geometry::Pose& X_WG, double speed);
   /// Free move: up to the safe height, over, down to X_WG.
   void free_move_to(const geometry::Pose& X_WG);
+  /// move_to while the hand presses down on object o with `force` (N): the hand's height
+  /// follows the pose's by an offset (press_offset_) that a force controller adjusts every step.
+  void pressing_move_to(const geometry::Pose& X_WG, double speed, int o, double force);
+  /// One step of the press controller (pressing_move_to) with the hand's nominal pose X_WG.
+  void press_step(const geometry::Pose& X_WG, int o, double force);
   void wait(double seconds);
   void settle();
   double safe_height() const;
@@ -98,6 +107,7 @@ class MujocoExecutor : public Executor {
   std::vector<bool> on_table_;  ///< per scene object: not removed, not fallen off
   std::vector<std::string> fell_off_;
   std::unique_ptr<kinematics::RobotModel> robot_;  ///< loaded at the first joint waypoints
+  double press_offset_ = 0;  ///< m, the hand below its nominal pose while it presses (a pull)
 };
 
 }  // namespace tabula::sim

@@ -63,6 +63,15 @@ constexpr std::size_t kContactsPerObject = 40;
 constexpr std::size_t kRowsPerContact = 6;
 /// Error messages of MuJoCo's XML compiler (bytes).
 constexpr int kErrorSize = 1000;
+/// MuJoCo 2.2's box–box collider (mjc_BoxBox) returns, for two boxes face to face at (near)
+/// zero penetration, besides the true contacts a phantom one as deep as a box's whole width
+/// along the normal (google-deepmind/mujoco#3476, still in 3.11): every generated box standing
+/// exactly on the table was a candidate, and some (seeds 144, 192: dist −0.58 m and −0.93 m at
+/// points off the box) were kicked off the table while the world was built. No contact the
+/// solver keeps goes deeper than half the thinner box along its normal (the collider then takes
+/// the other side's normal), so a box–box contact deeper than this share of either box's extent
+/// along the normal is dropped.
+constexpr double kPhantomShare = 0.5;
 
 std::string num(double x) {
   char text[32];
@@ -143,6 +152,36 @@ void install_handlers() {
     mju_user_warning = quiet_warning;
     mju_user_error = throwing_error;
   });
+}
+
+/// Extent (m) of box geom g along the unit world direction n: twice its support there.
+double box_extent_along(const mjModel* m, const mjData* d, int g, const mjtNum* n) {
+  const mjtNum* R = d->geom_xmat + 9 * g;  // row-major; column i is the box's axis i in W
+  const mjtNum* half = m->geom_size + 3 * g;
+  double extent = 0;
+  for (int i = 0; i < 3; ++i) {
+    extent += 2 * half[i] * std::abs(n[0] * R[i] + n[1] * R[3 + i] + n[2] * R[6 + i]);
+  }
+  return extent;
+}
+
+/// Removes the phantom contacts of the box–box collider (kPhantomShare) from d's contact list
+/// and returns how many it removed.
+int drop_phantom_contacts(const mjModel* m, mjData* d) {
+  int kept = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& contact = d->contact[c];
+    const int g1 = contact.geom1;
+    const int g2 = contact.geom2;
+    const bool phantom =
+        m->geom_type[g1] == mjGEOM_BOX && m->geom_type[g2] == mjGEOM_BOX &&
+        -contact.dist > kPhantomShare * std::min(box_extent_along(m, d, g1, contact.frame),
+                                                 box_extent_along(m, d, g2, contact.frame));
+    if (!phantom) d->contact[kept++] = contact;
+  }
+  const int dropped = d->ncon - kept;
+  d->ncon = kept;
+  return dropped;
 }
 
 }  // namespace
@@ -360,6 +399,34 @@ double MujocoWorld::object_angular_speed(int i) const {
   return Vec3(v[3], v[4], v[5]).norm();
 }
 
+double MujocoWorld::object_mass(int i) const {
+  return model_->m->body_mass[model_->first_object_body + i];
+}
+
+double MujocoWorld::hand_press_force(int i) const {
+  const mjModel* m = model_->m;
+  const mjData* d = model_->d;
+  const int object = model_->first_object_body + i;
+  double down = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& contact = d->contact[c];
+    const int b1 = m->geom_bodyid[contact.geom1];
+    const int b2 = m->geom_bodyid[contact.geom2];
+    const bool hand1 = m->body_rootid[b1] == model_->hand_body;
+    const bool hand2 = m->body_rootid[b2] == model_->hand_body;
+    if (!((hand1 && b2 == object) || (hand2 && b1 == object))) continue;
+    // mj_contactForce: the force on geom2 in the contact frame (rows of `frame`: the normal,
+    // from geom1 to geom2, then two tangents); z is its vertical component in W. The object
+    // feels it (hand = geom1) or its opposite (object = geom1); pressing down is −z on it.
+    mjtNum f[6];
+    mj_contactForce(m, d, c, f);
+    double z = 0;
+    for (int k = 0; k < 3; ++k) z += contact.frame[3 * k + 2] * f[k];
+    down += hand1 ? -z : z;
+  }
+  return std::max(0.0, down);
+}
+
 double MujocoWorld::max_object_speed() const {
   // An angular speed counts as the speed of a point 0.1 m from the centre (an object's size).
   constexpr double kLever = 0.1;
@@ -431,7 +498,16 @@ void MujocoWorld::step(int n) {
       std::fill(d->qvel + model_->object_qvel[i], d->qvel + model_->object_qvel[i] + 6, 0.0);
     }
     if (k == n) break;
-    mj_step(m, d);
+    // mj_step, split where the contacts are known: drop the box–box collider's phantom contacts
+    // (drop_phantom_contacts) and rebuild the constraints from the others.
+    mj_step1(m, d);
+    if (drop_phantom_contacts(m, d) > 0) {
+      mj_makeConstraint(m, d);
+      mj_transmission(m, d);
+      mj_projectConstraint(m, d);
+      mj_fwdVelocity(m, d);
+    }
+    mj_step2(m, d);
     if (d->warning[mjWARN_CONTACTFULL].number > 0 || d->warning[mjWARN_CNSTRFULL].number > 0) {
       throw SimulationError("MuJoCo: more contacts than the model has room for at t = " +
                                num(d->time) + " s");

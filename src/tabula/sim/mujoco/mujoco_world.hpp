@@ -66,6 +66,17 @@ struct PhysicsParameters {
   double finger_gain = 2000;
   double finger_damping = 150;
   double finger_mass = 0.05;  ///< kg each
+  /// A pull (ActionCommand::pull): the closed fingers press on the object's top with
+  /// pull_press_weights times its weight, at most pull_max_force (N), while they drag it. The
+  /// fingers' friction on the top (finger_friction · N) must beat the table's on the bottom
+  /// (table_friction · (m g + N)): N > table_friction / (finger_friction − table_friction) · m g
+  /// = 0.67 m g here; three weights leave a margin of 1.4 m g (about 3.4 N for a 0.25 kg
+  /// block) for the object's inertia, a neighbour pushed along and the creep of MuJoCo's soft
+  /// friction (a 1.2 kg block pressed with 20 N crept 13 mm behind the fingers in an 8 cm
+  /// pull; with its three weights, 35 N, under 1 cm). 40 N is what a tabletop arm such as the
+  /// WAM presses with at its wrist and crushes nothing wooden.
+  double pull_press_weights = 3;
+  double pull_max_force = 40;
 };
 
 /// The bin's inner box in W (axis-aligned with the table frame).
@@ -93,6 +104,11 @@ class MujocoWorld {
   /// Linear speed of object i's frame origin (m/s) and its angular speed (rad/s).
   double object_speed(int i) const;
   double object_angular_speed(int i) const;
+  /// Object i's mass (kg), as simulated (its volume × density, at least 1 mg).
+  double object_mass(int i) const;
+  /// The force (N) with which the hand (palm and fingers) presses down on object i now: the
+  /// downward component of the sum of their contact forces on it (0 when they do not touch).
+  double hand_press_force(int i) const;
   /// The largest object_speed and angular speed × 0.1 m of the objects not parked.
   double max_object_speed() const;
 
