@@ -41,7 +41,12 @@ constexpr double kRetreat = 0.10;
 /// (and a step changes it by 3 % of its error: far from unstable).
 constexpr double kPressDamping = 500;  // N·s/m
 /// The hand goes at most this far below its nominal pose while pressing (m): an object that is
-/// not under it (it slipped away) is not chased into the table.
+/// not under it (it slipped away) is not chased into the table. It never rises above the
+/// nominal pose (the one the IK checked): letting it yield upwards lost the grip at the drag's
+/// start (a 0.25 kg box came 3.6 cm short of 10 cm). So the force exceeds the controller's only
+/// when the object pushes up into the fingers: a tall box pulled along its narrow side
+/// (height > width / (2 · table_friction)) tips and wedges its rear edge against them (180 N
+/// seen); it does not slide, is reported unmoved, and the loop replans.
 constexpr double kMaxPressDepth = 0.02;
 /// Before dragging, the fingers press this long on the top (s, about four of the controller's
 /// time constants), so that the drag starts with the force reached.

@@ -107,7 +107,7 @@ class MujocoExecutor : public Executor {
   std::vector<bool> on_table_;  ///< per scene object: not removed, not fallen off
   std::vector<std::string> fell_off_;
   std::unique_ptr<kinematics::RobotModel> robot_;  ///< loaded at the first joint waypoints
-  double press_offset_ = 0;  ///< m, the hand below its nominal pose while it presses (a pull)
+  double press_offset_ = 0;  ///< m (≤ 0), the hand below its nominal pose while it presses
 };
 
 }  // namespace tabula::sim
