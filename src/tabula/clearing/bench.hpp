@@ -35,7 +35,7 @@ struct BenchTable {
   std::int64_t index = -1;
   /// The scene file's camera (scene_io.hpp), for a loop that plans on what a camera sees
   /// (`bench clear --perceive`); std::nullopt: none in the file, or a generated table.
-  std::optional<scene::SceneCamera> camera;
+  std::optional<scene::SceneCamera> camera = std::nullopt;
 };
 
 /// What a table's run saw, for a record of it (BenchOptions::record): the scene observed before
