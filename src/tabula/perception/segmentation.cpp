@@ -57,16 +57,30 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 }
 
 /// Least-squares plane through points: (normal, offset), normal the smallest principal axis.
-std::pair<Eigen::Vector3d, double> fit_plane(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  const Eigen::Vector3d n = eig.eigenvectors().col(0).normalized();
-  return {n, -n.dot(mean)};
-}
+/// Least-squares plane fit by moments, accumulated point by point (no copy of the points): the
+/// sums are taken relative to `origin` (a point near the plane), so that the covariance keeps
+/// its precision however far the cloud lies from the camera.
+struct PlaneMoments {
+  explicit PlaneMoments(const Eigen::Vector3d& o) : origin(o) {}
+  void add(const Eigen::Vector3d& p) {
+    const Eigen::Vector3d q = p - origin;
+    sum += q;
+    outer += q * q.transpose();
+    ++count;
+  }
+  /// The plane n·p + d = 0 (n unit); needs count >= 3.
+  std::pair<Eigen::Vector3d, double> fit() const {
+    const Eigen::Vector3d mean = sum / static_cast<double>(count);
+    const Eigen::Matrix3d cov = outer - static_cast<double>(count) * mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    const Eigen::Vector3d n = eig.eigenvectors().col(0).normalized();
+    return {n, -n.dot(mean + origin)};
+  }
+  Eigen::Vector3d origin;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  std::size_t count = 0;
+};
 
 bool inside_convex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& q) {
   const std::size_t n = hull.size();
@@ -371,17 +385,23 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
   double d = coefficients.values[3];
   d /= n.norm();
   n.normalize();
-  // Refine on every point near the plane (twice: the first pass tightens the inlier set).
+  // Refine by least squares on the points near the plane, twice: first on the subsample (it
+  // tightens the inlier set: RANSAC's plane is only within the threshold), then on every point.
   for (int pass = 0; pass < 2; ++pass) {
-    std::vector<Eigen::Vector3d> near;
-    for (const Eigen::Vector3f& p : cloud.points) {
+    PlaneMoments near(-d * n);  // the plane's point nearest the camera
+    const auto consider = [&](const Eigen::Vector3f& p) {
       if (is_valid(p) && std::abs(n.dot(p.cast<double>()) + d) < kPlaneThreshold_m) {
-        near.push_back(p.cast<double>());
+        near.add(p.cast<double>());
       }
+    };
+    if (pass == 0) {
+      for (const pcl::PointXYZ& q : sample->points) consider(Eigen::Vector3f(q.x, q.y, q.z));
+    } else {
+      for (const Eigen::Vector3f& p : cloud.points) consider(p);
     }
-    if (near.size() < 3) break;
+    if (near.count < 3) continue;
     const Eigen::Vector3d old = n;
-    std::tie(n, d) = fit_plane(near);
+    std::tie(n, d) = near.fit();
     if (n.dot(old) < 0) {
       n = -n;
       d = -d;

@@ -2,8 +2,9 @@
 //
 //   1. Table plane: RANSAC (PCL, distance threshold kPlaneThreshold_m = 1 cm, as the original)
 //      on a subsample (every kPlaneSubsample-th pixel of an organized cloud in each direction,
-//      at most kMaxPlaneSamples points of an unorganized one), refined by least squares on every
-//      point within the threshold. With a known "up" (the camera pose), only planes within
+//      at most kMaxPlaneSamples points of an unorganized one), refined by least squares twice:
+//      on the subsample's points within the threshold, then on every point within it (moments
+//      summed in one pass, no copy). With a known "up" (the camera pose), only planes within
 //      kMaxTableTilt_deg of horizontal are considered (walls and box sides are not tables).
 //      The normal is turned towards the camera.
 //   2. Candidates: points kMinHeight_m to kMaxHeight_m above the plane whose projection lies in
