@@ -139,6 +139,12 @@ void reap(pid_t pid, int* status) {
 RunOutcome run_shell_command(const std::string& command,
                              std::chrono::steady_clock::time_point start, double time_limit_s) {
   RunOutcome out;
+  // Built before fork: the child (of a process that may have other threads) calls only
+  // async-signal-safe functions (setpgid, execve, _exit).
+  std::string shell = "sh";
+  std::string flag = "-c";
+  std::string text = command;
+  char* const argv[] = {shell.data(), flag.data(), text.data(), nullptr};
   // Flushed before fork, so that the child's exit does not write the parent's buffers twice.
   std::fflush(nullptr);
   const pid_t pid = ::fork();
@@ -148,7 +154,7 @@ RunOutcome run_shell_command(const std::string& command,
   }
   if (pid == 0) {
     ::setpgid(0, 0);
-    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::execve("/bin/sh", argv, environ);
     ::_exit(127);  // as std::system: the shell could not be run
   }
   ::setpgid(pid, pid);  // also here: whichever runs first, the group exists before a kill
