@@ -1,7 +1,7 @@
 // System tests of `tabula plan --planner-cmd CMD --time-limit T` (issue 12): an external planner
 // still running at the limit is killed with everything it started (exit 23); one that ends by
-// itself takes its leftover children with it; its files never stay; a planner that finishes in
-// time is unaffected.
+// itself takes its leftover children with it; so does tabula ended by a signal; its files never
+// stay; a planner that finishes in time is unaffected.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -110,6 +110,23 @@ TEST_F(PlannerCmdTimeoutCli, APlannerStillRunningAtTheLimitIsKilledWithItsChildr
   EXPECT_EQ(r.err, "tabula plan: out of time while planning (external planner '" + planner +
                        "') (limit 0.5 s)\n");
   EXPECT_NE(r.out.find("no plan: out of time"), std::string::npos) << r.out;
+  EXPECT_FALSE(still_running("planner.pid"));
+  EXPECT_FALSE(still_running("child.pid"));
+  EXPECT_EQ(temporary_files(), std::set<std::string>{});
+}
+
+TEST_F(PlannerCmdTimeoutCli, TabulaStoppedBySigtermTakesThePlannerWithIt) {
+  // The planner runs in a process group of its own (the terminal's signals do not reach it):
+  // tabula, ended by a signal while it waits, kills the planner's group and removes its files,
+  // then ends by that signal. SIGTERM, since a shell's background job ignores SIGINT. The
+  // limit only bounds the test if this fails.
+  const std::string planner = script("planner.sh", kSleepingPlanner);
+  const CommandRun r = tabula::test::capture(
+      "cd '" + dir_.string() + "' && { '" TABULA_BIN "' plan --planner-cmd '" + planner +
+      "' --time-limit 60 '" + scene_path("paper_fig1.json") +
+      "' >/dev/null 2>stderr.txt & pid=$!; while [ ! -s planner.pid ]; do sleep 0.05; done; "
+      "kill -TERM $pid; wait $pid; echo $?; }");
+  EXPECT_EQ(r.out, "143\n");  // 128 + SIGTERM: tabula ended by the signal
   EXPECT_FALSE(still_running("planner.pid"));
   EXPECT_FALSE(still_running("child.pid"));
   EXPECT_EQ(temporary_files(), std::set<std::string>{});

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <csignal>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -119,11 +120,51 @@ constexpr double kFirstPollWait_s = 0.0002;
 constexpr double kLongestPollWait_s = 0.01;
 
 /// How `/bin/sh -c CMD` ended: `status` as waitpid gives it (-1: could not be started, errno
-/// in `error`), or timed out (its process group was killed).
+/// in `error`), or timed out, or interrupted by `signal` (its process group was killed).
 struct RunOutcome {
   int status = -1;
   int error = 0;
   bool timed_out = false;
+  int signal = 0;
+};
+
+/// The terminating signal received while an external planner runs (0: none).
+volatile std::sig_atomic_t g_interrupt = 0;
+extern "C" void note_interrupt(int signal) { g_interrupt = signal; }
+
+/// The signals that end tabula while it waits for an external planner. The planner runs in a
+/// process group of its own, so the terminal's Ctrl-C does not reach it: these are caught while
+/// it runs, the planner's group is killed and its files removed, and then the signal is raised
+/// again with its previous disposition (so tabula still ends by it).
+constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
+/// Catches kInterruptSignals for its lifetime (not those ignored, as under nohup); restores
+/// their dispositions after.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupt = 0;
+    struct sigaction catcher {};
+    catcher.sa_handler = note_interrupt;
+    sigemptyset(&catcher.sa_mask);
+    catcher.sa_flags = 0;  // no SA_RESTART: the waits return early
+    for (std::size_t i = 0; i < std::size(kInterruptSignals); ++i) {
+      installed_[i] = ::sigaction(kInterruptSignals[i], nullptr, &old_[i]) == 0 &&
+                      old_[i].sa_handler != SIG_IGN &&
+                      ::sigaction(kInterruptSignals[i], &catcher, nullptr) == 0;
+    }
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  ~InterruptGuard() {
+    for (std::size_t i = 0; i < std::size(kInterruptSignals); ++i) {
+      if (installed_[i]) ::sigaction(kInterruptSignals[i], &old_[i], nullptr);
+    }
+  }
+
+ private:
+  struct sigaction old_[std::size(kInterruptSignals)] {};
+  bool installed_[std::size(kInterruptSignals)] = {};
 };
 
 /// Waits for child `pid` to end (again after EINTR); its status to `status` when not null.
@@ -160,10 +201,17 @@ RunOutcome run_shell_command(const std::string& command,
   ::setpgid(pid, pid);  // also here: whichever runs first, the group exists before a kill
   double wait_s = kFirstPollWait_s;
   for (;;) {
+    if (g_interrupt != 0) {
+      ::killpg(pid, SIGKILL);
+      reap(pid, nullptr);
+      out.signal = g_interrupt;
+      return out;
+    }
     // WNOWAIT: the shell stays a zombie, so its process group id cannot be reused before the
-    // group is killed; it is reaped after that.
+    // group is killed; it is reaped after that. WNOHANG always (also without a limit): a
+    // signal may go to another thread, so this one looks at g_interrupt between waits.
     siginfo_t info{};
-    const int options = WEXITED | WNOWAIT | (std::isinf(time_limit_s) ? 0 : WNOHANG);
+    const int options = WEXITED | WNOWAIT | WNOHANG;
     if (::waitid(P_PID, static_cast<id_t>(pid), &info, options) < 0) {
       if (errno == EINTR) continue;
       out.error = errno;
@@ -177,7 +225,8 @@ RunOutcome run_shell_command(const std::string& command,
       reap(pid, &out.status);
       return out;
     }
-    const double left = time_limit_s - seconds_since(start);
+    const double left =
+        std::isinf(time_limit_s) ? kLongestPollWait_s : time_limit_s - seconds_since(start);
     if (left <= 0) {
       ::killpg(pid, SIGKILL);
       reap(pid, nullptr);
@@ -258,7 +307,20 @@ planner::PlannerResult run_external_planner(const std::string& command, const pd
                           shell_quote(problem_file.string()) + " " +
                           shell_quote(plan_file.string()) + " >" +
                           shell_quote(output_file.string()) + " 2>&1";
-  const RunOutcome outcome = run_shell_command(cmd, start, time_limit_s);
+  RunOutcome outcome;
+  {
+    const InterruptGuard guard;
+    outcome = run_shell_command(cmd, start, time_limit_s);
+  }
+  if (outcome.signal != 0) {
+    // Interrupted: no file stays, and tabula ends by the signal as it would have without the
+    // planner (the previous disposition is back).
+    dir.reset();
+    std::raise(outcome.signal);
+    // A handler of the application's own returned: the planner was stopped all the same.
+    throw ExternalPlannerError(who + " failed (interrupted by signal " +
+                               std::to_string(outcome.signal) + ")");
+  }
   const int status = outcome.status;
   if (outcome.timed_out) {
     // Out of time: whatever the planner wrote is not read (PrivateDirectory removes it).
