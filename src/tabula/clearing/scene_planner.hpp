@@ -143,7 +143,10 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
 /// seconds from this call (writing its input files included; infinity: no limit); past that
 /// its whole group is killed (SIGKILL) and the result is SearchStatus::OutOfTime, with its files
 /// removed as on every other path. When it ends by itself, anything it left running in its
-/// group is killed too.
+/// group is killed too. A terminating signal (SIGINT, SIGTERM, SIGHUP, SIGQUIT, unless ignored)
+/// received meanwhile kills the group, removes the files and is raised again with the
+/// disposition it had (so the process ends by it); the dispositions are the caller's again after
+/// the call.
 planner::PlannerResult run_external_planner(
     const std::string& command, const pddl::Domain& domain, const pddl::Problem& problem,
     double time_limit_s = std::numeric_limits<double>::infinity());

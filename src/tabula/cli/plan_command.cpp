@@ -331,7 +331,7 @@ int run_plan(const PlanArguments& args) {
     std::cerr << "tabula plan: " << e.what() << "\n";
     return kInputError;
   }  // a failed external planner (36) is mapped with the others (errors.hpp)
-  if (plan.status == planner::SearchStatus::OutOfTime) {
+  if (plan.status == planner::SearchStatus::OutOfTime && std::isfinite(args.time_limit_s)) {
     std::cerr << "tabula plan: out of time while planning"
               << (args.planner_command.empty() ? "" : " (external planner '" + args.planner_command + "')")
               << " (limit " << readable(args.time_limit_s) << " s)\n";
