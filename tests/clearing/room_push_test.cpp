@@ -51,9 +51,17 @@ ClearingResult clear(const ActionModel& actions) {
   return run_clearing(executor, options);
 }
 
+// The extended model without pulls until graspable (graspable_pull_test.cpp): a pull needs no
+// room behind the box, so it frees the pair by itself.
+ActionModel without_graspable_pulls() {
+  ActionModel model = ActionModel::extended();
+  model.graspable_pulls = false;
+  return model;
+}
+
 TEST(RoomPush, TheBoxesBlockEachOtherInEveryCandidateAndEveryPush) {
   const predicates::SymbolicState state =
-      predicates::compute_predicates(touching_pair(), ActionModel::extended());
+      predicates::compute_predicates(touching_pair(), without_graspable_pulls());
   for (int o = 0; o < 2; ++o) {
     for (int g = 0; g < state.grasp_candidates(o); ++g) {
       EXPECT_EQ(state.grasp_candidate(o, g).blockers, std::vector<int>{1 - o}) << o << " g" << g;
@@ -99,7 +107,7 @@ TEST(RoomPush, ThePaperModelLeavesThePair) {
   ASSERT_EQ(r.left.size(), 2u);
   EXPECT_THAT(r.left[0].reason, HasSubstr("blocked by b"));
   EXPECT_THAT(r.left[1].reason, HasSubstr("blocked by a"));
-  ActionModel off = ActionModel::extended();
+  ActionModel off = without_graspable_pulls();
   off.room_pushes = false;
   EXPECT_EQ(clear(off).left.size(), 2u);
 }
@@ -118,7 +126,7 @@ TEST(RoomPush, TheExtendedModelPushesOneAsideAndClearsBoth) {
 
 TEST(RoomPush, AnUnreachablePushAsideIsNotOfferedAgain) {
   // Pushes aside alone: pulls (dense_rows_test.cpp) add more of them.
-  ActionModel pushes_only = ActionModel::extended();
+  ActionModel pushes_only = without_graspable_pulls();
   pushes_only.pulls = false;
   const predicates::SymbolicState state =
       predicates::compute_predicates(touching_pair(), pushes_only);

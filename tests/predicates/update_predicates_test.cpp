@@ -122,6 +122,7 @@ std::string first_difference(const SymbolicState& expected, const SymbolicState&
       if (x.cost != y.cost) return at + "cost";
       if (!same_matrix(x.X_WG_start.matrix(), y.X_WG_start.matrix())) return at + "X_WG_start";
       if (x.blockers != y.blockers) return at + "blockers";
+      if (x.pull != y.pull) return at + "pull";
     }
   }
   if (expected.on != actual.on) return "on";

@@ -494,9 +494,14 @@ ClearingResult ClearingLoop::run() {
       command.kind = sim::ActionKind::Push;
       command.push_direction_W = push.direction_W;
       command.push_length = push.length;
-      command.X_WG_push_start = predicates::push_start_pose(  // (by geometry: perceived loop)
-          state.objects[o], push.direction_W, scene.table.top_z(), scene.planning);
-      command.push_travel = predicates::push_travel(push.length, scene.planning);
+      command.pull = push.pull;  // a pull until graspable (ActionModel::graspable_pulls)
+      command.X_WG_push_start =  // (by geometry: perceived loop)
+          push.pull ? push.X_WG_start
+                    : predicates::push_start_pose(state.objects[o], push.direction_W,
+                                                  scene.table.top_z(), scene.planning);
+      // A pull's gripper moves with the object: no gap to close first.
+      command.push_travel =
+          push.pull ? push.length : predicates::push_travel(push.length, scene.planning);
       record.direction = chosen.direction;
       record.direction_W = push.direction_W;
       record.push_length = push.length;

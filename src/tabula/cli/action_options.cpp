@@ -56,6 +56,13 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "on); off: pushes only (default: off with --actions paper, on with extended; clear and "
                   "bench clear: off with --sim mujoco, which does not simulate a drag)")
       ->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--graspable-pulls", args.graspable_pulls,
+                  "on: along the push direction nearest to the robot, offer the paper's pull "
+                  "until graspable (the closed gripper on the object's top drags it until it is "
+                  "graspable) instead of the push, where it meets fewer objects; off: pushes "
+                  "only (default: off with --actions paper, on with extended; clear and bench "
+                  "clear: off with --sim mujoco, which does not simulate a drag)")
+      ->check(CLI::IsMember({"on", "off"}));
 }
 
 predicates::ActionModel action_model_of(const ActionArguments& args) {
@@ -72,6 +79,8 @@ predicates::ActionModel action_model_of(const ActionArguments& args) {
   if (args.farther_room_pushes == "off") model.farther_room_pushes = false;
   if (args.pulls == "on") model.pulls = true;
   if (args.pulls == "off") model.pulls = false;
+  if (args.graspable_pulls == "on") model.graspable_pulls = true;
+  if (args.graspable_pulls == "off") model.graspable_pulls = false;
   return model;
 }
 

@@ -8,7 +8,8 @@
 //                              (default: off with the paper's model, on with the extended one);
 //   --room-pushes on|off       pushes that make room (room_push.hpp);
 //   --pulls on|off             pulls that make room (drag towards the robot, room_push.hpp);
-//   --farther-room-pushes on|off  those go on past the grasps they would newly block.
+//   --farther-room-pushes on|off  those go on past the grasps they would newly block;
+//   --graspable-pulls on|off   pulls until graspable (the push towards the robot as a drag).
 // Bad values are exit 30 while the command line is parsed.
 #pragma once
 
@@ -27,6 +28,7 @@ struct ActionArguments {
   std::string room_pushes;    ///< "": the model's default
   std::string pulls;                ///< "": the model's default
   std::string farther_room_pushes;  ///< "": the model's default
+  std::string graspable_pulls;      ///< "": the model's default
 };
 
 /// Adds --actions and --push-directions to `sub`, stored into `args` (which must outlive it).

@@ -80,6 +80,11 @@ std::string clearing_arguments_problem(const ClearingArguments& args) {
            " executor does not simulate a drag (use --sim kinematic, or leave --pulls out: it is "
            "off with a physical executor)";
   }
+  if (args.actions.graspable_pulls == "on" && args.sim != "kinematic") {
+    return "--graspable-pulls on: the " + args.sim +
+           " executor does not simulate a drag (use --sim kinematic, or leave --graspable-pulls "
+           "out: it is off with a physical executor)";
+  }
   return "";
 }
 
@@ -92,6 +97,9 @@ clearing::ClearingOptions clearing_options(const ClearingArguments& args) {
   // Pulls are drags the physical executor does not simulate (sim::ActionCommand::pull): off
   // with it unless asked for (which clearing_arguments_problem refuses).
   if (args.sim != "kinematic" && args.actions.pulls.empty()) options.actions.pulls = false;
+  if (args.sim != "kinematic" && args.actions.graspable_pulls.empty()) {
+    options.actions.graspable_pulls = false;
+  }
   return options;
 }
 

@@ -111,7 +111,7 @@ void print_text(const scene::Scene& scene, const predicates::SymbolicState& stat
     }
     for (int d = 0; d < state.push_directions(); ++d) {
       const predicates::PushOption& p = state.pushes[o][static_cast<std::size_t>(d)];
-      out << "      push " << direction_name(d) << ": ";
+      out << "      " << (p.pull ? "pull " : "push ") << direction_name(d) << ": ";
       if (!p.offered) {
         out << "not offered (" << one_line(p.reason) << ")\n";
         continue;
@@ -198,6 +198,7 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
       push["direction"] = direction_name(d);
       push["vector"] = vec(p.direction_W);
       push["offered"] = p.offered;
+      if (p.pull) push["pull"] = true;  // a pull until graspable
       if (p.offered) {
         push["length"] = p.length;
         push["d_min"] = p.d_min;

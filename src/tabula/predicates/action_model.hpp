@@ -64,6 +64,14 @@ struct ActionModel {
   /// beside a neighbour's fingers. Only with room_pushes. Off even in extended(): at 10
   /// objects × 100 it removed no more objects and made decisions about 1.8× slower.
   bool farther_room_pushes = false;
+  /// Pulls until graspable (the paper's pull, push.hpp pull_start_pose): along o's push
+  /// direction nearest to the robot base (the largest component towards it, > 0), the push of
+  /// the paper's rule ("until graspable": o isolated, every block fact of o deleted) is made
+  /// with the closed gripper on o's top dragging it instead of behind o, when that pull is
+  /// offered and has fewer blockers than the push (or as many and a lower cost)
+  /// (PushOption::pull). A pull needs no room behind o, where in dense clutter a neighbour is.
+  /// It is the domain's push action (the same facts); pushes[o][k] holds it.
+  bool graspable_pulls = true;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {
@@ -73,6 +81,7 @@ struct ActionModel {
     model.tilted_grasps = false;
     model.room_pushes = false;
     model.pulls = false;
+    model.graspable_pulls = false;
     return model;
   }
   /// The extended model with every part on (the CLI's default).

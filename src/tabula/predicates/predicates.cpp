@@ -507,7 +507,7 @@ SymbolicState update_predicates(const scene::Scene& scene, const scene::Scene& p
     for (int k = 0; k < directions; ++k) {
       using internal::PushReuse;
       internal::ReusedPush reused{PushReuse::Rescan, {}};
-      if (!rescan) {
+      if (!rescan && !internal::pull_direction(world, o, k)) {
         reused = internal::reuse_push(world, o, k, previous.pushes[old_of[o]][k], kept_as,
                                       changed);
       }

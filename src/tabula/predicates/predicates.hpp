@@ -87,6 +87,9 @@ struct PushOption {
   Cost cost = 1;
   geometry::Pose X_WG_start = geometry::Pose::Identity();  ///< gripper at the push start
   std::vector<int> blockers;      ///< block_push(b, o, d), ascending
+  /// A pull until graspable (ActionModel::graspable_pulls): X_WG_start is push.hpp's
+  /// pull_start_pose (on o's top), the gripper travels `length` (no gap) dragging o.
+  bool pull = false;
 };
 
 /// A push that makes room (room_push.hpp): object `object` pushed along its direction

@@ -525,11 +525,11 @@ std::vector<int> push_neighbours(const World& world, int o, const PushSetup& set
   return neighbours;
 }
 
-}  // namespace
-
-PushOption compute_push(const World& world, int o, int k) {
+// The push (or, with `pull`, the pull) of o along k by the paper's rule: compute_push's scan.
+PushOption scan_push(const World& world, int o, int k, bool pull) {
   const scene::PlanningParameters& planning = world.planning();
-  PushSetup setup = push_setup(world, o, k);
+  PushSetup setup = push_setup(world, o, k, pull);
+  setup.push.pull = pull;
   PushOption& push = setup.push;
   if (setup.lengths.empty()) return push;
   const Vec3 d = push.direction_W;
@@ -577,6 +577,41 @@ PushOption compute_push(const World& world, int o, int k) {
   push.d_min = least_clearance(world, scan, found, neighbours, ignored);
   push.cost = push_cost(push.d_min, planning);
   return push;
+}
+
+}  // namespace
+
+int towards_base(const ObjectModel& object, const Vec3& p_WB) {
+  const Vec2 c = footprint_centroid(object.footprint);
+  const Vec2 to_base(p_WB.x() - c.x(), p_WB.y() - c.y());
+  int best = -1;
+  double best_dot = 0;
+  for (int k = 0; k < static_cast<int>(object.push_directions_W.size()); ++k) {
+    const Vec3& d = object.push_directions_W[k];
+    const double dot = d.x() * to_base.x() + d.y() * to_base.y();
+    if (dot > best_dot) {
+      best = k;
+      best_dot = dot;
+    }
+  }
+  return best;
+}
+
+bool pull_direction(const World& world, int o, int k) {
+  return world.actions.graspable_pulls && world.supports[o].empty() && world.loads[o].empty() &&
+         k == towards_base(world.objects[o], world.scene->robot.X_WB.translation());
+}
+
+PushOption compute_push(const World& world, int o, int k) {
+  PushOption push = scan_push(world, o, k, false);
+  if (!pull_direction(world, o, k)) return push;
+  PushOption pull = scan_push(world, o, k, true);
+  // The pull where it meets fewer objects (or as many, more cheaply): the push otherwise.
+  const bool better =
+      pull.offered &&
+      (!push.offered || pull.blockers.size() < push.blockers.size() ||
+       (pull.blockers.size() == push.blockers.size() && pull.cost < push.cost));
+  return better ? pull : push;
 }
 
 struct PushProbe::Impl {

@@ -201,24 +201,6 @@ const std::optional<PushOption>& offer(const World& world, const CandidateGrid& 
   return it->second;
 }
 
-// The index of o's push direction that points most towards the robot base at p_WB (the first
-// of equals), or −1 when none has a positive component towards it.
-int towards_base(const ObjectModel& object, const Vec3& p_WB) {
-  const Vec2 c = footprint_centroid(object.footprint);
-  const Vec2 to_base(p_WB.x() - c.x(), p_WB.y() - c.y());
-  int best = -1;
-  double best_dot = 0;
-  for (int k = 0; k < static_cast<int>(object.push_directions_W.size()); ++k) {
-    const Vec3& d = object.push_directions_W[k];
-    const double dot = d.x() * to_base.x() + d.y() * to_base.y();
-    if (dot > best_dot) {
-      best = k;
-      best_dot = dot;
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 AsidePushes aside_pushes(const World& world, const AsideReuse* reuse,

@@ -230,7 +230,10 @@ const ActionReachability& ReachabilityChecker::push(const predicates::SymbolicSt
   }
   const predicates::PushOption& option = state.pushes[o][k];
   const Vec3 d = option.direction_W.normalized();
-  std::vector<Leg> legs = {push_leg(option.X_WG_start, d, option.length, parameters_)};
+  // A pull's gripper starts on the object and moves with it: no gap to close first.
+  ReachabilityParameters parameters = parameters_;
+  if (option.pull) parameters.push_gap = 0;
+  std::vector<Leg> legs = {push_leg(option.X_WG_start, d, option.length, parameters)};
   if (state.grasps[o].graspable) {
     Leg after = grasp_leg(moved(state.grasps[o].X_WG, d * option.length), parameters_);
     for (std::string& label : after.labels) label = "following " + label;

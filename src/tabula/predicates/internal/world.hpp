@@ -131,8 +131,19 @@ std::vector<int> grasp_blockers_at(const World& world, int o, const GraspOption&
 bool blocks_grasp_at(const World& world, int o, const GraspOption& grasp,
                      const GripperBody& gripper, int b);
 
-/// The push of object o along its direction index k (0..K−1).
+/// The push of object o along its direction index k (0..K−1); with
+/// ActionModel::graspable_pulls and pull_direction(world, o, k), the pull of the same rule
+/// instead where it is offered and meets fewer objects (or as many, at a lower cost).
 PushOption compute_push(const World& world, int o, int k);
+
+/// The index of o's push direction that points most towards the robot base at p_WB (the first
+/// of equals), or −1 when none has a positive component towards it.
+int towards_base(const ObjectModel& object, const geometry::Vec3& p_WB);
+
+/// Whether o's push along k may be a pull until graspable (ActionModel::graspable_pulls): on,
+/// o in no on fact, and k is towards_base. Such a push is always scanned again by
+/// update_predicates (which of the two it is depends on both scans).
+bool pull_direction(const World& world, int o, int k);
 
 /// One push of o along k probed at lengths of its scan grid (push.hpp), for pushes that make
 /// room (room_push.cpp): the same grid, swept solids, blocker test and d_min as compute_push.

@@ -1,0 +1,126 @@
+// Pulls until graspable (ActionModel::graspable_pulls, issue 8): the paper's pull — the closed
+// gripper on an object's top drags it towards the robot until it is graspable — offered as the
+// push along the direction nearest to the robot base where it meets fewer objects.
+// - Two rows of three boxes packed touching (2 × 3, the rows one behind the other as seen from
+//   the robot): every grasp candidate of every box is blocked by two or three neighbours, and a
+//   push needs room behind the box that a neighbour takes. A push or pull aside deletes one block
+//   fact and the moved box keeps its own blockers, so without pulls until graspable the rows are
+//   left; with them a front box is dragged out of the rows and grasped, and so on.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "predicates/scene_builders.hpp"
+#include "tabula/clearing/clearing_loop.hpp"
+#include "tabula/predicates/predicates.hpp"
+#include "tabula/sim/kinematic_executor.hpp"
+
+namespace tabula::clearing {
+namespace {
+
+using predicates::ActionModel;
+
+// The boxes: 9 cm along x (towards the robot), 6 cm along y (they fit the gripper across y),
+// 8 cm high, touching along x and y.
+constexpr double kAlongX = 0.09;
+constexpr double kAlongY = 0.06;
+constexpr double kHeight = 0.08;
+constexpr int kRows = 2;
+constexpr int kPerRow = 3;
+constexpr double kFrontRowX = 0.50;  // world x of the row nearer the robot (metres)
+
+scene::Scene touching_rows() {
+  scene::Scene scene = predicates::testing::with_wam(predicates::testing::empty_table());
+  for (int r = 0; r < kRows; ++r) {
+    for (int c = 0; c < kPerRow; ++c) {
+      predicates::testing::add_box(scene, "r" + std::to_string(r) + "c" + std::to_string(c),
+                                   {kAlongX, kAlongY, kHeight}, kFrontRowX + r * kAlongX,
+                                   (c - (kPerRow - 1) / 2.0) * kAlongY);
+    }
+  }
+  return scene;
+}
+
+ClearingResult clear(const scene::Scene& scene, const ActionModel& actions) {
+  sim::KinematicExecutor executor(scene, {});
+  ClearingOptions options;
+  options.actions = actions;
+  return run_clearing(executor, options);
+}
+
+ActionModel without_graspable_pulls() {
+  ActionModel model = ActionModel::extended();
+  model.graspable_pulls = false;
+  return model;
+}
+
+TEST(GraspablePull, OnInTheExtendedModelOffInThePapers) {
+  EXPECT_TRUE(ActionModel::extended().graspable_pulls);
+  EXPECT_FALSE(ActionModel::paper().graspable_pulls);
+}
+
+TEST(GraspablePull, TheTouchingRowsAreClearedWithPullsUntilGraspableAndLeftWithout) {
+  const scene::Scene scene = touching_rows();
+  const ClearingResult with = clear(scene, ActionModel::extended());
+  EXPECT_EQ(with.status, ClearingStatus::Cleared);
+  EXPECT_TRUE(with.left.empty());
+  // Some step is a push (the PDDL action of a pull until graspable).
+  EXPECT_TRUE(std::any_of(with.steps.begin(), with.steps.end(), [](const StepRecord& s) {
+    return s.pddl.rfind("(push ", 0) == 0;
+  }));
+  const ClearingResult without = clear(scene, without_graspable_pulls());
+  EXPECT_EQ(without.status, ClearingStatus::PartiallyCleared);
+  EXPECT_FALSE(without.left.empty());
+}
+
+TEST(GraspablePull, AFrontBoxIsPulledTowardsTheRobotAndIsThenIsolated) {
+  const scene::Scene scene = touching_rows();
+  const predicates::SymbolicState with =
+      predicates::compute_predicates(scene, ActionModel::extended());
+  const predicates::SymbolicState without =
+      predicates::compute_predicates(scene, without_graspable_pulls());
+  const geometry::Vec3 p_WB = scene.robot.X_WB.translation();
+  int pulls = 0;
+  for (int o = 0; o < static_cast<int>(with.objects.size()); ++o) {
+    for (int k = 0; k < with.push_directions(); ++k) {
+      const predicates::PushOption& pull = with.pushes[o][k];
+      const predicates::PushOption& push = without.pushes[o][k];
+      if (!pull.pull) {
+        EXPECT_EQ(pull.offered, push.offered) << o << " dir" << k + 1;
+        EXPECT_EQ(pull.blockers, push.blockers) << o << " dir" << k + 1;
+        continue;
+      }
+      ++pulls;
+      const std::string& id = with.objects[o].id;
+      // Towards the robot base, the fingertips on the box's top face, meeting fewer objects
+      // than the push it replaces (the push needs room behind the box, where a neighbour is).
+      const geometry::Vec3 start = pull.X_WG_start.translation();
+      EXPECT_GT(pull.direction_W.dot(p_WB - start), 0) << id;
+      EXPECT_NEAR(start.z(), with.objects[o].top_z, 1e-9) << id;
+      ASSERT_TRUE(pull.offered) << id;
+      EXPECT_TRUE(!push.offered || pull.blockers.size() < push.blockers.size() ||
+                  (pull.blockers.size() == push.blockers.size() && pull.cost < push.cost))
+          << id;
+      if (!pull.blockers.empty()) continue;
+      // Moved by its length, the box is graspable by its first candidate with no blocker, and
+      // blocks no other box's first candidate: every block fact the push action deletes is
+      // false there.
+      scene::Scene moved = scene;
+      geometry::Pose& X_WO = moved.objects[static_cast<std::size_t>(o)].X_WO;
+      X_WO.translation() += pull.length * pull.direction_W;
+      const predicates::SymbolicState after =
+          predicates::compute_predicates(moved, ActionModel::extended());
+      EXPECT_TRUE(after.grasps[o].graspable) << id;
+      EXPECT_TRUE(after.grasps[o].blockers.empty()) << id;
+      for (int n = 0; n < static_cast<int>(after.objects.size()); ++n) {
+        const std::vector<int>& b = after.grasps[n].blockers;
+        EXPECT_FALSE(std::binary_search(b.begin(), b.end(), o)) << id << " blocks " << n;
+      }
+    }
+  }
+  EXPECT_GT(pulls, 0);
+}
+
+}  // namespace
+}  // namespace tabula::clearing
