@@ -5,7 +5,10 @@
 ; are per candidate, and grasp_unavailable marks the candidates an object does not have (too
 ; wide across the fingers, or fewer candidates than M). An object is grasp-blocked only when every
 ; candidate is. A push moves the object: it is then assumed isolated and graspable by every
-; candidate, and its reachability facts no longer hold (a grasp deletes none of them).
+; candidate, and its reachability facts no longer hold (a grasp deletes none of them). With
+; --graspable-pulls on (the default), the push of an object along its direction nearest to the
+; robot may be a pull until graspable (the closed gripper on its top drags it; the same action,
+; its block_push facts and push-cost those of the pull's own sweeps).
 ; push_aside (pushes that make room, predicates/room_push.hpp) pushes ?o along ?d by the least
 ; length at which it no longer blocks candidate ?g of ?n; it is offered (the static
 ; aside_offered) only where that push meets nothing and ?o blocks no new grasp there, so it

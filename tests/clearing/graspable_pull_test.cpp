@@ -74,6 +74,21 @@ TEST(GraspablePull, TheTouchingRowsAreClearedWithPullsUntilGraspableAndLeftWitho
   EXPECT_FALSE(without.left.empty());
 }
 
+// room_push_test.cpp's pair (7 × 12 cm boxes touching along their long faces, on a 30 cm
+// table): with pulls until graspable a pull (a push in the PDDL) frees it, then two grasps.
+TEST(GraspablePull, TheTouchingPairIsClearedByAPull) {
+  scene::Scene scene = predicates::testing::with_wam(predicates::testing::empty_table());
+  scene.table.size = {0.9, 0.30};
+  predicates::testing::add_box(scene, "a", {0.07, 0.12, 0.06}, 0.55, 0.0);
+  predicates::testing::add_box(scene, "b", {0.07, 0.12, 0.06}, 0.62, 0.0);
+  const ClearingResult r = clear(scene, ActionModel::extended());
+  EXPECT_EQ(r.status, ClearingStatus::Cleared);
+  ASSERT_EQ(r.steps.size(), 3u);
+  EXPECT_EQ(r.steps[0].pddl.rfind("(push o", 0), 0u) << r.steps[0].pddl;
+  EXPECT_EQ(r.steps[1].action, "grasp");
+  EXPECT_EQ(r.steps[2].action, "grasp");
+}
+
 TEST(GraspablePull, AFrontBoxIsPulledTowardsTheRobotAndIsThenIsolated) {
   const scene::Scene scene = touching_rows();
   const predicates::SymbolicState with =

@@ -113,7 +113,7 @@ TEST(RoomPush, ThePaperModelLeavesThePair) {
 }
 
 TEST(RoomPush, TheExtendedModelPushesOneAsideAndClearsBoth) {
-  const ClearingResult r = clear(ActionModel::extended());
+  const ClearingResult r = clear(without_graspable_pulls());
   EXPECT_TRUE(r.left.empty());
   ASSERT_EQ(r.steps.size(), 3u);
   EXPECT_THAT(r.steps[0].pddl, StartsWith("(push_aside o"));

@@ -35,7 +35,8 @@ class RoomPushCli : public tabula::test::CliTest {
 };
 
 TEST_F(RoomPushCli, ClearPushesOneAsideAndClearsBoth) {
-  const CommandRun r = run("clear --json " + pair());
+  // (Pulls until graspable off: with them the pair is cleared by a pull, graspable_pull_cli_test.)
+  const CommandRun r = run("clear --json --graspable-pulls off " + pair());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("status"), "cleared");
@@ -49,7 +50,8 @@ TEST_F(RoomPushCli, ClearPushesOneAsideAndClearsBoth) {
 }
 
 TEST_F(RoomPushCli, WithoutThemOrWithThePapersModelBothAreLeft) {
-  for (const char* options : {"--room-pushes off", "--actions paper"}) {
+  // (Without pulls until graspable too: a pull needs no room behind a box, and frees the pair.)
+  for (const char* options : {"--room-pushes off --graspable-pulls off", "--actions paper"}) {
     const CommandRun r = run(std::string("clear --json ") + options + " " + pair());
     EXPECT_EQ(r.exit_code, 12) << options << ": " << r.err;
     const auto j = nlohmann::json::parse(r.out);
@@ -61,7 +63,7 @@ TEST_F(RoomPushCli, WithoutThemOrWithThePapersModelBothAreLeft) {
 }
 
 TEST_F(RoomPushCli, PlanListsThePushesAsideAndWritesThemForFastDownward) {
-  const CommandRun r = run("plan --json " + pair());
+  const CommandRun r = run("plan --json --graspable-pulls off " + pair());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& asides = j.at("objects")[0].at("pushes_aside");
@@ -70,15 +72,16 @@ TEST_F(RoomPushCli, PlanListsThePushesAsideAndWritesThemForFastDownward) {
   EXPECT_LE(asides[0].at("length").get<double>(), 0.09 + 1e-9);
   EXPECT_EQ(j.at("plan").at("steps")[0].at("action"), "push_aside");
 
-  const CommandRun off = run("plan --json --room-pushes off " + pair());
+  const CommandRun off = run("plan --json --room-pushes off --graspable-pulls off " + pair());
   EXPECT_EQ(off.exit_code, 11) << off.err;  // no plan
   EXPECT_FALSE(nlohmann::json::parse(off.out).at("objects")[0].contains("pushes_aside"));
   EXPECT_EQ(nlohmann::json::parse(off.out).at("plan").at("status"), "unsolvable");
 
-  ASSERT_EQ(run("plan --pddl-out lifted " + pair()).exit_code, 0);
+  ASSERT_EQ(run("plan --graspable-pulls off --pddl-out lifted " + pair()).exit_code, 0);
   EXPECT_NE(slurp(dir_ / "lifted" / "domain.pddl").find("(:action push_aside"), std::string::npos);
   EXPECT_NE(slurp(dir_ / "lifted" / "problem.pddl").find("(aside_offered o0 "), std::string::npos);
-  ASSERT_EQ(run("plan --pddl-out grounded --grounded " + pair()).exit_code, 0);
+  ASSERT_EQ(run("plan --graspable-pulls off --pddl-out grounded --grounded " + pair()).exit_code,
+            0);
   EXPECT_NE(slurp(dir_ / "grounded" / "sas_plan").find("(push_aside-o"), std::string::npos);
 }
 

@@ -66,6 +66,22 @@ Pose pull_start_pose(const ObjectModel& object, const Vec3& direction_W) {
   return pointing_down_pose(Vec3(c.x(), c.y(), object.top_z), Vec3(d.x(), d.y(), 0));
 }
 
+Pose graspable_pull_start_pose(const ObjectModel& object, const Vec3& direction_W,
+                               const scene::GripperParameters& gripper) {
+  const Vec2 d = horizontal_unit(direction_W);
+  // Closing axis along o's principal axis (d1): the closed gripper's longer side along o's.
+  const Vec2 a = horizontal_unit(object.push_directions_W[0]);
+  const Vec2 across(-a.y(), a.x());
+  const double half_x = gripper.closed_opening / 2 + gripper.finger_width;
+  const double half_y = gripper.finger_depth / 2;
+  const double gripper_back = half_x * std::abs(a.dot(d)) + half_y * std::abs(across.dot(d));
+  const double back = back_face_distance(object, direction_W);
+  const double front = back_face_distance(object, -direction_W);
+  const double ahead = std::max(0.0, std::min(gripper_back - back, front / 2));
+  const Vec2 c = footprint_centroid(object.footprint) + ahead * d;
+  return pointing_down_pose(Vec3(c.x(), c.y(), object.top_z), Vec3(a.x(), a.y(), 0));
+}
+
 double push_travel(double length, const scene::PlanningParameters& planning) {
   return length + planning.push_gap;
 }
@@ -438,7 +454,11 @@ struct PushSetup {
   std::vector<double> lengths;
 };
 
-PushSetup push_setup(const World& world, int o, int k, bool pull = false) {
+// How the gripper moves o: from behind (a push), or on its top dragging it (a pull: of a push
+// aside, push.hpp pull_start_pose; or until graspable, graspable_pull_start_pose).
+enum class Mover { Push, Pull, GraspablePull };
+
+PushSetup push_setup(const World& world, int o, int k, Mover mover = Mover::Push) {
   const scene::Scene& scene = *world.scene;
   const scene::PlanningParameters& planning = scene.planning;
   const ObjectModel& object = world.objects[o];
@@ -447,8 +467,10 @@ PushSetup push_setup(const World& world, int o, int k, bool pull = false) {
   PushSetup setup;
   PushOption& push = setup.push;
   push.direction_W = d;
-  push.X_WG_start = pull ? pull_start_pose(object, d)
-                         : push_start_pose(object, d, scene.table.top_z(), planning);
+  push.X_WG_start =
+      mover == Mover::Pull            ? pull_start_pose(object, d)
+      : mover == Mover::GraspablePull ? graspable_pull_start_pose(object, d, scene.gripper)
+                                      : push_start_pose(object, d, scene.table.top_z(), planning);
   setup.gripper_start = gripper_parts(scene.gripper, push.X_WG_start, scene.gripper.closed_opening);
 
   // o itself and its stack partners are never blockers, obstacles or grasps to keep clear of.
@@ -528,7 +550,7 @@ std::vector<int> push_neighbours(const World& world, int o, const PushSetup& set
 // The push (or, with `pull`, the pull) of o along k by the paper's rule: compute_push's scan.
 PushOption scan_push(const World& world, int o, int k, bool pull) {
   const scene::PlanningParameters& planning = world.planning();
-  PushSetup setup = push_setup(world, o, k, pull);
+  PushSetup setup = push_setup(world, o, k, pull ? Mover::GraspablePull : Mover::Push);
   setup.push.pull = pull;
   PushOption& push = setup.push;
   if (setup.lengths.empty()) return push;
@@ -616,7 +638,7 @@ PushOption compute_push(const World& world, int o, int k) {
 
 struct PushProbe::Impl {
   Impl(const World& world_of, int object, int k, bool pull)
-      : world(world_of), o(object), setup(push_setup(world_of, object, k, pull)) {
+      : world(world_of), o(object), setup(push_setup(world_of, object, k, pull ? Mover::Pull : Mover::Push)) {
     if (setup.lengths.empty()) return;
     reach = push_reach(world, o, setup);
     neighbours = push_neighbours(world, o, setup);

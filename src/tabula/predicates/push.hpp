@@ -45,6 +45,18 @@ geometry::Pose push_start_pose(const ObjectModel& object, const geometry::Vec3& 
 /// elsewhere: a pull needs no room behind o, only above it and along its way.
 geometry::Pose pull_start_pose(const ObjectModel& object, const geometry::Vec3& direction_W);
 
+/// The closed gripper's pose at the start of a pull until graspable (ActionModel::
+/// graspable_pulls): pointing down, fingertip-plane centre on o's top face, closing axis along
+/// o's principal axis (its first push direction: the closed gripper's longer side along o's,
+/// so that it overhangs o's footprint least), above o's footprint centroid moved along d by
+/// min(h − b, f / 2) when that is positive, where h is the closed gripper's extent behind its
+/// centre along −d, b and f o's back and front face distances from its centroid along d. So
+/// the gripper does not overhang o's back face, where a taller neighbour may stand, while its
+/// centre stays on o's top (halfway to the front face at most), where the executor finds o.
+geometry::Pose graspable_pull_start_pose(const ObjectModel& object,
+                                         const geometry::Vec3& direction_W,
+                                         const scene::GripperParameters& gripper);
+
 /// How far the gripper moves to push an object by length: length + push_gap.
 double push_travel(double length, const scene::PlanningParameters& planning);
 
