@@ -114,9 +114,7 @@ TEST(GraspablePull, AFrontBoxIsPulledTowardsTheRobotAndIsThenIsolated) {
       EXPECT_GT(pull.direction_W.dot(p_WB - start), 0) << id;
       EXPECT_NEAR(start.z(), with.objects[o].top_z, 1e-9) << id;
       ASSERT_TRUE(pull.offered) << id;
-      EXPECT_TRUE(!push.offered || pull.blockers.size() < push.blockers.size() ||
-                  (pull.blockers.size() == push.blockers.size() && pull.cost < push.cost))
-          << id;
+      EXPECT_TRUE(!push.offered || pull.blockers.size() < push.blockers.size()) << id;
       if (!pull.blockers.empty()) continue;
       // Moved by its length, the box is graspable by its first candidate with no blocker, and
       // blocks no other box's first candidate: every block fact the push action deletes is

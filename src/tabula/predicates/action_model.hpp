@@ -64,11 +64,11 @@ struct ActionModel {
   /// beside a neighbour's fingers. Only with room_pushes. Off even in extended(): at 10
   /// objects × 100 it removed no more objects and made decisions about 1.8× slower.
   bool farther_room_pushes = false;
-  /// Pulls until graspable (the paper's pull, push.hpp pull_start_pose): along o's push
-  /// direction nearest to the robot base (the largest component towards it, > 0), the push of
-  /// the paper's rule ("until graspable": o isolated, every block fact of o deleted) is made
+  /// Pulls until graspable (the paper's pull, push.hpp graspable_pull_start_pose): along o's
+  /// push direction nearest to the robot base (the largest component towards it, > 0), the push
+  /// of the paper's rule ("until graspable": o isolated, every block fact of o deleted) is made
   /// with the closed gripper on o's top dragging it instead of behind o, when that pull is
-  /// offered and has fewer blockers than the push (or as many and a lower cost)
+  /// offered and has fewer blockers than the push, or the push is not offered
   /// (PushOption::pull). A pull needs no room behind o, where in dense clutter a neighbour is.
   /// It is the domain's push action (the same facts); pushes[o][k] holds it.
   bool graspable_pulls = true;

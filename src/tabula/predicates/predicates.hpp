@@ -27,7 +27,7 @@
 //   or 1 when d_min ≥ n. With ActionModel::graspable_pulls, the push along o's direction nearest
 //   to the robot base may be the pull of the same rule (PushOption::pull; push.hpp,
 //   graspable_pull_start_pose: the closed gripper on o's top drags it, so nothing behind o is
-//   swept), where it is offered and meets fewer objects (or as many, at a lower cost).
+//   swept), where it is offered and meets fewer objects than the push.
 // "Meets" is penetration deeper than planning.contact_tolerance (so sliding contact is free).
 // Cost: every query (on, a grasp's blockers, a push's neighbours) visits only the objects whose
 // bounds come within its reach, through a grid over x-y (geometry/spatial_grid.hpp), instead of

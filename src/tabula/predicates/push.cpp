@@ -628,11 +628,10 @@ PushOption compute_push(const World& world, int o, int k) {
   PushOption push = scan_push(world, o, k, false);
   if (!pull_direction(world, o, k)) return push;
   PushOption pull = scan_push(world, o, k, true);
-  // The pull where it meets fewer objects (or as many, more cheaply): the push otherwise.
+  // The pull only where it meets fewer objects: the push otherwise. (Also where it meets as
+  // many at a lower cost made many pushes cheaper, and the 30-object searches ran out of time.)
   const bool better =
-      pull.offered &&
-      (!push.offered || pull.blockers.size() < push.blockers.size() ||
-       (pull.blockers.size() == push.blockers.size() && pull.cost < push.cost));
+      pull.offered && (!push.offered || pull.blockers.size() < push.blockers.size());
   return better ? pull : push;
 }
 

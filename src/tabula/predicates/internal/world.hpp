@@ -133,7 +133,7 @@ bool blocks_grasp_at(const World& world, int o, const GraspOption& grasp,
 
 /// The push of object o along its direction index k (0..K−1); with
 /// ActionModel::graspable_pulls and pull_direction(world, o, k), the pull of the same rule
-/// instead where it is offered and meets fewer objects (or as many, at a lower cost).
+/// instead where it is offered and meets fewer objects than the push.
 PushOption compute_push(const World& world, int o, int k);
 
 /// The index of o's push direction that points most towards the robot base at p_WB (the first
