@@ -224,6 +224,7 @@ nlohmann::json options_json(const BenchClearArguments& args) {
       {"room_pushes", model.room_pushes},
       {"pulls", model.pulls},
       {"farther_room_pushes", model.farther_room_pushes},
+      {"graspable_pulls", model.graspable_pulls},
       {"perceive", args.loop.perceive}};
   if (args.loop.perceive) options["noise"] = args.loop.noise;
   return options;

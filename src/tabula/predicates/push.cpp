@@ -66,6 +66,22 @@ Pose pull_start_pose(const ObjectModel& object, const Vec3& direction_W) {
   return pointing_down_pose(Vec3(c.x(), c.y(), object.top_z), Vec3(d.x(), d.y(), 0));
 }
 
+Pose graspable_pull_start_pose(const ObjectModel& object, const Vec3& direction_W,
+                               const scene::GripperParameters& gripper) {
+  const Vec2 d = horizontal_unit(direction_W);
+  // Closing axis along o's principal axis (d1): the closed gripper's longer side along o's.
+  const Vec2 a = horizontal_unit(object.push_directions_W[0]);
+  const Vec2 across(-a.y(), a.x());
+  const double half_x = gripper.closed_opening / 2 + gripper.finger_width;
+  const double half_y = gripper.finger_depth / 2;
+  const double gripper_back = half_x * std::abs(a.dot(d)) + half_y * std::abs(across.dot(d));
+  const double back = back_face_distance(object, direction_W);
+  const double front = back_face_distance(object, -direction_W);
+  const double ahead = std::max(0.0, std::min(gripper_back - back, front / 2));
+  const Vec2 c = footprint_centroid(object.footprint) + ahead * d;
+  return pointing_down_pose(Vec3(c.x(), c.y(), object.top_z), Vec3(a.x(), a.y(), 0));
+}
+
 double push_travel(double length, const scene::PlanningParameters& planning) {
   return length + planning.push_gap;
 }
@@ -438,7 +454,11 @@ struct PushSetup {
   std::vector<double> lengths;
 };
 
-PushSetup push_setup(const World& world, int o, int k, bool pull = false) {
+// How the gripper moves o: from behind (a push), or on its top dragging it (a pull: of a push
+// aside, push.hpp pull_start_pose; or until graspable, graspable_pull_start_pose).
+enum class Mover { Push, Pull, GraspablePull };
+
+PushSetup push_setup(const World& world, int o, int k, Mover mover = Mover::Push) {
   const scene::Scene& scene = *world.scene;
   const scene::PlanningParameters& planning = scene.planning;
   const ObjectModel& object = world.objects[o];
@@ -447,8 +467,10 @@ PushSetup push_setup(const World& world, int o, int k, bool pull = false) {
   PushSetup setup;
   PushOption& push = setup.push;
   push.direction_W = d;
-  push.X_WG_start = pull ? pull_start_pose(object, d)
-                         : push_start_pose(object, d, scene.table.top_z(), planning);
+  push.X_WG_start =
+      mover == Mover::Pull            ? pull_start_pose(object, d)
+      : mover == Mover::GraspablePull ? graspable_pull_start_pose(object, d, scene.gripper)
+                                      : push_start_pose(object, d, scene.table.top_z(), planning);
   setup.gripper_start = gripper_parts(scene.gripper, push.X_WG_start, scene.gripper.closed_opening);
 
   // o itself and its stack partners are never blockers, obstacles or grasps to keep clear of.
@@ -525,11 +547,11 @@ std::vector<int> push_neighbours(const World& world, int o, const PushSetup& set
   return neighbours;
 }
 
-}  // namespace
-
-PushOption compute_push(const World& world, int o, int k) {
+// The push (or, with `pull`, the pull) of o along k by the paper's rule: compute_push's scan.
+PushOption scan_push(const World& world, int o, int k, bool pull) {
   const scene::PlanningParameters& planning = world.planning();
-  PushSetup setup = push_setup(world, o, k);
+  PushSetup setup = push_setup(world, o, k, pull ? Mover::GraspablePull : Mover::Push);
+  setup.push.pull = pull;
   PushOption& push = setup.push;
   if (setup.lengths.empty()) return push;
   const Vec3 d = push.direction_W;
@@ -579,9 +601,43 @@ PushOption compute_push(const World& world, int o, int k) {
   return push;
 }
 
+}  // namespace
+
+int towards_base(const ObjectModel& object, const Vec3& p_WB) {
+  const Vec2 c = footprint_centroid(object.footprint);
+  const Vec2 to_base(p_WB.x() - c.x(), p_WB.y() - c.y());
+  int best = -1;
+  double best_dot = 0;
+  for (int k = 0; k < static_cast<int>(object.push_directions_W.size()); ++k) {
+    const Vec3& d = object.push_directions_W[k];
+    const double dot = d.x() * to_base.x() + d.y() * to_base.y();
+    if (dot > best_dot) {
+      best = k;
+      best_dot = dot;
+    }
+  }
+  return best;
+}
+
+bool pull_direction(const World& world, int o, int k) {
+  return world.actions.graspable_pulls && world.supports[o].empty() && world.loads[o].empty() &&
+         k == towards_base(world.objects[o], world.scene->robot.X_WB.translation());
+}
+
+PushOption compute_push(const World& world, int o, int k) {
+  PushOption push = scan_push(world, o, k, false);
+  if (!pull_direction(world, o, k)) return push;
+  PushOption pull = scan_push(world, o, k, true);
+  // The pull only where it meets fewer objects: the push otherwise. (Also where it meets as
+  // many at a lower cost made many pushes cheaper, and the 30-object searches ran out of time.)
+  const bool better =
+      pull.offered && (!push.offered || pull.blockers.size() < push.blockers.size());
+  return better ? pull : push;
+}
+
 struct PushProbe::Impl {
   Impl(const World& world_of, int object, int k, bool pull)
-      : world(world_of), o(object), setup(push_setup(world_of, object, k, pull)) {
+      : world(world_of), o(object), setup(push_setup(world_of, object, k, pull ? Mover::Pull : Mover::Push)) {
     if (setup.lengths.empty()) return;
     reach = push_reach(world, o, setup);
     neighbours = push_neighbours(world, o, setup);

@@ -66,6 +66,14 @@ std::string degrees(double rad) {
   return text;
 }
 
+/// Where a pull's closed gripper comes down: the command's X_WG_push_start, the pose the
+/// predicates chose and the IK checked (a pull aside's pull_start_pose, a pull until graspable's
+/// graspable_pull_start_pose); a command that leaves it at the identity gets pull_start_pose.
+Pose pull_start(const ActionCommand& action, const predicates::ObjectModel& model, const Vec3& d) {
+  if (!action.X_WG_push_start.isApprox(Pose::Identity())) return action.X_WG_push_start;
+  return predicates::pull_start_pose(model, d);
+}
+
 /// How far the gripper moves along a push (push_length + push_gap) or a pull (it moves with
 /// the object from the start: push_length).
 double travel_of(const ActionCommand& action, const scene::PlanningParameters& planning) {
@@ -253,7 +261,7 @@ std::vector<ToolWaypoint> MujocoExecutor::tool_waypoints(const ActionCommand& ac
   } else {
     const Vec3 d = action.push_direction_W.normalized();
     const Pose start =
-        action.pull ? predicates::pull_start_pose(model, d)
+        action.pull ? pull_start(action, model, d)
                     : predicates::push_start_pose(model, d, scene_.table.top_z(), scene_.planning);
     Pose end = start;
     end.translation() += travel_of(action, scene_.planning) * d;
