@@ -78,7 +78,8 @@ BenchRun summarize_run(const ClearingResult& result, const std::vector<std::stri
   run.actions = static_cast<int>(result.steps.size());
   const auto add_decision = [&run](const StepRecord& s) {
     run.decision_ms.push_back(s.decision_ms);
-    run.greedy_decisions += s.optimal ? 0 : 1;
+    run.greedy_decisions += s.optimal || s.from_incumbent ? 0 : 1;
+    run.incumbent_decisions += s.from_incumbent ? 1 : 0;
   };
   for (const StepRecord& s : result.steps) {
     run.pushes += s.action == "push" ? 1 : 0;
@@ -125,6 +126,7 @@ BenchStatistics aggregate(std::vector<BenchRun> runs) {
     s.ik_eager += r.ik_eager;
     s.ik_eager_all += r.ik_eager_all;
     s.greedy_decisions += r.greedy_decisions;
+    s.incumbent_decisions += r.incumbent_decisions;
     s.fell_off += r.fell_off.size();
     s.pushes_losing += r.pushes_losing;
     s.grasp_failures += r.grasp_failures;

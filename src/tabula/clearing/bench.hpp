@@ -102,6 +102,8 @@ struct BenchRun {
   std::uint64_t ik_eager = 0;      ///< an eager check of every action, results kept
   std::uint64_t ik_eager_all = 0;  ///< an eager check of every action at every step
   int greedy_decisions = 0;        ///< plans found greedily past the time budget
+  /// Plans past the time budget that are the rest of the decision before's (an incumbent).
+  int incumbent_decisions = 0;
   ClearingStatus status = ClearingStatus::Cleared;
   std::vector<LeftObject> left;    ///< objects left on the table, with the loop's reasons
   std::vector<std::string> left_classes;  ///< reason_class of each of `left`
@@ -131,6 +133,7 @@ struct BenchStatistics {
   std::uint64_t ik_eager = 0;
   std::uint64_t ik_eager_all = 0;
   std::uint64_t greedy_decisions = 0;
+  std::uint64_t incumbent_decisions = 0;
   std::uint64_t fell_off = 0;
   std::uint64_t pushes_losing = 0;
   std::uint64_t grasp_failures = 0;

@@ -210,6 +210,8 @@ struct Decision {
 
 class ClearingLoop {
  public:
+  struct KeptStep;  ///< a step of the last executed plan (below)
+
   ClearingLoop(sim::Executor& executor, const ClearingOptions& options,
                const ClearingCallbacks& callbacks)
       : executor_(executor), options_(options), callbacks_(callbacks), planning_(options.actions) {}
@@ -230,7 +232,40 @@ class ClearingLoop {
   std::vector<ActionKey> failed_;
   /// The domain, read at the first plan, and the groundings the replans of a decision reuse.
   PlanningContext planning_;
+  /// The rest of the last executed plan (its steps after the executed one), with the ids of
+  /// the objects and neighbours they act on: the next decision's incumbent.
+  std::vector<KeptStep> rest_;
+  /// rest_ in the indices of the decision's state (empty when an object of it is gone).
+  std::vector<PlannedStep> incumbent_;
 };
+
+/// A step of the last executed plan, with the ids of the objects it acts on.
+struct ClearingLoop::KeptStep {
+  PlannedStep step;
+  std::string object_id;
+  std::string neighbour_id;  ///< push_aside only
+};
+
+/// `rest` in the indices of `state`: empty when a step's object or neighbour is not in it.
+std::vector<PlannedStep> in_state(const std::vector<ClearingLoop::KeptStep>& rest,
+                                  const SymbolicState& state) {
+  const auto index_of = [&](const std::string& id) {
+    for (int i = 0; i < static_cast<int>(state.objects.size()); ++i) {
+      if (state.objects[static_cast<std::size_t>(i)].id == id) return i;
+    }
+    return -1;
+  };
+  std::vector<PlannedStep> steps;
+  for (const ClearingLoop::KeptStep& kept : rest) {
+    PlannedStep step = kept.step;
+    step.object = index_of(kept.object_id);
+    step.aside = -1;  // an index of the state before; the planner matches steps by name
+    if (!kept.neighbour_id.empty()) step.neighbour = index_of(kept.neighbour_id);
+    if (step.object < 0 || (!kept.neighbour_id.empty() && step.neighbour < 0)) return {};
+    steps.push_back(step);
+  }
+  return steps;
+}
 
 ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>& goal,
                              const ReachabilityFacts& facts, StepRecord& record) {
@@ -238,6 +273,7 @@ ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>&
   plan_options.goal = goal;
   plan_options.planner = options_.planner;
   plan_options.reachability = facts;
+  plan_options.incumbent = incumbent_;
   // The budget is for planning: what this decision's plans took so far is spent.
   plan_options.time_budget_s =
       std::max(0.0, options_.decision_budget_s - record.planning_ms / 1000.0);
@@ -249,6 +285,7 @@ ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>&
   record.ground_ms += result.ground_ms;
   record.search_ms += result.search_ms;
   record.groundings_reused += result.groundings_reused;
+  record.from_incumbent = result.groups_incumbent > 0;
   return result;
 }
 
@@ -259,6 +296,7 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
       checker ? checker->counters() : reachability::ReachabilityChecker::Counters{};
   ReachabilityFacts facts = known_facts(state, checker, record.ik_cache_hits);
   add_failed_actions(state, failed_, facts, record);
+  incumbent_ = in_state(rest_, state);
   count_eager(state, eager_seen_, record.eager_checks_all, record.eager_checks);
 
   std::vector<int> goal = goal_in;
@@ -532,6 +570,14 @@ ClearingResult ClearingLoop::run() {
     record.decision_ms = ms_since(start);
     if (callbacks_.before_step) callbacks_.before_step(scene, state, decision.plan, step);
 
+    // The plan's rest, the next decision's incumbent (its steps by the ids they act on).
+    rest_.clear();
+    for (std::size_t i = 1; i < decision.plan.steps.size(); ++i) {
+      const PlannedStep& s = decision.plan.steps[i];
+      rest_.push_back({s, state.objects[static_cast<std::size_t>(s.object)].id,
+                       s.neighbour >= 0 ? state.objects[static_cast<std::size_t>(s.neighbour)].id
+                                        : std::string()});
+    }
     const sim::ExecutionOutcome outcome = executor_.execute(command);
     record.events = outcome.events;
     record.outcome = outcome.objects;

@@ -90,6 +90,9 @@ struct StepRecord {
   planner::Cost plan_cost = 0;    ///< of the plan it starts
   std::vector<std::string> plan;  ///< that plan, PDDL
   bool optimal = true;            ///< the plan is provably the cheapest (else: budget exceeded)
+  /// Past the budget, the plan is the rest of the decision before's (its incumbent, checked on
+  /// this state), not the greedy fallback's.
+  bool from_incumbent = false;
   int objects = 0;                ///< on the table before the step
   int replans = 0;                ///< plans made again after an IK failure or a goal drop
   std::vector<std::string> facts_added;  ///< "ik_unfeasible_grasp o3: no IK solution for ..."

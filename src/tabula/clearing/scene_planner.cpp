@@ -125,6 +125,18 @@ pddl::Problem canonical_singleton(pddl::Problem problem, const std::string& name
   return problem;
 }
 
+/// The steps of `incumbent` whose object is in `group` (ascending), as planner steps.
+std::vector<planner::PlanStep> group_incumbent(const std::vector<PlannedStep>& incumbent,
+                                               const std::vector<int>& group) {
+  std::vector<planner::PlanStep> steps;
+  for (const PlannedStep& step : incumbent) {
+    if (!std::binary_search(group.begin(), group.end(), step.object)) continue;
+    std::vector<planner::PlanStep> parsed = planner::parse_ipc_plan(pddl_text(step));
+    steps.insert(steps.end(), parsed.begin(), parsed.end());
+  }
+  return steps;
+}
+
 }  // namespace
 
 std::string pddl_text(const PlannedStep& step) {
@@ -323,18 +335,28 @@ ScenePlan plan_scene(const predicates::SymbolicState& state, const ScenePlanOpti
           }
         }
       } else {
+        planner_options.incumbent = group_incumbent(options.incumbent, group);
         planner::ReusableGrounder& grounder = context.grounder(group);
         r = planner::plan(grounder, problem, planner_options);
         count(r, grounder);
       }
       if (r.status == planner::SearchStatus::OutOfTime && options.fallback) {
+        // Out of time before the task was grounded: the fallback grounds it and, with a valid
+        // incumbent, takes that without a search.
         out.expanded += r.statistics.expanded;
         planner_options.search = *options.fallback;
+        planner_options.incumbent_first = true;
         planner::ReusableGrounder& grounder = context.grounder(group);
         r = planner::plan(grounder, problem, planner_options);
         count(r, grounder);
         r.optimal = false;
-        ++out.groups_fallback;
+        if (r.incumbent != planner::IncumbentUse::Returned) ++out.groups_fallback;
+      }
+      if (r.incumbent == planner::IncumbentUse::Returned) ++out.groups_incumbent;
+      if (r.incumbent == planner::IncumbentUse::Rejected) ++out.incumbents_rejected;
+      if (r.incumbent != planner::IncumbentUse::None &&
+          r.incumbent != planner::IncumbentUse::Rejected) {
+        ++out.incumbents_valid;
       }
     } else {
       r = run_external_planner(options.planner_command, domain, problem);

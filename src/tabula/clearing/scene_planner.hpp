@@ -24,19 +24,6 @@
 
 namespace tabula::clearing {
 
-struct ScenePlanOptions {
-  /// Objects to remove (scene indices); empty: every graspable object.
-  std::vector<int> goal;
-  planner::PlannerOptions planner;
-  /// Time for the whole scene's optimal search (all groups together), seconds. A group whose
-  /// optimal search runs out of it is planned again with `fallback` (a plan that may not be
-  /// optimal: ScenePlan::optimal is false); without a fallback it stays OutOfTime.
-  double time_budget_s = std::numeric_limits<double>::infinity();
-  std::optional<planner::SearchOptions> fallback;
-  std::string planner_command;  ///< empty: the built-in planner
-  ReachabilityFacts reachability;
-};
-
 struct PlannedStep {
   std::string action;  ///< "grasp", "push" or "push_aside"
   int object = -1;
@@ -48,6 +35,26 @@ struct PlannedStep {
   int aside = -1;
   int neighbour = -1;
   planner::Cost cost = 0;
+};
+
+struct ScenePlanOptions {
+  /// Objects to remove (scene indices); empty: every graspable object.
+  std::vector<int> goal;
+  planner::PlannerOptions planner;
+  /// Time for the whole scene's optimal search (all groups together), seconds. A group whose
+  /// optimal search runs out of it is planned again with `fallback` (a plan that may not be
+  /// optimal: ScenePlan::optimal is false); without a fallback it stays OutOfTime.
+  double time_budget_s = std::numeric_limits<double>::infinity();
+  std::optional<planner::SearchOptions> fallback;
+  std::string planner_command;  ///< empty: the built-in planner
+  ReachabilityFacts reachability;
+  /// A plan of this state known beforehand (the rest of the decision before's plan, in this
+  /// state's indices; empty: none). Each group of two or more objects gets its steps (those
+  /// whose object is in the group, in order) as planner::PlannerOptions::incumbent: checked on
+  /// the group's grounded task, it bounds the optimal search (which then finds the same plan as
+  /// without it), and past the budget a valid one is the group's plan instead of the fallback's
+  /// (not optimal: ScenePlan::groups_incumbent). The built-in planner only.
+  std::vector<PlannedStep> incumbent;
 };
 
 /// The step in PDDL, names as in pddl_problem.hpp: "(grasp o3)", "(grasp o3 g2)",
@@ -63,6 +70,11 @@ struct ScenePlan {
   std::vector<std::pair<int, std::string>> dropped;   ///< (object, why) left out of the goal
   int groups_planned = 0;
   int groups_fallback = 0;   ///< groups planned by the fallback search past the budget
+  /// Groups whose plan is ScenePlanOptions::incumbent's, taken past the budget (not optimal).
+  int groups_incumbent = 0;
+  /// Groups whose incumbent was valid / rejected on their grounded task.
+  int incumbents_valid = 0;
+  int incumbents_rejected = 0;
   std::uint64_t expanded = 0;
   double planning_ms = 0;
   /// Parts of planning_ms (the rest: building problems, the external planner's files): reading

@@ -148,6 +148,7 @@ nlohmann::json bench_run_json(const clearing::BenchRun& r) {
             {"ik_checks",
              {{"lazy", r.ik_lazy}, {"eager", r.ik_eager}, {"eager_all", r.ik_eager_all}}},
             {"greedy_decisions", r.greedy_decisions},
+            {"incumbent_decisions", r.incumbent_decisions},
             {"decisions", r.decision.count},
             {"decision_ms", decision_ms},
             {"left", left},
@@ -182,6 +183,7 @@ nlohmann::json bench_document(const nlohmann::json& source, const nlohmann::json
           {"ik_checks",
            {{"lazy", s.ik_lazy}, {"eager", s.ik_eager}, {"eager_all", s.ik_eager_all}}},
           {"greedy_decisions", s.greedy_decisions},
+          {"incumbent_decisions", s.incumbent_decisions},
           {"fell_off", s.fell_off},
           {"pushes_losing", s.pushes_losing},
           {"grasp_failures", s.grasp_failures},
@@ -349,6 +351,11 @@ std::string bench_table(const BenchClearArguments& args, const clearing::BenchSt
   if (s.greedy_decisions > 0) {
     row("greedy decisions",
         std::to_string(s.greedy_decisions) + " (past the time budget: may not be optimal)");
+  }
+  if (s.incumbent_decisions > 0) {
+    row("incumbent decisions",
+        std::to_string(s.incumbent_decisions) +
+            " (past the time budget: the rest of the plan before, may not be optimal)");
   }
   std::snprintf(text, sizeof text, "mean %.2f ms, p95 %.2f ms, max %.2f ms (%zu decisions)",
                 s.decision.mean, s.decision.p95, s.decision.max, s.decision.count);

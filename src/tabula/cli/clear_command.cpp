@@ -75,6 +75,7 @@ nlohmann::json step_json(const clearing::StepRecord& s) {
                       {"plan_cost", s.plan_cost},
                       {"plan", s.plan},
                       {"optimal", s.optimal},
+                      {"from_incumbent", s.from_incumbent},
                       {"objects_on_table", s.objects},
                       {"replans", s.replans},
                       {"facts_added", s.facts_added},
@@ -140,7 +141,11 @@ std::string step_line(const clearing::StepRecord& s) {
                 static_cast<long long>(s.plan_cost), s.ik_checks, s.ik_cache_hits, s.replans,
                 s.decision_ms, s.ground_ms, s.search_ms);
   std::string line = text;
-  if (!s.optimal) line += "\n         plan found greedily past the time budget: it may not be optimal";
+  if (!s.optimal && s.from_incumbent) {
+    line += "\n         plan kept from the step before past the time budget: it may not be optimal";
+  } else if (!s.optimal) {
+    line += "\n         plan found greedily past the time budget: it may not be optimal";
+  }
   for (const std::string& fact : s.facts_added) line += "\n         unreachable: " + one_line(fact);
   for (const clearing::LeftObject& d : s.dropped) {
     line += "\n         left out: " + clearing::id_for_comment(d.id) + " (" + one_line(d.reason) + ")";

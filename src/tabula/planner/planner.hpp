@@ -6,6 +6,7 @@
 // UnsupportedTask.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,42 @@ struct PlannerOptions {
   /// clearing loop keeps its plans (ties between optimal plans fall differently); `tabula solve`
   /// turns it on (--pruning all).
   bool stubborn_sets = false;
+  /// A plan known beforehand, e.g. the rest of the plan of a decision before (empty: none).
+  /// It is checked (and repaired) on the grounded task (check_incumbent); a valid one of cost
+  /// U bounds A* (SearchOptions::cost_bound):
+  /// - by default to plans of cost ≤ U, so the search finds exactly the plan it finds without
+  ///   the incumbent (it costs at most U);
+  /// - with `prune_incumbent_ties`, to plans cheaper than U; a search that finds none has
+  ///   proved the incumbent optimal and returns it (optimal; among plans of equal cost it may
+  ///   be another than the unbounded search finds).
+  /// A search that runs out of time or memory returns the valid incumbent instead (Solved,
+  /// not optimal; PlannerResult::incumbent says so).
+  std::vector<PlanStep> incumbent;
+  bool prune_incumbent_ties = false;
+  /// A valid incumbent is returned at once, without searching (not optimal): the fallback of a
+  /// search that ran out of time, which wants any plan fast. A rejected one: the search runs.
+  bool incumbent_first = false;
 };
+
+/// What became of PlannerOptions::incumbent.
+enum class IncumbentUse {
+  None,      ///< none was given (or the run stopped before the task was grounded)
+  Rejected,  ///< a step is no operator of the task or not applicable, or the goal not reached
+  Bounded,   ///< valid; the search found its plan within the bound
+  Proven,    ///< valid; the search proved that no cheaper plan exists: the incumbent is the plan
+  Returned,  ///< valid; returned without a finished search (out of time or memory, or first)
+};
+
+const char* to_string(IncumbentUse use);
+
+/// The cost of `steps` as a plan of `task`, or nullopt if they are not one: operators matched
+/// by name and applied in turn from the initial state, the goal reached at the end (artificial
+/// goal achievers applied where the goal needs them). A step whose operator is gone or not
+/// applicable is repaired with the cheapest applicable operator of the same action and first
+/// argument (the first of them): another grasp candidate of the same object, whose operator the
+/// grounding may have dropped as dominated. *operators receives the operator ids.
+std::optional<Cost> check_incumbent(const Task& task, const std::vector<PlanStep>& steps,
+                                    std::vector<OperatorId>* operators = nullptr);
 
 /// Where a run stopped at a limit: grounding, building the heuristic and the pruning method
 /// (linear in the task, but a fraction of a second on tasks of 250,000 operators), or searching
@@ -67,6 +103,8 @@ struct PlannerResult {
   /// With status OutOfTime or OutOfMemory: the stage that reached the limit (Grounding exactly
   /// when stopped_in_grounding; Setup leaves the statistics empty too).
   PlannerStage stopped_in = PlannerStage::Search;
+  IncumbentUse incumbent = IncumbentUse::None;
+  Cost incumbent_cost = 0;  ///< with a valid incumbent (Bounded, Proven, Returned)
 };
 
 /// Grounds and searches. The time and memory limits of options.search hold for grounding too:

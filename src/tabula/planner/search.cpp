@@ -23,7 +23,9 @@ constexpr Cost kMaxKey = std::numeric_limits<Cost>::max();
 
 // Every registered state has a node: it is evaluated when it is registered, so there is no "new"
 // status here; a state the search has not seen simply has no node yet.
-enum class NodeStatus : std::uint8_t { Open, Closed, DeadEnd };
+// BeyondBound: evaluated, but g + h reaches SearchOptions::cost_bound, so in no open-list entry
+// (opened when reached again more cheaply).
+enum class NodeStatus : std::uint8_t { Open, Closed, DeadEnd, BeyondBound };
 
 struct SearchNode {
   Cost g = 0;
@@ -68,6 +70,7 @@ class BestFirstSearch {
         heuristic_(heuristic),
         pruning_(pruning),
         time_limit_s_(options.time_limit_s),
+        cost_bound_(options.cost_bound),
         progress_(options.progress),
         start_(std::chrono::steady_clock::now()),
         budget_(limit_in_bytes(options.memory_limit_mb)),
@@ -114,6 +117,13 @@ class BestFirstSearch {
  private:
   Cost key(Cost g, Cost h) const {
     return saturating_add(g_weight_ * g, saturating_multiply(h_weight_, h));
+  }
+
+  // SearchOptions::cost_bound: a node that cannot lead to a plan cheaper than the bound.
+  bool beyond_bound(Cost g, Cost h) {
+    if (cost_bound_ == kNoCostBound || saturating_add(g, h) < cost_bound_) return false;
+    ++result_.statistics.bound_pruned;
+    return true;
   }
 
   // A new f-layer (A*, weighted A*) or a new best h (greedy search) is reported.
@@ -221,6 +231,10 @@ class BestFirstSearch {
       nodes_.push_back({g, h, parent, op, NodeStatus::DeadEnd});
       return std::nullopt;
     }
+    if (beyond_bound(g, h)) {
+      nodes_.push_back({g, h, parent, op, NodeStatus::BeyondBound});
+      return std::nullopt;
+    }
     nodes_.push_back({g, h, parent, op, NodeStatus::Open});
     if (!open_.push(key(g, h), h, id)) return SearchStatus::OutOfMemory;
     return std::nullopt;
@@ -232,6 +246,8 @@ class BestFirstSearch {
     if (node.status == NodeStatus::DeadEnd || g >= node.g) return true;
     const Cost old_key = key(node.g, node.h);
     const bool was_closed = node.status == NodeStatus::Closed;
+    // A node beyond the bound has no entry: it gets one if the new g brings it within.
+    const bool was_beyond = node.status == NodeStatus::BeyondBound;
     if (was_closed) {
       if (!reopen_closed_) return true;
       ++result_.statistics.reopened;
@@ -241,8 +257,13 @@ class BestFirstSearch {
     node.parent = parent;
     node.creating_operator = op;
     const Cost new_key = key(g, node.h);
+    if (beyond_bound(g, node.h)) {
+      node.status = NodeStatus::BeyondBound;  // its old entry, if any, is now stale
+      return true;
+    }
+    if (was_beyond) node.status = NodeStatus::Open;
     // An open node whose key did not change (greedy search) keeps its entry, which stays valid.
-    if (!was_closed && new_key == old_key) return true;
+    if (!was_closed && !was_beyond && new_key == old_key) return true;
     return open_.push(new_key, node.h, id);
   }
 
@@ -265,6 +286,7 @@ class BestFirstSearch {
   Heuristic& heuristic_;
   PruningMethod* pruning_;
   double time_limit_s_;
+  Cost cost_bound_;
   std::function<void(const SearchProgress&)> progress_;
   bool reported_any_ = false;
   Cost best_reported_ = 0;

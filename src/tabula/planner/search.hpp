@@ -30,6 +30,9 @@ class PruningMethod;
 
 enum class SearchAlgorithm { AStar, WeightedAStar, GreedyBestFirst };
 
+/// SearchOptions::cost_bound's "no bound".
+inline constexpr Cost kNoCostBound = std::numeric_limits<Cost>::max();
+
 /// What the search reports as it goes: each time the key of the expanded nodes rises (a new
 /// f-layer in A*) or, in greedy search, a lower h than ever is reached.
 struct SearchProgress {
@@ -45,6 +48,13 @@ struct SearchOptions {
   int weight = 1;  ///< W for weighted A* (ignored otherwise)
   double time_limit_s = std::numeric_limits<double>::infinity();
   std::uint64_t memory_limit_mb = 4096;
+  /// Only plans cheaper than this are looked for: a node with g + h ≥ cost_bound (unweighted,
+  /// whatever the algorithm) is registered and evaluated but never opened. With an admissible
+  /// heuristic that loses no plan cheaper than the bound; a search that finds none reports
+  /// Unsolvable ("none cheaper"). A* with cost_bound > the optimal cost expands exactly the nodes
+  /// it expands without a bound, in the same order (it never pops a node of f above the optimal
+  /// cost), so it finds the same plan. kNoCostBound: no bound.
+  Cost cost_bound = kNoCostBound;
   /// Called on progress (see SearchProgress); may be empty. Keep it cheap.
   std::function<void(const SearchProgress&)> progress;
 };
@@ -60,6 +70,7 @@ struct SearchStatistics {
   std::uint64_t reopened = 0;
   std::uint64_t dead_ends = 0;
   std::uint64_t pruned = 0;      ///< applicable operators removed by the pruning method
+  std::uint64_t bound_pruned = 0;  ///< nodes not opened for SearchOptions::cost_bound
   std::uint64_t peak_memory_bytes = 0;
   Cost initial_h = 0;
 };
