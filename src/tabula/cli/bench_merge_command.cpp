@@ -185,6 +185,10 @@ clearing::BenchRun bench_run_from_json(const nlohmann::json& j, const std::strin
   r.ik_eager = field<std::uint64_t>(ik, "eager", where + ": ik_checks");
   r.ik_eager_all = field<std::uint64_t>(ik, "eager_all", where + ": ik_checks");
   r.greedy_decisions = field<int>(j, "greedy_decisions", where);
+  // Absent from shards written before the incumbent (the plan before past the budget): none.
+  if (j.contains("incumbent_decisions")) {
+    r.incumbent_decisions = field<int>(j, "incumbent_decisions", where);
+  }
   const nlohmann::json left = field<nlohmann::json>(j, "left", where);
   if (!left.is_array()) throw MergeError(where + ": left: not an array");
   for (std::size_t i = 0; i < left.size(); ++i) {
