@@ -176,8 +176,14 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
   if (options.incumbent.empty()) return plan_task(task, options, std::nullopt);
   std::vector<OperatorId> operators;
   const std::optional<Cost> cost = check_incumbent(task, options.incumbent, &operators);
+  // The time limit counts from this call: checking the incumbent took some of it.
+  PlannerOptions rest = options;
+  if (rest.search.time_limit_s >= 0) {
+    rest.search.time_limit_s = std::max(
+        0.0, options.search.time_limit_s - milliseconds_since(start) / kMillisecondsPerSecond);
+  }
   if (!cost) {
-    PlannerResult result = plan_task(task, options, std::nullopt);
+    PlannerResult result = plan_task(task, rest, std::nullopt);
     result.incumbent = IncumbentUse::Rejected;
     return result;
   }
@@ -191,7 +197,7 @@ PlannerResult plan(const Task& task, const PlannerOptions& options) {
     result.status = SearchStatus::OutOfTime;  // not searched: taken as below
   } else {
     // Plans of cost ≤ U, or (ties pruned) < U: nothing cheaper is lost either way.
-    result = plan_task(task, options, options.prune_incumbent_ties ? *cost : *cost + 1,
+    result = plan_task(task, rest, options.prune_incumbent_ties ? *cost : *cost + 1,
                        &optimal_search);
   }
   result.incumbent_cost = *cost;
