@@ -24,18 +24,7 @@
 
 namespace tabula::clearing {
 
-struct PlannedStep {
-  std::string action;  ///< "grasp", "push" or "push_aside"
-  int object = -1;
-  int direction = -1;  ///< push direction 0..K−1; -1 for a grasp
-  int grasp = -1;      ///< grasp candidate (0-based) of the extended domain; -1: the paper's grasp
-  /// For "push_aside" (a push that makes room): its index in SymbolicState::aside_pushes and
-  /// the neighbour whose candidate `grasp` it frees (object and direction are the pushed
-  /// object's); −1 for the other actions.
-  int aside = -1;
-  int neighbour = -1;
-  planner::Cost cost = 0;
-};
+struct PlannedStep;  // below
 
 struct ScenePlanOptions {
   /// Objects to remove (scene indices); empty: every graspable object.
@@ -55,6 +44,19 @@ struct ScenePlanOptions {
   /// without it), and past the budget a valid one is the group's plan instead of the fallback's
   /// (not optimal: ScenePlan::groups_incumbent). The built-in planner only.
   std::vector<PlannedStep> incumbent;
+};
+
+struct PlannedStep {
+  std::string action;  ///< "grasp", "push" or "push_aside"
+  int object = -1;
+  int direction = -1;  ///< push direction 0..K−1; -1 for a grasp
+  int grasp = -1;      ///< grasp candidate (0-based) of the extended domain; -1: the paper's grasp
+  /// For "push_aside" (a push that makes room): its index in SymbolicState::aside_pushes and
+  /// the neighbour whose candidate `grasp` it frees (object and direction are the pushed
+  /// object's); −1 for the other actions.
+  int aside = -1;
+  int neighbour = -1;
+  planner::Cost cost = 0;
 };
 
 /// The step in PDDL, names as in pddl_problem.hpp: "(grasp o3)", "(grasp o3 g2)",
