@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "tabula/clearing/removability.hpp"
+#include "tabula/clearing/subgoal.hpp"
 #include "tabula/kinematics/robot_model.hpp"
 #include "tabula/predicates/predicates.hpp"
 #include "tabula/predicates/push.hpp"
@@ -43,9 +44,9 @@ double ms_since(Clock::time_point start) {
 /// Executed actions allowed per object, and in addition, when ClearingOptions::max_steps is 0.
 constexpr int kDefaultStepsPerObject = 4;
 constexpr int kDefaultExtraSteps = 10;
-/// The greedy fallback's time limit, as a multiple of the decision budget (at least 1 s).
+/// The greedy fallback's time limit, as a multiple of the decision budget (at least
+/// ClearingOptions::min_fallback_s).
 constexpr double kFallbackBudgetFactor = 5;
-constexpr double kMinFallbackSeconds = 1;
 
 /// The reachability facts already known for this geometry (cached IK results).
 ReachabilityFacts known_facts(const SymbolicState& state,
@@ -278,7 +279,7 @@ ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>&
   plan_options.time_budget_s =
       std::max(0.0, options_.decision_budget_s - record.planning_ms / 1000.0);
   plan_options.fallback = greedy_fallback(
-      std::max(kMinFallbackSeconds, kFallbackBudgetFactor * options_.decision_budget_s));
+      std::max(options_.min_fallback_s, kFallbackBudgetFactor * options_.decision_budget_s));
   ScenePlan result = plan_scene(state, plan_options, planning_);
   record.planning_ms += result.planning_ms;
   record.parse_ms += result.parse_ms;
@@ -308,13 +309,28 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
           (state.max_grasp_candidates() + state.push_directions() + 1) +
       static_cast<int>(state.aside_pushes.size()) + 2;
   const bool several = state.actions.several_grasps();
+  // Every search ran out of time or memory for the whole goal: the objects free now (subgoal.hpp).
+  bool subgoal = false;
   for (int round = 0;; ++round) {
     if (round > max_rounds) throw std::logic_error("clearing loop: a decision did not converge");
     if (goal.empty()) {
       decision.outcome = Decision::Outcome::NothingLeft;
       break;
     }
-    ScenePlan plan = this->plan(state, goal, facts, record);
+    ScenePlan plan;
+    if (subgoal) {
+      plan.steps = free_grasps(state, facts, goal);
+      if (plan.steps.empty()) {
+        decision.outcome = Decision::Outcome::PlanningFailed;
+        break;  // decision.failure and planner_status: the whole goal's
+      }
+      plan.cost = static_cast<planner::Cost>(plan.steps.size());
+      plan.optimal = false;
+      for (const PlannedStep& s : plan.steps) plan.goal.push_back(s.object);
+      record.subgoal_objects = static_cast<int>(plan.steps.size());
+    } else {
+      plan = this->plan(state, goal, facts, record);
+    }
     for (const auto& [o, why] : plan.dropped) {
       dropped[o] = why;
       goal.erase(std::remove(goal.begin(), goal.end(), o), goal.end());
@@ -378,7 +394,10 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
       decision.failure = std::string("the planner ran ") +
                          (plan.status == planner::SearchStatus::OutOfTime ? "out of time"
                                                                            : "out of memory");
-      break;
+      // Take what is free now (the failure stands if nothing is).
+      subgoal = true;
+      decision.outcome = Decision::Outcome::Act;
+      continue;
     }
     // No plan: keep the objects that can be removed at all (removability.hpp: removing one
     // object never hinders removing another in this domain, so together they can be too).

@@ -61,6 +61,9 @@ struct ClearingOptions {
   /// Planning time per decision (all replans together, IK not counted), seconds; past it,
   /// greedy search.
   double decision_budget_s = 0.2;
+  /// The greedy fallback's least time, seconds (it gets 5 × decision_budget_s, at least this).
+  /// Past it too, the step takes an object free now (clearing/subgoal.hpp).
+  double min_fallback_s = 1.0;
   planner::PlannerOptions planner;
   /// Check the arm's reachability (IK) of first actions; false: every action is reachable.
   bool check_reachability = true;
@@ -95,6 +98,9 @@ struct StepRecord {
   /// Past the budget, the plan is the rest of the decision before's (its incumbent, checked on
   /// this state), not the greedy fallback's.
   bool from_incumbent = false;
+  /// Every search ran out of time (or memory) for the whole goal, and the step took one of this
+  /// many objects free now (clearing/subgoal.hpp); 0: the plan is for the whole goal.
+  int subgoal_objects = 0;
   int objects = 0;                ///< on the table before the step
   int replans = 0;                ///< plans made again after an IK failure or a goal drop
   std::vector<std::string> facts_added;  ///< "ik_unfeasible_grasp o3: no IK solution for ..."

@@ -76,6 +76,7 @@ nlohmann::json step_json(const clearing::StepRecord& s) {
                       {"plan", s.plan},
                       {"optimal", s.optimal},
                       {"from_incumbent", s.from_incumbent},
+                      {"subgoal_objects", s.subgoal_objects},
                       {"objects_on_table", s.objects},
                       {"replans", s.replans},
                       {"facts_added", s.facts_added},
@@ -143,7 +144,10 @@ std::string step_line(const clearing::StepRecord& s) {
                 static_cast<long long>(s.plan_cost), s.ik_checks, s.ik_cache_hits, s.replans,
                 s.decision_ms, s.ground_ms, s.search_ms);
   std::string line = text;
-  if (!s.optimal && s.from_incumbent) {
+  if (s.subgoal_objects > 0) {
+    line += "\n         every search ran out of time: took one of the " +
+            std::to_string(s.subgoal_objects) + " objects free now (a sub-goal)";
+  } else if (!s.optimal && s.from_incumbent) {
     line += "\n         plan kept from the step before past the time budget: it may not be optimal";
   } else if (!s.optimal) {
     line += "\n         plan found greedily past the time budget: it may not be optimal";
