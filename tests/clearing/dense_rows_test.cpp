@@ -6,10 +6,15 @@
 //   pulls gave up) where every push aside needs room behind the pushed object that a neighbour
 //   takes. A pull (the closed gripper on an object's top drags it towards the robot) needs none:
 //   with pulls the cluster is cleared, without them (and with the paper's model) it is not.
+//   That is in a world where pulls slide (pull_height_ratio infinite, as the kinematic executor
+//   moves objects): box7 is 14.8 cm high on a 6.7 cm base along the pull, and a real drag
+//   (MuJoCo) tips it onto its side, 11.4 cm wide, ungraspable; so the default model does not
+//   offer that pull and leaves the cluster (tests/predicates/pull_tipping_test.cpp).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "predicates/scene_builders.hpp"
@@ -64,6 +69,12 @@ ClearingResult clear(const scene::Scene& scene, const ActionModel& actions) {
   return run_clearing(executor, options);
 }
 
+ActionModel sliding_pulls() {
+  ActionModel model = ActionModel::extended();
+  model.pull_height_ratio = std::numeric_limits<double>::infinity();
+  return model;
+}
+
 ActionModel without_pulls() {
   ActionModel model = ActionModel::extended();
   model.pulls = false;
@@ -88,7 +99,7 @@ TEST(DenseRows, TheExtendedModelClearsTheRow) {
 }
 
 TEST(Pull, TheClusterIsClearedWithPullsAndLeftWithout) {
-  const ClearingResult with = clear(cluster(), ActionModel::extended());
+  const ClearingResult with = clear(cluster(), sliding_pulls());
   EXPECT_EQ(with.status, ClearingStatus::Cleared);
   EXPECT_TRUE(with.left.empty());
   // Some step moves an object aside (push_aside is the PDDL action of a pull too).
@@ -100,14 +111,15 @@ TEST(Pull, TheClusterIsClearedWithPullsAndLeftWithout) {
   EXPECT_EQ(without.left.size(), 4u);
   EXPECT_THAT(without.left[0].reason, HasSubstr("blocked by"));
   EXPECT_EQ(clear(cluster(), ActionModel::paper()).left.size(), 4u);
+  // The default model: the one pull that clears it would tip box7 into an ungraspable pose.
+  EXPECT_EQ(clear(cluster(), ActionModel::extended()).left.size(), 4u);
 }
 
 TEST(Pull, APullGoesTowardsTheRobotWithTheGripperOnTheTopAndFreesANeighbour) {
   EXPECT_FALSE(ActionModel::paper().pulls);
   EXPECT_TRUE(ActionModel::extended().pulls);
   const scene::Scene scene = cluster();
-  const predicates::SymbolicState state =
-      predicates::compute_predicates(scene, ActionModel::extended());
+  const predicates::SymbolicState state = predicates::compute_predicates(scene, sliding_pulls());
   const geometry::Vec3 p_WB = scene.robot.X_WB.translation();
   int pulls = 0;
   for (const predicates::AsidePush& aside : state.aside_pushes) {

@@ -72,6 +72,13 @@ struct ActionModel {
   /// (PushOption::pull). A pull needs no room behind o, where in dense clutter a neighbour is.
   /// It is the domain's push action (the same facts); pushes[o][k] holds it.
   bool graspable_pulls = true;
+  /// A pull (either kind) drags o from its top; it tips o over its leading bottom edge instead
+  /// of sliding it when o's height exceeds this many times its extent along the pull
+  /// (1/(2 μ), μ = 0.4, the MuJoCo world's table: sim/mujoco). Such a pull is not offered when
+  /// o, lying on the side it tips to, would be wider than any grasp fits (push.cpp,
+  /// pull_tips_into_ungraspable): in MuJoCo tall boxes pulled so ended ungraspable (bench seeds
+  /// 123, 133, 161). Refusing every pull that would tip lost 7 of 100 tables in both executors.
+  double pull_height_ratio = 1.25;
 
   /// The paper's model, bit for bit.
   static ActionModel paper() {

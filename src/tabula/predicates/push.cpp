@@ -13,6 +13,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "tabula/predicates/grasp.hpp"
 #include "tabula/predicates/gripper.hpp"
 #include "tabula/predicates/internal/world.hpp"
 #include "tabula/predicates/object_model.hpp"
@@ -619,9 +620,30 @@ int towards_base(const ObjectModel& object, const Vec3& p_WB) {
   return best;
 }
 
+bool pull_tips_into_ungraspable(const World& world, const ObjectModel& object, const Vec3& d) {
+  double along_low = std::numeric_limits<double>::infinity();
+  double along_high = -along_low;
+  double across_low = along_low;
+  double across_high = -along_low;
+  for (const Vec2& p : object.footprint) {
+    const double along = p.x() * d.x() + p.y() * d.y();
+    const double across = p.y() * d.x() - p.x() * d.y();
+    along_low = std::min(along_low, along);
+    along_high = std::max(along_high, along);
+    across_low = std::min(across_low, across);
+    across_high = std::max(across_high, across);
+  }
+  const double height = object.top_z - object.bottom_z;
+  const bool tips = height > world.actions.pull_height_ratio * (along_high - along_low);
+  const double fits = max_grasp_width(world.scene->gripper);
+  return tips && height > fits && across_high - across_low > fits;
+}
+
 bool pull_direction(const World& world, int o, int k) {
+  const ObjectModel& object = world.objects[o];
   return world.actions.graspable_pulls && world.supports[o].empty() && world.loads[o].empty() &&
-         k == towards_base(world.objects[o], world.scene->robot.X_WB.translation());
+         k == towards_base(object, world.scene->robot.X_WB.translation()) &&
+         !pull_tips_into_ungraspable(world, object, object.push_directions_W[k]);
 }
 
 PushOption compute_push(const World& world, int o, int k) {

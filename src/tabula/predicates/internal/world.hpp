@@ -140,6 +140,13 @@ PushOption compute_push(const World& world, int o, int k);
 /// of equals), or −1 when none has a positive component towards it.
 int towards_base(const ObjectModel& object, const geometry::Vec3& p_WB);
 
+/// Whether a drag of o along d (unit, frame W) from its top would tip o over its leading bottom
+/// edge (height > ActionModel::pull_height_ratio × the footprint's extent along d) into a pose
+/// no grasp fits: both extents of the footprint it would lie on (o's height along d, o's extent
+/// across d) wider than max_grasp_width. Such pulls are not offered.
+bool pull_tips_into_ungraspable(const World& world, const ObjectModel& object,
+                                const geometry::Vec3& d);
+
 /// Whether o's push along k may be a pull until graspable (ActionModel::graspable_pulls): on,
 /// o in no on fact, and k is towards_base. Such a push is always scanned again by
 /// update_predicates (which of the two it is depends on both scans).
