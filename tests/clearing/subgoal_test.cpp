@@ -1,7 +1,8 @@
 // The sub-goal of a decision whose searches all ran out of time (clearing/subgoal.hpp): the goal
 // objects free now — a graspable candidate no object blocks, nothing resting on the object, no
 // known reachability failure — and the loop that takes them one by one where it would otherwise
-// stop with "the planner ran out of time".
+// stop with "the planner ran out of time"; and when no object is free either, one object planned
+// for alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,6 +38,13 @@ std::vector<std::string> ids(const predicates::SymbolicState& state,
                              const std::vector<PlannedStep>& steps) {
   std::vector<std::string> out;
   for (const PlannedStep& s : steps) out.push_back(state.objects[s.object].id);
+  return out;
+}
+
+std::vector<std::string> ids_of(const predicates::SymbolicState& state,
+                                const std::vector<int>& objects) {
+  std::vector<std::string> out;
+  for (const int o : objects) out.push_back(state.objects[o].id);
   return out;
 }
 
@@ -91,6 +99,7 @@ TEST_P(FreeGrasps, LetTheLoopGoOnWhenEverySearchRunsOutOfTime) {
   options.check_reachability = false;
   options.decision_budget_s = 0;
   options.min_fallback_s = 0;
+  options.subgoal_tries = 0;  // no object planned for alone
   const ClearingResult result = run_clearing(executor, options);
   std::vector<std::string> removed;
   for (const StepRecord& step : result.steps) {
@@ -104,8 +113,61 @@ TEST_P(FreeGrasps, LetTheLoopGoOnWhenEverySearchRunsOutOfTime) {
   EXPECT_EQ(result.final_scene.objects.size(), 2u);
 }
 
+TEST_P(FreeGrasps, NearestToFreeOrdersByTheObjectsInTheWay) {
+  const predicates::SymbolicState state = predicates::compute_predicates(table(), model());
+  EXPECT_EQ(ids_of(state, nearest_to_free(state, {}, everything(state))),
+            (std::vector<std::string>{"free", "top", "left", "right", "bottom"}));
+  // An object whose every candidate is known unreachable is not planned for alone.
+  ReachabilityFacts facts;
+  for (int g = 0; g < state.grasp_candidates(0); ++g) {
+    facts.grasp_unfeasible.insert(0);
+    facts.candidate_unfeasible.emplace(0, g);
+  }
+  EXPECT_EQ(ids_of(state, nearest_to_free(state, facts, everything(state))),
+            (std::vector<std::string>{"top", "left", "right", "bottom"}));
+}
+
 INSTANTIATE_TEST_SUITE_P(ActionModels, FreeGrasps, ::testing::Values(false, true),
                          [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "extended" : "paper"; });
+
+// No time for any search of the whole goal, but some for one object's (subgoal_budget_s): a row
+// of five boxes touching face to face (dense_rows_test's), where no grasp is free at first, is
+// cleared one object planned for alone at a time.
+TEST(OneObjectAlone, ClearsARowWhereNothingIsFreeAndNoSearchOfTheWholeGoalHasTime) {
+  scene::Scene scene = predicates::testing::with_wam(empty_table());
+  constexpr int kBoxes = 5;
+  constexpr double kAcross = 0.06;  // along y, touching
+  for (int c = 0; c < kBoxes; ++c) {
+    add_box(scene, "c" + std::to_string(c), {0.09, kAcross, 0.08}, 0.50,
+            (c - (kBoxes - 1) / 2.0) * kAcross);
+  }
+  const predicates::ActionModel model = predicates::ActionModel::extended();
+  ASSERT_TRUE(free_grasps(predicates::compute_predicates(scene, model), {},
+                          everything(predicates::compute_predicates(scene, model)))
+                  .empty());
+  sim::KinematicExecutor executor(scene, {});
+  ClearingOptions options;
+  options.actions = model;
+  options.check_reachability = false;
+  options.decision_budget_s = 0;
+  options.min_fallback_s = 0;
+  options.subgoal_budget_s = 1;
+  const ClearingResult result = run_clearing(executor, options);
+  EXPECT_EQ(result.status, ClearingStatus::Cleared);
+  EXPECT_TRUE(result.final_scene.objects.empty());
+  ASSERT_FALSE(result.steps.empty());
+  EXPECT_FALSE(result.steps.front().subgoal_alone.empty());  // nothing free at first
+  for (const StepRecord& step : result.steps) {
+    EXPECT_FALSE(step.optimal);
+    EXPECT_TRUE(step.subgoal_alone.empty() || step.subgoal_objects == 0);
+  }
+  // Without it the loop stops at once.
+  sim::KinematicExecutor again(scene, {});
+  options.subgoal_tries = 0;
+  const ClearingResult without = run_clearing(again, options);
+  EXPECT_EQ(without.status, ClearingStatus::PlanningFailed);
+  EXPECT_TRUE(without.steps.empty());
+}
 
 }  // namespace
 }  // namespace tabula::clearing

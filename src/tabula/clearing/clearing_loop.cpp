@@ -223,6 +223,13 @@ class ClearingLoop {
   Decision decide(const SymbolicState& state, const std::vector<int>& goal, StepRecord& record);
   ScenePlan plan(const SymbolicState& state, const std::vector<int>& goal,
                  const ReachabilityFacts& facts, StepRecord& record);
+  /// A plan for one goal object alone (clearing/subgoal.hpp), the first of nearest_to_free's
+  /// tried that one is found for; status not Solved when none is.
+  ScenePlan plan_one_alone(const SymbolicState& state, const std::vector<int>& goal,
+                           const ReachabilityFacts& facts, StepRecord& record);
+  /// plan_scene, with its times added to `record`.
+  ScenePlan plan_timed(const SymbolicState& state, const ScenePlanOptions& plan_options,
+                       StepRecord& record);
 
   sim::Executor& executor_;
   const ClearingOptions& options_;
@@ -280,13 +287,45 @@ ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>&
       std::max(0.0, options_.decision_budget_s - record.planning_ms / 1000.0);
   plan_options.fallback = greedy_fallback(
       std::max(options_.min_fallback_s, kFallbackBudgetFactor * options_.decision_budget_s));
+  ScenePlan result = plan_timed(state, plan_options, record);
+  record.from_incumbent = result.groups_incumbent > 0;
+  return result;
+}
+
+ScenePlan ClearingLoop::plan_timed(const SymbolicState& state,
+                                   const ScenePlanOptions& plan_options, StepRecord& record) {
   ScenePlan result = plan_scene(state, plan_options, planning_);
   record.planning_ms += result.planning_ms;
   record.parse_ms += result.parse_ms;
   record.ground_ms += result.ground_ms;
   record.search_ms += result.search_ms;
   record.groundings_reused += result.groundings_reused;
-  record.from_incumbent = result.groups_incumbent > 0;
+  return result;
+}
+
+ScenePlan ClearingLoop::plan_one_alone(const SymbolicState& state, const std::vector<int>& goal,
+                                       const ReachabilityFacts& facts, StepRecord& record) {
+  ScenePlan result;
+  result.status = planner::SearchStatus::OutOfTime;
+  int tries = 0;
+  for (const int o : nearest_to_free(state, facts, goal)) {
+    if (tries++ >= options_.subgoal_tries) break;
+    ScenePlanOptions plan_options;
+    plan_options.goal = {o};
+    plan_options.planner = options_.planner;
+    plan_options.reachability = facts;
+    plan_options.time_budget_s = options_.subgoal_budget_s;
+    plan_options.fallback = greedy_fallback(options_.subgoal_budget_s);
+    result = plan_timed(state, plan_options, record);
+    // Objects this plan would drop are the whole goal's to judge: none is dropped here.
+    result.dropped.clear();
+    if (result.status == planner::SearchStatus::Solved && !result.steps.empty()) {
+      result.optimal = false;  // for the whole goal
+      record.subgoal_alone = state.objects[static_cast<std::size_t>(o)].id;
+      return result;
+    }
+  }
+  if (result.status == planner::SearchStatus::Solved) result.status = planner::SearchStatus::OutOfTime;
   return result;
 }
 
@@ -320,14 +359,20 @@ Decision ClearingLoop::decide(const SymbolicState& state, const std::vector<int>
     ScenePlan plan;
     if (subgoal) {
       plan.steps = free_grasps(state, facts, goal);
-      if (plan.steps.empty()) {
-        decision.outcome = Decision::Outcome::PlanningFailed;
-        break;  // decision.failure and planner_status: the whole goal's
+      record.subgoal_alone.clear();
+      if (!plan.steps.empty()) {
+        plan.cost = static_cast<planner::Cost>(plan.steps.size());
+        plan.optimal = false;
+        for (const PlannedStep& s : plan.steps) plan.goal.push_back(s.object);
+        record.subgoal_objects = static_cast<int>(plan.steps.size());
+      } else {
+        record.subgoal_objects = 0;
+        plan = plan_one_alone(state, goal, facts, record);
+        if (plan.status != planner::SearchStatus::Solved) {
+          decision.outcome = Decision::Outcome::PlanningFailed;
+          break;  // decision.failure and planner_status: the whole goal's
+        }
       }
-      plan.cost = static_cast<planner::Cost>(plan.steps.size());
-      plan.optimal = false;
-      for (const PlannedStep& s : plan.steps) plan.goal.push_back(s.object);
-      record.subgoal_objects = static_cast<int>(plan.steps.size());
     } else {
       plan = this->plan(state, goal, facts, record);
     }

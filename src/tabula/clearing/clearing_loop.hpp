@@ -64,6 +64,11 @@ struct ClearingOptions {
   /// The greedy fallback's least time, seconds (it gets 5 × decision_budget_s, at least this).
   /// Past it too, the step takes an object free now (clearing/subgoal.hpp).
   double min_fallback_s = 1.0;
+  /// Past that too, with no object free now: objects planned for alone (clearing/subgoal.hpp),
+  /// at most this many per decision, fewest in the way first; 0: none.
+  int subgoal_tries = 3;
+  /// Each of those: its optimal search's time and then a greedy search's, seconds.
+  double subgoal_budget_s = 0.2;
   planner::PlannerOptions planner;
   /// Check the arm's reachability (IK) of first actions; false: every action is reachable.
   bool check_reachability = true;
@@ -101,6 +106,9 @@ struct StepRecord {
   /// Every search ran out of time (or memory) for the whole goal, and the step took one of this
   /// many objects free now (clearing/subgoal.hpp); 0: the plan is for the whole goal.
   int subgoal_objects = 0;
+  /// No object was free either: the plan is for this object alone (clearing/subgoal.hpp);
+  /// empty otherwise.
+  std::string subgoal_alone;
   int objects = 0;                ///< on the table before the step
   int replans = 0;                ///< plans made again after an IK failure or a goal drop
   std::vector<std::string> facts_added;  ///< "ik_unfeasible_grasp o3: no IK solution for ..."

@@ -1,8 +1,18 @@
 #include "tabula/clearing/subgoal.hpp"
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 
 namespace tabula::clearing {
+namespace {
+
+int loads_of(const predicates::SymbolicState& state, int o) {
+  return static_cast<int>(std::count_if(state.on.begin(), state.on.end(),
+                                        [o](const std::pair<int, int>& p) { return p.second == o; }));
+}
+
+}  // namespace
 
 std::vector<PlannedStep> free_grasps(const predicates::SymbolicState& state,
                                      const ReachabilityFacts& facts,
@@ -12,9 +22,7 @@ std::vector<PlannedStep> free_grasps(const predicates::SymbolicState& state,
   std::sort(objects.begin(), objects.end());
   std::vector<PlannedStep> steps;
   for (const int o : objects) {
-    const bool loaded = std::any_of(state.on.begin(), state.on.end(),
-                                    [o](const std::pair<int, int>& p) { return p.second == o; });
-    if (loaded) continue;
+    if (loads_of(state, o) > 0) continue;
     const int candidates = several ? state.grasp_candidates(o) : 1;
     for (int g = 0; g < candidates; ++g) {
       const predicates::GraspOption& grasp = state.grasp_candidate(o, g);
@@ -30,6 +38,27 @@ std::vector<PlannedStep> free_grasps(const predicates::SymbolicState& state,
     }
   }
   return steps;
+}
+
+std::vector<int> nearest_to_free(const predicates::SymbolicState& state,
+                                 const ReachabilityFacts& facts, const std::vector<int>& goal) {
+  const bool several = state.actions.several_grasps();
+  std::vector<std::pair<std::size_t, int>> order;  // (objects in the way, object)
+  for (const int o : goal) {
+    std::size_t fewest = std::numeric_limits<std::size_t>::max();
+    const int candidates = several ? state.grasp_candidates(o) : 1;
+    for (int g = 0; g < candidates; ++g) {
+      const predicates::GraspOption& grasp = state.grasp_candidate(o, g);
+      if (!grasp.graspable || facts.grasp_unreachable(o, g, several)) continue;
+      fewest = std::min(fewest, grasp.blockers.size());
+    }
+    if (fewest == std::numeric_limits<std::size_t>::max()) continue;
+    order.emplace_back(fewest + static_cast<std::size_t>(loads_of(state, o)), o);
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<int> objects;
+  for (const auto& [in_the_way, o] : order) objects.push_back(o);
+  return objects;
 }
 
 }  // namespace tabula::clearing

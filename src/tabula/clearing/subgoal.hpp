@@ -8,6 +8,11 @@
 // found without any search. The robot takes the first, looks again and plans the whole goal again
 // (section 2.2 of the paper: sub-goals when no plan is found). Removing an object never hinders
 // removing another in this domain (removability.hpp), so this never makes the table harder.
+//
+// When no goal object is free either, the loop plans for one object alone (the goal "o
+// removed": a much smaller search than the whole table's), trying the objects fewest others
+// stand in the way of first (nearest_to_free), ClearingOptions::subgoal_tries of them, each
+// with ClearingOptions::subgoal_budget_s for its optimal search and as much for a greedy one.
 #pragma once
 
 #include <vector>
@@ -24,5 +29,11 @@ namespace tabula::clearing {
 /// resting on the object. Empty when no goal object is free. Each step costs 1 (a grasp).
 std::vector<PlannedStep> free_grasps(const predicates::SymbolicState& state,
                                      const ReachabilityFacts& facts, const std::vector<int>& goal);
+
+/// The goal objects in the order to plan them alone: by the fewest objects in the way of any of
+/// their usable candidates (graspable, not known unreachable: its blockers, plus the objects
+/// resting on it), ties by index. Objects with no usable candidate are left out.
+std::vector<int> nearest_to_free(const predicates::SymbolicState& state,
+                                 const ReachabilityFacts& facts, const std::vector<int>& goal);
 
 }  // namespace tabula::clearing

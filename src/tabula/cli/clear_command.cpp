@@ -77,6 +77,7 @@ nlohmann::json step_json(const clearing::StepRecord& s) {
                       {"optimal", s.optimal},
                       {"from_incumbent", s.from_incumbent},
                       {"subgoal_objects", s.subgoal_objects},
+                      {"subgoal_alone", s.subgoal_alone},
                       {"objects_on_table", s.objects},
                       {"replans", s.replans},
                       {"facts_added", s.facts_added},
@@ -144,7 +145,10 @@ std::string step_line(const clearing::StepRecord& s) {
                 static_cast<long long>(s.plan_cost), s.ik_checks, s.ik_cache_hits, s.replans,
                 s.decision_ms, s.ground_ms, s.search_ms);
   std::string line = text;
-  if (s.subgoal_objects > 0) {
+  if (!s.subgoal_alone.empty()) {
+    line += "\n         every search ran out of time and no object is free: planned for " +
+            s.subgoal_alone + " alone (a sub-goal)";
+  } else if (s.subgoal_objects > 0) {
     line += "\n         every search ran out of time: took one of the " +
             std::to_string(s.subgoal_objects) + " objects free now (a sub-goal)";
   } else if (!s.optimal && s.from_incumbent) {
