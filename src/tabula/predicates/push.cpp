@@ -621,22 +621,13 @@ int towards_base(const ObjectModel& object, const Vec3& p_WB) {
 }
 
 bool pull_tips_into_ungraspable(const World& world, const ObjectModel& object, const Vec3& d) {
-  double along_low = std::numeric_limits<double>::infinity();
-  double along_high = -along_low;
-  double across_low = along_low;
-  double across_high = -along_low;
-  for (const Vec2& p : object.footprint) {
-    const double along = p.x() * d.x() + p.y() * d.y();
-    const double across = p.y() * d.x() - p.x() * d.y();
-    along_low = std::min(along_low, along);
-    along_high = std::max(along_high, along);
-    across_low = std::min(across_low, across);
-    across_high = std::max(across_high, across);
-  }
+  const Vec2 along(d.x(), d.y());
+  const Vec2 across(-d.y(), d.x());
   const double height = object.top_z - object.bottom_z;
-  const bool tips = height > world.actions.pull_height_ratio * (along_high - along_low);
+  const bool tips =
+      height > world.actions.pull_height_ratio * extent_along(object.footprint, along);
   const double fits = max_grasp_width(world.scene->gripper);
-  return tips && height > fits && across_high - across_low > fits;
+  return tips && height > fits && extent_along(object.footprint, across) > fits;
 }
 
 bool pull_direction(const World& world, int o, int k) {

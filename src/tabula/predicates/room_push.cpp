@@ -220,10 +220,10 @@ AsidePushes aside_pushes(const World& world, const AsideReuse* reuse,
                         ? reuse->old_of[static_cast<std::size_t>(o)]
                         : -1;
     const int directions = static_cast<int>(world.objects[o].push_directions_W.size());
-    int pull_direction = world.actions.pulls ? towards_base(world.objects[o], p_WB) : -1;
+    const ObjectModel& object = world.objects[o];
+    int pull_direction = world.actions.pulls ? towards_base(object, p_WB) : -1;
     if (pull_direction >= 0 &&
-        pull_tips_into_ungraspable(world, world.objects[o],
-                                   world.objects[o].push_directions_W[pull_direction])) {
+        pull_tips_into_ungraspable(world, object, object.push_directions_W[pull_direction])) {
       pull_direction = -1;  // it would leave o lying ungraspable
     }
     for (int k = 0; k < directions; ++k) {
