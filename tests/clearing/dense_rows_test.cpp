@@ -17,7 +17,7 @@
 #include <limits>
 #include <string>
 
-#include "predicates/scene_builders.hpp"
+#include "predicates/dense_scenes.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/predicates/predicates.hpp"
 #include "tabula/sim/kinematic_executor.hpp"
@@ -29,38 +29,9 @@ using predicates::ActionModel;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-// The row: kPerRow boxes 9 cm along x (towards the robot), 6 cm along y (they fit the gripper
-// across y), 8 cm high, touching along y.
-constexpr double kAlongX = 0.09;
-constexpr double kAlongY = 0.06;
-constexpr double kHeight = 0.08;
-constexpr int kPerRow = 5;
-constexpr double kRowX = 0.50;  // world x of the row (metres)
-
-scene::Scene with_robot() { return predicates::testing::with_wam(predicates::testing::empty_table()); }
-
-scene::Scene touching_row() {
-  scene::Scene scene = with_robot();
-  for (int c = 0; c < kPerRow; ++c) {
-    predicates::testing::add_box(scene, "c" + std::to_string(c), {kAlongX, kAlongY, kHeight},
-                                 kRowX, (c - (kPerRow - 1) / 2.0) * kAlongY);
-  }
-  return scene;
-}
-
-// The cluster (poses of seed 123's table; metres, radians).
-scene::Scene cluster() {
-  scene::Scene scene = with_robot();
-  predicates::testing::add_cylinder(scene, "cyl3", 0.0206054, 0.0874891, 0.5164022, -0.0556314,
-                                    0.7252435);
-  predicates::testing::add_box(scene, "box4", {0.0505360, 0.1109242, 0.1116695}, 0.6039691,
-                               -0.0678317, 0.7256510);
-  predicates::testing::add_box(scene, "box5", {0.0674201, 0.0798053, 0.1470344}, 0.5979957,
-                               -0.1628255, 2.5325186);
-  predicates::testing::add_box(scene, "box7", {0.0666096, 0.1137242, 0.1475563}, 0.5034317,
-                               -0.1642623, 2.8357626);
-  return scene;
-}
+using predicates::testing::kRowBoxes;
+using predicates::testing::seed123_cluster;
+using predicates::testing::touching_row;
 
 ClearingResult clear(const scene::Scene& scene, const ActionModel& actions) {
   sim::KinematicExecutor executor(scene, {});
@@ -84,7 +55,7 @@ ActionModel without_pulls() {
 TEST(DenseRows, EveryBoxOfTheRowIsGraspBlockedInEveryCandidate) {
   const predicates::SymbolicState state =
       predicates::compute_predicates(touching_row(), ActionModel::extended());
-  for (int o = 0; o < kPerRow; ++o) {
+  for (int o = 0; o < kRowBoxes; ++o) {
     for (int g = 0; g < state.grasp_candidates(o); ++g) {
       EXPECT_FALSE(state.grasp_candidate(o, g).blockers.empty()) << state.objects[o].id << " g" << g;
     }
@@ -95,30 +66,30 @@ TEST(DenseRows, TheExtendedModelClearsTheRow) {
   const ClearingResult r = clear(touching_row(), ActionModel::extended());
   EXPECT_EQ(r.status, ClearingStatus::Cleared);
   EXPECT_TRUE(r.left.empty());
-  EXPECT_GE(r.steps.size(), static_cast<std::size_t>(kPerRow));
+  EXPECT_GE(r.steps.size(), static_cast<std::size_t>(kRowBoxes));
 }
 
 TEST(Pull, TheClusterIsClearedWithPullsAndLeftWithout) {
-  const ClearingResult with = clear(cluster(), sliding_pulls());
+  const ClearingResult with = clear(seed123_cluster(), sliding_pulls());
   EXPECT_EQ(with.status, ClearingStatus::Cleared);
   EXPECT_TRUE(with.left.empty());
   // Some step moves an object aside (push_aside is the PDDL action of a pull too).
   EXPECT_TRUE(std::any_of(with.steps.begin(), with.steps.end(), [](const StepRecord& s) {
     return s.pddl.rfind("(push_aside ", 0) == 0;
   }));
-  const ClearingResult without = clear(cluster(), without_pulls());
+  const ClearingResult without = clear(seed123_cluster(), without_pulls());
   EXPECT_EQ(without.status, ClearingStatus::PartiallyCleared);
   EXPECT_EQ(without.left.size(), 4u);
   EXPECT_THAT(without.left[0].reason, HasSubstr("blocked by"));
-  EXPECT_EQ(clear(cluster(), ActionModel::paper()).left.size(), 4u);
+  EXPECT_EQ(clear(seed123_cluster(), ActionModel::paper()).left.size(), 4u);
   // The default model: the one pull that clears it would tip box7 into an ungraspable pose.
-  EXPECT_EQ(clear(cluster(), ActionModel::extended()).left.size(), 4u);
+  EXPECT_EQ(clear(seed123_cluster(), ActionModel::extended()).left.size(), 4u);
 }
 
 TEST(Pull, APullGoesTowardsTheRobotWithTheGripperOnTheTopAndFreesANeighbour) {
   EXPECT_FALSE(ActionModel::paper().pulls);
   EXPECT_TRUE(ActionModel::extended().pulls);
-  const scene::Scene scene = cluster();
+  const scene::Scene scene = seed123_cluster();
   const predicates::SymbolicState state = predicates::compute_predicates(scene, sliding_pulls());
   const geometry::Vec3 p_WB = scene.robot.X_WB.translation();
   int pulls = 0;
@@ -151,7 +122,7 @@ TEST(FartherRoomPushes, TheyAreOffByDefaultAndNeverShorter) {
   EXPECT_FALSE(ActionModel::extended().farther_room_pushes);
   // Every push aside offered without the rule is offered with it, with the same length (the
   // rule only goes on where the least length was refused), and some more are offered.
-  const scene::Scene scene = cluster();
+  const scene::Scene scene = seed123_cluster();
   const ActionModel strict = ActionModel::extended();
   ActionModel farther = strict;
   farther.farther_room_pushes = true;

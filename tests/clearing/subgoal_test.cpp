@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "../predicates/scene_builders.hpp"
+#include "../predicates/dense_scenes.hpp"
 #include "tabula/clearing/clearing_loop.hpp"
 #include "tabula/clearing/subgoal.hpp"
 #include "tabula/predicates/predicates.hpp"
@@ -34,18 +34,18 @@ scene::Scene table() {
   return scene;
 }
 
-std::vector<std::string> ids(const predicates::SymbolicState& state,
-                             const std::vector<PlannedStep>& steps) {
-  std::vector<std::string> out;
-  for (const PlannedStep& s : steps) out.push_back(state.objects[s.object].id);
-  return out;
-}
-
 std::vector<std::string> ids_of(const predicates::SymbolicState& state,
                                 const std::vector<int>& objects) {
   std::vector<std::string> out;
   for (const int o : objects) out.push_back(state.objects[o].id);
   return out;
+}
+
+std::vector<std::string> ids(const predicates::SymbolicState& state,
+                             const std::vector<PlannedStep>& steps) {
+  std::vector<int> objects;
+  for (const PlannedStep& s : steps) objects.push_back(s.object);
+  return ids_of(state, objects);
 }
 
 std::vector<int> everything(const predicates::SymbolicState& state) {
@@ -131,20 +131,13 @@ INSTANTIATE_TEST_SUITE_P(ActionModels, FreeGrasps, ::testing::Values(false, true
                          [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "extended" : "paper"; });
 
 // No time for any search of the whole goal, but some for one object's (subgoal_budget_s): a row
-// of five boxes touching face to face (dense_rows_test's), where no grasp is free at first, is
+// of five boxes touching face to face (dense_scenes.hpp's), where no grasp is free at first, is
 // cleared one object planned for alone at a time.
 TEST(OneObjectAlone, ClearsARowWhereNothingIsFreeAndNoSearchOfTheWholeGoalHasTime) {
-  scene::Scene scene = predicates::testing::with_wam(empty_table());
-  constexpr int kBoxes = 5;
-  constexpr double kAcross = 0.06;  // along y, touching
-  for (int c = 0; c < kBoxes; ++c) {
-    add_box(scene, "c" + std::to_string(c), {0.09, kAcross, 0.08}, 0.50,
-            (c - (kBoxes - 1) / 2.0) * kAcross);
-  }
+  const scene::Scene scene = predicates::testing::touching_row();
   const predicates::ActionModel model = predicates::ActionModel::extended();
-  ASSERT_TRUE(free_grasps(predicates::compute_predicates(scene, model), {},
-                          everything(predicates::compute_predicates(scene, model)))
-                  .empty());
+  const predicates::SymbolicState state = predicates::compute_predicates(scene, model);
+  ASSERT_TRUE(free_grasps(state, {}, everything(state)).empty());
   sim::KinematicExecutor executor(scene, {});
   ClearingOptions options;
   options.actions = model;
