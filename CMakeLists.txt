@@ -51,6 +51,14 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/TabulaLibrary.cmake)
+# The programs' helpers (the full program, the PCL module) live in <libexec>/tabula/; the build
+# tree mirrors the installed layout (build/bin/, build/libexec/tabula/), so a program finds them
+# the same way, relative to its own directory, in both.
+set(TABULA_LIBEXEC_DIR ${CMAKE_INSTALL_LIBEXECDIR}/tabula)
+file(RELATIVE_PATH TABULA_LIBEXEC_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBEXECDIR}/tabula)
+cmake_path(SET TABULA_LIBEXEC_BUILD_DIR NORMALIZE
+           "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${TABULA_LIBEXEC_FROM_BIN}")
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -33,6 +33,8 @@ TABULA_DATA_DIR="$prefix/share/tabula" build-examples/clear_scene data/scenes/pa
 "$prefix/bin/tabula" --version | grep -qx 'tabula 0.1.0'
 TABULA_DATA_DIR="$prefix/share/tabula" "$prefix/bin/tabula" plan data/scenes/paper_fig1.json \
   | grep -q '^plan: 9 steps, cost 87 (optimal)$'
+# ... and the full program finds the installed PCL module (libexec) when it meets a cloud
+"$prefix/bin/tabula" perceive tests/data/clouds/milk_cartoon_all_small_clorox.pcd | grep -q '"objects"'
 rm -rf "$prefix"
 
 echo "== sanitizer build (ASan + UBSan)"

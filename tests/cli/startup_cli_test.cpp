@@ -11,6 +11,7 @@
 
 #include "errors.hpp"
 #include "exit_codes.hpp"
+#include "support/bundled_scenes.hpp"
 #include "support/cli_run.hpp"
 #include "support/pddl_files.hpp"
 #include "tabula/planner/grounding.hpp"
@@ -121,6 +122,32 @@ TEST_F(StartupCli, TheCoreLinksNoGeometryLibrary) {
   }
   EXPECT_NE(full.out.find("libfcl"), std::string::npos) << full.out;
   EXPECT_NE(full.out.find("liborocos-kdl"), std::string::npos) << full.out;
+}
+
+// PCL (and VTK, which pcl_io brings) is a module the full program loads when it meets a cloud
+// (perception/pcl_module.hpp): a scene is planned without it, a cloud is perceived with it.
+// glibc's LD_DEBUG=libs names every library the dynamic loader initialises, dlopen'ed or not.
+TEST_F(StartupCli, TheFullProgramLoadsPclOnlyForACloud) {
+  const CommandRun linked = capture("ldd '" TABULA_FULL_BIN "' 2>&1");
+  ASSERT_EQ(linked.exit_code, 0) << linked.out;
+  EXPECT_EQ(linked.out.find("libpcl"), std::string::npos) << linked.out;
+  EXPECT_EQ(linked.out.find("libvtk"), std::string::npos) << linked.out;
+
+  const std::string scene_file = tabula::test::bundled_scene_path("paper_fig1.json");
+  const CommandRun scene =
+      run_program("env", "LD_DEBUG=libs '" TABULA_FULL_BIN "' plan '" + scene_file + "'");
+  EXPECT_EQ(scene.exit_code, 0) << scene.err;
+  EXPECT_NE(scene.err.find("liborocos-kdl"), std::string::npos) << scene.err;  // LD_DEBUG works
+  EXPECT_EQ(scene.err.find("libpcl"), std::string::npos) << scene.err;
+  EXPECT_EQ(scene.err.find("tabula-pcl.so"), std::string::npos) << scene.err;
+
+  const CommandRun cloud = run_program(
+      "env", "LD_DEBUG=libs '" TABULA_FULL_BIN "' perceive '" +
+                 tabula::test::data_path("clouds/milk_cartoon_all_small_clorox.pcd") + "'");
+  EXPECT_EQ(cloud.exit_code, 0) << cloud.err;
+  EXPECT_NE(cloud.out.find("\"objects\""), std::string::npos) << cloud.out;
+  EXPECT_NE(cloud.err.find("tabula-pcl.so"), std::string::npos) << cloud.err;
+  EXPECT_NE(cloud.err.find("libpcl_io"), std::string::npos) << cloud.err;
 }
 
 // One mapping in two parts: the core's (planning, files, fallbacks) knows no geometry exception,

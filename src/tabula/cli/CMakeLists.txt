@@ -22,18 +22,13 @@ target_link_libraries(tabula_cli PUBLIC tabula_cli_core tabula::viz tabula::clea
 # Where the core finds the full program, relative to its own directory: the installed layout
 # (bin/tabula and libexec/tabula/tabula-full by default), which the build tree mirrors.
 set(TABULA_FULL_PROGRAM_NAME tabula-full)
-file(RELATIVE_PATH tabula_full_program_from_core ${CMAKE_INSTALL_FULL_BINDIR}
-     ${CMAKE_INSTALL_FULL_LIBEXECDIR}/tabula/${TABULA_FULL_PROGRAM_NAME})
 target_compile_definitions(tabula_cli_core PRIVATE
-                           TABULA_FULL_PROGRAM="${tabula_full_program_from_core}")
-cmake_path(GET tabula_full_program_from_core PARENT_PATH tabula_full_dir_from_core)
-cmake_path(SET tabula_full_build_dir NORMALIZE
-           "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${tabula_full_dir_from_core}")
+                           TABULA_FULL_PROGRAM="${TABULA_LIBEXEC_FROM_BIN}/${TABULA_FULL_PROGRAM_NAME}")
 
 add_executable(tabula_full full_main.cpp)
 target_link_libraries(tabula_full PRIVATE tabula_cli tabula_warnings)
 set_target_properties(tabula_full PROPERTIES OUTPUT_NAME ${TABULA_FULL_PROGRAM_NAME}
-                      RUNTIME_OUTPUT_DIRECTORY ${tabula_full_build_dir})
+                      RUNTIME_OUTPUT_DIRECTORY ${TABULA_LIBEXEC_BUILD_DIR})
 
 add_executable(tabula main.cpp)
 target_link_libraries(tabula PRIVATE tabula_cli_core tabula_warnings)
@@ -53,6 +48,6 @@ if(TABULA_STATIC_CORE AND NOT TABULA_SANITIZE AND NOT TABULA_BUILD_FUZZERS)
 endif()
 
 install(TARGETS tabula RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS tabula_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/tabula)
+install(TARGETS tabula_full RUNTIME DESTINATION ${TABULA_LIBEXEC_DIR})
 # Issue 9: `tabula bench perception`.
 target_sources(tabula_cli PRIVATE bench_perception_command.cpp)

@@ -19,6 +19,8 @@ std::optional<MappedError> map_geometry_exception(const std::exception_ptr& erro
     return MappedError{kInputError, e.what()};
   } catch (const perception::CloudError& e) {  // unreadable, empty or all-NaN clouds
     return MappedError{kInputError, e.what()};
+  } catch (const perception::PclModuleError& e) {  // an incomplete installation, not a bug
+    return MappedError{kInternalError, e.what()};
   } catch (...) {
     return std::nullopt;  // mapped in error_mapping.cpp
   }

@@ -19,7 +19,7 @@ enum ExitCode : int {
   kUnsupported = 32,       ///< the input uses something tabula does not support
   kOutputError = 33,       ///< an output file cannot be written
   kValidationFailed = 34,  ///< the plan failed validation (a planner bug: please report it)
-  kInternalError = 35,     ///< an internal consistency check failed (a bug: please report it)
+  kInternalError = 35,     ///< an internal check failed (a bug), or a helper is not installed
   kExternalPlannerFailed = 36,  ///< the external planner (--planner-cmd) failed
 };
 

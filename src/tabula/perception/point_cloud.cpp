@@ -1,8 +1,12 @@
-// Our cloud type and its PCD writer (no PCL: a binary PCD is a text header and the raw floats).
+// Our cloud type and its PCD writer (no PCL: a binary PCD is a text header and the raw floats);
+// reading goes through the PCL module (pcl_module.hpp, pcl/cloud_io.cpp).
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <sstream>
 
+#include "tabula/perception/pcl_module.hpp"
 #include "tabula/perception/point_cloud.hpp"
 
 namespace tabula::perception {
@@ -21,6 +25,17 @@ std::size_t count_valid(const PointCloud& cloud) {
   std::size_t n = 0;
   for (const Eigen::Vector3f& p : cloud.points) n += is_valid(p) ? 1 : 0;
   return n;
+}
+
+bool is_cloud_file(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".pcd" || ext == ".ply";
+}
+
+PointCloud read_cloud(const std::filesystem::path& path) {
+  return pcl_module::functions().read_cloud(path);
 }
 
 std::string pcd_text(const PointCloud& cloud) {

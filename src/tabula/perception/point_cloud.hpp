@@ -1,5 +1,6 @@
 // tabula::perception — point clouds as tabula sees them: our own small type (no PCL in any
-// public header), read from PCD and PLY files (with PCL, in cloud_io.cpp) and written as PCD.
+// public header), read from PCD and PLY files (with PCL, in the PCL module: pcl/cloud_io.cpp)
+// and written as PCD.
 //
 // Frames: the points are in the camera's optical frame C (x right, y down, z forward, metres),
 // as OpenNI/Kinect drivers write them. X_WC is the sensor pose from the PCD's VIEWPOINT field
@@ -23,6 +24,14 @@ namespace tabula::perception {
 /// point. what() is one line naming the file ("cloud.pcd: no valid point (all 307200 are NaN)").
 /// The CLI maps it to exit 31 (bad input file).
 class CloudError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reading or segmenting a cloud needs tabula's PCL module (tabula-pcl.so, loaded on first use):
+/// thrown when it is missing or cannot be loaded, an incomplete installation. what() names the
+/// paths tried. The CLI maps it to exit 35, as it does a missing full program.
+class PclModuleError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

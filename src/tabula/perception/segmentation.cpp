@@ -1,14 +1,6 @@
 // Table plane (RANSAC, PCL), candidates above it, Euclidean clusters (organized grid or PCL's
-// k-d tree); LCCP in lccp.cpp.
+// k-d tree); LCCP. What needs PCL is called through the PCL module (pcl_module.hpp).
 #include "tabula/perception/segmentation.hpp"
-
-#include <pcl/ModelCoefficients.h>
-#include <pcl/point_types.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
-#include <pcl/segmentation/sac_segmentation.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -20,7 +12,7 @@
 
 #include "tabula/geometry/convex_solid.hpp"
 #include "tabula/perception/crease_split.hpp"
-#include "tabula/perception/lccp.hpp"
+#include "tabula/perception/pcl_module.hpp"
 
 namespace tabula::perception {
 namespace {
@@ -139,30 +131,13 @@ std::vector<std::vector<std::size_t>> euclidean_clusters(const PointCloud& cloud
     }
     return clusters;
   }
-  pcl::PointCloud<pcl::PointXYZ>::Ptr pc(new pcl::PointCloud<pcl::PointXYZ>);
-  pc->reserve(candidates.size());
-  for (std::size_t i : candidates) {
-    const Eigen::Vector3f& p = cloud.points[i];
-    pc->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(candidates.size());
+  for (std::size_t i : candidates) points.push_back(cloud.points[i]);
+  clusters = pcl_module::functions().euclidean_clusters(points, kClusterTolerance_m);
+  for (std::vector<std::size_t>& cluster : clusters) {  // indices into `points`: into the cloud
+    for (std::size_t& j : cluster) j = candidates[j];
   }
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-  tree->setInputCloud(pc);
-  std::vector<pcl::PointIndices> found;
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(kClusterTolerance_m);
-  ec.setMinClusterSize(1);
-  ec.setMaxClusterSize(std::numeric_limits<int>::max());
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(pc);
-  ec.extract(found);
-  for (const pcl::PointIndices& c : found) {
-    std::vector<std::size_t> cluster;
-    for (int j : c.indices) cluster.push_back(candidates[static_cast<std::size_t>(j)]);
-    std::sort(cluster.begin(), cluster.end());
-    clusters.push_back(std::move(cluster));
-  }
-  std::sort(clusters.begin(), clusters.end(),
-            [](const auto& a, const auto& b) { return a.front() < b.front(); });
   return clusters;
 }
 
@@ -346,10 +321,10 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
   seg.labels.assign(cloud.size(), 0);
 
   // 1. The plane, on a subsample.
-  pcl::PointCloud<pcl::PointXYZ>::Ptr sample(new pcl::PointCloud<pcl::PointXYZ>);
+  std::vector<Eigen::Vector3f> sample;
   auto add = [&](std::size_t i) {
     const Eigen::Vector3f& p = cloud.points[i];
-    if (is_valid(p)) sample->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    if (is_valid(p)) sample.push_back(p);
   };
   if (cloud.organized()) {
     for (int v = 0; v < cloud.height; v += kPlaneSubsample) {
@@ -361,28 +336,19 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
     const std::size_t step = std::max<std::size_t>(1, cloud.size() / kMaxPlaneSamples);
     for (std::size_t i = 0; i < cloud.size(); i += step) add(i);
   }
-  if (sample->size() < 3) throw CloudError(file + ": too few valid points to find a table plane");
-  pcl::SACSegmentation<pcl::PointXYZ> sac;
-  sac.setOptimizeCoefficients(false);
-  sac.setMethodType(pcl::SAC_RANSAC);
-  sac.setDistanceThreshold(kPlaneThreshold_m);
-  sac.setMaxIterations(kRansacIterations);
-  sac.setInputCloud(sample);
+  if (sample.size() < 3) throw CloudError(file + ": too few valid points to find a table plane");
+  pcl_module::PlaneRequest request;
+  request.distance_threshold_m = kPlaneThreshold_m;
+  request.max_iterations = kRansacIterations;
   if (options.up_C) {
-    sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-    sac.setAxis(options.up_C->cast<float>());
-    sac.setEpsAngle(kMaxTableTilt_deg * std::numbers::pi / 180.0);
-  } else {
-    sac.setModelType(pcl::SACMODEL_PLANE);
+    request.axis = options.up_C->cast<float>();
+    request.max_tilt_rad = kMaxTableTilt_deg * std::numbers::pi / 180.0;
   }
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  sac.segment(inliers, coefficients);
-  if (inliers.indices.size() < 3 || coefficients.values.size() != 4) {
-    throw CloudError(file + ": no table plane found");
-  }
-  Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
-  double d = coefficients.values[3];
+  const pcl_module::PlaneCoefficients coefficients =
+      pcl_module::functions().fit_plane(sample, request);
+  if (!coefficients) throw CloudError(file + ": no table plane found");
+  Eigen::Vector3d n((*coefficients)[0], (*coefficients)[1], (*coefficients)[2]);
+  double d = (*coefficients)[3];
   d /= n.norm();
   n.normalize();
   // Refine by least squares on the points near the plane, twice: first on the subsample (it
@@ -395,7 +361,7 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
       }
     };
     if (pass == 0) {
-      for (const pcl::PointXYZ& q : sample->points) consider(Eigen::Vector3f(q.x, q.y, q.z));
+      for (const Eigen::Vector3f& p : sample) consider(p);
     } else {
       for (const Eigen::Vector3f& p : cloud.points) consider(p);
     }
@@ -417,8 +383,8 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
   // The table's hull (in the plane's basis) from the subsample's inliers.
   const auto [e1, e2] = plane_basis(n);
   std::vector<Eigen::Vector2d> flat;
-  for (const pcl::PointXYZ& q : sample->points) {
-    const Eigen::Vector3d p(q.x, q.y, q.z);
+  for (const Eigen::Vector3f& q : sample) {
+    const Eigen::Vector3d p = q.cast<double>();
     if (std::abs(n.dot(p) + d) < kPlaneThreshold_m) flat.emplace_back(e1.dot(p), e2.dot(p));
   }
   seg.table_hull = geometry::convex_hull_2d(flat);
@@ -444,7 +410,7 @@ Segmentation segment(const PointCloud& cloud, const SegmentationOptions& options
   // 3. Objects.
   const std::vector<std::vector<std::size_t>> clusters =
       options.method == SegmentationMethod::Lccp
-          ? lccp_segments(cloud, candidates)
+          ? pcl_module::functions().lccp_segments(cloud, candidates)
           : split_at_creases(cloud, euclidean_clusters(cloud, candidates), kClusterTolerance_m);
   const std::vector<std::vector<std::size_t>> merged = merge_parts(cloud, seg, clusters);
   std::uint32_t next = kFirstObjectLabel;

@@ -1,4 +1,5 @@
-// Reading PCD and PLY files with PCL (the only PCL in the reading path).
+// Reading PCD and PLY files with PCL (the only PCL in the reading path). Part of the PCL module
+// (pcl_module.hpp).
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
@@ -13,7 +14,7 @@
 #include <limits>
 #include <optional>
 
-#include "tabula/perception/point_cloud.hpp"
+#include "tabula/perception/pcl/implementations.hpp"
 
 namespace tabula::perception {
 namespace {
@@ -142,10 +143,9 @@ PointCloud convert(const pcl::PCLPointCloud2& blob, const fs::path& path) {
 
 }  // namespace
 
-bool is_cloud_file(const fs::path& path) {
-  const std::string ext = lower_extension(path);
-  return ext == ".pcd" || ext == ".ply";
-}
+}  // namespace tabula::perception
+
+namespace tabula::perception::pcl_module {
 
 PointCloud read_cloud(const fs::path& path) {
   check_readable(path);
@@ -214,8 +214,7 @@ PointCloud read_cloud(const fs::path& path) {
   }
   if (result < 0) fail(path, ext == ".ply" ? "not a readable PLY file" : "not a readable PCD file");
   PointCloud cloud = convert(blob, path);
-  const std::size_t valid = count_valid(cloud);
-  if (valid == 0) {
+  if (std::none_of(cloud.points.begin(), cloud.points.end(), is_valid)) {
     fail(path, "no valid point (all " + std::to_string(cloud.size()) + " are NaN or infinite)");
   }
   if (origin.head<3>().allFinite() && orientation.coeffs().allFinite() &&
@@ -227,4 +226,4 @@ PointCloud read_cloud(const fs::path& path) {
   return cloud;
 }
 
-}  // namespace tabula::perception
+}  // namespace tabula::perception::pcl_module

@@ -1,6 +1,5 @@
 // Supervoxels + LCCP (PCL), with the original system's parameters. Its own translation unit:
-// these PCL headers are the heaviest of the stage.
-#include "tabula/perception/lccp.hpp"
+// these PCL headers are the heaviest of the stage. Part of the PCL module (pcl_module.hpp).
 
 #include <pcl/point_types.h>
 #include <pcl/segmentation/lccp_segmentation.h>
@@ -9,7 +8,9 @@
 #include <algorithm>
 #include <map>
 
-namespace tabula::perception {
+#include "tabula/perception/pcl/implementations.hpp"
+
+namespace tabula::perception::pcl_module {
 namespace {
 
 // The original implementation's parameters (../shared/original-implementation.md, Perception).
@@ -27,9 +28,8 @@ using Point = pcl::PointXYZRGBA;
 
 }  // namespace
 
-std::vector<std::vector<std::size_t>> lccp_segments(const PointCloud& cloud,
-                                                    const std::vector<std::size_t>& candidates) {
-  std::vector<std::vector<std::size_t>> segments;
+Segments lccp_segments(const PointCloud& cloud, const std::vector<std::size_t>& candidates) {
+  Segments segments;
   if (candidates.empty()) return segments;
   pcl::PointCloud<Point>::Ptr pc(new pcl::PointCloud<Point>);
   pc->reserve(candidates.size());
@@ -74,4 +74,4 @@ std::vector<std::vector<std::size_t>> lccp_segments(const PointCloud& cloud,
   return segments;
 }
 
-}  // namespace tabula::perception
+}  // namespace tabula::perception::pcl_module
