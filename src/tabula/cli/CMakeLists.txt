@@ -33,15 +33,27 @@ set_target_properties(tabula_full PROPERTIES OUTPUT_NAME ${TABULA_FULL_PROGRAM_N
 add_executable(tabula main.cpp)
 target_link_libraries(tabula PRIVATE tabula_cli_core tabula_warnings)
 add_dependencies(tabula tabula_full)  # building `tabula` builds a program that runs every command
-# The core linked statically (static-pie keeps address randomisation): with no shared library to
-# load and bind, `tabula solve` starts in about the time of /bin/true (README, "Start-up");
-# -static-libstdc++ alone where a static link is not possible. Not under the sanitizers, whose
-# runtimes are shared libraries (option TABULA_STATIC_CORE, on by default).
+# The core linked statically: with no shared library to load and bind, `tabula solve` starts
+# in about the time of /bin/true (README, "Start-up"); -static-libstdc++ alone where a static link
+# is not possible. Not under the sanitizers, whose runtimes are shared libraries (option
+# TABULA_STATIC_CORE, on by default). Not position-independent by default: a static-pie
+# relocates itself at every start (5,000 relocations, their pages copied on write), 0.2 ms of
+# the 2 ms budget of an empty problem; the stack, heap and mappings are still randomised, only
+# the program's own addresses are fixed. -DTABULA_CORE_PIE=ON links it -static-pie instead.
+option(TABULA_CORE_PIE "Link the static core position-independent (-static-pie)" OFF)
 if(TABULA_STATIC_CORE AND NOT TABULA_SANITIZE AND NOT TABULA_BUILD_FUZZERS)
   include(CheckLinkerFlag)
-  check_linker_flag(CXX -static-pie TABULA_HAVE_STATIC_PIE)
-  if(TABULA_HAVE_STATIC_PIE)
-    target_link_options(tabula PRIVATE -static-pie)
+  if(TABULA_CORE_PIE)
+    check_linker_flag(CXX -static-pie TABULA_HAVE_STATIC_PIE)
+    set(tabula_static_link -static-pie)
+    set(tabula_static_link_works ${TABULA_HAVE_STATIC_PIE})
+  else()
+    check_linker_flag(CXX "-static;-no-pie" TABULA_HAVE_STATIC_NO_PIE)
+    set(tabula_static_link -static -no-pie)
+    set(tabula_static_link_works ${TABULA_HAVE_STATIC_NO_PIE})
+  endif()
+  if(tabula_static_link_works)
+    target_link_options(tabula PRIVATE ${tabula_static_link})
   else()
     target_link_options(tabula PRIVATE -static-libstdc++ -static-libgcc)
   endif()

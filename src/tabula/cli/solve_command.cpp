@@ -61,10 +61,13 @@ constexpr std::size_t kHeapReserveBytes = std::size_t{64} << 20;
 // threshold is 128 KB): the file's text and the large vectors benefit too.
 constexpr std::size_t kHeapMmapThresholdBytes = std::size_t{32} << 20;
 constexpr std::uintptr_t kHugePageBytes = std::uintptr_t{2} << 20;  // x86-64 THP size
-// Inputs from this size on (domain and problem together) get the huge-page heap: their AST is
-// several MB. Smaller runs (the 7-object problem: 74 KB) fit in the first, ordinary pages of the
-// heap anyway, and the empty problem's start-up stays untouched.
-constexpr std::uintmax_t kHugePageInputBytes = 256 * 1024;
+constexpr std::uintptr_t kSmallPageBytes = 4096;                     // x86-64 base page
+// Inputs from this size on (domain and problem together) get the huge-page heap: their AST,
+// grounding and search touch more than 1 MB (the 7-object problem, 74 KB: ~2.3 MB, 570 page
+// faults without it, ~40 with it; 7.9 -> 3.5 ms a run). Below, one huge page costs as much as
+// the faults it saves (gripper, 1.5 KB: 2.9 ms either way), and the empty problem's start-up
+// stays untouched.
+constexpr std::uintmax_t kHugePageInputBytes = 16 * 1024;
 
 using planner::SearchAlgorithm;
 using planner::SearchStatus;
@@ -148,27 +151,31 @@ std::uint64_t mebibytes(std::uint64_t megabytes) {
                                    : megabytes << kMebibyteShift;
 }
 
-/// One line for people, on stderr (stdout carries the plan).
+/// One line for people, on stderr (stdout carries the plan): composed first, then written at
+/// once (std::cerr is unbuffered: every << was a write system call, some 30 of them).
 void print_summary(const planner::PlannerResult& r, const ParseStatistics& parse,
                    const SolveArguments& args) {
-  std::cerr << "tabula solve: " << planner::to_string(r.status);
+  std::ostringstream line;
+  line << "tabula solve: " << planner::to_string(r.status);
   // A limit names its stage, as parsing and grounding do ("out of time while grounding", "…
   // while building the heuristic", "… while searching").
   if (r.status == SearchStatus::OutOfTime) {
-    std::cerr << " while " << planner::to_string(r.stopped_in) << " (limit " << args.time_limit_s
-              << " s)";
+    line << " while " << planner::to_string(r.stopped_in) << " (limit " << args.time_limit_s
+         << " s)";
   } else if (r.status == SearchStatus::OutOfMemory) {
-    std::cerr << " while " << planner::to_string(r.stopped_in) << " (limit "
-              << args.memory_limit_mb << " MB)";
+    line << " while " << planner::to_string(r.stopped_in) << " (limit " << args.memory_limit_mb
+         << " MB)";
   }
   if (r.status == SearchStatus::Solved) {
-    std::cerr << ", cost " << r.cost << (r.optimal ? " (optimal)" : " (not proven optimal)")
-              << ", " << r.plan.size() << " steps";
+    line << ", cost " << r.cost << (r.optimal ? " (optimal)" : " (not proven optimal)") << ", "
+         << r.plan.size() << " steps";
   }
-  std::cerr << "; " << r.statistics.expanded << " expanded, " << r.statistics.generated
-            << " generated; " << r.num_facts << " facts, " << r.num_operators << " operators; "
-            << describe_parse(parse) << ", ground " << r.timings.ground_ms << " ms, search "
-            << r.timings.search_ms << " ms [" << args.search << ", " << (r.heuristic.empty() ? args.heuristic : r.heuristic) << "]\n";
+  line << "; " << r.statistics.expanded << " expanded, " << r.statistics.generated
+       << " generated; " << r.num_facts << " facts, " << r.num_operators << " operators; "
+       << describe_parse(parse) << ", ground " << r.timings.ground_ms << " ms, search "
+       << r.timings.search_ms << " ms [" << args.search << ", "
+       << (r.heuristic.empty() ? args.heuristic : r.heuristic) << "]\n";
+  std::cerr << line.str();
 }
 
 /// Backs the heap with transparent huge pages for this run. Reading a large PDDL file builds an
@@ -182,15 +189,28 @@ void print_summary(const planner::PlannerResult& r, const ParseStatistics& parse
 void use_huge_page_heap() {
   mallopt(M_MMAP_THRESHOLD, static_cast<int>(kHeapMmapThresholdBytes));
   mallopt(M_TRIM_THRESHOLD, static_cast<int>(2 * kHeapReserveBytes));
+  // The heap starts at a random address (ASLR), and only whole, aligned 2 MB ranges that
+  // nothing touched before the madvise can become huge pages: grown where it stood, the first
+  // up-to-2 MB of the heap (all of a small run's AST) stayed in 4 KB pages, at random. So the
+  // break is first moved to one page below a 2 MB boundary (a gap of address space, never
+  // touched; glibc's malloc takes it as a foreign sbrk and grows from there): the headers the
+  // growth writes land in that page, and everything from the boundary on can be huge.
+  const auto top = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  const std::uintptr_t boundary =
+      (top + kSmallPageBytes + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
+  const std::uintptr_t start = boundary - kSmallPageBytes;
+  const bool moved =
+      start == top || sbrk(static_cast<std::intptr_t>(start - top)) != reinterpret_cast<void*>(-1);
   // A block of a quarter of the reserve, plus the rest as padding: one growth of the whole.
   const std::size_t probe_bytes = kHeapReserveBytes / 4;
   mallopt(M_TOP_PAD, static_cast<int>(kHeapReserveBytes - probe_bytes));
   void* const probe = std::malloc(probe_bytes);
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
   const auto at = reinterpret_cast<std::uintptr_t>(probe);
-  const std::uintptr_t begin = (at + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
-  // The block starts in what was the top of the heap, below the old end, and the heap now ends
-  // past it (not so when the allocator is not glibc's, or the block was mapped on its own).
+  const std::uintptr_t begin =
+      moved && at >= start ? boundary : (at + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
+  // The block lies in the new growth, and the heap now ends past it (not so when the allocator
+  // is not glibc's, or the block was mapped on its own).
   if (probe != nullptr && at + probe_bytes <= end && begin < end) {
     // A hint: an error (e.g. EINVAL without THP support) changes nothing.
     madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);

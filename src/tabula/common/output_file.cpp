@@ -291,7 +291,10 @@ constexpr std::size_t kStdoutBufferBytes = 64 * 1024;
 /// std::cout's buffer under watch_stdout(): writes to fd 1 and keeps the first errno.
 class WatchedStdout : public std::streambuf {
  public:
-  WatchedStdout() : buffer_(kStdoutBufferBytes) { reset(); }
+  // Not value-initialised: zeroing 64 KB touched 16 pages at every start, for short outputs.
+  WatchedStdout() : buffer_(std::make_unique_for_overwrite<char[]>(kStdoutBufferBytes)) {
+    reset();
+  }
   int first_error() const { return error_; }
 
  protected:
@@ -306,7 +309,7 @@ class WatchedStdout : public std::streambuf {
   int sync() override { return drain(); }
 
  private:
-  void reset() { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+  void reset() { setp(buffer_.get(), buffer_.get() + kStdoutBufferBytes); }
   /// Writes what is buffered; after an error the rest is dropped (the error is what counts).
   int drain() {
     const std::string_view pending(pbase(), static_cast<std::size_t>(pptr() - pbase()));
@@ -315,7 +318,7 @@ class WatchedStdout : public std::streambuf {
     error_ = write_all(STDOUT_FILENO, pending);
     return error_ != 0 ? -1 : 0;
   }
-  std::vector<char> buffer_;
+  std::unique_ptr<char[]> buffer_;
   int error_ = 0;
 };
 

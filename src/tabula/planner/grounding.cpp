@@ -143,19 +143,26 @@ struct CompiledCondition {
   std::vector<int> slot_types;  ///< their types (index into type_objects)
 };
 
-struct CompiledEffect {
-  Effect::Kind kind = Effect::Kind::And;
-  CompiledAtom atom;
-  std::vector<CompiledEffect> children;
-  std::vector<int> slots;
-  std::vector<int> slot_types;
-  CompiledCondition condition;
+/// What only quantified, conditional and cost effects have. Out of line: a plain add or delete
+/// (nearly every effect of a grounded domain: ~15,000 in the 20-object one) is then a third of
+/// the size, and constructing them was a fifth of that domain's solve time.
+struct CompiledEffectDetail {
+  std::vector<int> slots;       ///< Forall: the quantified variables' slots
+  std::vector<int> slot_types;  ///< their types (index into type_objects)
+  CompiledCondition condition;  ///< When
   // IncreaseCost
   bool cost_is_function = false;
   std::int64_t cost_constant = 0;
   int cost_function = -1;
   std::vector<Term> cost_args;
-  pddl::SourceLocation loc;
+  pddl::SourceLocation loc;  ///< where a cost out of the planner's range is reported
+};
+
+struct CompiledEffect {
+  Effect::Kind kind = Effect::Kind::And;
+  CompiledAtom atom;  ///< Add, Delete
+  std::vector<CompiledEffect> children;
+  std::unique_ptr<CompiledEffectDetail> detail;  ///< Forall, When, IncreaseCost
 };
 
 struct CompiledSchema {
@@ -519,7 +526,11 @@ class Grounder {
   void compile_effect_into(CompiledEffect& c, const Effect& eff, Scope& scope, int& num_slots,
                            bool conditional) {
     c.kind = eff.kind;
-    c.loc = eff.loc;
+    if (eff.kind == Effect::Kind::Forall || eff.kind == Effect::Kind::When ||
+        eff.kind == Effect::Kind::IncreaseCost) {
+      c.detail = std::make_unique<CompiledEffectDetail>();
+      c.detail->loc = eff.loc;
+    }
     switch (eff.kind) {
       case Effect::Kind::Add:
       case Effect::Kind::Delete:
@@ -531,20 +542,20 @@ class Grounder {
               where(eff.loc) + "costs inside conditional effects are not supported", true);
         }
         if (eff.cost.kind == pddl::CostExpression::Kind::Constant) {
-          c.cost_constant = eff.cost.value;
+          c.detail->cost_constant = eff.cost.value;
         } else {
-          c.cost_is_function = true;
-          c.cost_function = function_id(eff.cost.function.predicate);
+          c.detail->cost_is_function = true;
+          c.detail->cost_function = function_id(eff.cost.function.predicate);
           for (const std::string& t : eff.cost.function.args) {
-            c.cost_args.push_back(compile_term(t, scope, eff.cost.loc));
+            c.detail->cost_args.push_back(compile_term(t, scope, eff.cost.loc));
           }
         }
         break;
       case Effect::Kind::Forall: {
         const std::size_t mark = scope.variables.size();
         for (const pddl::TypedName& v : eff.variables) {
-          c.slots.push_back(num_slots);
-          c.slot_types.push_back(type_id(v.type));
+          c.detail->slots.push_back(num_slots);
+          c.detail->slot_types.push_back(type_id(v.type));
           scope.variables.emplace_back(v.name, num_slots++);
         }
         c.children.reserve(eff.children.size());
@@ -555,7 +566,7 @@ class Grounder {
         break;
       }
       case Effect::Kind::When:
-        compile_condition_into(c.condition, eff.condition, scope, num_slots);
+        compile_condition_into(c.detail->condition, eff.condition, scope, num_slots);
         c.children.reserve(eff.children.size());
         for (const Effect& child : eff.children) {
           compile_effect_into(c.children.emplace_back(), child, scope, num_slots, true);
@@ -619,7 +630,6 @@ class Grounder {
     Scope scope;
     int num_slots = 0;
     s.effect.kind = Effect::Kind::Add;
-    s.effect.loc = rule.loc;
     s.effect.atom.predicate = predicate_index_.at(rule.head.predicate);
     for (const pddl::TypedName& p : rule.parameters) {
       s.parameter_types.push_back(type_id(p.type));
@@ -825,7 +835,7 @@ class Grounder {
   }
 
   void mark_positive_reads(const CompiledEffect& e) {
-    if (e.kind == Effect::Kind::When) mark_positive_reads(e.condition, false);
+    if (e.kind == Effect::Kind::When) mark_positive_reads(e.detail->condition, false);
     for (const CompiledEffect& child : e.children) mark_positive_reads(child);
   }
 
@@ -1278,7 +1288,7 @@ class Grounder {
         expand_effect(e, 0, condition, slots, op);
         break;
       case K::When: {
-        Dnf cond = ground_bounded(e.condition, slots);
+        Dnf cond = ground_bounded(e.detail->condition, slots);
         for (const Conjunction& disjunct : cond.disjuncts) {
           auto merged = conjoin(condition, disjunct);
           if (!merged) continue;
@@ -1288,7 +1298,7 @@ class Grounder {
       }
       case K::IncreaseCost:
         // Without (:metric minimize (total-cost)) every action costs 1 and costs are not read.
-        if (problem_->metric_minimize_total_cost) add_cost(op, cost_value(e, slots, op), e.loc);
+        if (problem_->metric_minimize_total_cost) add_cost(op, cost_value(e, slots, op), e.detail->loc);
         break;
     }
   }
@@ -1296,12 +1306,13 @@ class Grounder {
   void expand_effect(const CompiledEffect& e, std::size_t i, const Conjunction& condition,
                      std::vector<std::int32_t>& slots, GroundOperator& op) {
     tick();
-    if (i == e.slots.size()) {
+    const CompiledEffectDetail& forall = *e.detail;
+    if (i == forall.slots.size()) {
       for (const CompiledEffect& child : e.children) ground_effect(child, condition, slots, op);
       return;
     }
-    for (std::int32_t o : type_objects_[e.slot_types[i]]) {
-      slots[e.slots[i]] = o;
+    for (std::int32_t o : type_objects_[forall.slot_types[i]]) {
+      slots[forall.slots[i]] = o;
       expand_effect(e, i + 1, condition, slots, op);
     }
   }
@@ -1322,10 +1333,11 @@ class Grounder {
 
   Cost cost_value(const CompiledEffect& e, const std::vector<std::int32_t>& slots,
                   const GroundOperator& op) const {
-    if (!e.cost_is_function) return e.cost_constant;
+    const CompiledEffectDetail& cost = *e.detail;
+    if (!cost.cost_is_function) return cost.cost_constant;
     std::vector<std::int32_t> args;
-    for (Term t : e.cost_args) args.push_back(resolve(t, slots));
-    const std::string& name = function_list_[e.cost_function];
+    for (Term t : cost.cost_args) args.push_back(resolve(t, slots));
+    const std::string& name = function_list_[cost.cost_function];
     auto f = function_values_.find(name);
     if (f != function_values_.end()) {
       auto v = f->second.find(args);
