@@ -8,8 +8,10 @@
 //   with pulls the cluster is cleared, without them (and with the paper's model) it is not.
 //   That is in a world where pulls slide (pull_height_ratio infinite, as the kinematic executor
 //   moves objects): box7 is 14.8 cm high on a 6.7 cm base along the pull, and a real drag
-//   (MuJoCo) tips it onto its side, 11.4 cm wide, ungraspable; so the default model does not
-//   offer that pull and leaves the cluster (tests/predicates/pull_tipping_test.cpp).
+//   (MuJoCo) tips it onto its side, 11.4 cm wide, ungraspable; so with pulls along the
+//   direction nearest to the robot only, the model does not offer that pull and leaves the
+//   cluster (tests/predicates/pull_tipping_test.cpp). The default tries pulls along every
+//   direction towards the robot (PullDirections::Towards), and one beside it clears it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -82,8 +84,14 @@ TEST(Pull, TheClusterIsClearedWithPullsAndLeftWithout) {
   EXPECT_EQ(without.left.size(), 4u);
   EXPECT_THAT(without.left[0].reason, HasSubstr("blocked by"));
   EXPECT_EQ(clear(seed123_cluster(), ActionModel::paper()).left.size(), 4u);
-  // The default model: the one pull that clears it would tip box7 into an ungraspable pose.
-  EXPECT_EQ(clear(seed123_cluster(), ActionModel::extended()).left.size(), 4u);
+  // Pulls along the nearest direction only: the one pull that clears it would tip box7 into an
+  // ungraspable pose. The default also tries the directions beside it, and clears the cluster.
+  ActionModel nearest = ActionModel::extended();
+  nearest.pull_directions = predicates::PullDirections::Nearest;
+  EXPECT_EQ(clear(seed123_cluster(), nearest).left.size(), 4u);
+  const ClearingResult by_default = clear(seed123_cluster(), ActionModel::extended());
+  EXPECT_EQ(by_default.status, ClearingStatus::Cleared);
+  EXPECT_TRUE(by_default.left.empty());
 }
 
 TEST(Pull, APullGoesTowardsTheRobotWithTheGripperOnTheTopAndFreesANeighbour) {

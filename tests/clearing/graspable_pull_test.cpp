@@ -4,8 +4,10 @@
 // - Two rows of three boxes packed touching (2 × 3, the rows one behind the other as seen from
 //   the robot): every grasp candidate of every box is blocked by two or three neighbours, and a
 //   push needs room behind the box that a neighbour takes. A push or pull aside deletes one block
-//   fact and the moved box keeps its own blockers, so without pulls until graspable the rows are
-//   left; with them a front box is dragged out of the rows and grasped, and so on.
+//   fact and the moved box keeps its own blockers, so without pulls until graspable (and with
+//   pulls aside along the direction nearest to the robot only) the rows are left; with them a
+//   front box is dragged out of the rows and grasped, and so on. Pulls aside along every
+//   direction towards the robot (the default) clear the rows too, without them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,9 +71,12 @@ TEST(GraspablePull, TheTouchingRowsAreClearedWithPullsUntilGraspableAndLeftWitho
   EXPECT_TRUE(std::any_of(with.steps.begin(), with.steps.end(), [](const StepRecord& s) {
     return s.pddl.rfind("(push ", 0) == 0;
   }));
-  const ClearingResult without = clear(scene, without_graspable_pulls());
+  ActionModel neither = without_graspable_pulls();
+  neither.pull_directions = predicates::PullDirections::Nearest;
+  const ClearingResult without = clear(scene, neither);
   EXPECT_EQ(without.status, ClearingStatus::PartiallyCleared);
   EXPECT_FALSE(without.left.empty());
+  EXPECT_EQ(clear(scene, without_graspable_pulls()).status, ClearingStatus::Cleared);
 }
 
 // room_push_test.cpp's pair (7 × 12 cm boxes touching along their long faces, on a 30 cm

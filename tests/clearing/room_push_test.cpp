@@ -87,7 +87,9 @@ TEST(RoomPush, PushesAsideAreOfferedOnlyInTheExtendedModel) {
     // On the scan grid, within the table edge and max_push.
     const double steps = (aside.push.length - scene.planning.min_push) / predicates::kPushScanStep;
     EXPECT_NEAR(steps, std::round(steps), 1e-6);
-    EXPECT_LE(aside.push.length, (kNarrowTable - kLong) / 2 + 1e-9);
+    // Across the narrow table (pushes; a pull may go along a diagonal, within max_push).
+    EXPECT_LE(aside.push.length,
+              aside.pull ? scene.planning.max_push : (kNarrowTable - kLong) / 2 + 1e-9);
     EXPECT_GE(aside.push.cost, 1);
   }
   ActionModel off = ActionModel::extended();

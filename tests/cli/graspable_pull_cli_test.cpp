@@ -62,9 +62,15 @@ TEST_F(GraspablePullCli, ClearClearsTheRowsWithThemAndLeavesBoxesWithout) {
   const CommandRun on = run("clear --json " + rows());
   EXPECT_EQ(on.exit_code, 0) << on.err;
   EXPECT_EQ(nlohmann::json::parse(on.out).at("status"), "cleared");
-  const CommandRun off = run("clear --json --graspable-pulls off " + rows());
+  // Without them, and with pulls aside along the direction nearest to the robot only.
+  const CommandRun off =
+      run("clear --json --graspable-pulls off --pull-directions nearest " + rows());
   EXPECT_EQ(off.exit_code, 12) << off.err;
   EXPECT_FALSE(nlohmann::json::parse(off.out).at("left").empty());
+  // Pulls aside along every direction towards the robot (the default) clear them too.
+  const CommandRun towards = run("clear --json --graspable-pulls off " + rows());
+  EXPECT_EQ(towards.exit_code, 0) << towards.err;
+  EXPECT_EQ(run("clear --pull-directions sideways " + rows()).exit_code, 30);
 }
 
 TEST_F(GraspablePullCli, ABadValueIsRefused) {

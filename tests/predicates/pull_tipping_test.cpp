@@ -5,7 +5,9 @@
 // side, 11.4 cm wide.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
+#include <set>
 #include <string>
 
 #include "predicates/dense_scenes.hpp"
@@ -34,12 +36,46 @@ std::string pulled_objects(const SymbolicState& state) {
   return ids;
 }
 
+ActionModel nearest_pulls() {
+  ActionModel model = ActionModel::extended();
+  model.pull_directions = PullDirections::Nearest;
+  return model;
+}
+
+ActionModel sliding(ActionModel model) {
+  model.pull_height_ratio = std::numeric_limits<double>::infinity();  // pulls always slide
+  return model;
+}
+
+// The directions of box7's pulls that make room in `state`.
+std::set<int> box7_pull_directions(const SymbolicState& state) {
+  std::set<int> directions;
+  for (const AsidePush& aside : state.aside_pushes) {
+    if (aside.pull && state.objects[aside.object].id == "box7") directions.insert(aside.direction);
+  }
+  return directions;
+}
+
+// Pulls along the direction nearest to the base only: box7's would tip it, so none is offered.
 TEST(PullTipping, ATallBoxIsNotPulledWhereItWouldLieUngraspable) {
-  ActionModel sliding = ActionModel::extended();
-  sliding.pull_height_ratio = std::numeric_limits<double>::infinity();  // pulls always slide
   const scene::Scene scene = seed123_cluster();
-  EXPECT_EQ(pulled_objects(compute_predicates(scene, sliding)), "box7");
-  EXPECT_EQ(pulled_objects(compute_predicates(scene, ActionModel::extended())), "");
+  EXPECT_EQ(pulled_objects(compute_predicates(scene, sliding(nearest_pulls()))), "box7");
+  EXPECT_EQ(pulled_objects(compute_predicates(scene, nearest_pulls())), "");
+}
+
+// Pulls along every direction towards the base (the default): box7 is pulled only along
+// directions where it slides or lies graspable, never along the nearest one.
+TEST(PullTipping, AlongTheDirectionsTowardsTheBaseOnlyThoseThatLeaveItGraspable) {
+  const scene::Scene scene = seed123_cluster();
+  const std::set<int> nearest = box7_pull_directions(compute_predicates(scene, sliding(nearest_pulls())));
+  ASSERT_EQ(nearest.size(), 1u);
+  const std::set<int> all = box7_pull_directions(compute_predicates(scene, sliding(ActionModel::extended())));
+  const std::set<int> kept = box7_pull_directions(compute_predicates(scene, ActionModel::extended()));
+  EXPECT_TRUE(all.count(*nearest.begin()));
+  EXPECT_FALSE(kept.count(*nearest.begin()));
+  EXPECT_FALSE(kept.empty());
+  EXPECT_TRUE(std::includes(all.begin(), all.end(), kept.begin(), kept.end()));
+  EXPECT_LT(kept.size(), all.size());
 }
 
 TEST(PullTipping, ATallBoxThatWouldLieGraspableIsPulled) {

@@ -61,6 +61,12 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "graspable) instead of the push, where it meets fewer objects; off: pushes "
                   "only (default: off with --actions paper, on with extended)")
       ->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--pull-directions", args.pull_directions,
+                  "the directions a pull that makes room is tried along: nearest (the push "
+                  "direction nearest to the robot) or towards (every push direction with a "
+                  "component towards the robot: a cluster whose nearest pulls are all blocked "
+                  "is opened along another; default: towards)")
+      ->check(CLI::IsMember({"nearest", "towards"}));
 }
 
 predicates::ActionModel action_model_of(const ActionArguments& args) {
@@ -79,6 +85,8 @@ predicates::ActionModel action_model_of(const ActionArguments& args) {
   if (args.pulls == "off") model.pulls = false;
   if (args.graspable_pulls == "on") model.graspable_pulls = true;
   if (args.graspable_pulls == "off") model.graspable_pulls = false;
+  if (args.pull_directions == "nearest") model.pull_directions = predicates::PullDirections::Nearest;
+  if (args.pull_directions == "towards") model.pull_directions = predicates::PullDirections::Towards;
   return model;
 }
 

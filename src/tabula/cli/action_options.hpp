@@ -29,6 +29,7 @@ struct ActionArguments {
   std::string pulls;                ///< "": the model's default
   std::string farther_room_pushes;  ///< "": the model's default
   std::string graspable_pulls;      ///< "": the model's default
+  std::string pull_directions;      ///< "": the model's default
 };
 
 /// Adds --actions and --push-directions to `sub`, stored into `args` (which must outlive it).

@@ -227,6 +227,8 @@ nlohmann::json options_json(const BenchClearArguments& args) {
       {"pulls", model.pulls},
       {"farther_room_pushes", model.farther_room_pushes},
       {"graspable_pulls", model.graspable_pulls},
+      {"pull_directions",
+       model.pull_directions == predicates::PullDirections::Nearest ? "nearest" : "towards"},
       {"perceive", args.loop.perceive}};
   if (args.loop.perceive) options["noise"] = args.loop.noise;
   return options;

@@ -42,6 +42,12 @@ enum class GraspPoses {
   All,  ///< every candidate of the rule above
 };
 
+/// The directions pulls that make room are tried along (ActionModel::pull_directions).
+enum class PullDirections {
+  Nearest,  ///< the push direction nearest to the robot base
+  Towards,  ///< every push direction with a component towards the robot base
+};
+
 struct ActionModel {
   /// K: push directions per object (a multiple of 4 in [4, 32]).
   int push_directions = kExtendedPushDirections;
@@ -58,6 +64,11 @@ struct ActionModel {
   /// to the base, by the least length that frees a neighbour's grasp candidate. A pull needs no
   /// room beside o, which a push in dense clutter lacks. Only with room_pushes.
   bool pulls = true;
+  /// Which of o's push directions a pull that makes room is tried along. Towards: in a tight
+  /// cluster (three objects in a triangle) the nearest direction of each is often blocked by
+  /// another while a direction beside it is free; at 20 objects × 50 tables it took the tables
+  /// cleared from 39 to 47 (objects 94.9 % → 99.6 %), at 10 × 100 from 98 to 100.
+  PullDirections pull_directions = PullDirections::Towards;
   /// Pushes (and pulls) that make room whose least length leaves o blocking a grasp candidate
   /// it did not block go on along the scan grid to the least length at which it blocks none
   /// (room_push.hpp), instead of not being offered: in rows, o's first free place is often

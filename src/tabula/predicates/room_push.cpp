@@ -201,6 +201,32 @@ const std::optional<PushOption>& offer(const World& world, const CandidateGrid& 
   return it->second;
 }
 
+
+/// Per push direction of o, whether a pull along it is tried: the direction nearest to the robot
+/// base (PullDirections::Nearest), or every one with a component towards the base (Towards);
+/// never one that would tip o into a pose no grasp fits (pull_tips_into_ungraspable).
+std::vector<char> pull_directions(const World& world, const ObjectModel& object, const Vec3& p_WB) {
+  std::vector<char> pullable(object.push_directions_W.size(), 0);
+  if (!world.actions.pulls) return pullable;
+  if (world.actions.pull_directions == PullDirections::Nearest) {
+    const int k = towards_base(object, p_WB);
+    if (k >= 0) pullable[static_cast<std::size_t>(k)] = 1;
+  } else {
+    const Vec2 c = footprint_centroid(object.footprint);
+    const Vec2 to_base(p_WB.x() - c.x(), p_WB.y() - c.y());
+    for (std::size_t k = 0; k < pullable.size(); ++k) {
+      const Vec3& d = object.push_directions_W[k];
+      pullable[k] = d.x() * to_base.x() + d.y() * to_base.y() > 0 ? 1 : 0;
+    }
+  }
+  for (std::size_t k = 0; k < pullable.size(); ++k) {
+    if (pullable[k] && pull_tips_into_ungraspable(world, object, object.push_directions_W[k])) {
+      pullable[k] = 0;  // it would leave o lying ungraspable
+    }
+  }
+  return pullable;
+}
+
 }  // namespace
 
 AsidePushes aside_pushes(const World& world, const AsideReuse* reuse,
@@ -221,11 +247,7 @@ AsidePushes aside_pushes(const World& world, const AsideReuse* reuse,
                         : -1;
     const int directions = static_cast<int>(world.objects[o].push_directions_W.size());
     const ObjectModel& object = world.objects[o];
-    int pull_direction = world.actions.pulls ? towards_base(object, p_WB) : -1;
-    if (pull_direction >= 0 &&
-        pull_tips_into_ungraspable(world, object, object.push_directions_W[pull_direction])) {
-      pull_direction = -1;  // it would leave o lying ungraspable
-    }
+    const std::vector<char> pullable = pull_directions(world, object, p_WB);
     for (int k = 0; k < directions; ++k) {
       PushProbe probe(world, o, k);
       if (probe.size() == 0) continue;
@@ -273,7 +295,7 @@ AsidePushes aside_pushes(const World& world, const AsideReuse* reuse,
           continue;
         }
         // A pull where no push of o along k frees the candidate (computed afresh each time).
-        if (k != pull_direction) continue;
+        if (!pullable[static_cast<std::size_t>(k)]) continue;
         if (!pull) pull.emplace(world, o, k, true);
         const std::optional<PushOption>& pulled =
             offer(world, grid, o, *pull, j, mine, pulled_at_length);

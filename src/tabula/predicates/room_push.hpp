@@ -11,10 +11,11 @@
 //     (so that the facts stay sound after the push: it only deletes block_grasp(o, n, g)),
 // and o stays on the table (the scan grid ends at its edge). d_min and cost are the paper's
 // (push.cpp's least_clearance and push_cost over the same sweep), with no blocker to ignore.
-// With ActionModel::pulls, o's direction nearest to the robot base (the largest component
-// towards it, > 0) is also tried as a pull (push.hpp, pull_start_pose: the closed gripper on
-// o's top drags it, so it needs no room behind o) for each (n, g) that no push aside along it
-// frees: the same length rule and the same two conditions on its own sweeps, AsidePush::pull.
+// With ActionModel::pulls, o's directions with a component towards the robot base (or only the
+// nearest one, the largest component, with PullDirections::Nearest) are also tried as pulls
+// (push.hpp, pull_start_pose: the closed gripper on o's top drags it, so it needs no room
+// behind o) for each (n, g) that no push aside along it frees: the same length rule and the
+// same two conditions on its own sweeps, AsidePush::pull.
 // With ActionModel::farther_room_pushes, where o at s would block a candidate it did not block,
 // s is instead the least grid length from there on at which it blocks none (the conditions as
 // above, the sweeps over that longer push).
