@@ -107,8 +107,9 @@ struct AsidePush {
   int candidate = -1;
   PushOption push;
   /// A pull (ActionModel::pulls, push.hpp pull_start_pose: push.X_WG_start on o's top) rather
-  /// than a push: offered along o's direction nearest to the robot base, where no push aside
-  /// with the same (object, direction, neighbour, candidate) is.
+  /// than a push: offered along o's directions towards the robot base (ActionModel::
+  /// pull_directions), where no push aside with the same (object, direction, neighbour,
+  /// candidate) is.
   bool pull = false;
 };
 
