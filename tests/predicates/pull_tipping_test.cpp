@@ -67,10 +67,13 @@ TEST(PullTipping, ATallBoxIsNotPulledWhereItWouldLieUngraspable) {
 // directions where it slides or lies graspable, never along the nearest one.
 TEST(PullTipping, AlongTheDirectionsTowardsTheBaseOnlyThoseThatLeaveItGraspable) {
   const scene::Scene scene = seed123_cluster();
-  const std::set<int> nearest = box7_pull_directions(compute_predicates(scene, sliding(nearest_pulls())));
+  const auto directions = [&](const ActionModel& model) {
+    return box7_pull_directions(compute_predicates(scene, model));
+  };
+  const std::set<int> nearest = directions(sliding(nearest_pulls()));
   ASSERT_EQ(nearest.size(), 1u);
-  const std::set<int> all = box7_pull_directions(compute_predicates(scene, sliding(ActionModel::extended())));
-  const std::set<int> kept = box7_pull_directions(compute_predicates(scene, ActionModel::extended()));
+  const std::set<int> all = directions(sliding(ActionModel::extended()));
+  const std::set<int> kept = directions(ActionModel::extended());
   EXPECT_TRUE(all.count(*nearest.begin()));
   EXPECT_FALSE(kept.count(*nearest.begin()));
   EXPECT_FALSE(kept.empty());

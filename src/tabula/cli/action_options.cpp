@@ -85,8 +85,9 @@ predicates::ActionModel action_model_of(const ActionArguments& args) {
   if (args.pulls == "off") model.pulls = false;
   if (args.graspable_pulls == "on") model.graspable_pulls = true;
   if (args.graspable_pulls == "off") model.graspable_pulls = false;
-  if (args.pull_directions == "nearest") model.pull_directions = predicates::PullDirections::Nearest;
-  if (args.pull_directions == "towards") model.pull_directions = predicates::PullDirections::Towards;
+  using predicates::PullDirections;
+  if (args.pull_directions == "nearest") model.pull_directions = PullDirections::Nearest;
+  if (args.pull_directions == "towards") model.pull_directions = PullDirections::Towards;
   return model;
 }
 

@@ -1298,7 +1298,9 @@ class Grounder {
       }
       case K::IncreaseCost:
         // Without (:metric minimize (total-cost)) every action costs 1 and costs are not read.
-        if (problem_->metric_minimize_total_cost) add_cost(op, cost_value(e, slots, op), e.detail->loc);
+        if (problem_->metric_minimize_total_cost) {
+          add_cost(op, cost_value(e, slots, op), e.detail->loc);
+        }
         break;
     }
   }
