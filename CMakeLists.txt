@@ -96,7 +96,8 @@ endif()
 
 # ---- install: find_package(tabula) gives tabula::pddl, tabula::planner -------------------------
 install(DIRECTORY src/tabula DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.hpp" PATTERN "internal" EXCLUDE PATTERN "cli" EXCLUDE)
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "internal" EXCLUDE PATTERN "cli" EXCLUDE
+        PATTERN "pcl" EXCLUDE PATTERN "pcl_module.hpp" EXCLUDE)  # the PCL module's: internal
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tabula)
 install(TARGETS tabula_warnings EXPORT tabulaTargets)
 install(EXPORT tabulaTargets NAMESPACE tabula:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tabula)

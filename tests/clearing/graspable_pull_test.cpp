@@ -64,12 +64,16 @@ TEST(GraspablePull, OnInTheExtendedModelOffInThePapers) {
 
 TEST(GraspablePull, TheTouchingRowsAreClearedWithPullsUntilGraspableAndLeftWithout) {
   const scene::Scene scene = touching_rows();
-  const ClearingResult with = clear(scene, ActionModel::extended());
+  // Pulls aside along the direction nearest to the robot only, so that the pulls until
+  // graspable are what makes the difference (the default's pulls aside clear the rows alone).
+  ActionModel nearest = ActionModel::extended();
+  nearest.pull_directions = predicates::PullDirections::Nearest;
+  const ClearingResult with = clear(scene, nearest);
   EXPECT_EQ(with.status, ClearingStatus::Cleared);
   EXPECT_TRUE(with.left.empty());
-  // Some step is a push (the PDDL action of a pull until graspable).
+  // Some step is a pull until graspable: a push in the PDDL, executed as a pull.
   EXPECT_TRUE(std::any_of(with.steps.begin(), with.steps.end(), [](const StepRecord& s) {
-    return s.pddl.rfind("(push ", 0) == 0;
+    return s.pddl.rfind("(push ", 0) == 0 && s.pull;
   }));
   ActionModel neither = without_graspable_pulls();
   neither.pull_directions = predicates::PullDirections::Nearest;

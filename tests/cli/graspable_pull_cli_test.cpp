@@ -59,7 +59,8 @@ TEST_F(GraspablePullCli, PlanListsPullsOnlyWithTheSwitchOn) {
 }
 
 TEST_F(GraspablePullCli, ClearClearsTheRowsWithThemAndLeavesBoxesWithout) {
-  const CommandRun on = run("clear --json " + rows());
+  // Pulls aside along the nearest direction only: the pulls until graspable make the difference.
+  const CommandRun on = run("clear --json --pull-directions nearest " + rows());
   EXPECT_EQ(on.exit_code, 0) << on.err;
   EXPECT_EQ(nlohmann::json::parse(on.out).at("status"), "cleared");
   // Without them, and with pulls aside along the direction nearest to the robot only.

@@ -150,6 +150,38 @@ TEST_F(StartupCli, TheFullProgramLoadsPclOnlyForACloud) {
   EXPECT_NE(cloud.err.find("libpcl_io"), std::string::npos) << cloud.err;
 }
 
+// The full program copied where no PCL module is (nor at the configured prefix, on a machine
+// where tabula is not installed there): a scene is planned, a cloud is exit 35 naming the paths
+// tried; TABULA_PCL_MODULE names the module's file wherever it is.
+TEST_F(StartupCli, WithoutThePclModuleACloudIsExit35AndTheVariableFindsIt) {
+  const fs::path installed = fs::path(TABULA_FULL_BIN).parent_path() / "tabula-pcl.so";
+  const fs::path prefix_module =
+      fs::path("/usr/local") / "libexec" / "tabula" / "tabula-pcl.so";  // the default prefix
+  if (fs::exists(prefix_module)) GTEST_SKIP() << "a module is installed at " << prefix_module;
+  const fs::path dir = dir_ / "libexec" / "tabula";
+  fs::create_directories(dir);
+  fs::copy_file(TABULA_FULL_BIN, dir / "tabula-full");
+  const std::string cloud =
+      "'" + tabula::test::data_path("clouds/milk_cartoon_all_small_clorox.pcd") + "'";
+  const CommandRun scene = run_program(
+      dir / "tabula-full", "plan '" + tabula::test::bundled_scene_path("paper_fig1.json") + "'");
+  EXPECT_EQ(scene.exit_code, 0) << scene.err;
+  const CommandRun missing = run_program(dir / "tabula-full", "perceive " + cloud);
+  EXPECT_EQ(missing.exit_code, 35) << missing.err;
+  EXPECT_NE(missing.err.find("perception needs tabula's PCL module (tabula-pcl.so): tried "),
+            std::string::npos)
+      << missing.err;
+  EXPECT_NE(missing.err.find((dir / "tabula-pcl.so").string() + " (no such file)"),
+            std::string::npos)
+      << missing.err;
+  EXPECT_EQ(missing.out, "");
+  const CommandRun found = run_program(
+      "env", "TABULA_PCL_MODULE='" + installed.string() + "' '" + (dir / "tabula-full").string() +
+                 "' perceive " + cloud);
+  EXPECT_EQ(found.exit_code, 0) << found.err;
+  EXPECT_NE(found.out.find("\"objects\""), std::string::npos) << found.out;
+}
+
 // One mapping in two parts: the core's (planning, files, fallbacks) knows no geometry exception,
 // the full program's adds them, and neither part maps what the other does.
 TEST(ErrorMapping, TheGeometryPartIsOnlyInTheFullProgram) {

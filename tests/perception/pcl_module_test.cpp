@@ -48,6 +48,7 @@ TEST(PclModule, IsLoadedByTheFirstReadAndNotBefore) {
   const double norm = std::hypot((*plane)[0], (*plane)[1], (*plane)[2]);
   EXPECT_NEAR(std::abs((*plane)[2]) / norm, 1.0, 1e-6);
   EXPECT_NEAR(std::abs((*plane)[3]) / norm, 1.0, 1e-6);
+  points.pop_back();  // the grid alone: no plane of it is within 0.1 rad of vertical
   request.axis = Eigen::Vector3f::UnitX();
   request.max_tilt_rad = 0.1;
   EXPECT_FALSE(pcl_module::functions().fit_plane(points, request).has_value());

@@ -345,6 +345,8 @@ RenderedRun run_rendered(const std::string& name, const scene::Scene& truth_scen
     const auto t = std::chrono::steady_clock::now();
     try {
       seen_scene = perception::perceive(cloud, options, name);
+    } catch (const perception::PclModuleError&) {
+      throw;  // an incomplete installation, not a result of this cloud
     } catch (const std::exception& e) {
       run.error[m] = e.what();
       continue;

@@ -187,6 +187,11 @@ void print_summary(const planner::PlannerResult& r, const ParseStatistics& parse
 /// and that range gets MADV_HUGEPAGE. Only a hint: where the kernel has THP off, or the
 /// allocator is not glibc's (sanitizers), nothing changes but the growth policy.
 void use_huge_page_heap() {
+  // Once per process, before any other thread allocates (solve runs once per process; tests
+  // calling it again would otherwise race a detached thread's frees and leave another gap).
+  static bool done = false;
+  if (done) return;
+  done = true;
   mallopt(M_MMAP_THRESHOLD, static_cast<int>(kHeapMmapThresholdBytes));
   mallopt(M_TRIM_THRESHOLD, static_cast<int>(2 * kHeapReserveBytes));
   // The heap starts at a random address (ASLR), and only whole, aligned 2 MB ranges that

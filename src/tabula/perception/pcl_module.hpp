@@ -7,9 +7,12 @@
 // links PCL and nothing of tabula's (it is built with -Wl,--no-undefined), so it cannot see two
 // copies of our state. Internal to the perception stage.
 //
-// Where it is looked for (pcl_module.cpp): beside the running program, then in
+// Where it is looked for (pcl_module.cpp): the file named by the environment variable
+// TABULA_PCL_MODULE when set (a program of yours linking the installed library, with the
+// module elsewhere than the configured prefix), else beside the running program, then in
 // <libexec>/tabula/ relative to the program's directory (the installed layout, which the build
 // tree mirrors: build/bin/* and build/libexec/tabula/), then in the configured install prefix.
+// A candidate that does not load, or is another version, is passed over for the next.
 #pragma once
 #include <Eigen/Core>
 #include <array>
@@ -36,9 +39,12 @@ using PlaneCoefficients = std::optional<std::array<double, 4>>;
 /// Index sets, each sorted, the sets ordered by their first index.
 using Segments = std::vector<std::vector<std::size_t>>;
 
-/// The module's entry points. A new function goes at the end and raises kAbiVersion.
+/// The module's entry points. Any change to them or to a type they pass raises kAbiVersion;
+/// the sizes of the types passed are checked too, against a module built from other headers.
 struct Functions {
   int abi_version;
+  std::size_t point_cloud_bytes;    ///< sizeof(PointCloud) in the module
+  std::size_t plane_request_bytes;  ///< sizeof(PlaneRequest)
   /// read_cloud (point_cloud.hpp): throws CloudError.
   PointCloud (*read_cloud)(const std::filesystem::path& path);
   PlaneCoefficients (*fit_plane)(const std::vector<Eigen::Vector3f>& points,

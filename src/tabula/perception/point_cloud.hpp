@@ -23,7 +23,9 @@ namespace tabula::perception {
 /// A cloud that cannot be used: unreadable, malformed, without x y z, empty, or with no valid
 /// point. what() is one line naming the file ("cloud.pcd: no valid point (all 307200 are NaN)").
 /// The CLI maps it to exit 31 (bad input file).
-class CloudError : public std::runtime_error {
+/// Visible from the PCL module too (built with hidden visibility), which throws it: one
+/// typeinfo, so that a catch in the program matches under any C++ runtime.
+class __attribute__((visibility("default"))) CloudError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -31,7 +33,7 @@ class CloudError : public std::runtime_error {
 /// Reading or segmenting a cloud needs tabula's PCL module (tabula-pcl.so, loaded on first use):
 /// thrown when it is missing or cannot be loaded, an incomplete installation. what() names the
 /// paths tried. The CLI maps it to exit 35, as it does a missing full program.
-class PclModuleError : public std::runtime_error {
+class __attribute__((visibility("default"))) PclModuleError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

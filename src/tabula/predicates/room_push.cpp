@@ -202,6 +202,9 @@ const std::optional<PushOption>& offer(const World& world, const CandidateGrid& 
 }
 
 
+/// A pull direction is towards the base when the cosine of its angle to it exceeds this.
+constexpr double kTowardsCosine = 1e-9;
+
 /// Per push direction of o, whether a pull along it is tried: the direction nearest to the robot
 /// base (PullDirections::Nearest), or every one with a component towards the base (Towards);
 /// never one that would tip o into a pose no grasp fits (pull_tips_into_ungraspable).
@@ -215,8 +218,11 @@ std::vector<char> pull_directions(const World& world, const ObjectModel& object,
     const Vec2 c = footprint_centroid(object.footprint);
     const Vec2 to_base(p_WB.x() - c.x(), p_WB.y() - c.y());
     for (std::size_t k = 0; k < pullable.size(); ++k) {
+      // Towards the base by more than rounding: one at right angles to it (an object aligned
+      // with the base) is not, whatever the compiler's floating-point contraction.
       const Vec3& d = object.push_directions_W[k];
-      pullable[k] = d.x() * to_base.x() + d.y() * to_base.y() > 0 ? 1 : 0;
+      const double along = d.x() * to_base.x() + d.y() * to_base.y();
+      pullable[k] = along > kTowardsCosine * to_base.norm() ? 1 : 0;
     }
   }
   for (std::size_t k = 0; k < pullable.size(); ++k) {

@@ -4,6 +4,8 @@
 namespace {
 constexpr tabula::perception::pcl_module::Functions kFunctions{
     tabula::perception::pcl_module::kAbiVersion,
+    sizeof(tabula::perception::PointCloud),
+    sizeof(tabula::perception::pcl_module::PlaneRequest),
     &tabula::perception::pcl_module::read_cloud,
     &tabula::perception::pcl_module::fit_plane,
     &tabula::perception::pcl_module::euclidean_clusters,
