@@ -144,7 +144,7 @@ struct CompiledCondition {
 };
 
 /// What only quantified, conditional and cost effects have. Out of line: a plain add or delete
-/// (nearly every effect of a grounded domain: ~15,000 in the 20-object one) is then a third of
+/// (nearly every effect of a grounded domain: ~19,000 in the 20-object one) is then a third of
 /// the size, and constructing them was a fifth of that domain's solve time.
 struct CompiledEffectDetail {
   std::vector<int> slots;       ///< Forall: the quantified variables' slots
