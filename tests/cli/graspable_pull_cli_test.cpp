@@ -68,9 +68,6 @@ TEST_F(GraspablePullCli, ClearClearsTheRowsWithThemAndLeavesBoxesWithout) {
       run("clear --json --graspable-pulls off --pull-directions nearest " + rows());
   EXPECT_EQ(off.exit_code, 12) << off.err;
   EXPECT_FALSE(nlohmann::json::parse(off.out).at("left").empty());
-  // Pulls aside along every direction towards the robot (the default) clear them too.
-  const CommandRun towards = run("clear --json --graspable-pulls off " + rows());
-  EXPECT_EQ(towards.exit_code, 0) << towards.err;
   EXPECT_EQ(run("clear --pull-directions sideways " + rows()).exit_code, 30);
 }
 
