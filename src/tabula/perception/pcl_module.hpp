@@ -15,10 +15,13 @@
 // A candidate that does not load, or is another version, is passed over for the next.
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 #include "tabula/perception/point_cloud.hpp"
 
@@ -66,5 +69,13 @@ const Functions& functions();
 
 /// Whether the module is loaded in this process (for tests; does not load it).
 bool loaded();
+
+/// The file's extension, lower-cased (".pcd", ".ply", …): is_cloud_file and the module's reader.
+inline std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
 
 }  // namespace tabula::perception::pcl_module

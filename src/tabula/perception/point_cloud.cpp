@@ -1,8 +1,6 @@
 // Our cloud type and its PCD writer (no PCL: a binary PCD is a text header and the raw floats);
 // reading goes through the PCL module (pcl_module.hpp, pcl/cloud_io.cpp).
 #include <Eigen/Geometry>
-#include <algorithm>
-#include <cctype>
 #include <cstring>
 #include <sstream>
 
@@ -28,9 +26,7 @@ std::size_t count_valid(const PointCloud& cloud) {
 }
 
 bool is_cloud_file(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = pcl_module::lower_extension(path);
   return ext == ".pcd" || ext == ".ply";
 }
 

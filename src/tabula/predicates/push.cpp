@@ -604,17 +604,26 @@ PushOption scan_push(const World& world, int o, int k, bool pull) {
 
 }  // namespace
 
-int towards_base(const ObjectModel& object, const Vec3& p_WB) {
+TowardsBase towards_base_components(const ObjectModel& object, const Vec3& p_WB) {
   const Vec2 c = footprint_centroid(object.footprint);
   const Vec2 to_base(p_WB.x() - c.x(), p_WB.y() - c.y());
+  TowardsBase out;
+  out.distance = to_base.norm();
+  out.along.reserve(object.push_directions_W.size());
+  for (const Vec3& d : object.push_directions_W) {
+    out.along.push_back(d.x() * to_base.x() + d.y() * to_base.y());
+  }
+  return out;
+}
+
+int towards_base(const ObjectModel& object, const Vec3& p_WB) {
+  const std::vector<double> along = towards_base_components(object, p_WB).along;
   int best = -1;
   double best_dot = 0;
-  for (int k = 0; k < static_cast<int>(object.push_directions_W.size()); ++k) {
-    const Vec3& d = object.push_directions_W[k];
-    const double dot = d.x() * to_base.x() + d.y() * to_base.y();
-    if (dot > best_dot) {
+  for (int k = 0; k < static_cast<int>(along.size()); ++k) {
+    if (along[static_cast<std::size_t>(k)] > best_dot) {
       best = k;
-      best_dot = dot;
+      best_dot = along[static_cast<std::size_t>(k)];
     }
   }
   return best;

@@ -215,14 +215,11 @@ std::vector<char> pull_directions(const World& world, const ObjectModel& object,
     const int k = towards_base(object, p_WB);
     if (k >= 0) pullable[static_cast<std::size_t>(k)] = 1;
   } else {
-    const Vec2 c = footprint_centroid(object.footprint);
-    const Vec2 to_base(p_WB.x() - c.x(), p_WB.y() - c.y());
+    const TowardsBase towards = towards_base_components(object, p_WB);
     for (std::size_t k = 0; k < pullable.size(); ++k) {
       // Towards the base by more than rounding: one at right angles to it (an object aligned
       // with the base) is not, whatever the compiler's floating-point contraction.
-      const Vec3& d = object.push_directions_W[k];
-      const double along = d.x() * to_base.x() + d.y() * to_base.y();
-      pullable[k] = along > kTowardsCosine * to_base.norm() ? 1 : 0;
+      pullable[k] = towards.along[k] > kTowardsCosine * towards.distance ? 1 : 0;
     }
   }
   for (std::size_t k = 0; k < pullable.size(); ++k) {

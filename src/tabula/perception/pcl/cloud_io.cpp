@@ -6,7 +6,6 @@
 #include <pcl/io/ply_io.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -27,13 +26,6 @@ constexpr std::uint64_t kMaxPoints = 50'000'000;
 /// PCDReader::readHeader's data_type for DATA binary (0 ascii, 2 binary_compressed).
 constexpr int kBinary = 1;
 constexpr int kBinaryCompressed = 2;
-
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 [[noreturn]] void fail(const fs::path& path, const std::string& problem) {
   throw CloudError(path.string() + ": " + problem);
@@ -150,7 +142,7 @@ namespace tabula::perception::pcl_module {
 PointCloud read_cloud(const fs::path& path) {
   check_readable(path);
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // our own one-line errors instead
-  const std::string ext = lower_extension(path);
+  const std::string ext = pcl_module::lower_extension(path);
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();

@@ -136,6 +136,14 @@ bool blocks_grasp_at(const World& world, int o, const GraspOption& grasp,
 /// instead where it is offered and meets fewer objects than the push.
 PushOption compute_push(const World& world, int o, int k);
 
+/// Per push direction of o, its component towards the robot base at p_WB: d · (base − o's
+/// footprint centroid), horizontal, in metres (not normalised); and that vector's length.
+struct TowardsBase {
+  std::vector<double> along;  ///< one per o.push_directions_W
+  double distance = 0;        ///< |base − centroid|, horizontal
+};
+TowardsBase towards_base_components(const ObjectModel& object, const geometry::Vec3& p_WB);
+
 /// The index of o's push direction that points most towards the robot base at p_WB (the first
 /// of equals), or −1 when none has a positive component towards it.
 int towards_base(const ObjectModel& object, const geometry::Vec3& p_WB);
