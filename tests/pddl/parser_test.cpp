@@ -111,10 +111,10 @@ TEST(ParserBenchmarks, ElevatorsTypesAndCostFunctions) {
   ASSERT_EQ(move.effect.children.size(), 3u);
   const Effect& cost = move.effect.children[2];
   ASSERT_EQ(cost.kind, EK::IncreaseCost);
-  ASSERT_EQ(cost.cost.kind, CostExpression::Kind::Function);
-  EXPECT_EQ(cost.cost.function.predicate, "travel-slow");
-  EXPECT_EQ(cost.cost.function.args, (std::vector<std::string>{"?f1", "?f2"}));
-  EXPECT_EQ(action_named(d, "move-down-fast").effect.children[2].cost.function.args,
+  ASSERT_EQ(cost.cost->kind, CostExpression::Kind::Function);
+  EXPECT_EQ(cost.cost->function.predicate, "travel-slow");
+  EXPECT_EQ(cost.cost->function.args, (std::vector<std::string>{"?f1", "?f2"}));
+  EXPECT_EQ(action_named(d, "move-down-fast").effect.children[2].cost->function.args,
             (std::vector<std::string>{"?f2", "?f1"}));
   // board has no cost effect.
   for (const Effect& e : action_named(d, "board").effect.children) {
@@ -155,16 +155,16 @@ TEST(ParserBenchmarks, MiconicSimpleAdlStopHasForallWhen) {
   ASSERT_EQ(forall.children.size(), 1u);
   const Effect& when = forall.children[0];
   ASSERT_EQ(when.kind, EK::When);
-  ASSERT_EQ(when.condition.kind, CK::And);
-  EXPECT_EQ(when.condition.children[1].atom.predicate, "destin");
-  EXPECT_EQ(when.condition.children[1].atom.args, (std::vector<std::string>{"?p", "?f"}));
+  ASSERT_EQ(when.condition->kind, CK::And);
+  EXPECT_EQ(when.condition->children[1].atom.predicate, "destin");
+  EXPECT_EQ(when.condition->children[1].atom.args, (std::vector<std::string>{"?p", "?f"}));
   ASSERT_EQ(when.children.size(), 1u);
   ASSERT_EQ(when.children[0].kind, EK::And);
   EXPECT_EQ(when.children[0].children[0].kind, EK::Delete);
   EXPECT_EQ(when.children[0].children[1].kind, EK::Add);
   // Second forall: condition with a negation, a single add as effect.
   const Effect& when2 = stop.effect.children[1].children[0];
-  EXPECT_EQ(when2.condition.children[1].kind, CK::Not);
+  EXPECT_EQ(when2.condition->children[1].kind, CK::Not);
   EXPECT_EQ(when2.children[0].kind, EK::Add);
   EXPECT_EQ(when2.children[0].atom.predicate, "boarded");
 
@@ -188,11 +188,11 @@ TEST(ParserBenchmarks, TableClearingLifted) {
   EXPECT_EQ(forall.children[0].kind, CK::And);
   const Effect& grasp_cost = grasp.effect.children.back();
   ASSERT_EQ(grasp_cost.kind, EK::IncreaseCost);
-  EXPECT_EQ(grasp_cost.cost.kind, CostExpression::Kind::Constant);
-  EXPECT_EQ(grasp_cost.cost.value, 1);
+  EXPECT_EQ(grasp_cost.cost->kind, CostExpression::Kind::Constant);
+  EXPECT_EQ(grasp_cost.cost->value, 1);
   const Effect& push_cost = action_named(d, "push").effect.children.back();
-  EXPECT_EQ(push_cost.cost.function.predicate, "push-cost");
-  EXPECT_EQ(push_cost.cost.function.args, (std::vector<std::string>{"?o", "?d"}));
+  EXPECT_EQ(push_cost.cost->function.predicate, "push-cost");
+  EXPECT_EQ(push_cost.cost->function.args, (std::vector<std::string>{"?o", "?d"}));
   // forall (?x - obj ?e - dir) in an effect.
   const Effect& quantified = grasp.effect.children[2];
   ASSERT_EQ(quantified.kind, EK::Forall);
@@ -220,7 +220,7 @@ TEST(ParserBenchmarks, TableClearingGroundedUsesConstants) {
   EXPECT_TRUE(d.actions[0].parameters.empty());
   EXPECT_EQ(d.actions[0].precondition.children[1].children[0].atom.args,
             (std::vector<std::string>{"o1", "o0"}));
-  EXPECT_EQ(d.actions[1].effect.children.back().cost.value, 77);
+  EXPECT_EQ(d.actions[1].effect.children.back().cost->value, 77);
   const Problem p = read_problem_file(kData / "table-clearing/grounded/n5-s1.pddl", d);
   EXPECT_TRUE(p.objects.empty());  // every object is a constant of the domain
   EXPECT_EQ(p.init.size(), 17u);
@@ -379,12 +379,12 @@ TEST(ParserConstructs, AllEffects) {
   ASSERT_EQ(e.children[2].kind, EK::Forall);
   const Effect& when = e.children[2].children[0];
   ASSERT_EQ(when.kind, EK::When);
-  EXPECT_EQ(when.condition.atom.args, (std::vector<std::string>{"?x", "?y"}));
+  EXPECT_EQ(when.condition->atom.args, (std::vector<std::string>{"?x", "?y"}));
   EXPECT_EQ(when.children[0].children.size(), 2u);
   EXPECT_EQ(e.children[3].children[0].kind, EK::Add);
   ASSERT_EQ(e.children[4].kind, EK::IncreaseCost);
-  EXPECT_EQ(e.children[4].cost.kind, CostExpression::Kind::Constant);
-  EXPECT_EQ(e.children[4].cost.value, 3);
+  EXPECT_EQ(e.children[4].cost->kind, CostExpression::Kind::Constant);
+  EXPECT_EQ(e.children[4].cost->value, 3);
 }
 
 TEST(ParserConstructs, CostByFunctionOfParametersAndConstants) {
@@ -394,8 +394,8 @@ TEST(ParserConstructs, CostByFunctionOfParametersAndConstants) {
                 "(:functions (total-cost) - number (dist ?a ?b) - number)");
   const Effect& e = d.actions[0].effect;
   ASSERT_EQ(e.kind, EK::IncreaseCost);
-  EXPECT_EQ(e.cost.function.predicate, "dist");
-  EXPECT_EQ(e.cost.function.args, (std::vector<std::string>{"?x", "home"}));
+  EXPECT_EQ(e.cost->function.predicate, "dist");
+  EXPECT_EQ(e.cost->function.args, (std::vector<std::string>{"?x", "home"}));
   ASSERT_EQ(d.functions.size(), 2u);
   EXPECT_EQ(d.functions[1].parameters.size(), 2u);
 }
@@ -405,8 +405,8 @@ TEST(ParserConstructs, ZeroAndIntegralDecimalCosts) {
       "(:action a :effect (increase (total-cost) 0))"
       "(:action b :effect (increase (total-cost) 5.00))",
       kPredicates + "(:functions (total-cost))");
-  EXPECT_EQ(d.actions[0].effect.cost.value, 0);
-  EXPECT_EQ(d.actions[1].effect.cost.value, 5);
+  EXPECT_EQ(d.actions[0].effect.cost->value, 0);
+  EXPECT_EQ(d.actions[1].effect.cost->value, 5);
 }
 
 TEST(ParserConstructs, QuantifiersMayShadowParameters) {

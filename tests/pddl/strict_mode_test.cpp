@@ -111,8 +111,8 @@ TEST(Writer, FlattensNestedEffectConjunctions) {
   inner.children[0].atom.predicate = "q";
   Effect when;
   when.kind = Effect::Kind::When;
-  when.condition.kind = Condition::Kind::Atom;
-  when.condition.atom.predicate = "p";
+  when.condition->kind = Condition::Kind::Atom;
+  when.condition->atom.predicate = "p";
   when.children = {inner};
   Effect top;  // (and (p) (and (q) (and)) (when (p) (and (q) (and))))
   top.children.resize(1);

@@ -298,13 +298,13 @@ TEST(WriterFormulas, EveryEffectKind) {
   EXPECT_EQ(write_effect(forall), "(forall (?x - t) (when (q ?x) (not (p ?x))))");
   Effect constant;
   constant.kind = Effect::Kind::IncreaseCost;
-  constant.cost.value = 12;
+  constant.cost->value = 12;
   EXPECT_EQ(write_effect(constant), "(increase (total-cost) 12)");
   Effect function;
   function.kind = Effect::Kind::IncreaseCost;
-  function.cost.kind = CostExpression::Kind::Function;
-  function.cost.function.predicate = "dist";
-  function.cost.function.args = {"?a", "home"};
+  function.cost->kind = CostExpression::Kind::Function;
+  function.cost->function.predicate = "dist";
+  function.cost->function.args = {"?a", "home"};
   EXPECT_EQ(write_effect(function), "(increase (total-cost) (dist ?a home))");
   Effect conjunction;
   conjunction.children = {add, forall, function};
@@ -336,7 +336,7 @@ TEST(AstEqual, ReportsTheFirstDifferenceWithItsPath) {
   EXPECT_EQ(first_difference(domain, other),
             "actions[0].effect.children[1].children[0].children[0].atom.args[0]: '?p' vs '?q'");
   other = domain;
-  other.actions[0].effect.children[0].children[0].condition.children.pop_back();
+  other.actions[0].effect.children[0].children[0].condition->children.pop_back();
   EXPECT_EQ(first_difference(domain, other),
             "actions[0].effect.children[0].children[0].condition.children.size: 2 vs 1");
   other = domain;
@@ -354,7 +354,7 @@ TEST(AstEqual, ReportsTheFirstDifferenceWithItsPath) {
 TEST(AstEqual, ProblemsAndCosts) {
   const Domain domain = read_domain_file(kData / "elevators-opt08-strips/domain.pddl");
   Domain other = domain;
-  other.actions[0].effect.children[2].cost.function.predicate = "travel-fast";
+  other.actions[0].effect.children[2].cost->function.predicate = "travel-fast";
   EXPECT_EQ(
       first_difference(domain, other),
       "actions[0].effect.children[2].cost.function.predicate: 'travel-slow' vs 'travel-fast'");

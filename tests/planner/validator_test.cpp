@@ -105,16 +105,16 @@ Effect when(Condition condition, Effect body) {
 Effect cost_constant(std::int64_t value) {
   Effect e;
   e.kind = Effect::Kind::IncreaseCost;
-  e.cost.kind = pddl::CostExpression::Kind::Constant;
-  e.cost.value = value;
+  e.cost->kind = pddl::CostExpression::Kind::Constant;
+  e.cost->value = value;
   return e;
 }
 
 Effect cost_function(std::string function, std::vector<std::string> args) {
   Effect e;
   e.kind = Effect::Kind::IncreaseCost;
-  e.cost.kind = pddl::CostExpression::Kind::Function;
-  e.cost.function = atom(std::move(function), std::move(args));
+  e.cost->kind = pddl::CostExpression::Kind::Function;
+  e.cost->function = atom(std::move(function), std::move(args));
   return e;
 }
 

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -113,14 +114,59 @@ struct CostExpression {
   SourceLocation loc;
 };
 
+/// A T held out of line, for a part only some kinds of a node have: an empty box costs a pointer
+/// and reads as a default T; the first write through a non-const box makes its T. Copies copy
+/// the T (value semantics, as if it were a plain member). Read through `*box` or `box->`.
+template <typename T>
+class OutOfLine {
+ public:
+  OutOfLine() = default;
+  OutOfLine(const OutOfLine& other)
+      : value_(other.value_ != nullptr ? std::make_unique<T>(*other.value_) : nullptr) {}
+  OutOfLine(OutOfLine&&) noexcept = default;
+  OutOfLine& operator=(const OutOfLine& other) {
+    if (this != &other) {
+      value_ = other.value_ != nullptr ? std::make_unique<T>(*other.value_) : nullptr;
+    }
+    return *this;
+  }
+  OutOfLine& operator=(OutOfLine&&) noexcept = default;
+  ~OutOfLine() = default;
+  /// Replaces the held T (making one when the box is empty).
+  OutOfLine& operator=(T value) {
+    get() = std::move(value);
+    return *this;
+  }
+
+  const T& operator*() const { return value_ != nullptr ? *value_ : empty_value(); }
+  const T* operator->() const { return &**this; }
+  T& operator*() { return get(); }
+  T* operator->() { return &get(); }
+  /// Whether a T was made (by a write); an empty box reads as T{}.
+  bool has_value() const { return value_ != nullptr; }
+
+ private:
+  T& get() {
+    if (value_ == nullptr) value_ = std::make_unique<T>();
+    return *value_;
+  }
+  static const T& empty_value() {
+    static const T kEmpty{};
+    return kEmpty;
+  }
+  std::unique_ptr<T> value_;
+};
+
 struct Effect {
   enum class Kind { And, Add, Delete, Forall, When, IncreaseCost };
   Kind kind = Kind::And;
   Atom atom;                         ///< Add, Delete
   std::vector<Effect> children;      ///< And: any; Forall, When: 1 (body)
   std::vector<TypedName> variables;  ///< Forall
-  Condition condition;               ///< When
-  CostExpression cost;               ///< IncreaseCost
+  // Out of line: a grounded domain has tens of thousands of Add/Delete effects, which need
+  // neither (inline, they made an effect 392 bytes instead of 160).
+  OutOfLine<Condition> condition;    ///< When
+  OutOfLine<CostExpression> cost;    ///< IncreaseCost
   SourceLocation loc;
 };
 

@@ -86,9 +86,9 @@ inline std::string diff_effect(const Effect& a, const Effect& b) {
   switch (a.kind) {
     case Effect::Kind::Add:
     case Effect::Kind::Delete: return in("atom", diff_atom(a.atom, b.atom));
-    case Effect::Kind::IncreaseCost: return in("cost", diff_cost(a.cost, b.cost));
+    case Effect::Kind::IncreaseCost: return in("cost", diff_cost(*a.cost, *b.cost));
     case Effect::Kind::When: {
-      std::string d = in("condition", diff_condition(a.condition, b.condition));
+      std::string d = in("condition", diff_condition(*a.condition, *b.condition));
       return d.empty() ? in("children", diff_list(a.children, b.children, diff_effect)) : d;
     }
     case Effect::Kind::And:

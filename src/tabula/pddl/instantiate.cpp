@@ -151,21 +151,21 @@ Effect instantiate(const Effect& e, Binding& binding, const TypedObjects& object
       break;
     }
     case Effect::Kind::When:
-      out.condition = instantiate(e.condition, binding, objects);
+      out.condition = instantiate(*e.condition, binding, objects);
       for (const Effect& child : e.children) out.children.push_back(instantiate(child, binding, objects, values));
       break;
     case Effect::Kind::And:
       for (const Effect& child : e.children) out.children.push_back(instantiate(child, binding, objects, values));
       break;
     case Effect::Kind::IncreaseCost:
-      out.cost.kind = CostExpression::Kind::Constant;
-      out.cost.loc = e.cost.loc;
-      if (e.cost.kind == CostExpression::Kind::Constant) {
-        out.cost.value = e.cost.value;
+      out.cost->kind = CostExpression::Kind::Constant;
+      out.cost->loc = e.cost->loc;
+      if (e.cost->kind == CostExpression::Kind::Constant) {
+        out.cost->value = e.cost->value;
       } else {
-        const Atom term = bind(e.cost.function, binding);
+        const Atom term = bind(e.cost->function, binding);
         const std::int64_t* value = values.find(term);
-        if (value != nullptr) out.cost.value = *value;
+        if (value != nullptr) out.cost->value = *value;
         if (value == nullptr) {
           std::string name = "(" + detail::abbreviate(term.predicate);
           for (const std::string& a : term.args) name += " " + detail::abbreviate(a);

@@ -587,7 +587,7 @@ class Parser {
       if (word == HeadWord::When) {
         expect_arguments(node, 2);
         effect.kind = Effect::Kind::When;
-        parse_condition(node.items[1], effect.condition);
+        parse_condition(node.items[1], *effect.condition);
         strict_cond_effect(node.items[2]);
         parse_effect(node.items[2], context, true, effect.children.emplace_back());
         return;

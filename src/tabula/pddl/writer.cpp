@@ -153,7 +153,7 @@ void append_flattened(const Effect& e, std::vector<Doc>& out) {
   if (e.kind == Effect::Kind::And) {
     for (const Effect& child : e.children) append_flattened(child, out);
   } else if (e.kind == Effect::Kind::When) {
-    append_when(e.condition, e.children, out);
+    append_when(*e.condition, e.children, out);
   } else {
     out.push_back(effect_doc(e));
   }
@@ -211,7 +211,7 @@ void append_when(const Condition& condition, const std::vector<Effect>& body,
     if (e->kind == Effect::Kind::When) {
       Condition both;
       both.kind = Condition::Kind::And;
-      both.children = {condition, e->condition};
+      both.children = {condition, *e->condition};
       append_when(both, e->children, lifted);
       continue;
     }
@@ -250,10 +250,10 @@ Doc effect_doc(const Effect& e) {
     }
     case Effect::Kind::When: {
       std::vector<Doc> docs;
-      append_when(e.condition, e.children, docs);
+      append_when(*e.condition, e.children, docs);
       return conjunction_of(std::move(docs));
     }
-    case Effect::Kind::IncreaseCost: return Doc::leaf(cost_text(e.cost));
+    case Effect::Kind::IncreaseCost: return Doc::leaf(cost_text(*e.cost));
   }
   return Doc::leaf("(and)");
 }

@@ -541,13 +541,13 @@ class Grounder {
           throw GroundingError(
               where(eff.loc) + "costs inside conditional effects are not supported", true);
         }
-        if (eff.cost.kind == pddl::CostExpression::Kind::Constant) {
-          c.detail->cost_constant = eff.cost.value;
+        if (eff.cost->kind == pddl::CostExpression::Kind::Constant) {
+          c.detail->cost_constant = eff.cost->value;
         } else {
           c.detail->cost_is_function = true;
-          c.detail->cost_function = function_id(eff.cost.function.predicate);
-          for (const std::string& t : eff.cost.function.args) {
-            c.detail->cost_args.push_back(compile_term(t, scope, eff.cost.loc));
+          c.detail->cost_function = function_id(eff.cost->function.predicate);
+          for (const std::string& t : eff.cost->function.args) {
+            c.detail->cost_args.push_back(compile_term(t, scope, eff.cost->loc));
           }
         }
         break;
@@ -566,7 +566,7 @@ class Grounder {
         break;
       }
       case Effect::Kind::When:
-        compile_condition_into(c.detail->condition, eff.condition, scope, num_slots);
+        compile_condition_into(c.detail->condition, *eff.condition, scope, num_slots);
         c.children.reserve(eff.children.size());
         for (const Effect& child : eff.children) {
           compile_effect_into(c.children.emplace_back(), child, scope, num_slots, true);

@@ -381,14 +381,14 @@ class Validator {
         return;
       case Effect::Kind::When:
         // Effect conditions are read in the state before the step: nothing is applied yet.
-        if (holds(e.condition, bindings)) {
+        if (holds(*e.condition, bindings)) {
           for (const Effect& child : e.children) collect(child, bindings, changes);
         }
         return;
       case Effect::Kind::IncreaseCost:
         // Without the metric the cost is the plan length: cost terms are not even looked up.
         if (problem_.metric_minimize_total_cost &&
-            __builtin_add_overflow(changes.cost, cost_amount(e.cost, bindings), &changes.cost)) {
+            __builtin_add_overflow(changes.cost, cost_amount(*e.cost, bindings), &changes.cost)) {
           throw StepFailure{"the step's cost exceeds the 64-bit integer range (9.2e18)"};
         }
         return;
