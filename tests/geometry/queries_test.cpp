@@ -156,9 +156,11 @@ TEST(Distance, AgreesWithTheExactFeatureDistanceOnRandomPairs) {
     EXPECT_NEAR(distance(b, a), d, 1e-9) << trial;
   }
   EXPECT_GT(disjoint, 200);
-  // Every way to an answer was taken (so each was checked here).
+  // The main ways to an answer were taken (so each was checked here): tabula's GJK for the
+  // disjoint pairs, the contact patches for the touching ones. FCL's GJK comes second, only
+  // where the first cannot be certified (none of these pairs).
   const internal::DistanceStatistics after = internal::distance_statistics();
-  EXPECT_GT(after.fcl_indep, before.fcl_indep);
+  EXPECT_GT(after.own_gjk, before.own_gjk);
   EXPECT_GT(after.touching, before.touching);
 }
 

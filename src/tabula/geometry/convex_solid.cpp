@@ -16,9 +16,11 @@
 #include "tabula/geometry/convex_solid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -461,6 +463,7 @@ void check_positive(double value, const char* what) {
 // ---- distance: certification of GJK answers and the exact fallback ---------------------------
 
 struct DistanceCounters {
+  std::atomic<long> own_gjk{0};
   std::atomic<long> fcl_indep{0};
   std::atomic<long> fcl_libccd{0};
   std::atomic<long> touching{0};
@@ -477,6 +480,20 @@ bool contains(const ConvexSolid::Impl& solid, const Vec3& p) {
   });
 }
 
+/// The distance between the solids from candidate closest points p_a (of a) and p_b (of b), if
+/// they certify it: both lie in their solids, and the gap between the solids' projections onto
+/// the line through them matches |p_b − p_a| to kDistanceCertificate.
+std::optional<double> certified_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b,
+                                         const Vec3& p_a, const Vec3& p_b) {
+  if (!contains(a, p_a) || !contains(b, p_b)) return std::nullopt;
+  const double upper = (p_b - p_a).norm();  // distance ≤ |p_b − p_a|: points of the solids
+  if (upper <= kDistanceCertificate) return upper;
+  const Vec3 axis = (p_b - p_a) / upper;
+  const double lower = project(b, axis).first - project(a, axis).second;
+  if (upper - lower > kDistanceCertificate) return std::nullopt;  // not the closest points
+  return lower;  // distance ≥ the gap along any axis
+}
+
 /// FCL's GJK distance between the solids, if it can be certified (see kDistanceCertificate).
 std::optional<double> certified_fcl_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b,
                                              fcl::GJKSolverType solver) {
@@ -488,15 +505,210 @@ std::optional<double> certified_fcl_distance(const ConvexSolid::Impl& a, const C
   const fcl::Transform3d identity = fcl::Transform3d::Identity();
   fcl::distance(&a.fcl_geometry(), identity, &b.fcl_geometry(), identity, request, result);
   if (!(result.min_distance >= 0.0)) return std::nullopt;  // FCL reports a collision (-1)
-  const Vec3 p_a = result.nearest_points[0];
-  const Vec3 p_b = result.nearest_points[1];
-  if (!contains(a, p_a) || !contains(b, p_b)) return std::nullopt;
-  const double upper = (p_b - p_a).norm();  // distance ≤ |p_b − p_a|: points of the solids
-  if (upper <= kDistanceCertificate) return upper;
-  const Vec3 axis = (p_b - p_a) / upper;
-  const double lower = project(b, axis).first - project(a, axis).second;
-  if (upper - lower > kDistanceCertificate) return std::nullopt;  // not the closest points
-  return lower;  // distance ≥ the gap along any axis
+  return certified_distance(a, b, result.nearest_points[0], result.nearest_points[1]);
+}
+
+// ---- GJK on the vertices ----------------------------------------------------------------------
+//
+// Gilbert–Johnson–Keerthi on the Minkowski difference A − B, with the support points found by a
+// scan of the vertices: it needs neither faces nor FCL's fcl::Convex, whose construction (vertex
+// neighbour tables and a topology check: ~47,000 instructions) was two thirds of a distance
+// query between a swept solid, made for one query, and an object. Its answer is only a
+// candidate: certified_distance decides, and the FCL chain answers when it cannot.
+
+/// At most this many iterations (a polytope's GJK ends after finitely many; a dozen is typical).
+constexpr int kGjkMaxIterations = 64;
+/// Stop once the bound |v| is within this of the lower bound v·w/|v| (metres): a quarter of
+/// the certificate, so that the answer certifies.
+constexpr double kGjkStop = 0.25 * kDistanceCertificate;
+/// Closer than this to the origin (metres², ~1e-12 m), the solids touch or overlap: for the FCL
+/// chain, which tells those apart.
+constexpr double kGjkTouchingSquared = 1e-24;
+
+/// A point of A − B with the vertices of A and B it is the difference of.
+struct SupportPoint {
+  Vec3 w;
+  Vec3 a;
+  Vec3 b;
+};
+
+/// The vertex farthest along d (the first of equals).
+const Vec3& extreme_vertex(const ConvexSolid::Impl& solid, const Vec3& d) {
+  std::size_t best = 0;
+  double best_dot = solid.vertices[0].dot(d);
+  for (std::size_t i = 1; i < solid.vertices.size(); ++i) {
+    const double dot = solid.vertices[i].dot(d);
+    if (dot > best_dot) {
+      best = i;
+      best_dot = dot;
+    }
+  }
+  return solid.vertices[best];
+}
+
+/// The simplex of a GJK iteration: its points and the barycentric weights of its point closest to
+/// the origin (all positive after reduce()).
+struct Simplex {
+  std::array<SupportPoint, 4> points;
+  std::array<double, 4> weights{};
+  int size = 0;
+
+  Vec3 closest() const {
+    Vec3 v = Vec3::Zero();
+    for (int i = 0; i < size; ++i) v += weights[i] * points[i].w;
+    return v;
+  }
+  /// Keeps the points `keep` (indices, in order) with their weights.
+  void keep(std::initializer_list<std::pair<int, double>> kept) {
+    std::array<SupportPoint, 4> p;
+    int n = 0;
+    for (const auto& [i, weight] : kept) {
+      p[n] = points[i];
+      weights[n] = weight;
+      ++n;
+    }
+    points = p;
+    size = n;
+  }
+};
+
+/// Reduces a triangle simplex (points 0, 1, 2 = a, b, c) to the face, edge or vertex that holds
+/// its point closest to the origin, with the weights (Ericson, Real-Time Collision Detection,
+/// 5.1.5, for the point p = 0).
+void reduce_triangle(Simplex& s) {
+  const Vec3& a = s.points[0].w;
+  const Vec3& b = s.points[1].w;
+  const Vec3& c = s.points[2].w;
+  const Vec3 ab = b - a;
+  const Vec3 ac = c - a;
+  const Vec3 ap = -a;
+  const double d1 = ab.dot(ap);
+  const double d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return s.keep({{0, 1.0}});
+  const Vec3 bp = -b;
+  const double d3 = ab.dot(bp);
+  const double d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return s.keep({{1, 1.0}});
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    const double t = d1 / (d1 - d3);
+    return s.keep({{0, 1.0 - t}, {1, t}});
+  }
+  const Vec3 cp = -c;
+  const double d5 = ab.dot(cp);
+  const double d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return s.keep({{2, 1.0}});
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    const double t = d2 / (d2 - d6);
+    return s.keep({{0, 1.0 - t}, {2, t}});
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
+    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return s.keep({{1, 1.0 - t}, {2, t}});
+  }
+  const double scale = 1.0 / (va + vb + vc);
+  s.keep({{0, va * scale}, {1, vb * scale}, {2, vc * scale}});
+}
+
+/// Reduces the simplex to the sub-simplex holding its point closest to the origin. False when the
+/// origin lies inside a tetrahedron (the solids overlap: not GJK's answer to give here).
+bool reduce(Simplex& s) {
+  if (s.size == 1) {
+    s.weights[0] = 1.0;
+    return true;
+  }
+  if (s.size == 2) {
+    const Vec3& a = s.points[0].w;
+    const Vec3 ab = s.points[1].w - a;
+    const double length2 = ab.squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp(-a.dot(ab) / length2, 0.0, 1.0) : 0.0;
+    if (t <= 0.0) {
+      s.keep({{0, 1.0}});
+    } else if (t >= 1.0) {
+      s.keep({{1, 1.0}});
+    } else {
+      s.keep({{0, 1.0 - t}, {1, t}});
+    }
+    return true;
+  }
+  if (s.size == 3) {
+    reduce_triangle(s);
+    return true;
+  }
+  // A tetrahedron: the closest of the faces the origin lies outside of (seen from the opposite
+  // vertex); none such: the origin is inside.
+  static constexpr std::array<std::array<int, 4>, 4> kFaces = {
+      {{0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 3, 1}, {1, 2, 3, 0}}};  // three points, the opposite
+  const Simplex tetrahedron = s;
+  double best = std::numeric_limits<double>::infinity();
+  bool outside_any = false;
+  for (const auto& f : kFaces) {
+    const Vec3& p0 = tetrahedron.points[f[0]].w;
+    const Vec3 normal = (tetrahedron.points[f[1]].w - p0).cross(tetrahedron.points[f[2]].w - p0);
+    const double origin_side = -p0.dot(normal);
+    const double opposite_side = (tetrahedron.points[f[3]].w - p0).dot(normal);
+    if (origin_side * opposite_side > 0.0) continue;  // the origin is on the tetrahedron's side
+    outside_any = true;
+    Simplex face;
+    face.points = {tetrahedron.points[f[0]], tetrahedron.points[f[1]], tetrahedron.points[f[2]],
+                   tetrahedron.points[f[3]]};
+    face.size = 3;
+    reduce_triangle(face);
+    const double d2 = face.closest().squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      s = face;
+    }
+  }
+  return outside_any;
+}
+
+/// What GJK found: candidate closest points, the solids touching or overlapping (the origin in
+/// or within kGjkTouchingSquared of A − B), or neither (it did not converge).
+struct GjkResult {
+  enum class Kind { Points, Touching, Undecided };
+  Kind kind = Kind::Undecided;
+  Vec3 p_a = Vec3::Zero();  ///< Kind::Points: of a
+  Vec3 p_b = Vec3::Zero();  ///< Kind::Points: of b
+};
+
+GjkResult gjk_closest_points(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b) {
+  using Kind = GjkResult::Kind;
+  Simplex s;
+  s.points[0] = {a.vertices[0] - b.vertices[0], a.vertices[0], b.vertices[0]};
+  s.size = 1;
+  s.weights[0] = 1.0;
+  Vec3 v = s.points[0].w;
+  bool converged = false;
+  for (int iteration = 0; iteration < kGjkMaxIterations; ++iteration) {
+    const double vv = v.squaredNorm();
+    if (vv <= kGjkTouchingSquared) return {Kind::Touching};
+    const Vec3& support_a = extreme_vertex(a, -v);
+    const Vec3& support_b = extreme_vertex(b, v);
+    const Vec3 w = support_a - support_b;
+    // |v| bounds the distance from above, v·w/|v| from below.
+    if (vv - v.dot(w) <= kGjkStop * std::sqrt(vv)) {
+      converged = true;
+      break;
+    }
+    s.points[s.size++] = {w, support_a, support_b};
+    if (!reduce(s)) return {Kind::Touching};  // the origin is inside: they overlap
+    const Vec3 next = s.closest();
+    if (next.squaredNorm() >= vv) {  // no progress: rounding; v is as good as it gets
+      converged = true;
+      break;
+    }
+    v = next;
+  }
+  if (!converged) return {Kind::Undecided};
+  GjkResult result{Kind::Points};
+  for (int i = 0; i < s.size; ++i) {
+    result.p_a += s.weights[i] * s.points[i].a;
+    result.p_b += s.weights[i] * s.points[i].b;
+  }
+  return result;
 }
 
 /// Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -862,8 +1074,8 @@ namespace internal {
 
 DistanceStatistics distance_statistics() {
   const DistanceCounters& counters = distance_counters();
-  return {counters.fcl_indep.load(), counters.fcl_libccd.load(), counters.touching.load(),
-          counters.exact.load()};
+  return {counters.own_gjk.load(), counters.fcl_indep.load(), counters.fcl_libccd.load(),
+          counters.touching.load(), counters.exact.load()};
 }
 
 double exact_disjoint_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b) {
@@ -1084,18 +1296,29 @@ ConvexSolid make_aabb(const Vec3& min_W, const Vec3& max_W) {
 // FCL 0.7 distances between fcl::Convex are not always right: libccd's GJK is off by millimetres
 // for a cube turned 45° with its corner facing another cube's face (it stops early on the tie),
 // FCL's own GJK on a few random rotated pairs, and both report touching solids as colliding
-// (−1, no closest points). So an answer is only taken when certified (certified_fcl_distance):
-// FCL's own GJK first (right on the symmetric cases the scenes are full of); if it reports a
-// collision, the exact separating-axis test decides overlap (0); solids it shows touching get
-// their distance from the contact patches (touching_distance); then libccd's GJK, and last the
-// exact feature-pair distance.
+// (−1, no closest points). So an answer is only taken when certified (certified_distance):
+// tabula's GJK on the vertices first (no fcl::Convex to build; see gjk_closest_points), then
+// FCL's own GJK (right on the symmetric cases the scenes are full of) unless the first found
+// the solids touching; if FCL reports a collision, the exact separating-axis test decides
+// overlap (0); solids it shows touching get their distance from the contact patches
+// (touching_distance); then libccd's GJK, and last the exact feature-pair distance.
 double distance(const ConvexSolid& a, const ConvexSolid& b) {
   const ConvexSolid::Impl& ia = checked(a, "distance");
   const ConvexSolid::Impl& ib = checked(b, "distance");
   DistanceCounters& counters = distance_counters();
-  if (const auto d = certified_fcl_distance(ia, ib, fcl::GST_INDEP)) {
-    counters.fcl_indep.fetch_add(1, std::memory_order_relaxed);
-    return *d;
+  const GjkResult gjk = gjk_closest_points(ia, ib);
+  if (gjk.kind == GjkResult::Kind::Points) {
+    if (const auto d = certified_distance(ia, ib, gjk.p_a, gjk.p_b)) {
+      counters.own_gjk.fetch_add(1, std::memory_order_relaxed);
+      return *d;
+    }
+  }
+  // FCL's GJK reports touching solids as colliding: for those, straight to the separating axes.
+  if (gjk.kind != GjkResult::Kind::Touching) {
+    if (const auto d = certified_fcl_distance(ia, ib, fcl::GST_INDEP)) {
+      counters.fcl_indep.fetch_add(1, std::memory_order_relaxed);
+      return *d;
+    }
   }
   SeparatingAxis separation;
   if (separating_axis_depth(ia, ib, 0.0, &separation) > 0.0) return 0.0;

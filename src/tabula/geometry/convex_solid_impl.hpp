@@ -48,9 +48,10 @@ struct ConvexSolid::Impl {
 namespace internal {
 
 /// How distance() got its answers (since program start; for tests and benchmarks): a certified
-/// answer of FCL's own GJK (GST_INDEP), the contact patches of touching solids, a certified
-/// answer of libccd's GJK, or the exact feature-pair fallback.
+/// answer of tabula's GJK on the vertices, of FCL's own GJK (GST_INDEP), the contact patches of
+/// touching solids, a certified answer of libccd's GJK, or the exact feature-pair fallback.
 struct DistanceStatistics {
+  long own_gjk = 0;
   long fcl_indep = 0;
   long fcl_libccd = 0;
   long touching = 0;
