@@ -66,6 +66,18 @@ TEST_F(HardeningCli, RangesAreReadable) {
   EXPECT_LT(r.err.size(), 200u) << r.err;
 }
 
+// The budget after a timed-out decision is a fraction of --budget-ms: in (0, 1].
+TEST_F(HardeningCli, TheBudgetAfterATimeoutIsAFractionOfTheBudget) {
+  for (const char* value : {"0", "1.5", "nan"}) {
+    expect_usage_error("clear " + scene_path("paper_fig1.json") + " --budget-after-timeout " +
+                           value,
+                       "--budget-after-timeout: expected a number in (0, 1]");
+  }
+  const CommandRun r =
+      run("clear " + scene_path("paper_fig1.json") + " --budget-after-timeout 1 --no-ik");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 // Item 21: integers are decimal digits within their range; no silent wrap-around.
 TEST_F(HardeningCli, IntegersAreDigitsWithinTheirRange) {
   expect_usage_error("clear " + scene_path("paper_fig1.json") + " --seed -1",

@@ -218,6 +218,7 @@ nlohmann::json options_json(const BenchClearArguments& args) {
       {"noise_seed", args.seed},
       {"ik", !args.loop.no_ik},
       {"budget_ms", args.loop.budget_ms},
+      {"budget_after_timeout", args.loop.budget_after_timeout},
       {"max_steps", args.loop.max_steps},
       {"actions", args.loop.actions.actions},
       {"push_directions", model.push_directions},

@@ -44,6 +44,13 @@ void add_clearing_options(CLI::App& command, ClearingArguments& args,
                       "; past it, greedy search (plan may not be optimal)")
       ->check(finite_positive(kMaxBudget_ms, "ms"))
       ->capture_default_str();
+  command
+      .add_option("--budget-after-timeout", args.budget_after_timeout,
+                  "after a decision that ran out of --budget-ms (its plan not proven the "
+                  "cheapest), the next decisions get this fraction of it, until one is proven "
+                  "again; in (0, 1], 1: always the whole budget")
+      ->check(finite_positive(1.0))
+      ->capture_default_str();
   command.add_flag("--no-ik", args.no_ik, "skip reachability checks (every action reachable)");
   add_action_options(&command, args.actions);
   CLI::Option* perceive = command.add_flag(
@@ -82,6 +89,7 @@ clearing::ClearingOptions clearing_options(const ClearingArguments& args) {
   clearing::ClearingOptions options;
   options.max_steps = args.max_steps;
   options.decision_budget_s = args.budget_ms / 1000.0;
+  options.budget_after_timeout = args.budget_after_timeout;
   options.check_reachability = !args.no_ik;
   options.actions = action_model_of(args.actions);
   return options;

@@ -23,6 +23,8 @@ struct ClearingArguments {
   double push_noise = 0;          ///< relative σ, in [0, 1]
   int max_steps = 0;              ///< 0: the loop's default (4 × objects + 10)
   double budget_ms = 200;         ///< planning time per decision
+  /// The budget of the decisions after one that ran out of it, as a fraction of budget_ms.
+  double budget_after_timeout = 0.25;
   bool no_ik = false;
   ActionArguments actions;  ///< --actions, --push-directions, --grasp-poses
   /// --perceive: plan on what the virtual camera sees of the executor's world
