@@ -245,8 +245,8 @@ class ClearingLoop {
   std::vector<KeptStep> rest_;
   /// rest_ in the indices of the decision's state (empty when an object of it is gone).
   std::vector<PlannedStep> incumbent_;
-  /// The last decision's plan was not proven the cheapest (ClearingOptions::budget_after_timeout).
-  bool last_unproven_ = false;
+  /// The last decision ran out of its budget (ClearingOptions::budget_after_timeout).
+  bool last_timed_out_ = false;
 };
 
 /// A step of the last executed plan, with the ids of the objects it acts on.
@@ -286,7 +286,7 @@ ScenePlan ClearingLoop::plan(const SymbolicState& state, const std::vector<int>&
   plan_options.incumbent = incumbent_;
   // The budget is for planning: what this decision's plans took so far is spent.
   const double budget_s = options_.decision_budget_s *
-                          (last_unproven_ ? options_.budget_after_timeout : 1.0);
+                          (last_timed_out_ ? options_.budget_after_timeout : 1.0);
   plan_options.time_budget_s = std::max(0.0, budget_s - record.planning_ms / 1000.0);
   plan_options.fallback = greedy_fallback(
       std::max(options_.min_fallback_s, kFallbackBudgetFactor * options_.decision_budget_s));
@@ -587,7 +587,9 @@ ClearingResult ClearingLoop::run() {
     record.cost = chosen.cost;
     record.plan_cost = decision.plan.cost;
     record.optimal = decision.plan.optimal;
-    last_unproven_ = !decision.plan.optimal;
+    // Past the budget (not merely unproven: a greedy configured search never proves).
+    last_timed_out_ = decision.plan.groups_fallback > 0 || decision.plan.groups_incumbent > 0 ||
+                      !record.subgoal_alone.empty();
     for (const PlannedStep& s : decision.plan.steps) record.plan.push_back(pddl_text(s));
     sim::ActionCommand command;
     command.object_id = record.object_id;

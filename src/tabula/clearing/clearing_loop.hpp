@@ -61,11 +61,11 @@ struct ClearingOptions {
   /// Planning time per decision (all replans together, IK not counted), seconds; past it,
   /// greedy search.
   double decision_budget_s = 0.2;
-  /// After a decision that ran out of budget (its plan not proven the cheapest), the next
-  /// decisions get this fraction of decision_budget_s, until one is proven again: one object
-  /// on, a state is as hard as the one before, and the whole budget was mostly spent on a proof
-  /// that did not come (the plan is then the decision before's rest, or greedy, either way).
-  /// 1: every decision gets the whole budget. In (0, 1].
+  /// After a decision that ran out of budget (its plan the decision before's rest, the greedy
+  /// fallback's or a sub-goal's), the next decisions get this fraction of decision_budget_s,
+  /// until one is planned within its budget again: one object on, a state is as hard as the
+  /// one before, and the whole budget was spent on a proof that did not come. 1: every
+  /// decision gets the whole budget. In (0, 1].
   double budget_after_timeout = 0.25;
   /// The greedy fallback's least time, seconds (it gets 5 × decision_budget_s, at least this).
   /// Past it too, the step takes an object free now (clearing/subgoal.hpp).

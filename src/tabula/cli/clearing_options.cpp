@@ -46,9 +46,9 @@ void add_clearing_options(CLI::App& command, ClearingArguments& args,
       ->capture_default_str();
   command
       .add_option("--budget-after-timeout", args.budget_after_timeout,
-                  "after a decision that ran out of --budget-ms (its plan not proven the "
-                  "cheapest), the next decisions get this fraction of it, until one is proven "
-                  "again; in (0, 1], 1: always the whole budget")
+                  "after a decision that ran out of --budget-ms (its plan the step before's "
+                  "rest, or greedy), the next decisions get this fraction of it, until one is "
+                  "planned within it again; in (0, 1], 1: always the whole budget")
       ->check(finite_positive(1.0))
       ->capture_default_str();
   command.add_flag("--no-ik", args.no_ik, "skip reachability checks (every action reachable)");

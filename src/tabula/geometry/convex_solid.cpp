@@ -684,6 +684,7 @@ GjkResult gjk_closest_points(const ConvexSolid::Impl& a, const ConvexSolid::Impl
   bool converged = false;
   for (int iteration = 0; iteration < kGjkMaxIterations; ++iteration) {
     const double vv = v.squaredNorm();
+    if (!std::isfinite(vv)) return {Kind::Undecided};  // a degenerate simplex (0/0)
     if (vv <= kGjkTouchingSquared) return {Kind::Touching};
     const Vec3& support_a = extreme_vertex(a, -v);
     const Vec3& support_b = extreme_vertex(b, v);
@@ -695,6 +696,7 @@ GjkResult gjk_closest_points(const ConvexSolid::Impl& a, const ConvexSolid::Impl
     }
     s.points[s.size++] = {w, support_a, support_b};
     if (!reduce(s)) return {Kind::Touching};  // the origin is inside: they overlap
+    if (s.size == 4) return {Kind::Undecided};  // no face was closer: NaN distances
     const Vec3 next = s.closest();
     if (next.squaredNorm() >= vv) {  // no progress: rounding; v is as good as it gets
       converged = true;
