@@ -572,44 +572,79 @@ struct Simplex {
   }
 };
 
-/// Reduces a triangle simplex (points 0, 1, 2 = a, b, c) to the face, edge or vertex that holds
-/// its point closest to the origin, with the weights (Ericson, Real-Time Collision Detection,
-/// 5.1.5, for the point p = 0).
-void reduce_triangle(Simplex& s) {
-  const Vec3& a = s.points[0].w;
-  const Vec3& b = s.points[1].w;
-  const Vec3& c = s.points[2].w;
+/// Where the point of triangle abc closest to p lies (Ericson, Real-Time Collision Detection,
+/// 5.1.5): a vertex, an edge at parameter t from its first end, or the face at barycentric
+/// weights (u, v, w) of a, b and c.
+struct TriangleFeature {
+  enum class Kind { A, B, C, AB, AC, BC, Face };
+  Kind kind = Kind::Face;
+  double t = 0.0;  ///< AB, AC: from a; BC: from b
+  double u = 0.0;  ///< Face: weight of a
+  double v = 0.0;  ///< Face: weight of b
+  double w = 0.0;  ///< Face: weight of c
+};
+
+TriangleFeature closest_triangle_feature(const Vec3& p, const Vec3& a, const Vec3& b,
+                                         const Vec3& c) {
+  using Kind = TriangleFeature::Kind;
   const Vec3 ab = b - a;
   const Vec3 ac = c - a;
-  const Vec3 ap = -a;
+  const Vec3 ap = p - a;
   const double d1 = ab.dot(ap);
   const double d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return s.keep({{0, 1.0}});
-  const Vec3 bp = -b;
+  if (d1 <= 0.0 && d2 <= 0.0) return {Kind::A};
+  const Vec3 bp = p - b;
   const double d3 = ab.dot(bp);
   const double d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return s.keep({{1, 1.0}});
+  if (d3 >= 0.0 && d4 <= d3) return {Kind::B};
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double t = d1 / (d1 - d3);
-    return s.keep({{0, 1.0 - t}, {1, t}});
-  }
-  const Vec3 cp = -c;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return {Kind::AB, d1 / (d1 - d3)};
+  const Vec3 cp = p - c;
   const double d5 = ab.dot(cp);
   const double d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return s.keep({{2, 1.0}});
+  if (d6 >= 0.0 && d5 <= d6) return {Kind::C};
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double t = d2 / (d2 - d6);
-    return s.keep({{0, 1.0 - t}, {2, t}});
-  }
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return {Kind::AC, d2 / (d2 - d6)};
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
-    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return s.keep({{1, 1.0 - t}, {2, t}});
+    return {Kind::BC, (d4 - d3) / ((d4 - d3) + (d5 - d6))};
   }
   const double scale = 1.0 / (va + vb + vc);
-  s.keep({{0, va * scale}, {1, vb * scale}, {2, vc * scale}});
+  return {Kind::Face, 0.0, va * scale, vb * scale, vc * scale};
+}
+
+/// Closest point to p on triangle abc.
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  using Kind = TriangleFeature::Kind;
+  const TriangleFeature f = closest_triangle_feature(p, a, b, c);
+  switch (f.kind) {
+    case Kind::A: return a;
+    case Kind::B: return b;
+    case Kind::C: return c;
+    case Kind::AB: return a + f.t * (b - a);
+    case Kind::AC: return a + f.t * (c - a);
+    case Kind::BC: return b + f.t * (c - b);
+    case Kind::Face: break;
+  }
+  return a + (b - a) * f.v + (c - a) * f.w;
+}
+
+/// Reduces a triangle simplex (points 0, 1, 2 = a, b, c) to the face, edge or vertex that holds
+/// its point closest to the origin, with the weights.
+void reduce_triangle(Simplex& s) {
+  using Kind = TriangleFeature::Kind;
+  const TriangleFeature f =
+      closest_triangle_feature(Vec3::Zero(), s.points[0].w, s.points[1].w, s.points[2].w);
+  switch (f.kind) {
+    case Kind::A: return s.keep({{0, 1.0}});
+    case Kind::B: return s.keep({{1, 1.0}});
+    case Kind::C: return s.keep({{2, 1.0}});
+    case Kind::AB: return s.keep({{0, 1.0 - f.t}, {1, f.t}});
+    case Kind::AC: return s.keep({{0, 1.0 - f.t}, {2, f.t}});
+    case Kind::BC: return s.keep({{1, 1.0 - f.t}, {2, f.t}});
+    case Kind::Face: break;
+  }
+  s.keep({{0, f.u}, {1, f.v}, {2, f.w}});
 }
 
 /// Reduces the simplex to the sub-simplex holding its point closest to the origin. False when the
@@ -711,34 +746,6 @@ GjkResult gjk_closest_points(const ConvexSolid::Impl& a, const ConvexSolid::Impl
     result.p_b += s.weights[i] * s.points[i].b;
   }
   return result;
-}
-
-/// Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, 5.1.5).
-Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a;
-  const Vec3 ac = c - a;
-  const Vec3 ap = p - a;
-  const double d1 = ab.dot(ap);
-  const double d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp);
-  const double d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + (d1 / (d1 - d3)) * ab;
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp);
-  const double d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  }
-  const double scale = 1.0 / (va + vb + vc);
-  return a + ab * (vb * scale) + ac * (vc * scale);
 }
 
 /// Distance between segments p1q1 and p2q2 (Ericson 5.1.9; segments of hull edges: not points).
