@@ -142,8 +142,6 @@ class OutOfLine {
   const T* operator->() const { return &**this; }
   T& operator*() { return get(); }
   T* operator->() { return &get(); }
-  /// Whether a T was made (by a write); an empty box reads as T{}.
-  bool has_value() const { return value_ != nullptr; }
 
  private:
   T& get() {
