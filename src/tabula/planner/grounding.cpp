@@ -197,6 +197,9 @@ struct GroundOperator {
   Conjunction pre;
   std::vector<GroundEffect> effects;
   Cost cost = 0;
+  /// Its schema has unconditional deletes (outside every `when`), left out of `effects` during
+  /// exploration and grounded by build_task (add_deferred_deletes) for the atoms that exist.
+  bool deferred_deletes = false;
 };
 
 // ---- the grounder -------------------------------------------------------------------------------
@@ -1271,28 +1274,49 @@ class Grounder {
   }
 
   // -- grounding effects --
+  /// Whether ground_effect grounds a delete or leaves it to add_deferred_deletes.
+  enum class Deletes {
+    Ground,       ///< outside every forall and when: grounded here
+    Defer,        ///< in a forall, outside every when: deferred
+    GroundAlways  ///< in a when: grounded with its condition
+  };
+
+  /// Grounds effect `e` under `condition` into op.effects. A delete in a forall (outside every
+  /// `when`) is not grounded here but marks op.deferred_deletes: deletes do not change relaxed
+  /// reachability, and a quantified one (`(forall (?x ?h) (not (block_grasp ?o ?x ?h)))`)
+  /// would otherwise intern an atom for every combination, nearly all never true.
   void ground_effect(const CompiledEffect& e, const Conjunction& condition,
-                     std::vector<std::int32_t>& slots, GroundOperator& op) {
+                     std::vector<std::int32_t>& slots, GroundOperator& op, Deletes deletes) {
     using K = Effect::Kind;
     switch (e.kind) {
       case K::And:
-        for (const CompiledEffect& child : e.children) ground_effect(child, condition, slots, op);
+        for (const CompiledEffect& child : e.children) {
+          ground_effect(child, condition, slots, op, deletes);
+        }
         break;
-      case K::Add:
       case K::Delete:
+        if (deletes == Deletes::Defer) {
+          op.deferred_deletes = true;
+          break;
+        }
+        [[fallthrough]];
+      case K::Add:
         bind_key(e.atom, slots);
         charge(sizeof(GroundEffect) + conjunction_bytes(condition));
         op.effects.push_back(GroundEffect{condition, intern_key(), e.kind == K::Add});
         break;
       case K::Forall:
-        expand_effect(e, 0, condition, slots, op);
+        expand_effect(e, 0, condition, slots, op,
+                      deletes == Deletes::GroundAlways ? deletes : Deletes::Defer);
         break;
       case K::When: {
         Dnf cond = ground_bounded(e.detail->condition, slots);
         for (const Conjunction& disjunct : cond.disjuncts) {
           auto merged = conjoin(condition, disjunct);
           if (!merged) continue;
-          for (const CompiledEffect& child : e.children) ground_effect(child, *merged, slots, op);
+          for (const CompiledEffect& child : e.children) {
+            ground_effect(child, *merged, slots, op, Deletes::GroundAlways);
+          }
         }
         break;
       }
@@ -1306,16 +1330,239 @@ class Grounder {
   }
 
   void expand_effect(const CompiledEffect& e, std::size_t i, const Conjunction& condition,
-                     std::vector<std::int32_t>& slots, GroundOperator& op) {
+                     std::vector<std::int32_t>& slots, GroundOperator& op, Deletes deletes) {
     tick();
     const CompiledEffectDetail& forall = *e.detail;
     if (i == forall.slots.size()) {
-      for (const CompiledEffect& child : e.children) ground_effect(child, condition, slots, op);
+      for (const CompiledEffect& child : e.children) {
+        ground_effect(child, condition, slots, op, deletes);
+      }
       return;
     }
     for (std::int32_t o : type_objects_[forall.slot_types[i]]) {
       slots[forall.slots[i]] = o;
-      expand_effect(e, i + 1, condition, slots, op);
+      expand_effect(e, i + 1, condition, slots, op, deletes);
+    }
+  }
+
+  /// The atoms that can be true, by predicate and by (predicate, argument position, object),
+  /// each list ascending, for add_deferred_deletes.
+  class DeferredDeleteIndex {
+   public:
+    DeferredDeleteIndex(const std::vector<std::vector<std::int32_t>>& atoms,
+                        const std::vector<bool>& relevant) {
+      std::vector<std::pair<std::uint64_t, std::int32_t>> entries;
+      for (std::size_t a = 0; a < atoms.size(); ++a) {
+        if (!relevant[a]) continue;
+        const std::vector<std::int32_t>& key = atoms[a];
+        const auto atom = static_cast<std::int32_t>(a);
+        entries.emplace_back(pack(key[0], kAnyPosition, 0), atom);
+        for (std::size_t i = 1; i < key.size(); ++i) {
+          entries.emplace_back(pack(key[0], i - 1, key[i]), atom);
+        }
+      }
+      std::sort(entries.begin(), entries.end());
+      keys_.reserve(entries.size());
+      atoms_.reserve(entries.size());
+      for (const auto& [k, atom] : entries) {
+        keys_.push_back(k);
+        atoms_.push_back(atom);
+      }
+    }
+    /// The predicate's atoms.
+    std::span<const std::int32_t> of(int predicate) const {
+      return range(pack(predicate, kAnyPosition, 0));
+    }
+    /// Its atoms with `object` at argument `position` (0-based).
+    std::span<const std::int32_t> of(int predicate, std::size_t position,
+                                     std::int32_t object) const {
+      return range(pack(predicate, position, object));
+    }
+
+   private:
+    static constexpr std::size_t kAnyPosition = 0xFFFF;  ///< the predicate's whole list
+    static std::uint64_t pack(int predicate, std::size_t position, std::int32_t object) {
+      return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(predicate)) << 48) |
+             (static_cast<std::uint64_t>(position & 0xFFFF) << 32) |
+             static_cast<std::uint32_t>(object);
+    }
+    std::span<const std::int32_t> range(std::uint64_t key) const {
+      const auto [first, last] = std::equal_range(keys_.begin(), keys_.end(), key);
+      return {atoms_.data() + (first - keys_.begin()), static_cast<std::size_t>(last - first)};
+    }
+    std::vector<std::uint64_t> keys_;
+    std::vector<std::int32_t> atoms_;
+  };
+
+  /// A delete outside every `when` (see ground_effect), with the quantified variables of the
+  /// foralls around it: its atoms are found by matching (deferred_delete_atoms), not by
+  /// enumerating those variables.
+  struct DeferredDelete {
+    const CompiledAtom* atom = nullptr;
+    std::vector<int> slots;       ///< the enclosing foralls' slots, outermost first
+    std::vector<int> slot_types;  ///< their types
+  };
+
+  void collect_deferred_deletes(const CompiledEffect& e, DeferredDelete& around,
+                                std::vector<DeferredDelete>& out) const {
+    using K = Effect::Kind;
+    switch (e.kind) {
+      case K::And:
+        for (const CompiledEffect& child : e.children) collect_deferred_deletes(child, around, out);
+        break;
+      case K::Delete:  // outside every forall: grounded by ground_effect
+        if (!around.slots.empty()) {
+          out.push_back(DeferredDelete{&e.atom, around.slots, around.slot_types});
+        }
+        break;
+      case K::Forall: {
+        const std::size_t depth = around.slots.size();
+        around.slots.insert(around.slots.end(), e.detail->slots.begin(), e.detail->slots.end());
+        around.slot_types.insert(around.slot_types.end(), e.detail->slot_types.begin(),
+                                 e.detail->slot_types.end());
+        for (const CompiledEffect& child : e.children) collect_deferred_deletes(child, around, out);
+        around.slots.resize(depth);
+        around.slot_types.resize(depth);
+        break;
+      }
+      case K::Add:
+      case K::When:  // grounded with its condition, deletes included
+      case K::IncreaseCost:
+        break;
+    }
+  }
+
+  /// The deferred deletes of schema `schema` (computed once).
+  const std::vector<DeferredDelete>& deferred_deletes_of(int schema) {
+    if (deferred_deletes_.size() < schemas_.size()) deferred_deletes_.resize(schemas_.size());
+    auto& entry = deferred_deletes_[static_cast<std::size_t>(schema)];
+    if (!entry) {
+      entry.emplace();
+      DeferredDelete around;
+      collect_deferred_deletes(schemas_[static_cast<std::size_t>(schema)].effect, around, *entry);
+    }
+    return *entry;
+  }
+
+  /// The atoms among `candidates` that delete `d` of an operator bound as `slots` deletes:
+  /// those whose arguments are its constants and bound parameters, with an object of the right
+  /// type for each quantified variable (the same one where a variable repeats).
+  void match_deferred_delete(const DeferredDelete& d, const std::vector<std::int32_t>& slots,
+                             std::span<const std::int32_t> candidates, GroundOperator& op) {
+    const Terms& args = d.atom->args;
+    for (const std::int32_t a : candidates) {
+      tick();
+      const std::vector<std::int32_t>& key = atoms_[static_cast<std::size_t>(a)];
+      std::fill(deferred_binding_.begin(), deferred_binding_.end(), -1);
+      bool match = true;
+      for (std::size_t i = 0; match && i < args.size(); ++i) {
+        const Term t = args[i];
+        const std::int32_t value = key[i + 1];
+        if (!is_slot(t)) {
+          match = t == value;
+          continue;
+        }
+        const int slot = slot_of(t);
+        const auto q = std::find(d.slots.begin(), d.slots.end(), slot);
+        if (q == d.slots.end()) {  // a parameter of the action
+          match = slots[static_cast<std::size_t>(slot)] == value;
+          continue;
+        }
+        const auto k = static_cast<std::size_t>(q - d.slots.begin());
+        std::int32_t& bound = deferred_binding_[k];
+        if (bound >= 0) {
+          match = bound == value;
+        } else {
+          match = type_members_[static_cast<std::size_t>(d.slot_types[k])]
+                               [static_cast<std::size_t>(value)];
+          bound = value;
+        }
+      }
+      if (!match) continue;
+      charge(sizeof(GroundEffect));
+      op.effects.push_back(GroundEffect{Conjunction{}, a, false});
+    }
+  }
+
+  /// Delete `d` for every combination of its quantified objects, where its atom exists and can
+  /// be true (`relevant`).
+  void enumerate_deferred_delete(const DeferredDelete& d, std::size_t k,
+                                 std::vector<std::int32_t>& slots,
+                                 const std::vector<bool>& relevant, GroundOperator& op) {
+    tick();
+    if (k == d.slots.size()) {
+      bind_key(*d.atom, slots);
+      const std::int32_t id = find_key();
+      if (id < 0 || !relevant[static_cast<std::size_t>(id)]) return;
+      charge(sizeof(GroundEffect));
+      op.effects.push_back(GroundEffect{Conjunction{}, id, false});
+      return;
+    }
+    for (const std::int32_t o : type_objects_[static_cast<std::size_t>(d.slot_types[k])]) {
+      slots[static_cast<std::size_t>(d.slots[k])] = o;
+      enumerate_deferred_delete(d, k + 1, slots, relevant, op);
+    }
+  }
+
+  /// Grounds every operator's deferred deletes (see ground_effect) for the atoms that can be
+  /// true: in :init or added by an operator. A delete of any other atom, false throughout, would
+  /// be dropped by build_task, so the task is the one all the deletes give; but they are found
+  /// among those atoms instead of by enumerating every quantified variable (and interning an
+  /// atom for each combination).
+  void add_deferred_deletes() {
+    const bool any = std::any_of(operators_.begin(), operators_.end(),
+                                 [](const GroundOperator& op) { return op.deferred_deletes; });
+    if (!any) return;
+    std::vector<bool> relevant(in_init_.begin(), in_init_.end());
+    for (const GroundOperator& op : operators_) {
+      for (const GroundEffect& e : op.effects) {
+        if (e.add) relevant[static_cast<std::size_t>(e.atom)] = true;
+      }
+    }
+    const DeferredDeleteIndex index(atoms_, relevant);
+    type_members_.assign(type_objects_.size(), std::vector<bool>(objects_.size(), false));
+    for (std::size_t t = 0; t < type_objects_.size(); ++t) {
+      for (const std::int32_t o : type_objects_[t]) {
+        type_members_[t][static_cast<std::size_t>(o)] = true;
+      }
+    }
+    std::vector<std::int32_t> slots;
+    for (GroundOperator& op : operators_) {
+      if (!op.deferred_deletes) continue;
+      op.deferred_deletes = false;
+      const CompiledSchema& s = schemas_[static_cast<std::size_t>(op.schema)];
+      slots.assign(static_cast<std::size_t>(s.num_slots), 0);
+      std::copy(op.binding.begin(), op.binding.end(), slots.begin());
+      for (const DeferredDelete& d : deferred_deletes_of(op.schema)) {
+        // A forall over an empty type deletes nothing, whether or not its variable is used.
+        const bool empty_type = std::any_of(d.slot_types.begin(), d.slot_types.end(),
+                                            [&](int t) { return type_objects_[t].empty(); });
+        if (empty_type) continue;
+        // The candidates: the atoms that can be true of the predicate with the argument of
+        // fewest atoms that the operator fixes (a constant or a parameter).
+        std::span<const std::int32_t> candidates = index.of(d.atom->predicate);
+        for (std::size_t i = 0; i < d.atom->args.size(); ++i) {
+          const Term t = d.atom->args[i];
+          if (is_slot(t) && std::find(d.slots.begin(), d.slots.end(), slot_of(t)) != d.slots.end()) {
+            continue;  // quantified
+          }
+          const auto with = index.of(d.atom->predicate, i, resolve(t, slots));
+          if (with.size() < candidates.size()) candidates = with;
+        }
+        // Matching visits those candidates; enumerating, every combination of the quantified
+        // objects (with a lookup each): whichever is fewer.
+        std::size_t combinations = 1;
+        for (const int t : d.slot_types) {
+          combinations *= type_objects_[static_cast<std::size_t>(t)].size();
+          if (combinations > candidates.size()) break;
+        }
+        if (combinations < candidates.size()) {
+          enumerate_deferred_delete(d, 0, slots, relevant, op);
+        } else {
+          deferred_binding_.assign(d.slots.size(), -1);
+          match_deferred_delete(d, slots, candidates, op);
+        }
+      }
     }
   }
 
@@ -1430,7 +1677,8 @@ class Grounder {
       op.schema = schema;
       op.binding = binding;
       op.pre = pre.disjuncts[d];
-      ground_effect(s.effect, Conjunction{}, slots, op);
+      ground_effect(s.effect, Conjunction{}, slots, op,
+                    s.axiom ? Deletes::GroundAlways : Deletes::Ground);
       if (!problem_->metric_minimize_total_cost) op.cost = 1;
       charge(operator_bytes(op));
       operators_.push_back(std::move(op));
@@ -1498,6 +1746,7 @@ class Grounder {
     }
     Dnf goal = ground_bounded(goal_condition, slots);
     logging_ = false;
+    add_deferred_deletes();
     const std::size_t num_atoms = atoms_.size();
     // Facts are numbered in the order atoms were interned: their ids, or for a grounder that is
     // reused (keep_), the ids a grounding from scratch would have given them.
@@ -1792,6 +2041,10 @@ class Grounder {
   PackedAtomIndex packed_atom_index_;  ///< atoms whose keys pack (pack_key)
   std::unordered_map<std::vector<std::int32_t>, std::int32_t, KeyHash> atom_index_;  ///< the others
   std::vector<std::vector<std::int32_t>> atoms_;
+  /// Per schema, its deferred deletes (deferred_deletes_of), once asked for.
+  std::vector<std::optional<std::vector<DeferredDelete>>> deferred_deletes_;
+  std::vector<std::vector<bool>> type_members_;  ///< type → object → of that type
+  std::vector<std::int32_t> deferred_binding_;   ///< match_deferred_delete's quantified objects
   std::vector<bool> in_init_;
   std::vector<bool> reached_;
 
