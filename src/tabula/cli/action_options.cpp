@@ -67,6 +67,18 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "component towards the robot: a cluster whose nearest pulls are all blocked "
                   "is opened along another; default: towards)")
       ->check(CLI::IsMember({"nearest", "towards"}));
+  sub->add_option("--pruning", args.pruning,
+                  "the planner's pruning, both keeping its plans optimal: all (commitment, "
+                  "strong stubborn sets, useless operators: the plan is found expanding far "
+                  "fewer states) or safe (commitment and useless operators only; among plans of "
+                  "equal cost it may pick another; default: safe with --actions paper, whose "
+                  "plans it reproduces, all with extended)")
+      ->check(CLI::IsMember({"all", "safe"}));
+}
+
+bool stubborn_sets_of(const ActionArguments& args) {
+  if (args.pruning.empty()) return args.actions != "paper";
+  return args.pruning == "all";
 }
 
 predicates::ActionModel action_model_of(const ActionArguments& args) {

@@ -9,7 +9,10 @@
 //   --room-pushes on|off       pushes that make room (room_push.hpp);
 //   --pulls on|off             pulls that make room (drag towards the robot, room_push.hpp);
 //   --farther-room-pushes on|off  those go on past the grasps they would newly block;
-//   --graspable-pulls on|off   pulls until graspable (the push towards the robot as a drag).
+//   --graspable-pulls on|off   pulls until graspable (the push towards the robot as a drag);
+//   --pruning all|safe         the planner's pruning: with strong stubborn sets or without
+//                              (default: safe with the paper's model, whose pinned plans it
+//                              keeps; all with the extended one).
 // Bad values are exit 30 while the command line is parsed.
 #pragma once
 
@@ -30,6 +33,7 @@ struct ActionArguments {
   std::string farther_room_pushes;  ///< "": the model's default
   std::string graspable_pulls;      ///< "": the model's default
   std::string pull_directions;      ///< "": the model's default
+  std::string pruning;              ///< "": the model's default
 };
 
 /// Adds --actions and --push-directions to `sub`, stored into `args` (which must outlive it).
@@ -37,5 +41,11 @@ void add_action_options(CLI::App* sub, ActionArguments& args);
 
 /// The model the options select.
 predicates::ActionModel action_model_of(const ActionArguments& args);
+
+/// Whether the planner prunes with strong stubborn sets (planner::PlannerOptions::
+/// stubborn_sets): --pruning all, or by default with the extended model. Both prunings keep A*
+/// optimal (the same cost); ties between optimal plans may fall differently, so the paper's
+/// model keeps the plans pinned for it with safe pruning only.
+bool stubborn_sets_of(const ActionArguments& args);
 
 }  // namespace tabula::cli

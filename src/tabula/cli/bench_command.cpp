@@ -230,6 +230,7 @@ nlohmann::json options_json(const BenchClearArguments& args) {
       {"graspable_pulls", model.graspable_pulls},
       {"pull_directions",
        model.pull_directions == predicates::PullDirections::Nearest ? "nearest" : "towards"},
+      {"pruning", stubborn_sets_of(args.loop.actions) ? "all" : "safe"},
       {"perceive", args.loop.perceive}};
   if (args.loop.perceive) options["noise"] = args.loop.noise;
   return options;

@@ -315,6 +315,7 @@ int run_plan(const PlanArguments& args) {
   std::sort(options.goal.begin(), options.goal.end());
   options.planner_command = args.planner_command;
   options.time_budget_s = args.time_limit_s;
+  options.planner.stubborn_sets = stubborn_sets_of(args.actions);
 
   t = std::chrono::steady_clock::now();
   const predicates::SymbolicState state = predicates::compute_predicates(scene, action_model_of(args.actions));
