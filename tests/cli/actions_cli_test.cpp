@@ -63,6 +63,34 @@ TEST_F(ActionsCli, TheProblemFileDeclaresTheModelsDirections) {
   EXPECT_EQ(extended.find("dir9"), std::string::npos);
 }
 
+// A generated 10-object table (seed 153) whose first plan A* with safe pruning proves after 96
+// expansions: strong stubborn sets (the extended model's default) prove the same cost with
+// fewer (57; seed 170: 33 instead of 12,174, too slow for a test); --actions paper keeps safe
+// pruning (its pinned plans).
+TEST_F(ActionsCli, StubbornSetsPlanAtTheSameCostExpandingFewerStates) {
+  ASSERT_EQ(run("generate --objects 10 --seed 153 -o table.json").exit_code, 0);
+  const CommandRun all = run("plan --json table.json");
+  const CommandRun safe = run("plan --json --pruning safe table.json");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  ASSERT_EQ(safe.exit_code, 0) << safe.err;
+  const auto pruned = nlohmann::json::parse(all.out).at("plan");
+  const auto unpruned = nlohmann::json::parse(safe.out).at("plan");
+  ASSERT_TRUE(pruned.at("optimal").get<bool>());
+  ASSERT_TRUE(unpruned.at("optimal").get<bool>());
+  EXPECT_EQ(pruned.at("cost"), unpruned.at("cost"));
+  EXPECT_LT(pruned.at("expanded").get<long>(), unpruned.at("expanded").get<long>());
+  const CommandRun explicit_all = run("plan --json --pruning all table.json");
+  ASSERT_EQ(explicit_all.exit_code, 0) << explicit_all.err;
+  EXPECT_EQ(nlohmann::json::parse(explicit_all.out).at("plan").at("expanded"),
+            pruned.at("expanded"));
+  const CommandRun paper = run("plan --json --actions paper " + demo());
+  const CommandRun paper_safe = run("plan --json --actions paper --pruning safe " + demo());
+  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  ASSERT_EQ(paper_safe.exit_code, 0) << paper_safe.err;
+  EXPECT_EQ(nlohmann::json::parse(paper.out).at("plan"),
+            nlohmann::json::parse(paper_safe.out).at("plan"));
+}
+
 TEST_F(ActionsCli, BadValuesAreACommandLineError) {
   CommandRun r = run("plan --push-directions 6 " + demo());
   EXPECT_EQ(r.exit_code, 30);
@@ -74,6 +102,9 @@ TEST_F(ActionsCli, BadValuesAreACommandLineError) {
   r = run("clear --actions fancy " + demo());
   EXPECT_EQ(r.exit_code, 30);
   EXPECT_NE(r.err.find("--actions"), std::string::npos) << r.err;
+  r = run("plan --pruning stubborn " + demo());
+  EXPECT_EQ(r.exit_code, 30);
+  EXPECT_NE(r.err.find("--pruning"), std::string::npos) << r.err;
 }
 
 TEST_F(ActionsCli, HelpSaysWhatEachOptionIs) {

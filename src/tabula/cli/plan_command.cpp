@@ -256,6 +256,7 @@ nlohmann::json to_json(const scene::Scene& scene, const predicates::SymbolicStat
   j["plan"] = {{"status", planner::to_string(plan.status)},
                {"optimal", plan.optimal},
                {"cost", plan.cost},
+               {"expanded", plan.expanded},
                {"steps", steps}};
   j["timings_ms"] = {{"load", load_ms},          {"predicates", predicates_ms},
                      {"planning", plan.planning_ms}, {"parse", plan.parse_ms},
