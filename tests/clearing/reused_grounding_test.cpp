@@ -59,7 +59,7 @@ TEST(ReusedGrounding, ReplansWithRandomIkFailuresGiveTheTaskAndPlanOfGroundingAn
     const predicates::SymbolicState state =
         predicates::compute_predicates(scene::generate_scene(generate));
     for (const std::vector<int>& group : independent_groups(state)) {
-      planner::ReusableGrounder grounder(domain);
+      planner::ReusableGrounder grounder(domain, reachability_predicates());
       std::vector<int> goal;
       for (int o : group) {
         if (state.grasps[static_cast<std::size_t>(o)].graspable) goal.push_back(o);
@@ -132,7 +132,7 @@ std::vector<std::string> operator_names(const planner::Task& task) {
 TEST(ReusedGrounding, AnUnreachableGraspIsPushedIntoReachNotRemoved) {
   const pddl::Domain domain = load_domain();
   const predicates::SymbolicState state = lone_object();
-  planner::ReusableGrounder grounder(domain);
+  planner::ReusableGrounder grounder(domain, reachability_predicates());
   const planner::Task before = grounder.ground(make_problem(state, {0}, {0}, {}));
   EXPECT_EQ(operator_names(before), std::vector<std::string>{"grasp o0"});
   ReachabilityFacts facts;
@@ -158,7 +158,7 @@ TEST(ReusedGrounding, AnUnreachableGraspThatNoPushCanFixIsDropped) {
   const pddl::Domain domain = load_domain();
   predicates::SymbolicState state = lone_object();
   for (predicates::PushOption& p : state.pushes[0]) p.offered = false;
-  planner::ReusableGrounder grounder(domain);
+  planner::ReusableGrounder grounder(domain, reachability_predicates());
   (void)grounder.ground(make_problem(state, {0}, {0}, {}));
   ReachabilityFacts facts;
   facts.grasp_unfeasible = {0};

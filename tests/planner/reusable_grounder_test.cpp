@@ -17,8 +17,9 @@ namespace {
 
 using test::expect_same_task;
 
-// `lit` is read only under negation (and deleted by `clean`): exploration does not read its
-// initial value. `key` is read positively, `wall` is static. `painted` is fluent and read by no
+// `lit` is read only under negation (and deleted by `clean`, added by nothing): exploration
+// does not read its initial value when the grounder is told that problems vary in it (else it
+// folds the absent atoms as false throughout). `key` is read positively, `wall` is static. `painted` is fluent and read by no
 // condition, but no cell can be painted (a wall cell cannot be reached): exploration never
 // meets a painted atom.
 constexpr const char* kDomain = R"(
@@ -61,7 +62,7 @@ class ReusableGrounderTest : public ::testing::Test {
   }
 
   pddl::Domain domain_ = pddl::parse_domain(kDomain, "d.pddl");
-  ReusableGrounder grounder_{domain_};
+  ReusableGrounder grounder_{domain_, {"lit"}};
 };
 
 TEST_F(ReusableGrounderTest, TheFirstProblemIsExploredAndGroundedAsGroundDoes) {
@@ -79,6 +80,20 @@ TEST_F(ReusableGrounderTest, ANegativelyReadFactAddedOrRemovedReusesTheExplorati
   EXPECT_TRUE(grounder_.reused());
   ground_both(problem("(wall c3)", "(at c4)"));  // removed again
   EXPECT_TRUE(grounder_.reused());
+}
+
+// Not told that problems vary in `lit` (added by no action), the exploration folds its absent
+// atoms (go's (not (lit ?b)) is then true): a problem with another (lit ...) is explored anew,
+// and the tasks are still ground()'s.
+TEST_F(ReusableGrounderTest, AFoldedDeleteOnlyFactDifferenceIsExploredAnew) {
+  ReusableGrounder folding(domain_);
+  const pddl::Problem first = problem("(wall c3)", "(at c4)");
+  expect_same_task(ground(domain_, first), folding.ground(first));
+  const pddl::Problem lit = problem("(lit c2) (wall c3)", "(at c4)");
+  expect_same_task(ground(domain_, lit), folding.ground(lit));
+  EXPECT_FALSE(folding.reused());
+  expect_same_task(ground(domain_, lit), folding.ground(lit));
+  EXPECT_TRUE(folding.reused());
 }
 
 TEST_F(ReusableGrounderTest, ADifferentGoalReusesTheExploration) {

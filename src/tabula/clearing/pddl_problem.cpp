@@ -76,6 +76,12 @@ std::vector<bool> offered_candidates(const predicates::SymbolicState& state, int
   return offered;
 }
 
+const std::vector<std::string>& reachability_predicates() {
+  static const std::vector<std::string> names = {"ik_unfeasible_grasp", "ik_unfeasible_push",
+                                                 "ik_unfeasible_aside"};
+  return names;
+}
+
 std::string object_name(int object) { return "o" + std::to_string(object); }
 std::string direction_name(int direction) { return "dir" + std::to_string(direction + 1); }
 std::string grasp_pose_name(int candidate) { return "g" + std::to_string(candidate + 1); }

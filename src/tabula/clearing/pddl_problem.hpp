@@ -45,6 +45,10 @@ struct ReachabilityFacts {
   }
 };
 
+/// The predicates of ReachabilityFacts (ik_unfeasible_grasp, _push, _aside): the replans of
+/// one state differ in their initial atoms only.
+const std::vector<std::string>& reachability_predicates();
+
 std::string object_name(int object);      ///< "o3"
 std::string direction_name(int direction);  ///< "dir1" for 0
 std::string grasp_pose_name(int candidate);  ///< "g1" for 0

@@ -408,13 +408,17 @@ const pddl::Domain& PlanningContext::domain(double* parse_ms) {
 
 planner::ReusableGrounder& PlanningContext::grounder(const std::vector<int>& group) {
   auto it = grounders_.find(group);
-  if (it == grounders_.end()) it = grounders_.emplace(group, planner::ReusableGrounder(domain())).first;
+  if (it == grounders_.end()) {
+    it = grounders_.emplace(group, planner::ReusableGrounder(domain(), reachability_predicates()))
+             .first;
+  }
   return it->second;
 }
 
 planner::ReusableGrounder& PlanningContext::singleton_grounder() {
   if (singleton_grounder_ == nullptr) {
-    singleton_grounder_ = std::make_unique<planner::ReusableGrounder>(domain());
+    singleton_grounder_ =
+        std::make_unique<planner::ReusableGrounder>(domain(), reachability_predicates());
   }
   return *singleton_grounder_;
 }

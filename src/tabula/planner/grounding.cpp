@@ -209,6 +209,11 @@ class Grounder {
   Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options)
       : domain_(domain), problem_(&problem), options_(options) {}
 
+  /// Predicates whose initial atoms are never folded (varying_); before explore_problem.
+  void set_varying(const std::vector<std::string>& names) {
+    varying_.insert(names.begin(), names.end());
+  }
+
   /// One elementary step: checks the deadline every kLimitCheckInterval steps.
   void tick() {
     if (++ticks_ % kLimitCheckInterval != 0) return;
@@ -417,6 +422,7 @@ class Grounder {
       predicates_.push_back(p.name);
     }
     fluent_.assign(predicates_.size(), false);
+    added_.assign(predicates_.size(), false);
     for (const pddl::Action& a : domain_.actions) mark_fluents(a.effect);
     predicate_stratum_.assign(predicates_.size(), kBasicPredicate);
     if (!domain_.derived.empty()) {
@@ -424,13 +430,21 @@ class Grounder {
         const int p = predicate_index_.at(name);
         predicate_stratum_[p] = stratum;
         fluent_[p] = true;  // computed per state: never static
+        added_[p] = true;
       }
     }
+    delete_only_.assign(predicates_.size(), false);
+    for (std::size_t p = 0; p < predicates_.size(); ++p) {
+      delete_only_[p] = fluent_[p] && !added_[p] && varying_.count(predicates_[p]) == 0;
+    }
+    folded_by_init_.assign(predicates_.size(), false);
   }
 
   void mark_fluents(const Effect& e) {
     if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete) {
-      fluent_[predicate_index_.at(e.atom.predicate)] = true;
+      const int p = predicate_index_.at(e.atom.predicate);
+      fluent_[p] = true;
+      if (e.kind == Effect::Kind::Add) added_[p] = true;
     }
     for (const Effect& c : e.children) mark_fluents(c);
   }
@@ -843,7 +857,7 @@ class Grounder {
   }
 
   bool unread_by_exploration(int predicate) const {
-    return fluent_[predicate] && !read_positively_[predicate];
+    return fluent_[predicate] && !read_positively_[predicate] && !folded_by_init_[predicate];
   }
 
   /// The atom id of a key if it exists, else -1 (no insertion).
@@ -882,13 +896,22 @@ class Grounder {
     return is_slot(t) ? slots[slot_of(t)] : t;
   }
 
-  /// Evaluates a literal whose value is known now: equality, static atoms. nullopt for fluents.
+  /// Evaluates a literal whose value is known now: equality, static atoms, and an atom of a
+  /// predicate no action adds (delete_only_) that is not in :init — false throughout, as the
+  /// task's constant atoms would make it (build_task), but without interning it: a quantified
+  /// precondition such as `(forall (?x) (not (block_grasp ?x ?o ?g)))` names every object,
+  /// nearly all never blocking. nullopt for the others (fluents).
   std::optional<bool> decided_value(const CompiledAtom& atom, const std::vector<std::int32_t>& slots) {
     if (atom.predicate < 0) return resolve(atom.args[0], slots) == resolve(atom.args[1], slots);
-    if (fluent_[atom.predicate]) return std::nullopt;
+    const auto p = static_cast<std::size_t>(atom.predicate);
+    if (fluent_[p] && !delete_only_[p]) return std::nullopt;
     bind_key(atom, slots);
     const std::int32_t id = find_key();
-    return id >= 0 && in_init_[id];
+    const bool initially = id >= 0 && in_init_[id];
+    if (!fluent_[p]) return initially;
+    if (initially) return std::nullopt;  // may be deleted
+    folded_by_init_[p] = true;
+    return false;
   }
 
   // -- grounding conditions into DNF --
@@ -1200,6 +1223,9 @@ class Grounder {
     site.predicate = static_cast<int>(predicates_.size());
     predicates_.push_back(kAuxiliaryPredicate + std::to_string(auxiliary_sites_.size()));
     fluent_.push_back(true);
+    added_.push_back(true);
+    delete_only_.push_back(false);
+    folded_by_init_.push_back(false);
     predicate_stratum_.push_back(kAuxiliaryStratum);
     std::vector<bool> bound;
     std::set<int> free;
@@ -2023,6 +2049,16 @@ class Grounder {
   std::vector<std::string> predicates_;
   pddl::NameTable<int> predicate_index_;
   std::vector<bool> fluent_;
+  std::vector<bool> added_;  ///< some action adds it (or it is derived)
+  /// Fluent, added by no action, and not among varying_: an atom of it not in :init is false
+  /// throughout (decided_value).
+  std::vector<bool> delete_only_;
+  /// decided_value folded an atom of it by its absence from :init: a variant must have the
+  /// same initial atoms of it (explores_as).
+  std::vector<bool> folded_by_init_;
+  /// Predicates whose initial atoms the problems of a ReusableGrounder series differ in: never
+  /// folded, so that such variants keep the exploration.
+  std::set<std::string> varying_;
   /// Per predicate: its stratum when derived (derived.hpp), kBasicPredicate, or kAuxiliaryStratum.
   std::vector<int> predicate_stratum_;
   std::map<std::pair<const CompiledCondition*, bool>, AuxiliarySite> auxiliary_sites_;
@@ -2098,7 +2134,9 @@ struct ReusableGrounder::Kept {
   std::unique_ptr<Grounder> grounder;
 };
 
-ReusableGrounder::ReusableGrounder(const pddl::Domain& domain) : domain_(domain) {}
+ReusableGrounder::ReusableGrounder(const pddl::Domain& domain,
+                                   std::vector<std::string> varying_predicates)
+    : domain_(domain), varying_predicates_(std::move(varying_predicates)) {}
 ReusableGrounder::~ReusableGrounder() = default;
 ReusableGrounder::ReusableGrounder(ReusableGrounder&&) noexcept = default;
 
@@ -2109,6 +2147,7 @@ Task ReusableGrounder::ground(const pddl::Problem& problem, const GroundingOptio
   auto kept = std::make_unique<Kept>();
   kept->problem = problem;
   kept->grounder = std::make_unique<Grounder>(domain_, kept->problem, options);
+  kept->grounder->set_varying(varying_predicates_);
   try {
     kept->grounder->explore_problem(true);
   } catch (const GroundingLimitExceeded&) {

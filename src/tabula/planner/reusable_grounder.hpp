@@ -10,6 +10,9 @@
 // differs from the explored one only there — e.g. table clearing's lazily added
 // (ik_unfeasible_grasp o3), which push deletes and grasp requires false — needs only the last
 // step: its task is built from the kept exploration with its own :init and goal.
+// The exploration also folds the absent atoms of a predicate no action adds (false
+// throughout): then it reads their initial values too, except for the `varying_predicates`
+// the grounder is made with (table clearing's ik_unfeasible_*), left to the task to fold.
 //
 // The result is always exactly ground(domain, problem, options): the same facts, operators and
 // initial state in the same order (facts numbered as a grounding from scratch interns atoms),
@@ -18,6 +21,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "tabula/pddl/ast.hpp"
 #include "tabula/planner/grounding.hpp"
@@ -27,8 +32,11 @@ namespace tabula::planner {
 
 class ReusableGrounder {
  public:
-  /// `domain` must outlive this object.
-  explicit ReusableGrounder(const pddl::Domain& domain);
+  /// `domain` must outlive this object. The problems of the series may differ in the initial
+  /// atoms of `varying_predicates` (names) and keep the exploration, even where those are
+  /// added by no action (see above).
+  explicit ReusableGrounder(const pddl::Domain& domain,
+                            std::vector<std::string> varying_predicates = {});
   ~ReusableGrounder();
   ReusableGrounder(ReusableGrounder&&) noexcept;
   ReusableGrounder& operator=(ReusableGrounder&&) = delete;
@@ -44,6 +52,7 @@ class ReusableGrounder {
  private:
   struct Kept;
   const pddl::Domain& domain_;
+  std::vector<std::string> varying_predicates_;
   std::unique_ptr<Kept> kept_;
   bool reused_ = false;
 };
