@@ -435,7 +435,7 @@ void fill_from_polytope(ConvexSolid::Impl& impl, Polytope polytope) {
 }
 
 const ConvexSolid::Impl& checked(const ConvexSolid& solid, const char* what) {
-  if (solid.vertices().empty()) {
+  if (solid.impl().vertices.empty()) {
     throw std::invalid_argument(std::string(what) + ": the solid is empty (default-constructed)");
   }
   return solid.impl();
@@ -475,7 +475,8 @@ DistanceCounters& distance_counters() {
 }
 
 bool contains(const ConvexSolid::Impl& solid, const Vec3& p) {
-  return std::all_of(solid.face_planes.begin(), solid.face_planes.end(), [&](const auto& plane) {
+  const std::vector<std::pair<Vec3, double>>& planes = solid.faces().face_planes;
+  return std::all_of(planes.begin(), planes.end(), [&](const auto& plane) {
     return plane.first.dot(p) - plane.second <= kDistanceCertificate;
   });
 }
@@ -771,7 +772,8 @@ double segment_distance(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Ve
   return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
 }
 
-double vertex_triangle_distance(const ConvexSolid::Impl& points, const ConvexSolid::Impl& solid) {
+double vertex_triangle_distance(const ConvexSolid::Impl& points, const ConvexSolid::Impl& faces) {
+  const ConvexSolid::Impl& solid = faces.faces();
   double best = std::numeric_limits<double>::infinity();
   for (const auto& t : solid.triangles) {
     const Vec3& a = solid.vertices[static_cast<std::size_t>(t[0])];
@@ -784,44 +786,106 @@ double vertex_triangle_distance(const ConvexSolid::Impl& points, const ConvexSol
   return best;
 }
 
-/// The polytope swept by translating solid by v (its Minkowski sum with the segment [0, v]),
+}  // namespace
+
+/// What sweeping a solid reads of it, built once per solid (FclGeometryCache::sweep) and shared
+/// by its sweeps (DeferredFaces): its vertices, its faces as ranges of its flat polygon list
+/// with their planes, and for each corner slot of that list the face on the other side of the
+/// edge from that corner to the next (the silhouette test), −1 where no face has the reverse
+/// edge (not a closed manifold: swept() then takes the general hull).
+struct SweepSource {
+  std::vector<Vec3> vertices;
+  std::vector<int> polygons;
+  std::vector<std::pair<Vec3, double>> face_planes;
+  std::vector<std::pair<std::size_t, int>> face_range;  ///< (first corner slot, corner count)
+  std::vector<int> twin_face;                           ///< per corner slot of polygons
+  bool manifold = true;
+};
+
+/// A swept solid's faces, built on first use (ConvexSolid::Impl::faces).
+struct DeferredFaces {
+  std::shared_ptr<const SweepSource> source;
+  Vec3 v = Vec3::Zero();
+  double tolerance = 0.0;
+  std::once_flag built;
+  ConvexSolid::Impl full;
+};
+
+namespace {
+
+std::shared_ptr<const SweepSource> make_sweep_source(const ConvexSolid::Impl& solid) {
+  auto source = std::make_shared<SweepSource>();
+  source->vertices = solid.vertices;
+  source->polygons = solid.polygons;
+  source->face_planes = solid.face_planes;
+  const std::vector<int>& polygons = source->polygons;
+  for (std::size_t k = 0; k < polygons.size(); k += static_cast<std::size_t>(polygons[k]) + 1) {
+    source->face_range.emplace_back(k + 1, polygons[k]);
+  }
+  std::vector<std::pair<std::uint64_t, int>> edge_face;  // directed edge → face
+  for (std::size_t f = 0; f < source->face_range.size(); ++f) {
+    const auto [first, count] = source->face_range[f];
+    for (int k = 0; k < count; ++k) {
+      const int from = polygons[first + static_cast<std::size_t>(k)];
+      const int to = polygons[first + static_cast<std::size_t>((k + 1) % count)];
+      edge_face.emplace_back(edge_key(from, to), static_cast<int>(f));
+    }
+  }
+  std::sort(edge_face.begin(), edge_face.end());
+  source->twin_face.assign(polygons.size(), -1);
+  for (const auto& [first, count] : source->face_range) {
+    for (int k = 0; k < count; ++k) {
+      const int a = polygons[first + static_cast<std::size_t>(k)];
+      const int b = polygons[first + static_cast<std::size_t>((k + 1) % count)];
+      const auto twin = std::lower_bound(
+          edge_face.begin(), edge_face.end(),
+          std::make_pair(edge_key(b, a), std::numeric_limits<int>::min()));
+      if (twin == edge_face.end() || twin->first != edge_key(b, a)) {
+        source->manifold = false;
+        continue;
+      }
+      source->twin_face[first + static_cast<std::size_t>(k)] = twin->second;
+    }
+  }
+  return source;
+}
+
+/// The solid's SweepSource (of its faces), built on first use.
+const SweepSource& sweep_source(const ConvexSolid::Impl& solid) {
+  const ConvexSolid::Impl& full = solid.faces();
+  std::call_once(full.fcl->sweep_built, [&full] { full.fcl->sweep = make_sweep_source(full); });
+  return *full.fcl->sweep;
+}
+
+enum class Facing { kAway, kParallel, kToward };
+
+/// How each face of `source` faces v: its normal · v below −tolerance, within it, above it.
+std::vector<Facing> facings(const SweepSource& source, const Vec3& v, double tolerance) {
+  std::vector<Facing> facing(source.face_range.size());
+  for (std::size_t f = 0; f < facing.size(); ++f) {
+    const double s = source.face_planes[f].first.dot(v);
+    facing[f] = s < -tolerance ? Facing::kAway : (s > tolerance ? Facing::kToward : Facing::kParallel);
+  }
+  return facing;
+}
+
+/// The polytope swept by translating a solid by v (its Minkowski sum with the segment [0, v]),
 /// built directly from the solid's faces: faces facing away from v stay at the start, faces
 /// facing v move to the end, faces parallel to v (within tolerance) stretch to the hull of their
 /// start and end corners, and each edge between a face facing v and one facing away (the
 /// silhouette) sweeps a parallelogram. Vertices: the start points, then the end points (the
 /// order of hull_of(vertices ∪ vertices + v)). Empty if the faces do not pair up their edges
 /// (then the caller takes the general hull).
-std::optional<Polytope> sweep_polytope(const ConvexSolid::Impl& solid, const Vec3& v, double tolerance) {
+std::optional<Polytope> sweep_polytope(const SweepSource& solid, const Vec3& v, double tolerance) {
+  if (!solid.manifold) return std::nullopt;
   const int n = static_cast<int>(solid.vertices.size());
   Polytope result;
   result.vertices.reserve(2 * solid.vertices.size());
   result.vertices = solid.vertices;
   for (const Vec3& p : solid.vertices) result.vertices.push_back(p + v);
-
-  // Faces as index ranges into the flat polygon list, and each directed edge's face.
-  std::vector<std::pair<std::size_t, int>> face_range;  // (first corner, corner count)
-  for (std::size_t k = 0; k < solid.polygons.size(); k += static_cast<std::size_t>(solid.polygons[k]) + 1) {
-    face_range.emplace_back(k + 1, solid.polygons[k]);
-  }
-  std::vector<std::pair<std::uint64_t, int>> edge_face;
-  for (std::size_t f = 0; f < face_range.size(); ++f) {
-    const auto [first, count] = face_range[f];
-    for (int k = 0; k < count; ++k) {
-      const int from = solid.polygons[first + static_cast<std::size_t>(k)];
-      const int to = solid.polygons[first + static_cast<std::size_t>((k + 1) % count)];
-      edge_face.emplace_back(edge_key(from, to), static_cast<int>(f));
-    }
-  }
-  std::sort(edge_face.begin(), edge_face.end());
-
-  enum class Facing { kAway, kParallel, kToward };
-  std::vector<Facing> facing(face_range.size());
-  for (std::size_t f = 0; f < face_range.size(); ++f) {
-    const double s = solid.face_planes[f].first.dot(v);
-    facing[f] = s < -tolerance ? Facing::kAway : (s > tolerance ? Facing::kToward : Facing::kParallel);
-  }
-  for (std::size_t f = 0; f < face_range.size(); ++f) {
-    const auto [first, count] = face_range[f];
+  const std::vector<Facing> facing = facings(solid, v, tolerance);
+  for (std::size_t f = 0; f < solid.face_range.size(); ++f) {
+    const auto [first, count] = solid.face_range[f];
     const Vec3& normal = solid.face_planes[f].first;
     std::vector<int> polygon(solid.polygons.begin() + static_cast<std::ptrdiff_t>(first),
                              solid.polygons.begin() + static_cast<std::ptrdiff_t>(first) + count);
@@ -852,12 +916,10 @@ std::optional<Polytope> sweep_polytope(const ConvexSolid::Impl& solid, const Vec
     if (facing[f] != Facing::kToward) continue;
     // Silhouette edges of this face: their other face looks away from v.
     for (int k = 0; k < count; ++k) {
+      const int twin = solid.twin_face[first + static_cast<std::size_t>(k)];
+      if (facing[static_cast<std::size_t>(twin)] != Facing::kAway) continue;
       const int a = solid.polygons[first + static_cast<std::size_t>(k)];
       const int b = solid.polygons[first + static_cast<std::size_t>((k + 1) % count)];
-      const auto twin = std::lower_bound(edge_face.begin(), edge_face.end(),
-                                         std::make_pair(edge_key(b, a), std::numeric_limits<int>::min()));
-      if (twin == edge_face.end() || twin->first != edge_key(b, a)) return std::nullopt;
-      if (facing[static_cast<std::size_t>(twin->second)] != Facing::kAway) continue;
       // Counter-clockwise from outside: a → b is shared with the face left at the start (which
       // has b → a), b + v → a + v with this face moved to the end (which has a + v → b + v).
       result.faces.push_back({a, b, b + n, a + n});
@@ -867,6 +929,50 @@ std::optional<Polytope> sweep_polytope(const ConvexSolid::Impl& solid, const Vec
     }
   }
   return result;
+}
+
+/// What the queries other than the face-based ones read of the solid sweep_polytope builds,
+/// without building its faces: a start corner is a vertex of the sweep when one of its faces
+/// looks away from v (so some direction in its normal cone has it alone farthest), an end
+/// corner when one looks towards v; parallel faces alone make neither (their corners lie on the
+/// stretched faces' sides). The face normals are those of sweep_polytope's faces, in its order
+/// (the solid's, each silhouette edge's after its face); the edge directions the solid's and v.
+void fill_swept_without_faces(ConvexSolid::Impl& impl, const SweepSource& solid, const Vec3& v,
+                              double tolerance, const std::vector<Vec3>& edge_directions) {
+  const std::size_t n = solid.vertices.size();
+  const std::vector<Facing> facing = facings(solid, v, tolerance);
+  std::vector<char> at_start(n, 0), at_end(n, 0);
+  for (std::size_t f = 0; f < solid.face_range.size(); ++f) {
+    if (facing[f] == Facing::kParallel) continue;
+    std::vector<char>& keep = facing[f] == Facing::kAway ? at_start : at_end;
+    const auto [first, count] = solid.face_range[f];
+    for (int k = 0; k < count; ++k) {
+      keep[static_cast<std::size_t>(solid.polygons[first + static_cast<std::size_t>(k)])] = 1;
+    }
+  }
+  impl.vertices.reserve(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (at_start[i] != 0) impl.vertices.push_back(solid.vertices[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (at_end[i] != 0) impl.vertices.push_back(solid.vertices[i] + v);
+  }
+  for (std::size_t f = 0; f < solid.face_range.size(); ++f) {
+    add_axis(impl.face_normals, solid.face_planes[f].first);
+    if (facing[f] != Facing::kToward) continue;
+    const auto [first, count] = solid.face_range[f];
+    for (int k = 0; k < count; ++k) {
+      const int twin = solid.twin_face[first + static_cast<std::size_t>(k)];
+      if (facing[static_cast<std::size_t>(twin)] != Facing::kAway) continue;
+      const Vec3& pa = solid.vertices[static_cast<std::size_t>(solid.polygons[first + static_cast<std::size_t>(k)])];
+      const Vec3& pb = solid.vertices[static_cast<std::size_t>(
+          solid.polygons[first + static_cast<std::size_t>((k + 1) % count)])];
+      add_axis(impl.face_normals, (pb - pa).cross(v).normalized());
+    }
+  }
+  impl.edge_directions = edge_directions;
+  add_axis(impl.edge_directions, v.normalized());
+  set_bounds(impl);
 }
 
 /// Candidate separating axes without repeats, for one query at a time: a direction and its
@@ -1087,8 +1193,10 @@ DistanceStatistics distance_statistics() {
           counters.touching.load(), counters.exact.load()};
 }
 
-double exact_disjoint_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b) {
+double exact_disjoint_distance(const ConvexSolid::Impl& a_solid, const ConvexSolid::Impl& b_solid) {
   // The closest points of disjoint convex polytopes are a vertex and a face or two edges.
+  const ConvexSolid::Impl& a = a_solid.faces();
+  const ConvexSolid::Impl& b = b_solid.faces();
   double best = std::min(vertex_triangle_distance(a, b), vertex_triangle_distance(b, a));
   for (const auto& ea : a.edges) {
     const Vec3& p1 = a.vertices[static_cast<std::size_t>(ea[0])];
@@ -1105,11 +1213,29 @@ double exact_disjoint_distance(const ConvexSolid::Impl& a, const ConvexSolid::Im
 
 // ---- ConvexSolid ------------------------------------------------------------------------------
 
+const ConvexSolid::Impl& ConvexSolid::Impl::faces() const {
+  if (!deferred) return *this;
+  DeferredFaces& d = *deferred;
+  std::call_once(d.built, [&d] {
+    if (std::optional<Polytope> polytope = sweep_polytope(*d.source, d.v, d.tolerance)) {
+      fill_from_polytope(d.full, std::move(*polytope));
+      return;
+    }
+    std::vector<Vec3> points = d.source->vertices;
+    points.reserve(2 * points.size());
+    for (const Vec3& p : d.source->vertices) points.push_back(p + d.v);
+    d.full = ConvexSolid::hull_of(points).impl();
+  });
+  return d.full;
+}
+
 const fcl::CollisionGeometryd& ConvexSolid::Impl::fcl_geometry() const {
+  if (deferred) return faces().fcl_geometry();
   std::call_once(fcl->built, [this] {
     auto points = std::make_shared<std::vector<fcl::Vector3d>>(vertices.begin(), vertices.end());
-    auto faces = std::make_shared<const std::vector<int>>(polygons);
-    auto convex = std::make_shared<fcl::Convexd>(points, static_cast<int>(face_planes.size()), faces);
+    auto polygon_list = std::make_shared<const std::vector<int>>(polygons);
+    auto convex =
+        std::make_shared<fcl::Convexd>(points, static_cast<int>(face_planes.size()), polygon_list);
     convex->computeLocalAABB();
     fcl->geometry = std::move(convex);
   });
@@ -1182,21 +1308,24 @@ ConvexSolid ConvexSolid::hull_of(const std::vector<Vec3>& points) {
   return solid;
 }
 
-const std::vector<Vec3>& ConvexSolid::vertices() const { return impl_->vertices; }
-const std::vector<std::array<int, 3>>& ConvexSolid::triangles() const { return impl_->triangles; }
+// Of faces(): a swept solid's vertices and triangles as one consistent solid.
+const std::vector<Vec3>& ConvexSolid::vertices() const { return impl_->faces().vertices; }
+const std::vector<std::array<int, 3>>& ConvexSolid::triangles() const {
+  return impl_->faces().triangles;
+}
 
 ConvexSolid ConvexSolid::translated(const Vec3& v_W) const {
-  checked(*this, "translated");
+  const Impl& source = checked(*this, "translated").faces();
   ConvexSolid moved;
   Impl& impl = *moved.impl_;
-  impl.vertices = impl_->vertices;
+  impl.vertices = source.vertices;
   for (Vec3& p : impl.vertices) p += v_W;
-  impl.triangles = impl_->triangles;
-  impl.face_normals = impl_->face_normals;
-  impl.edge_directions = impl_->edge_directions;
-  impl.edges = impl_->edges;
-  impl.polygons = impl_->polygons;
-  impl.face_planes = impl_->face_planes;
+  impl.triangles = source.triangles;
+  impl.face_normals = source.face_normals;
+  impl.edge_directions = source.edge_directions;
+  impl.edges = source.edges;
+  impl.polygons = source.polygons;
+  impl.face_planes = source.face_planes;
   for (auto& [normal, offset] : impl.face_planes) offset += normal.dot(v_W);
   set_bounds(impl);
   return moved;  // with a fresh FCL cache: the vertices moved
@@ -1209,22 +1338,30 @@ ConvexSolid ConvexSolid::swept(const Vec3& v_W) const {
   const Vec3 hi = impl_->max_W.cwiseMax(impl_->max_W + v_W);
   const double tolerance = kHullRelativeTolerance * (hi - lo).norm();
   if (v_W.norm() <= tolerance) return *this;  // hull_of would merge the ends: the same solid
-  if (auto polytope = sweep_polytope(*impl_, v_W, tolerance)) {
-    ConvexSolid solid;
-    fill_from_polytope(*solid.impl_, std::move(*polytope));
-    return solid;
+  const SweepSource& source = sweep_source(*impl_);
+  if (!source.manifold) {
+    std::vector<Vec3> points = source.vertices;
+    points.reserve(2 * points.size());
+    for (const Vec3& p : source.vertices) points.push_back(p + v_W);
+    return hull_of(points);
   }
-  std::vector<Vec3> points = impl_->vertices;
-  points.reserve(2 * points.size());
-  for (const Vec3& p : impl_->vertices) points.push_back(p + v_W);
-  return hull_of(points);
+  // The faces (hulls of the faces parallel to v_W, the polygon lists, FCL's geometry: most of
+  // the cost) wait until a query needs them: most sweeps only meet separating-axis tests.
+  ConvexSolid solid;
+  fill_swept_without_faces(*solid.impl_, source, v_W, tolerance, impl_->edge_directions);
+  auto deferred = std::make_shared<DeferredFaces>();
+  deferred->source = impl_->faces().fcl->sweep;
+  deferred->v = v_W;
+  deferred->tolerance = tolerance;
+  solid.impl_->deferred = std::move(deferred);
+  return solid;
 }
 
 double ConvexSolid::min_z() const { return checked(*this, "min_z").min_W.z(); }
 double ConvexSolid::max_z() const { return checked(*this, "max_z").max_W.z(); }
 
 Vec3 ConvexSolid::centroid() const {
-  const Impl& impl = checked(*this, "centroid");
+  const Impl& impl = checked(*this, "centroid").faces();
   Vec3 sum = Vec3::Zero();
   for (const Vec3& p : impl.vertices) sum += p;
   return sum / static_cast<double>(impl.vertices.size());

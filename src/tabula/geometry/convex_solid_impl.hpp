@@ -15,10 +15,16 @@
 
 namespace tabula::geometry {
 
-/// The FCL geometry of a solid, built on first use and then immutable; shared by copies.
+struct SweepSource;    ///< what sweeping a solid reads of it (convex_solid.cpp)
+struct DeferredFaces;  ///< a swept solid's faces, built on first use (convex_solid.cpp)
+
+/// What is derived from a solid on first use and then immutable, shared by copies: its FCL
+/// geometry, and what sweeping it reads (built once for the many sweeps of one solid).
 struct FclGeometryCache {
   std::once_flag built;
   std::shared_ptr<const fcl::CollisionGeometryd> geometry;
+  std::once_flag sweep_built;
+  std::shared_ptr<const SweepSource> sweep;
 };
 
 struct ConvexSolid::Impl {
@@ -39,9 +45,21 @@ struct ConvexSolid::Impl {
   Vec3 min_W = Vec3::Zero();  ///< axis-aligned bounds of the vertices
   Vec3 max_W = Vec3::Zero();
   std::shared_ptr<FclGeometryCache> fcl = std::make_shared<FclGeometryCache>();
+  /// Set on a solid made by swept(), whose faces are built only when a query needs them: then
+  /// vertices, coordinates, bounds, face_normals and edge_directions are set (what the
+  /// separating-axis tests, projections and GJK read; edge_directions may hold a few more
+  /// directions than the faces' edges have, which only adds candidate axes), and triangles,
+  /// face_planes, edges and polygons are empty: faces() has them.
+  std::shared_ptr<DeferredFaces> deferred;
+
+  /// This solid; for a swept one with deferred faces, the same solid with its faces (built on
+  /// the first call, as swept() built every solid before: its vertices are the same points).
+  /// Everything that reads triangles, face_planes, edges, polygons or FCL goes through it.
+  const Impl& faces() const;
 
   /// The fcl::Convexd of the vertices and polygons (identity transform: vertices are in world).
   /// Polygons rather than triangles: the same solid, and FCL builds it faster from fewer faces.
+  /// Of faces().
   const fcl::CollisionGeometryd& fcl_geometry() const;
 };
 
