@@ -484,9 +484,12 @@ bool contains(const ConvexSolid::Impl& solid, const Vec3& p) {
 /// The distance between the solids from candidate closest points p_a (of a) and p_b (of b), if
 /// they certify it: both lie in their solids, and the gap between the solids' projections onto
 /// the line through them matches |p_b − p_a| to kDistanceCertificate.
+/// With `known_inside`, p_a and p_b are known to lie in their solids (convex combinations of
+/// their vertices): then the faces are not consulted.
 std::optional<double> certified_distance(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b,
-                                         const Vec3& p_a, const Vec3& p_b) {
-  if (!contains(a, p_a) || !contains(b, p_b)) return std::nullopt;
+                                         const Vec3& p_a, const Vec3& p_b,
+                                         bool known_inside = false) {
+  if (!known_inside && (!contains(a, p_a) || !contains(b, p_b))) return std::nullopt;
   const double upper = (p_b - p_a).norm();  // distance ≤ |p_b − p_a|: points of the solids
   if (upper <= kDistanceCertificate) return upper;
   const Vec3 axis = (p_b - p_a) / upper;
@@ -708,7 +711,15 @@ struct GjkResult {
   Kind kind = Kind::Undecided;
   Vec3 p_a = Vec3::Zero();  ///< Kind::Points: of a
   Vec3 p_b = Vec3::Zero();  ///< Kind::Points: of b
+  /// Kind::Points: p_a and p_b are convex combinations of vertices (weights ≥ 0 summing to 1,
+  /// to kWeightTolerance), so they lie in the solids up to rounding.
+  bool convex_combination = false;
 };
+
+/// How far a GJK simplex's weights may fall below 0, and their sum off 1, for its points to be
+/// taken as convex combinations (rounding; the point then lies in the solid to ~1e-12 of its
+/// coordinates, far inside kDistanceCertificate).
+constexpr double kWeightTolerance = 1e-12;
 
 GjkResult gjk_closest_points(const ConvexSolid::Impl& a, const ConvexSolid::Impl& b) {
   using Kind = GjkResult::Kind;
@@ -742,10 +753,15 @@ GjkResult gjk_closest_points(const ConvexSolid::Impl& a, const ConvexSolid::Impl
   }
   if (!converged) return {Kind::Undecided};
   GjkResult result{Kind::Points};
+  double sum = 0.0;
+  bool nonnegative = true;
   for (int i = 0; i < s.size; ++i) {
     result.p_a += s.weights[i] * s.points[i].a;
     result.p_b += s.weights[i] * s.points[i].b;
+    sum += s.weights[i];
+    nonnegative = nonnegative && s.weights[i] >= -kWeightTolerance;
   }
+  result.convex_combination = nonnegative && std::abs(sum - 1.0) <= kWeightTolerance;
   return result;
 }
 
@@ -1454,7 +1470,7 @@ double distance(const ConvexSolid& a, const ConvexSolid& b) {
   DistanceCounters& counters = distance_counters();
   const GjkResult gjk = gjk_closest_points(ia, ib);
   if (gjk.kind == GjkResult::Kind::Points) {
-    if (const auto d = certified_distance(ia, ib, gjk.p_a, gjk.p_b)) {
+    if (const auto d = certified_distance(ia, ib, gjk.p_a, gjk.p_b, gjk.convex_combination)) {
       counters.own_gjk.fetch_add(1, std::memory_order_relaxed);
       return *d;
     }
