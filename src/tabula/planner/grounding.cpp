@@ -160,6 +160,8 @@ struct CompiledEffectDetail {
 
 struct CompiledEffect {
   Effect::Kind kind = Effect::Kind::And;
+  /// A delete, or an And or Forall with only deletes below it (no add, when or cost).
+  bool deletes_only = false;
   CompiledAtom atom;  ///< Add, Delete
   std::vector<CompiledEffect> children;
   std::unique_ptr<CompiledEffectDetail> detail;  ///< Forall, When, IncreaseCost
@@ -596,6 +598,11 @@ class Grounder {
         }
         break;
     }
+    c.deletes_only =
+        eff.kind == Effect::Kind::Delete ||
+        ((eff.kind == Effect::Kind::And || eff.kind == Effect::Kind::Forall) &&
+         std::all_of(c.children.begin(), c.children.end(),
+                     [](const CompiledEffect& child) { return child.deletes_only; }));
   }
 
   int function_id(const std::string& name) {
@@ -1332,6 +1339,10 @@ class Grounder {
         op.effects.push_back(GroundEffect{condition, intern_key(), e.kind == K::Add});
         break;
       case K::Forall:
+        if (deletes != Deletes::GroundAlways && e.deletes_only) {
+          op.deferred_deletes = true;  // nothing here but deferred deletes: no need to expand
+          break;
+        }
         expand_effect(e, 0, condition, slots, op,
                       deletes == Deletes::GroundAlways ? deletes : Deletes::Defer);
         break;
