@@ -106,11 +106,13 @@ TEST_F(HardeningPddlCli, LongNamesAreCutInMessages) {
 }
 
 /// A 6-parameter action over 40 objects: 40^6 ≈ 4.1e9 bindings, each refused only once all six
-/// are bound (by a static predicate that is never true), so grounding would take minutes while
-/// holding no memory.
+/// are bound (by two equalities on the first and the last that never both hold; a static
+/// predicate naming all six would give the bindings from its atoms instead), so grounding would
+/// take minutes while holding no memory.
 std::string slow_domain() {
-  return "(define (domain d) (:predicates (s ?a ?b ?c ?d ?e ?f) (t) (goal))\n"
-         "  (:action a :parameters (?a ?b ?c ?d ?e ?f) :precondition (s ?a ?b ?c ?d ?e ?f)\n"
+  return "(define (domain d) (:predicates (t) (goal))\n"
+         "  (:action a :parameters (?a ?b ?c ?d ?e ?f)\n"
+         "   :precondition (and (= ?a ?f) (not (= ?a ?f)))\n"
          "   :effect (goal)))\n";
 }
 

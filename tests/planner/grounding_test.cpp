@@ -85,6 +85,58 @@ TEST(Grounding, StaticPredicatesAreCompiledAway) {
   EXPECT_THAT(fact_names(task, pick.del), UnorderedElementsAre("(at ball1 rooma)", "(free left)"));
 }
 
+TEST(Grounding, BindingsFromAStaticAtomNamingEveryParameterComeInTheOrderOfEnumeration) {
+  // (link ?c ?a ?b) names all of go's parameters: its atoms give the bindings. They come in the
+  // order enumerating (?a ?b ?c) over the objects gives (ascending), whatever the :init order;
+  // an atom with an object of another type (the crate) or failing another literal ((free ?b))
+  // gives no operator; loop's repeated parameter must name one object twice.
+  const Task task = ground_text(R"(
+    (define (domain links) (:requirements :typing)
+      (:types node crate)
+      (:predicates (link ?x ?y ?z - object) (free ?n - node) (done ?n - node))
+      (:action go :parameters (?a ?b ?c - node) :precondition (and (link ?c ?a ?b) (free ?b))
+        :effect (done ?c))
+      (:action loop :parameters (?a ?b - node) :precondition (link ?a ?a ?b) :effect (done ?b)))
+  )", R"((define (problem p) (:domain links) (:objects n1 n2 n3 - node k - crate)
+      (:init (free n1) (free n2) (link n3 n2 n1) (link n1 n3 n2) (link n2 n1 n1)
+             (link k n1 n2) (link n1 n1 n3) (link n2 n1 n3) (link n3 n3 n3))
+      (:goal (and (done n1) (done n2) (done n3)))))");
+  EXPECT_THAT(operator_names(task),
+              ElementsAre("go n1 n1 n2", "go n2 n1 n3", "go n3 n2 n1", "loop n1 n3",
+                          "loop n3 n3"));
+}
+
+TEST(Grounding, AnAtomNoActionAddsIsFalseThroughoutUnlessInitial) {
+  // (blocked ?x ?y) is only ever deleted: absent from :init it can never hold, so clear's
+  // universal precondition keeps only (blocked b a); delete-all's quantified delete keeps only
+  // the atoms that can hold.
+  const Task task = ground_text(R"(
+    (define (domain blocks) (:requirements :negative-preconditions :universal-preconditions)
+      (:predicates (blocked ?x ?y) (gone ?x))
+      (:action take :parameters (?x)
+        :precondition (and (not (gone ?x)) (forall (?y) (not (blocked ?y ?x))))
+        :effect (gone ?x))
+      (:action free :parameters (?x) :precondition (not (gone ?x))
+        :effect (forall (?y) (not (blocked ?x ?y)))))
+  )", R"((define (problem p) (:domain blocks) (:objects a b c)
+      (:init (blocked b a)) (:goal (and (gone a) (gone b) (gone c)))))");
+  const Operator& take_a = find_operator(task, "take a");
+  EXPECT_THAT(fact_names(task, take_a.pre), UnorderedElementsAre("(not (gone a))",
+                                                                 "(not (blocked b a))"));
+  EXPECT_THAT(fact_names(task, find_operator(task, "take c").pre),
+              ElementsAre("(not (gone c))"));
+  // (blocked b a) is read only negated: its complement fact is what free b makes true.
+  EXPECT_THAT(fact_names(task, find_operator(task, "free b").add),
+              ElementsAre("(not (blocked b a))"));
+  // free a and free c delete nothing that can hold: they change nothing and are dropped.
+  EXPECT_THROW(find_operator(task, "free a"), std::runtime_error);
+  for (const Fact& f : task.facts) {
+    EXPECT_TRUE(f.name.find("blocked") == std::string::npos || f.name.find("blocked b a") !=
+                                                                    std::string::npos)
+        << f.name;
+  }
+}
+
 TEST(Grounding, NegativePreconditionsBecomeComplementFacts) {
   const Task task = ground_text(R"(
     (define (domain neg) (:requirements :negative-preconditions)

@@ -177,6 +177,10 @@ struct CompiledSchema {
   /// Top-level literals of the precondition, for pruning bindings: (literal, depth at which all
   /// its parameters are bound).
   std::vector<std::pair<const CompiledCondition*, int>> filters;
+  /// A top-level positive literal of a static predicate that names every parameter (two or
+  /// more), or null: its initial atoms give the bindings (enumerate), instead of every
+  /// combination of objects (push_aside's (aside_offered ?o ?d ?n ?g): n² · K · M of them).
+  const CompiledCondition* generator = nullptr;
   pddl::SourceLocation loc;
   /// A :derived rule rather than an action: its "operators" are axioms (effect: add the head).
   bool axiom = false;
@@ -677,6 +681,75 @@ class Grounder {
         if (is_slot(t)) depth = std::max(depth, slot_of(t) + 1);
       }
       s.filters.emplace_back(lit, depth);
+    }
+    s.generator = nullptr;
+    if (s.num_parameters < 2) return;
+    for (const CompiledCondition* lit : literals) {
+      if (lit->kind != Condition::Kind::Atom || lit->atom.predicate < 0 ||
+          fluent_[static_cast<std::size_t>(lit->atom.predicate)]) {
+        continue;
+      }
+      std::vector<bool> named(static_cast<std::size_t>(s.num_parameters), false);
+      for (Term t : lit->atom.args) {
+        if (is_slot(t) && slot_of(t) < s.num_parameters) named[static_cast<std::size_t>(slot_of(t))] = true;
+      }
+      if (std::all_of(named.begin(), named.end(), [](bool b) { return b; })) {
+        s.generator = lit;
+        return;
+      }
+    }
+  }
+
+  /// The bindings of schema s's parameters that its generator's initial atoms give (objects of
+  /// the parameters' types, the same object where a parameter repeats, its constants), in
+  /// ascending order: the order enumerate visits them in without a generator.
+  std::vector<std::vector<std::int32_t>> generated_bindings(const CompiledSchema& s) {
+    const CompiledAtom& atom = s.generator->atom;
+    std::vector<std::vector<std::int32_t>> bindings;
+    std::vector<std::int32_t> binding;
+    for (const std::int32_t id : static_atoms_[static_cast<std::size_t>(atom.predicate)]) {
+      tick();
+      const std::vector<std::int32_t>& key = atoms_[static_cast<std::size_t>(id)];
+      binding.assign(static_cast<std::size_t>(s.num_parameters), -1);
+      bool match = true;
+      for (std::size_t i = 0; match && i < atom.args.size(); ++i) {
+        const Term t = atom.args[i];
+        const std::int32_t object = key[i + 1];
+        if (!is_slot(t)) {
+          match = t == object;
+          continue;
+        }
+        std::int32_t& bound = binding[static_cast<std::size_t>(slot_of(t))];
+        if (bound >= 0) {
+          match = bound == object;
+        } else {
+          const auto type = static_cast<std::size_t>(s.parameter_types[static_cast<std::size_t>(slot_of(t))]);
+          match = type_members_[type][static_cast<std::size_t>(object)];
+          bound = object;
+        }
+      }
+      if (match) bindings.push_back(binding);
+    }
+    std::sort(bindings.begin(), bindings.end());
+    bindings.erase(std::unique(bindings.begin(), bindings.end()), bindings.end());
+    return bindings;
+  }
+
+  /// Per type, which objects are of it (type_members_); per static predicate, its initial atoms
+  /// (static_atoms_), ascending: for generated_bindings and add_deferred_deletes.
+  void index_static_atoms() {
+    type_members_.assign(type_objects_.size(), std::vector<bool>(objects_.size(), false));
+    for (std::size_t t = 0; t < type_objects_.size(); ++t) {
+      for (const std::int32_t o : type_objects_[t]) {
+        type_members_[t][static_cast<std::size_t>(o)] = true;
+      }
+    }
+    static_atoms_.assign(predicates_.size(), {});
+    for (std::size_t a = 0; a < atoms_.size(); ++a) {
+      const auto p = static_cast<std::size_t>(atoms_[a][0]);
+      if (in_init_[a] && p < fluent_.size() && !fluent_[p]) {
+        static_atoms_[p].push_back(static_cast<std::int32_t>(a));
+      }
     }
   }
 
@@ -1557,12 +1630,6 @@ class Grounder {
       }
     }
     const DeferredDeleteIndex index(atoms_, relevant);
-    type_members_.assign(type_objects_.size(), std::vector<bool>(objects_.size(), false));
-    for (std::size_t t = 0; t < type_objects_.size(); ++t) {
-      for (const std::int32_t o : type_objects_[t]) {
-        type_members_[t][static_cast<std::size_t>(o)] = true;
-      }
-    }
     std::vector<std::int32_t> slots;
     for (GroundOperator& op : operators_) {
       if (!op.deferred_deletes) continue;
@@ -1670,6 +1737,15 @@ class Grounder {
     tick();
     const CompiledSchema& s = schemas_[schema];
     if (!filters_pass(s, depth, slots)) return;
+    if (depth == 0 && s.generator != nullptr) {
+      for (const std::vector<std::int32_t>& binding : generated_bindings(s)) {
+        std::copy(binding.begin(), binding.end(), slots.begin());
+        bool pass = true;
+        for (int d = 1; pass && d <= s.num_parameters; ++d) pass = filters_pass(s, d, slots);
+        if (pass) instantiate(schema, slots, changed);
+      }
+      return;
+    }
     if (depth == s.num_parameters) {
       instantiate(schema, slots, changed);
       return;
@@ -1734,6 +1810,7 @@ class Grounder {
   }
 
   void explore() {
+    index_static_atoms();
     for (CompiledSchema& s : schemas_) prepare_filters(s);
     bool changed = true;
     while (changed) {
@@ -2091,6 +2168,7 @@ class Grounder {
   /// Per schema, its deferred deletes (deferred_deletes_of), once asked for.
   std::vector<std::optional<std::vector<DeferredDelete>>> deferred_deletes_;
   std::vector<std::vector<bool>> type_members_;  ///< type → object → of that type
+  std::vector<std::vector<std::int32_t>> static_atoms_;  ///< static predicate → initial atoms
   std::vector<std::int32_t> deferred_binding_;   ///< match_deferred_delete's quantified objects
   std::vector<bool> in_init_;
   std::vector<bool> reached_;
