@@ -102,3 +102,43 @@ TEST_F(RoomPushCli, PullsWithAPhysicalExecutorAreAccepted) {
 }
 
 }  // namespace
+
+// The last two objects of a generated 30-object table (seed 122, after 35 actions), pressed
+// together 0.30 m from the WAM's base: every push of the cylinder meets the box (the gripper
+// behind it, or the cylinder itself), the box's free push and pushes aside start where the arm
+// cannot reach, and a pull towards the robot would leave the table. A drag from the top along
+// any direction (--pull-directions all) takes the box off the cylinder (along its dir8, away
+// from the robot).
+constexpr const char* kNearEdgePair = R"({
+  "format": "tabula-scene/1",
+  "table": {"pose": {"xyz": [0.8, 0.0, 0.74], "rpy": [0, 0, 0]}, "size": [0.9, 1.0]},
+  "objects": [
+    {"id": "cyl1", "shape": "cylinder", "radius": 0.022156549674054126,
+     "height": 0.1236007047356988,
+     "pose": {"xyz": [0.3997254383555209, 0.09700558049124908, 0.8018003523678494],
+              "rpy": [0, 0, 0.4749028345842219]}},
+    {"id": "box21", "shape": "box",
+     "size": [0.059429163470648125, 0.11354146743451002, 0.13440972122231853],
+     "pose": {"xyz": [0.4234016742942274, 0.052566460358505165, 0.8072048606111593],
+              "rpy": [0, 0, 2.0214561070636803]}}
+  ],
+  "robot": {"model": "wam", "base": {"xyz": [0.1, 0.0, 1.071], "rpy": [0, 0, 0]}},
+  "gripper": {"preset": "default"}
+})";
+
+TEST_F(RoomPushCli, PullsAlongEveryDirectionOpenAPairTheRobotCannotReachBehind) {
+  const std::string scene = "'" + write("near.json", kNearEdgePair) + "'";
+  const CommandRun towards = run("clear --json --pull-directions towards " + scene);
+  EXPECT_EQ(towards.exit_code, 12) << towards.err;
+  const auto left = nlohmann::json::parse(towards.out).at("left");
+  ASSERT_EQ(left.size(), 2u);
+  EXPECT_EQ(left[0].at("reason"), "blocked by box21");
+  const CommandRun all = run("clear --json --pull-directions all " + scene);
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const auto j = nlohmann::json::parse(all.out);
+  EXPECT_EQ(j.at("status"), "cleared");
+  ASSERT_FALSE(j.at("steps").empty());
+  EXPECT_EQ(j.at("steps")[0].at("object"), "box21");
+  EXPECT_TRUE(j.at("steps")[0].at("pull").get<bool>());
+  EXPECT_EQ(j.at("steps").size(), 3u);
+}

@@ -63,10 +63,12 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
       ->check(CLI::IsMember({"on", "off"}));
   sub->add_option("--pull-directions", args.pull_directions,
                   "the directions a pull that makes room is tried along: nearest (the push "
-                  "direction nearest to the robot) or towards (every push direction with a "
+                  "direction nearest to the robot), towards (every push direction with a "
                   "component towards the robot: a cluster whose nearest pulls are all blocked "
-                  "is opened along another; default: towards)")
-      ->check(CLI::IsMember({"nearest", "towards"}));
+                  "is opened along another) or all (every push direction: a drag from the top "
+                  "also opens a pair pressed together where the robot cannot reach behind "
+                  "either; default: towards)")
+      ->check(CLI::IsMember({"nearest", "towards", "all"}));
   sub->add_option("--pruning", args.pruning,
                   "the planner's pruning, both keeping its plans optimal: all (commitment, "
                   "strong stubborn sets, useless operators: the plan is found expanding far "
@@ -100,6 +102,7 @@ predicates::ActionModel action_model_of(const ActionArguments& args) {
   using predicates::PullDirections;
   if (args.pull_directions == "nearest") model.pull_directions = PullDirections::Nearest;
   if (args.pull_directions == "towards") model.pull_directions = PullDirections::Towards;
+  if (args.pull_directions == "all") model.pull_directions = PullDirections::All;
   return model;
 }
 

@@ -229,7 +229,9 @@ nlohmann::json options_json(const BenchClearArguments& args) {
       {"farther_room_pushes", model.farther_room_pushes},
       {"graspable_pulls", model.graspable_pulls},
       {"pull_directions",
-       model.pull_directions == predicates::PullDirections::Nearest ? "nearest" : "towards"},
+       model.pull_directions == predicates::PullDirections::Nearest
+           ? "nearest"
+           : (model.pull_directions == predicates::PullDirections::All ? "all" : "towards")},
       {"pruning", stubborn_sets_of(args.loop.actions) ? "all" : "safe"},
       {"perceive", args.loop.perceive}};
   if (args.loop.perceive) options["noise"] = args.loop.noise;

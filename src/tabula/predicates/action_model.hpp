@@ -46,6 +46,10 @@ enum class GraspPoses {
 enum class PullDirections {
   Nearest,  ///< the push direction nearest to the robot base
   Towards,  ///< every push direction with a component towards the robot base
+  /// Every push direction: a drag from the top needs no room behind o, so it also opens a pair
+  /// pressed together with no room towards the robot (at the table's near edge, where a push
+  /// behind either meets the other and the robot cannot reach behind them).
+  All,
 };
 
 struct ActionModel {

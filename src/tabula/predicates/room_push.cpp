@@ -206,12 +206,15 @@ const std::optional<PushOption>& offer(const World& world, const CandidateGrid& 
 constexpr double kTowardsCosine = 1e-9;
 
 /// Per push direction of o, whether a pull along it is tried: the direction nearest to the robot
-/// base (PullDirections::Nearest), or every one with a component towards the base (Towards);
-/// never one that would tip o into a pose no grasp fits (pull_tips_into_ungraspable).
+/// base (PullDirections::Nearest), every one with a component towards the base (Towards), or
+/// every one (All); never one that would tip o into a pose no grasp fits
+/// (pull_tips_into_ungraspable).
 std::vector<char> pull_directions(const World& world, const ObjectModel& object, const Vec3& p_WB) {
   std::vector<char> pullable(object.push_directions_W.size(), 0);
   if (!world.actions.pulls) return pullable;
-  if (world.actions.pull_directions == PullDirections::Nearest) {
+  if (world.actions.pull_directions == PullDirections::All) {
+    std::fill(pullable.begin(), pullable.end(), 1);
+  } else if (world.actions.pull_directions == PullDirections::Nearest) {
     const int k = towards_base(object, p_WB);
     if (k >= 0) pullable[static_cast<std::size_t>(k)] = 1;
   } else {
