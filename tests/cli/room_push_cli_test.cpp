@@ -141,4 +141,19 @@ TEST_F(RoomPushCli, PullsAlongEveryDirectionOpenAPairTheRobotCannotReachBehind) 
   EXPECT_EQ(j.at("steps")[0].at("object"), "box21");
   EXPECT_TRUE(j.at("steps")[0].at("pull").get<bool>());
   EXPECT_EQ(j.at("steps").size(), 3u);
+  EXPECT_FALSE(j.at("steps")[0].at("escalated").get<bool>());
+  // By default (auto) the loop plans with pulls towards the robot, finds both objects stuck,
+  // and makes the first decision again with pulls along every direction.
+  const CommandRun automatic = run("clear --json " + scene);
+  ASSERT_EQ(automatic.exit_code, 0) << automatic.err;
+  const auto a = nlohmann::json::parse(automatic.out);
+  EXPECT_EQ(a.at("status"), "cleared");
+  ASSERT_FALSE(a.at("steps").empty());
+  EXPECT_TRUE(a.at("steps")[0].at("escalated").get<bool>());
+  EXPECT_EQ(a.at("steps")[0].at("escalated_from").size(), 2u);
+  EXPECT_EQ(a.at("steps")[0].at("pddl"), j.at("steps")[0].at("pddl"));
+  const CommandRun text = run("clear " + scene);
+  EXPECT_NE(text.out.find("pulls along every direction from here on: 2 objects"),
+            std::string::npos)
+      << text.out;
 }

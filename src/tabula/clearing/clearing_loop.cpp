@@ -215,7 +215,11 @@ class ClearingLoop {
 
   ClearingLoop(sim::Executor& executor, const ClearingOptions& options,
                const ClearingCallbacks& callbacks)
-      : executor_(executor), options_(options), callbacks_(callbacks), planning_(options.actions) {}
+      : executor_(executor),
+        options_(options),
+        callbacks_(callbacks),
+        actions_(options.actions),
+        planning_(options.actions) {}
 
   ClearingResult run();
 
@@ -234,6 +238,9 @@ class ClearingLoop {
   sim::Executor& executor_;
   const ClearingOptions& options_;
   const ClearingCallbacks& callbacks_;
+  /// The model the facts are computed with: options_.actions, until the loop switches to
+  /// options_.actions_when_stuck.
+  predicates::ActionModel actions_;
   std::optional<reachability::ReachabilityChecker> checker_;
   std::set<reachability::ReachabilityChecker::ActionKey> eager_seen_;  ///< for the eager count
   /// Actions the executor reported failed, at the geometry they were tried at.
@@ -505,8 +512,8 @@ ClearingResult ClearingLoop::run() {
   int failures_in_a_row = 0;
   for (int step = 1;; ++step) {
     const Clock::time_point start = Clock::now();
-    state = first ? predicates::compute_predicates(scene, options_.actions)
-                  : predicates::update_predicates(scene, previous, state, options_.actions);
+    state = first ? predicates::compute_predicates(scene, actions_)
+                  : predicates::update_predicates(scene, previous, state, actions_);
     first = false;
     const double predicates_ms = ms_since(start);
     // Clearing the whole table: an object seen for the first time now (a perceived segment
@@ -550,7 +557,32 @@ ClearingResult ClearingLoop::run() {
     record.index = step;
     record.objects = static_cast<int>(scene.objects.size());
     record.predicates_ms = predicates_ms;
-    const Decision decision = decide(state, goal, record);
+    Decision decision = decide(state, goal, record);
+    if (!record.dropped.empty() && options_.actions_when_stuck &&
+        !(actions_ == *options_.actions_when_stuck)) {
+      // Objects no action of this model removes: the richer model from here on, and this
+      // decision again with it (its facts from scratch; the time counts in this decision).
+      actions_ = *options_.actions_when_stuck;
+      StepRecord again;
+      again.index = record.index;
+      again.objects = record.objects;
+      again.escalated = true;
+      again.escalated_from = record.dropped;
+      // Both decisions' times: the first one's carried over, the second's added by decide.
+      again.planning_ms = record.planning_ms;
+      again.parse_ms = record.parse_ms;
+      again.ground_ms = record.ground_ms;
+      again.search_ms = record.search_ms;
+      const Clock::time_point recompute = Clock::now();
+      state = predicates::compute_predicates(scene, actions_);
+      again.predicates_ms = record.predicates_ms + ms_since(recompute);
+      decision = decide(state, goal, again);
+      again.ik_ms += record.ik_ms;
+      again.ik_checks += record.ik_checks;
+      again.ik_solves += record.ik_solves;
+      again.replans += record.replans + 1;
+      record = std::move(again);
+    }
     if (decision.outcome != Decision::Outcome::Act) {
       record.decision_ms = ms_since(start);
       result.ik_checks += static_cast<std::uint64_t>(record.ik_checks);

@@ -29,6 +29,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -83,6 +84,13 @@ struct ClearingOptions {
   /// The action model the facts are computed with (the paper's by default; the CLI's default is
   /// the extended one).
   predicates::ActionModel actions = predicates::ActionModel::paper();
+  /// When set: at the first decision that finds a goal object no action of `actions` can
+  /// remove, the loop switches to this model for the rest of the run and makes that decision
+  /// again with it (StepRecord::escalated). It must use the same domain as `actions`
+  /// (several_grasps() alike). The CLI's default: the extended model with pulls along every
+  /// direction (predicates::PullDirections::All), whose larger tasks only the tables that need
+  /// them then plan with.
+  std::optional<predicates::ActionModel> actions_when_stuck;
 };
 
 /// An object left out of the goal (or left on the table) and why.
@@ -141,6 +149,10 @@ struct StepRecord {
   /// For a push: the grasp at the object's new place, checked with it but not executed.
   std::vector<reachability::Waypoint> following_grasp;
   std::vector<std::string> events;               ///< what the executor reported
+  /// This decision switched to ClearingOptions::actions_when_stuck (the objects it could not
+  /// remove with the model before are in `escalated_from`, with why).
+  bool escalated = false;
+  std::vector<LeftObject> escalated_from;
   /// What the executor reported per object (removed, moved, dropped, fell off, grasp failed,
   /// unmoved; empty from an executor that does not report per object, the kinematic one).
   std::vector<sim::ObjectOutcome> outcome;

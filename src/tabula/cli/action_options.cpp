@@ -65,10 +65,12 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "the directions a pull that makes room is tried along: nearest (the push "
                   "direction nearest to the robot), towards (every push direction with a "
                   "component towards the robot: a cluster whose nearest pulls are all blocked "
-                  "is opened along another) or all (every push direction: a drag from the top "
+                  "is opened along another), all (every push direction: a drag from the top "
                   "also opens a pair pressed together where the robot cannot reach behind "
-                  "either; default: towards)")
-      ->check(CLI::IsMember({"nearest", "towards", "all"}));
+                  "either; larger tasks) or auto (towards; clear and bench clear switch to all "
+                  "for the rest of the run at the first decision that finds an object no action "
+                  "removes; the default)")
+      ->check(CLI::IsMember({"nearest", "towards", "all", "auto"}));
   sub->add_option("--pruning", args.pruning,
                   "the planner's pruning, both keeping its plans optimal: all (commitment, "
                   "strong stubborn sets, useless operators: the plan is found expanding far "
@@ -76,6 +78,14 @@ void add_action_options(CLI::App* sub, ActionArguments& args) {
                   "equal cost it may pick another; default: safe with --actions paper, whose "
                   "plans it reproduces, all with extended)")
       ->check(CLI::IsMember({"all", "safe"}));
+}
+
+std::optional<predicates::ActionModel> actions_when_stuck_of(const ActionArguments& args) {
+  predicates::ActionModel model = action_model_of(args);
+  const bool automatic = args.pull_directions.empty() || args.pull_directions == "auto";
+  if (!automatic || !model.pulls || !model.aside_pushes()) return std::nullopt;
+  model.pull_directions = predicates::PullDirections::All;
+  return model;
 }
 
 bool stubborn_sets_of(const ActionArguments& args) {

@@ -10,6 +10,8 @@
 //   --pulls on|off             pulls that make room (drag towards the robot, room_push.hpp);
 //   --farther-room-pushes on|off  those go on past the grasps they would newly block;
 //   --graspable-pulls on|off   pulls until graspable (the push towards the robot as a drag);
+//   --pull-directions nearest|towards|all|auto  the directions pulls that make room take
+//                              (auto: towards, all once `clear` finds an object it cannot remove);
 //   --pruning all|safe         the planner's pruning: with strong stubborn sets or without
 //                              (default: safe with the paper's model, whose pinned plans it
 //                              keeps; all with the extended one).
@@ -17,6 +19,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "tabula/predicates/action_model.hpp"
@@ -41,6 +44,11 @@ void add_action_options(CLI::App* sub, ActionArguments& args);
 
 /// The model the options select.
 predicates::ActionModel action_model_of(const ActionArguments& args);
+
+/// The model `clear` switches to when stuck (clearing::ClearingOptions::actions_when_stuck):
+/// with --pull-directions auto (the default), the selected model with pulls along every
+/// direction, if it has pulls that make room; otherwise none.
+std::optional<predicates::ActionModel> actions_when_stuck_of(const ActionArguments& args);
 
 /// Whether the planner prunes with strong stubborn sets (planner::PlannerOptions::
 /// stubborn_sets): --pruning all, or by default with the extended model. Both prunings keep A*

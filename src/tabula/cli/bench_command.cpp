@@ -229,9 +229,12 @@ nlohmann::json options_json(const BenchClearArguments& args) {
       {"farther_room_pushes", model.farther_room_pushes},
       {"graspable_pulls", model.graspable_pulls},
       {"pull_directions",
-       model.pull_directions == predicates::PullDirections::Nearest
-           ? "nearest"
-           : (model.pull_directions == predicates::PullDirections::All ? "all" : "towards")},
+       clearing_options(args.loop).actions_when_stuck
+           ? "auto"
+           : (model.pull_directions == predicates::PullDirections::Nearest
+                  ? "nearest"
+                  : (model.pull_directions == predicates::PullDirections::All ? "all"
+                                                                               : "towards"))},
       {"pruning", stubborn_sets_of(args.loop.actions) ? "all" : "safe"},
       {"perceive", args.loop.perceive}};
   if (args.loop.perceive) options["noise"] = args.loop.noise;

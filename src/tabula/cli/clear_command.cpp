@@ -82,6 +82,8 @@ nlohmann::json step_json(const clearing::StepRecord& s) {
                       {"replans", s.replans},
                       {"facts_added", s.facts_added},
                       {"dropped", left_json(s.dropped)},
+                      {"escalated", s.escalated},
+                      {"escalated_from", left_json(s.escalated_from)},
                       {"ik", {{"checked", s.ik_checks},
                               {"known", s.ik_cache_hits},
                               {"eager", s.eager_checks},
@@ -155,6 +157,14 @@ std::string step_line(const clearing::StepRecord& s) {
     line += "\n         plan kept from the step before past the time budget: it may not be optimal";
   } else if (!s.optimal) {
     line += "\n         plan found greedily past the time budget: it may not be optimal";
+  }
+  if (s.escalated) {
+    line += "\n         pulls along every direction from here on: " +
+            std::to_string(s.escalated_from.size()) +
+            " objects could not be removed with pulls towards the robot";
+    for (const clearing::LeftObject& d : s.escalated_from) {
+      line += "\n           " + clearing::id_for_comment(d.id) + " (" + one_line(d.reason) + ")";
+    }
   }
   for (const std::string& fact : s.facts_added) line += "\n         unreachable: " + one_line(fact);
   for (const clearing::LeftObject& d : s.dropped) {

@@ -92,6 +92,7 @@ clearing::ClearingOptions clearing_options(const ClearingArguments& args) {
   options.budget_after_timeout = args.budget_after_timeout;
   options.check_reachability = !args.no_ik;
   options.actions = action_model_of(args.actions);
+  options.actions_when_stuck = actions_when_stuck_of(args.actions);
   options.planner.stubborn_sets = stubborn_sets_of(args.actions);
   return options;
 }
