@@ -96,6 +96,29 @@ TEST_F(ReusableGrounderTest, AFoldedDeleteOnlyFactDifferenceIsExploredAnew) {
   EXPECT_TRUE(folding.reused());
 }
 
+// (p ?x) is added by no action and read only negated, inside a disjunction: with (p o1) in the
+// explored :init its literal is kept (it may be deleted), without it the literal is true. A
+// variant that drops (p o1) must not reuse that exploration (review of 2026-12-25).
+TEST(ReusableGrounder, ADeleteOnlyFactReadEitherWayIsNotVaried) {
+  const pddl::Domain domain = pddl::parse_domain(R"(
+    (define (domain d) (:requirements :negative-preconditions :disjunctive-preconditions)
+     (:predicates (p ?x) (q ?x) (done ?x))
+     (:action a :parameters (?x) :precondition (or (not (p ?x)) (q ?x)) :effect (done ?x))
+     (:action b :parameters (?x) :precondition (done ?x) :effect (not (p ?x))))
+  )", "d.pddl");
+  auto problem = [&](const std::string& init) {
+    return pddl::parse_problem(
+        "(define (problem p) (:domain d) (:objects o1) (:init " + init + ") (:goal (done o1)))",
+        domain, "p.pddl");
+  };
+  ReusableGrounder grounder(domain);
+  const pddl::Problem with_p = problem("(p o1)");
+  expect_same_task(ground(domain, with_p), grounder.ground(with_p));
+  const pddl::Problem without_p = problem("");
+  expect_same_task(ground(domain, without_p), grounder.ground(without_p));
+  EXPECT_FALSE(grounder.reused());
+}
+
 TEST_F(ReusableGrounderTest, ADifferentGoalReusesTheExploration) {
   ground_both(problem("(wall c3)", "(at c4)"));
   ground_both(problem("(wall c3)", "(and (at c2) (done c2))"));

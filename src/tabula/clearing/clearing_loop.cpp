@@ -501,6 +501,11 @@ ClearingResult ClearingLoop::run() {
                      options_.ik);
     result.joint_names = checker_->robot().joint_names();
   }
+  if (options_.actions_when_stuck &&
+      options_.actions_when_stuck->several_grasps() != options_.actions.several_grasps()) {
+    throw std::invalid_argument(
+        "clearing: actions_when_stuck must use the domain of actions (several grasps alike)");
+  }
   const int max_steps = options_.max_steps > 0
                             ? options_.max_steps
                             : kDefaultStepsPerObject * static_cast<int>(scene.objects.size()) +
@@ -558,8 +563,13 @@ ClearingResult ClearingLoop::run() {
     record.objects = static_cast<int>(scene.objects.size());
     record.predicates_ms = predicates_ms;
     Decision decision = decide(state, goal, record);
-    if (!record.dropped.empty() && options_.actions_when_stuck &&
-        !(actions_ == *options_.actions_when_stuck)) {
+    // An object left out as blocked (why_not_removable names its blockers "blocked by ..."),
+    // not merely out of reach or too wide, is what a richer model may free.
+    const bool blocked = std::any_of(record.dropped.begin(), record.dropped.end(),
+                                     [](const LeftObject& left) {
+                                       return left.reason.find("blocked by") != std::string::npos;
+                                     });
+    if (blocked && options_.actions_when_stuck && !(actions_ == *options_.actions_when_stuck)) {
       // Objects no action of this model removes: the richer model from here on, and this
       // decision again with it (its facts from scratch; the time counts in this decision).
       actions_ = *options_.actions_when_stuck;
@@ -568,19 +578,25 @@ ClearingResult ClearingLoop::run() {
       again.objects = record.objects;
       again.escalated = true;
       again.escalated_from = record.dropped;
-      // Both decisions' times: the first one's carried over, the second's added by decide.
-      again.planning_ms = record.planning_ms;
-      again.parse_ms = record.parse_ms;
-      again.ground_ms = record.ground_ms;
-      again.search_ms = record.search_ms;
       const Clock::time_point recompute = Clock::now();
       state = predicates::compute_predicates(scene, actions_);
-      again.predicates_ms = record.predicates_ms + ms_since(recompute);
+      // The second decision gets the whole planning budget (plan() charges it the step's
+      // planning so far); both decisions' times and counts are the step's.
       decision = decide(state, goal, again);
+      again.predicates_ms = record.predicates_ms + ms_since(recompute);
+      again.planning_ms += record.planning_ms;
+      again.parse_ms += record.parse_ms;
+      again.ground_ms += record.ground_ms;
+      again.search_ms += record.search_ms;
       again.ik_ms += record.ik_ms;
       again.ik_checks += record.ik_checks;
       again.ik_solves += record.ik_solves;
+      again.ik_cache_hits += record.ik_cache_hits;
+      again.eager_checks += record.eager_checks;  // the second counts only actions not seen
+      again.groundings_reused += record.groundings_reused;
       again.replans += record.replans + 1;
+      again.facts_added.insert(again.facts_added.begin(), record.facts_added.begin(),
+                               record.facts_added.end());
       record = std::move(again);
     }
     if (decision.outcome != Decision::Outcome::Act) {

@@ -85,7 +85,8 @@ struct ClearingOptions {
   /// the extended one).
   predicates::ActionModel actions = predicates::ActionModel::paper();
   /// When set: at the first decision that finds a goal object no action of `actions` can
-  /// remove, the loop switches to this model for the rest of the run and makes that decision
+  /// remove because others block it (not one only out of reach or too wide), the loop switches
+  /// to this model for the rest of the run and makes that decision
   /// again with it (StepRecord::escalated). It must use the same domain as `actions`
   /// (several_grasps() alike). The CLI's default: the extended model with pulls along every
   /// direction (predicates::PullDirections::All), whose larger tasks only the tables that need

@@ -745,6 +745,7 @@ class Grounder {
       }
     }
     static_atoms_.assign(predicates_.size(), {});
+    generated_.assign(schemas_.size(), std::nullopt);
     for (std::size_t a = 0; a < atoms_.size(); ++a) {
       const auto p = static_cast<std::size_t>(atoms_[a][0]);
       if (in_init_[a] && p < fluent_.size() && !fluent_[p]) {
@@ -989,8 +990,10 @@ class Grounder {
     const std::int32_t id = find_key();
     const bool initially = id >= 0 && in_init_[id];
     if (!fluent_[p]) return initially;
-    if (initially) return std::nullopt;  // may be deleted
+    // Its initial value decided the literal either way (kept, or folded): a variant must have
+    // the same initial atoms of it.
     folded_by_init_[p] = true;
+    if (initially) return std::nullopt;  // may be deleted
     return false;
   }
 
@@ -1459,16 +1462,17 @@ class Grounder {
   /// each list ascending, for add_deferred_deletes.
   class DeferredDeleteIndex {
    public:
+    /// Of the atoms with `relevant` set whose predicate is in `predicates`.
     DeferredDeleteIndex(const std::vector<std::vector<std::int32_t>>& atoms,
-                        const std::vector<bool>& relevant) {
-      std::vector<std::pair<std::uint64_t, std::int32_t>> entries;
+                        const std::vector<bool>& relevant, const std::vector<bool>& predicates) {
+      std::vector<std::pair<Key, std::int32_t>> entries;
       for (std::size_t a = 0; a < atoms.size(); ++a) {
-        if (!relevant[a]) continue;
         const std::vector<std::int32_t>& key = atoms[a];
+        if (!relevant[a] || !predicates[static_cast<std::size_t>(key[0])]) continue;
         const auto atom = static_cast<std::int32_t>(a);
         entries.emplace_back(pack(key[0], kAnyPosition, 0), atom);
         for (std::size_t i = 1; i < key.size(); ++i) {
-          entries.emplace_back(pack(key[0], i - 1, key[i]), atom);
+          entries.emplace_back(pack(key[0], static_cast<std::int32_t>(i - 1), key[i]), atom);
         }
       }
       std::sort(entries.begin(), entries.end());
@@ -1486,21 +1490,22 @@ class Grounder {
     /// Its atoms with `object` at argument `position` (0-based).
     std::span<const std::int32_t> of(int predicate, std::size_t position,
                                      std::int32_t object) const {
-      return range(pack(predicate, position, object));
+      return range(pack(predicate, static_cast<std::int32_t>(position), object));
     }
+    /// The index's entries (for the memory limit).
+    std::size_t size() const { return keys_.size(); }
 
    private:
-    static constexpr std::size_t kAnyPosition = 0xFFFF;  ///< the predicate's whole list
-    static std::uint64_t pack(int predicate, std::size_t position, std::int32_t object) {
-      return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(predicate)) << 48) |
-             (static_cast<std::uint64_t>(position & 0xFFFF) << 32) |
-             static_cast<std::uint32_t>(object);
+    using Key = std::array<std::int32_t, 3>;  ///< (predicate, position, object)
+    static constexpr std::int32_t kAnyPosition = -1;  ///< the predicate's whole list
+    static Key pack(int predicate, std::int32_t position, std::int32_t object) {
+      return {predicate, position, object};
     }
-    std::span<const std::int32_t> range(std::uint64_t key) const {
+    std::span<const std::int32_t> range(const Key& key) const {
       const auto [first, last] = std::equal_range(keys_.begin(), keys_.end(), key);
       return {atoms_.data() + (first - keys_.begin()), static_cast<std::size_t>(last - first)};
     }
-    std::vector<std::uint64_t> keys_;
+    std::vector<Key> keys_;
     std::vector<std::int32_t> atoms_;
   };
 
@@ -1629,7 +1634,16 @@ class Grounder {
         if (e.add) relevant[static_cast<std::size_t>(e.atom)] = true;
       }
     }
-    const DeferredDeleteIndex index(atoms_, relevant);
+    std::vector<bool> deleted_later(predicates_.size(), false);
+    for (const GroundOperator& op : operators_) {
+      if (!op.deferred_deletes) continue;
+      for (const DeferredDelete& d : deferred_deletes_of(op.schema)) {
+        deleted_later[static_cast<std::size_t>(d.atom->predicate)] = true;
+      }
+    }
+    tick();
+    const DeferredDeleteIndex index(atoms_, relevant, deleted_later);
+    charge(index.size() * (sizeof(std::array<std::int32_t, 3>) + sizeof(std::int32_t)));
     std::vector<std::int32_t> slots;
     for (GroundOperator& op : operators_) {
       if (!op.deferred_deletes) continue;
@@ -1738,7 +1752,10 @@ class Grounder {
     const CompiledSchema& s = schemas_[schema];
     if (!filters_pass(s, depth, slots)) return;
     if (depth == 0 && s.generator != nullptr) {
-      for (const std::vector<std::int32_t>& binding : generated_bindings(s)) {
+      // Static atoms do not change while exploring: the bindings are made once per exploration.
+      auto& bindings = generated_[static_cast<std::size_t>(schema)];
+      if (!bindings) bindings = generated_bindings(s);
+      for (const std::vector<std::int32_t>& binding : *bindings) {
         std::copy(binding.begin(), binding.end(), slots.begin());
         bool pass = true;
         for (int d = 1; pass && d <= s.num_parameters; ++d) pass = filters_pass(s, d, slots);
@@ -2169,6 +2186,8 @@ class Grounder {
   std::vector<std::optional<std::vector<DeferredDelete>>> deferred_deletes_;
   std::vector<std::vector<bool>> type_members_;  ///< type → object → of that type
   std::vector<std::vector<std::int32_t>> static_atoms_;  ///< static predicate → initial atoms
+  /// Per schema with a generator, its bindings (generated_bindings), made once per exploration.
+  std::vector<std::optional<std::vector<std::vector<std::int32_t>>>> generated_;
   std::vector<std::int32_t> deferred_binding_;   ///< match_deferred_delete's quantified objects
   std::vector<bool> in_init_;
   std::vector<bool> reached_;
