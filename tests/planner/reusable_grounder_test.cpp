@@ -19,9 +19,9 @@ using test::expect_same_task;
 
 // `lit` is read only under negation (and deleted by `clean`, added by nothing): exploration
 // does not read its initial value when the grounder is told that problems vary in it (else it
-// folds the absent atoms as false throughout). `key` is read positively, `wall` is static. `painted` is fluent and read by no
-// condition, but no cell can be painted (a wall cell cannot be reached): exploration never
-// meets a painted atom.
+// folds the absent atoms as false throughout). `key` is read positively, `wall` is static.
+// `painted` is fluent and read by no condition, but no cell can be painted (a wall cell cannot
+// be reached): exploration never meets a painted atom.
 constexpr const char* kDomain = R"(
 (define (domain d)
  (:requirements :typing :negative-preconditions :conditional-effects)

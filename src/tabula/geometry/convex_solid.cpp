@@ -880,7 +880,9 @@ std::vector<Facing> facings(const SweepSource& source, const Vec3& v, double tol
   std::vector<Facing> facing(source.face_range.size());
   for (std::size_t f = 0; f < facing.size(); ++f) {
     const double s = source.face_planes[f].first.dot(v);
-    facing[f] = s < -tolerance ? Facing::kAway : (s > tolerance ? Facing::kToward : Facing::kParallel);
+    facing[f] = s < -tolerance ? Facing::kAway
+                : s > tolerance  ? Facing::kToward
+                                 : Facing::kParallel;
   }
   return facing;
 }
@@ -980,9 +982,12 @@ void fill_swept_without_faces(ConvexSolid::Impl& impl, const SweepSource& solid,
     for (int k = 0; k < count; ++k) {
       const int twin = solid.twin_face[first + static_cast<std::size_t>(k)];
       if (facing[static_cast<std::size_t>(twin)] != Facing::kAway) continue;
-      const Vec3& pa = solid.vertices[static_cast<std::size_t>(solid.polygons[first + static_cast<std::size_t>(k)])];
-      const Vec3& pb = solid.vertices[static_cast<std::size_t>(
-          solid.polygons[first + static_cast<std::size_t>((k + 1) % count)])];
+      const auto corner = [&](int j) -> const Vec3& {
+        return solid.vertices[static_cast<std::size_t>(
+            solid.polygons[first + static_cast<std::size_t>(j % count)])];
+      };
+      const Vec3& pa = corner(k);
+      const Vec3& pb = corner(k + 1);
       add_axis(impl.face_normals, (pb - pa).cross(v).normalized());
     }
   }

@@ -691,7 +691,9 @@ class Grounder {
       }
       std::vector<bool> named(static_cast<std::size_t>(s.num_parameters), false);
       for (Term t : lit->atom.args) {
-        if (is_slot(t) && slot_of(t) < s.num_parameters) named[static_cast<std::size_t>(slot_of(t))] = true;
+        if (is_slot(t) && slot_of(t) < s.num_parameters) {
+          named[static_cast<std::size_t>(slot_of(t))] = true;
+        }
       }
       if (std::all_of(named.begin(), named.end(), [](bool b) { return b; })) {
         s.generator = lit;
@@ -723,7 +725,8 @@ class Grounder {
         if (bound >= 0) {
           match = bound == object;
         } else {
-          const auto type = static_cast<std::size_t>(s.parameter_types[static_cast<std::size_t>(slot_of(t))]);
+          const auto slot = static_cast<std::size_t>(slot_of(t));
+          const auto type = static_cast<std::size_t>(s.parameter_types[slot]);
           match = type_members_[type][static_cast<std::size_t>(object)];
           bound = object;
         }
@@ -1661,9 +1664,9 @@ class Grounder {
         std::span<const std::int32_t> candidates = index.of(d.atom->predicate);
         for (std::size_t i = 0; i < d.atom->args.size(); ++i) {
           const Term t = d.atom->args[i];
-          if (is_slot(t) && std::find(d.slots.begin(), d.slots.end(), slot_of(t)) != d.slots.end()) {
-            continue;  // quantified
-          }
+          const bool quantified =
+              is_slot(t) && std::find(d.slots.begin(), d.slots.end(), slot_of(t)) != d.slots.end();
+          if (quantified) continue;
           const auto with = index.of(d.atom->predicate, i, resolve(t, slots));
           if (with.size() < candidates.size()) candidates = with;
         }
