@@ -576,7 +576,6 @@ ClearingResult ClearingLoop::run() {
       StepRecord again;
       again.index = record.index;
       again.objects = record.objects;
-      again.escalated = true;
       again.escalated_from = record.dropped;
       const Clock::time_point recompute = Clock::now();
       state = predicates::compute_predicates(scene, actions_);

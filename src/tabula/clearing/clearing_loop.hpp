@@ -87,7 +87,7 @@ struct ClearingOptions {
   /// When set: at the first decision that finds a goal object no action of `actions` can
   /// remove because others block it (not one only out of reach or too wide), the loop switches
   /// to this model for the rest of the run and makes that decision
-  /// again with it (StepRecord::escalated). It must use the same domain as `actions`
+  /// again with it (StepRecord::escalated()). It must use the same domain as `actions`
   /// (several_grasps() alike). The CLI's default: the extended model with pulls along every
   /// direction (predicates::PullDirections::All), whose larger tasks only the tables that need
   /// them then plan with.
@@ -150,10 +150,10 @@ struct StepRecord {
   /// For a push: the grasp at the object's new place, checked with it but not executed.
   std::vector<reachability::Waypoint> following_grasp;
   std::vector<std::string> events;               ///< what the executor reported
-  /// This decision switched to ClearingOptions::actions_when_stuck (the objects it could not
-  /// remove with the model before are in `escalated_from`, with why).
-  bool escalated = false;
+  /// When this decision switched to ClearingOptions::actions_when_stuck: the objects it could
+  /// not remove with the model before, with why (empty otherwise).
   std::vector<LeftObject> escalated_from;
+  bool escalated() const { return !escalated_from.empty(); }
   /// What the executor reported per object (removed, moved, dropped, fell off, grasp failed,
   /// unmoved; empty from an executor that does not report per object, the kinematic one).
   std::vector<sim::ObjectOutcome> outcome;

@@ -211,7 +211,8 @@ nlohmann::json source_json(const BenchClearArguments& args) {
 /// off with a physical executor unless --pulls on), so that `bench merge` refuses shards run
 /// with different ones.
 nlohmann::json options_json(const BenchClearArguments& args) {
-  const predicates::ActionModel model = clearing_options(args.loop).actions;
+  const clearing::ClearingOptions loop = clearing_options(args.loop);
+  const predicates::ActionModel& model = loop.actions;
   nlohmann::json options = {
       {"sim", args.loop.sim},
       {"push_noise", args.loop.push_noise},
@@ -229,13 +230,13 @@ nlohmann::json options_json(const BenchClearArguments& args) {
       {"farther_room_pushes", model.farther_room_pushes},
       {"graspable_pulls", model.graspable_pulls},
       {"pull_directions",
-       clearing_options(args.loop).actions_when_stuck
+       loop.actions_when_stuck
            ? "auto"
            : (model.pull_directions == predicates::PullDirections::Nearest
                   ? "nearest"
                   : (model.pull_directions == predicates::PullDirections::All ? "all"
                                                                                : "towards"))},
-      {"pruning", stubborn_sets_of(args.loop.actions) ? "all" : "safe"},
+      {"pruning", loop.planner.stubborn_sets ? "all" : "safe"},
       {"perceive", args.loop.perceive}};
   if (args.loop.perceive) options["noise"] = args.loop.noise;
   return options;

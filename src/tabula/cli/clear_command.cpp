@@ -82,7 +82,7 @@ nlohmann::json step_json(const clearing::StepRecord& s) {
                       {"replans", s.replans},
                       {"facts_added", s.facts_added},
                       {"dropped", left_json(s.dropped)},
-                      {"escalated", s.escalated},
+                      {"escalated", s.escalated()},
                       {"escalated_from", left_json(s.escalated_from)},
                       {"ik", {{"checked", s.ik_checks},
                               {"known", s.ik_cache_hits},
@@ -158,7 +158,7 @@ std::string step_line(const clearing::StepRecord& s) {
   } else if (!s.optimal) {
     line += "\n         plan found greedily past the time budget: it may not be optimal";
   }
-  if (s.escalated) {
+  if (s.escalated()) {
     line += "\n         pulls along every direction from here on: " +
             std::to_string(s.escalated_from.size()) +
             " objects could not be removed with pulls towards the robot";

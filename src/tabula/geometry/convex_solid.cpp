@@ -887,6 +887,20 @@ std::vector<Facing> facings(const SweepSource& source, const Vec3& v, double tol
   return facing;
 }
 
+/// Calls visit(a, b) for each edge a → b of face f (facing v) whose other face looks away from
+/// v: the silhouette edges that sweep a parallelogram.
+template <class Visit>
+void for_each_silhouette_edge(const SweepSource& solid, const std::vector<Facing>& facing,
+                              std::size_t f, Visit&& visit) {
+  const auto [first, count] = solid.face_range[f];
+  for (int k = 0; k < count; ++k) {
+    const int twin = solid.twin_face[first + static_cast<std::size_t>(k)];
+    if (facing[static_cast<std::size_t>(twin)] != Facing::kAway) continue;
+    visit(solid.polygons[first + static_cast<std::size_t>(k)],
+          solid.polygons[first + static_cast<std::size_t>((k + 1) % count)]);
+  }
+}
+
 /// The polytope swept by translating a solid by v (its Minkowski sum with the segment [0, v]),
 /// built directly from the solid's faces: faces facing away from v stay at the start, faces
 /// facing v move to the end, faces parallel to v (within tolerance) stretch to the hull of their
@@ -932,19 +946,14 @@ std::optional<Polytope> sweep_polytope(const SweepSource& solid, const Vec3& v, 
     result.faces.push_back(std::move(polygon));
     result.face_normals.push_back(normal);
     if (facing[f] != Facing::kToward) continue;
-    // Silhouette edges of this face: their other face looks away from v.
-    for (int k = 0; k < count; ++k) {
-      const int twin = solid.twin_face[first + static_cast<std::size_t>(k)];
-      if (facing[static_cast<std::size_t>(twin)] != Facing::kAway) continue;
-      const int a = solid.polygons[first + static_cast<std::size_t>(k)];
-      const int b = solid.polygons[first + static_cast<std::size_t>((k + 1) % count)];
+    for_each_silhouette_edge(solid, facing, f, [&](int a, int b) {
       // Counter-clockwise from outside: a → b is shared with the face left at the start (which
       // has b → a), b + v → a + v with this face moved to the end (which has a + v → b + v).
       result.faces.push_back({a, b, b + n, a + n});
       const Vec3& pa = solid.vertices[static_cast<std::size_t>(a)];
       const Vec3& pb = solid.vertices[static_cast<std::size_t>(b)];
       result.face_normals.push_back((pb - pa).cross(v).normalized());
-    }
+    });
   }
   return result;
 }
@@ -978,18 +987,11 @@ void fill_swept_without_faces(ConvexSolid::Impl& impl, const SweepSource& solid,
   for (std::size_t f = 0; f < solid.face_range.size(); ++f) {
     add_axis(impl.face_normals, solid.face_planes[f].first);
     if (facing[f] != Facing::kToward) continue;
-    const auto [first, count] = solid.face_range[f];
-    for (int k = 0; k < count; ++k) {
-      const int twin = solid.twin_face[first + static_cast<std::size_t>(k)];
-      if (facing[static_cast<std::size_t>(twin)] != Facing::kAway) continue;
-      const auto corner = [&](int j) -> const Vec3& {
-        return solid.vertices[static_cast<std::size_t>(
-            solid.polygons[first + static_cast<std::size_t>(j % count)])];
-      };
-      const Vec3& pa = corner(k);
-      const Vec3& pb = corner(k + 1);
+    for_each_silhouette_edge(solid, facing, f, [&](int a, int b) {
+      const Vec3& pa = solid.vertices[static_cast<std::size_t>(a)];
+      const Vec3& pb = solid.vertices[static_cast<std::size_t>(b)];
       add_axis(impl.face_normals, (pb - pa).cross(v).normalized());
-    }
+    });
   }
   impl.edge_directions = edge_directions;
   add_axis(impl.edge_directions, v.normalized());
